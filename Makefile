@@ -1,0 +1,38 @@
+# Two commands on a fresh machine (Python 3.11+ is all it needs):
+#   make serve   - the main job
+#   make test    - the test suite
+# `make` creates and fills its own virtual environment in .venv on first use.
+
+PYTHON ?= python3
+VENV   ?= .venv
+PY      = $(VENV)/bin/python
+VSS     = $(VENV)/bin/vss
+STAMP   = $(VENV)/.installed-stamp
+PYTEST_ARGS ?=
+
+.PHONY: all venv serve test test-fast bench clean
+
+all: test
+
+$(STAMP): pyproject.toml
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[test]"
+	@touch $(STAMP)
+
+venv: $(STAMP)
+
+serve: $(STAMP)
+	$(VSS) --help
+
+test: $(STAMP)
+	$(PY) -m pytest -n 2 $(PYTEST_ARGS)
+
+test-fast: $(STAMP)
+	$(PY) -m pytest -x -q -m "not slow" $(PYTEST_ARGS)
+
+bench: $(STAMP)
+	$(PY) benchmarks/bench_statics.py
+
+clean:
+	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info

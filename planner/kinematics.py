@@ -1,0 +1,313 @@
+"""Inverse and forward pose kinematics (paper §3), batched over leading axes.
+
+Shapes: transforms T (..., 4, 4); cable lengths L (..., n) [m]; platform points (..., n, 3) in
+{B} [m] (one per cable, so shared attachments repeat). Pose vectors (..., 6) are [m, rad].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+
+from .errors import UnreachableError
+from .rig import Rig
+from .transforms import poses_from_transforms, rotations_from_euler_zyx, transforms_from_poses
+
+#: Target accuracy of FK on exact lengths: refinement runs when the residual exceeds this [m].
+FK_RESIDUAL_TOL_M = 1e-9
+#: Lengths whose best-fit pose misses them by more than this are "unreachable" [m]. Lengths
+#: measured or printed to 0.1 mm (the paper's §5.2) fit to ~3e-5 m.
+FK_UNREACHABLE_TOL_M = 1e-3
+
+
+def platform_points_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
+    """Eq. (1): (..., 4, 4) → (..., n, 3) attachment points in {B} [m]."""
+    T = np.asarray(T, dtype=float)
+    return np.swapaxes(T[..., :3, :3] @ rig.attachments.T + T[..., :3, 3:4], -1, -2)
+
+
+def lengths_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
+    """Eq. (2): (..., 4, 4) → (..., n) cable lengths [m]."""
+    T = np.asarray(T, dtype=float)
+    d = rig.anchors.T - (T[..., :3, :3] @ rig.attachments.T + T[..., :3, 3:4])  # (..., 3, n)
+    return np.sqrt(np.einsum("...in,...in->...n", d, d))
+
+
+def lengths_from_poses(rig: Rig, poses: np.ndarray) -> np.ndarray:
+    """(..., 6) pose vectors [m, rad] → (..., n) cable lengths [m]."""
+    return lengths_from_transforms(rig, transforms_from_poses(poses))
+
+
+def unit_vectors_from_transforms(rig: Rig, T: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(..., 4, 4) → (û (..., 3, n) from attachment to anchor, L (..., n), r (..., 3, n) = R a_i).
+
+    Column-major (vectors along axis -2) so that the structure matrix is a concatenation.
+    """
+    T = np.asarray(T, dtype=float)
+    r = T[..., :3, :3] @ rig.attachments.T
+    d = rig.anchors.T - (r + T[..., :3, 3:4])
+    L = np.sqrt(np.einsum("...in,...in->...n", d, d))
+    return d / L[..., None, :], L, r
+
+
+# --------------------------------------------------------------------------------------------
+# Forward kinematics
+
+
+@dataclass(frozen=True)
+class Topology:
+    """Paper topology: three cables share the lower point; three pairs share the upper points.
+
+    lower: indices of the three cables at the lower point; upper: three (cable, cable) pairs;
+    lower_point, upper_points: attachments in {P}.
+    """
+
+    lower: tuple[int, int, int]
+    upper: tuple[tuple[int, int], tuple[int, int], tuple[int, int]]
+    lower_point: np.ndarray
+    upper_points: np.ndarray
+
+
+@cache
+def paper_topology(rig: Rig) -> Topology | None:
+    """The closed-form FK topology of `rig`, or None when the rig is not of the paper's kind."""
+    return _detect_topology(rig)
+
+
+def _detect_topology(rig: Rig) -> Topology | None:
+    if rig.n_cables != 9:
+        return None
+    a = rig.attachments
+    groups: list[list[int]] = []
+    for i in range(9):
+        for g in groups:
+            if np.linalg.norm(a[g[0]] - a[i]) < 1e-9:
+                g.append(i)
+                break
+        else:
+            groups.append([i])
+    sizes = sorted(len(g) for g in groups)
+    if sizes != [2, 2, 2, 3]:
+        return None
+    lower = next(g for g in groups if len(g) == 3)
+    upper = [g for g in groups if len(g) == 2]
+    anchors_distinct = all(
+        np.linalg.norm(rig.anchors[g[i]] - rig.anchors[g[j]]) > 1e-6
+        for g in groups
+        for i in range(len(g))
+        for j in range(i + 1, len(g))
+    )
+    if not anchors_distinct:
+        return None
+    ups = np.array([a[g[0]] for g in upper])
+    if np.linalg.matrix_rank(ups - ups.mean(axis=0), tol=1e-9) < 2:
+        return None
+    return Topology(
+        lower=tuple(lower),  # type: ignore[arg-type]
+        upper=tuple(tuple(g) for g in upper),  # type: ignore[arg-type]
+        lower_point=a[lower[0]].copy(),
+        upper_points=ups,
+    )
+
+
+def sphere_intersections(c1, c2, c3, r1, r2, r3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Both intersections of three spheres, batched: centres (..., 3), radii (...).
+
+    Returns (x_plus, x_minus, deficit) where deficit ≥ 0 is how far (in m², clipped) the
+    spheres miss each other: 0 for a real intersection.
+    """
+    d12 = c2 - c1
+    d = np.linalg.norm(d12, axis=-1)
+    ex = d12 / d[..., None]
+    d13 = c3 - c1
+    i = np.sum(ex * d13, axis=-1)
+    ey_raw = d13 - i[..., None] * ex
+    j = np.linalg.norm(ey_raw, axis=-1)
+    ey = ey_raw / j[..., None]
+    ez = np.cross(ex, ey)
+    x = (r1**2 - r2**2 + d**2) / (2 * d)
+    y = (r1**2 - r3**2 + i**2 + j**2) / (2 * j) - i * x / j
+    z2 = r1**2 - x**2 - y**2
+    z = np.sqrt(np.clip(z2, 0.0, None))
+    base = c1 + x[..., None] * ex + y[..., None] * ey
+    return base + z[..., None] * ez, base - z[..., None] * ez, np.clip(-z2, 0.0, None)
+
+
+def _frames(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Orthonormal frame (..., 3, 3) of a triangle, eq. (3) generalised: x̂ along a − b,
+    ẑ normal to the triangle, ŷ = ẑ × x̂ (columns)."""
+    x = a - b
+    x = x / np.linalg.norm(x, axis=-1, keepdims=True)
+    z = np.cross(x, c - b)
+    z = z / np.linalg.norm(z, axis=-1, keepdims=True)
+    y = np.cross(z, x)
+    return np.stack([x, y, z], axis=-1)
+
+
+def _transforms_from_points(topo: Topology, P1, P2, P3, P4) -> np.ndarray:
+    """R from the upper triangle (eq. 3), p from the loop closure at P4 (eq. 4), T (eq. 5)."""
+    U = topo.upper_points
+    F_body = _frames(U[0], U[1], U[2])
+    F_base = _frames(P1, P2, P3)
+    R = F_base @ F_body.T
+    T = np.zeros(R.shape[:-2] + (4, 4))
+    T[..., :3, :3] = R
+    T[..., :3, 3] = P4 - R @ topo.lower_point
+    T[..., 3, 3] = 1.0
+    return T
+
+
+def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:
+    """Paper eqs. (3)–(5): four three-sphere intersections with branch selection.
+
+    (..., 9) lengths → (..., 4, 4). Of the 16 combinations, keeps the one whose upper triangle
+    best preserves the platform's side lengths (which the sphere steps do not use) and its
+    handedness, then builds R from the upper triangle and p from P4. Check the residual.
+    """
+    topo = paper_topology(rig)
+    if topo is None:
+        raise ValueError(f"rig {rig.name!r} is not of the paper's topology; use transforms_from_lengths")
+    L = np.asarray(L, dtype=float)
+    B = rig.anchors
+    lo = topo.lower
+    p4a, p4b, _ = sphere_intersections(B[lo[0]], B[lo[1]], B[lo[2]], L[..., lo[0]], L[..., lo[1]], L[..., lo[2]])
+    p4 = np.stack([p4a, p4b], axis=-2)  # (..., 2, 3)
+    lp = np.linalg.norm(topo.upper_points - topo.lower_point, axis=-1)  # (3,)
+    ups = []
+    for k, (ca, cb) in enumerate(topo.upper):
+        pa, pb, _ = sphere_intersections(
+            p4,
+            B[ca],
+            B[cb],
+            np.broadcast_to(lp[k], p4.shape[:-1]),
+            L[..., None, ca],
+            L[..., None, cb],
+        )
+        ups.append(np.stack([pa, pb], axis=-2))  # (..., 2[p4], 2[pk], 3)
+    # all 16 combos: index (i4, i1, i2, i3)
+    U1 = ups[0][..., :, :, None, None, :]
+    U2 = ups[1][..., :, None, :, None, :]
+    U3 = ups[2][..., :, None, None, :, :]
+    side = lambda a, b: np.linalg.norm(a - b, axis=-1)  # noqa: E731
+    s_ref = [side(topo.upper_points[0], topo.upper_points[1]), side(topo.upper_points[1], topo.upper_points[2]), side(topo.upper_points[2], topo.upper_points[0])]
+    err = (side(U1, U2) - s_ref[0]) ** 2 + (side(U2, U3) - s_ref[1]) ** 2 + (side(U3, U1) - s_ref[2]) ** 2
+    # also keep the handedness of the triangle (mirror images preserve side lengths)
+    n_ref = np.cross(topo.upper_points[1] - topo.upper_points[0], topo.upper_points[2] - topo.upper_points[0])
+    h_ref = np.dot(n_ref, topo.lower_point - topo.upper_points[0])
+    P4b = p4[..., :, None, None, None, :]
+    h = np.sum(np.cross(U2 - U1, U3 - U1) * (P4b - U1), axis=-1)
+    err = err + np.where(np.sign(h) == np.sign(h_ref), 0.0, 1e6)
+    flat = err.reshape(err.shape[:-4] + (16,))
+    best = np.argmin(flat, axis=-1)
+    i4, i1, i2, i3 = np.unravel_index(best, (2, 2, 2, 2))
+    batch = L.shape[:-1]
+    ix = np.indices(batch)
+    P4 = p4[(*ix, i4)]
+    P1 = ups[0][(*ix, i4, i1)]
+    P2 = ups[1][(*ix, i4, i2)]
+    P3 = ups[2][(*ix, i4, i3)]
+    return _transforms_from_points(topo, P1, P2, P3, P4)
+
+
+def transforms_from_lengths_numerical(
+    rig: Rig, L: np.ndarray, T0: np.ndarray | None = None, *, iterations: int = 60
+) -> np.ndarray:
+    """Levenberg–Marquardt on the IK residual, any rig: (..., n) → (..., 4, 4).
+
+    The Jacobian of the lengths with respect to [δp, δθ] (base-frame increments) is −Sᵀ.
+    Starts from `T0` (default: the rig's home pose).
+    """
+    L = np.asarray(L, dtype=float)
+    batch = L.shape[:-1]
+    if T0 is None:
+        T0 = transforms_from_poses(rig.home_pose)
+    T = np.array(np.broadcast_to(T0, batch + (4, 4)), dtype=float)
+    lam = np.full(batch, 1e-3)
+    from .statics import structure_matrices_from_transforms
+
+    def cost(T):
+        r = lengths_from_transforms(rig, T) - L
+        return r, np.sum(r * r, axis=-1)
+
+    r, c = cost(T)
+    for _ in range(iterations):
+        J = -np.swapaxes(structure_matrices_from_transforms(rig, T), -1, -2)  # (..., n, 6)
+        JtJ = np.einsum("...ni,...nj->...ij", J, J)
+        g = np.einsum("...ni,...n->...i", J, r)
+        A = JtJ + lam[..., None, None] * (np.eye(6) + np.eye(6) * np.diagonal(JtJ, axis1=-2, axis2=-1)[..., None, :])
+        delta = -np.linalg.solve(A, g[..., None])[..., 0]
+        Tn = _apply_increment(T, delta)
+        rn, cn = cost(Tn)
+        better = cn < c
+        T = np.where(better[..., None, None], Tn, T)
+        r = np.where(better[..., None], rn, r)
+        c = np.where(better, cn, c)
+        lam = np.where(better, lam * 0.3, lam * 10.0)
+        if np.all(np.sqrt(c) < 1e-13):
+            break
+    return T
+
+
+def _apply_increment(T: np.ndarray, delta: np.ndarray) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    dR = Rotation.from_rotvec(delta[..., 3:].reshape(-1, 3)).as_matrix().reshape(delta.shape[:-1] + (3, 3))
+    out = T.copy()
+    out[..., :3, :3] = dR @ T[..., :3, :3]
+    out[..., :3, 3] = T[..., :3, 3] + delta[..., :3]
+    return out
+
+
+def transforms_from_lengths(rig: Rig, L: np.ndarray, *, refine: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Forward kinematics, any rig: (..., n) lengths → (T (..., 4, 4), residual (...) [m]).
+
+    Paper topology: closed form, then (where the residual exceeds `FK_RESIDUAL_TOL_M`, e.g.
+    for lengths that match no pose exactly) Levenberg–Marquardt from it. Other rigs: LM from
+    the home pose. The residual is max_i |L_i(T) − L_i|.
+    """
+    L = np.asarray(L, dtype=float)
+    if L.shape[-1] != rig.n_cables:
+        raise ValueError(f"expected {rig.n_cables} lengths, got {L.shape[-1]}")
+    if paper_topology(rig) is not None:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            T = transforms_from_lengths_closed_form(rig, L)
+        bad = ~np.all(np.isfinite(T), axis=(-2, -1))
+        if np.any(bad):
+            T[bad] = transforms_from_poses(rig.home_pose)
+    else:
+        T = transforms_from_lengths_numerical(rig, L)
+    res = np.max(np.abs(lengths_from_transforms(rig, T) - L), axis=-1)
+    if refine and np.any(res > FK_RESIDUAL_TOL_M):
+        idx = res > FK_RESIDUAL_TOL_M
+        T[idx] = transforms_from_lengths_numerical(rig, L[idx], T[idx], iterations=30)
+        res = np.max(np.abs(lengths_from_transforms(rig, T) - L), axis=-1)
+    return T, res
+
+
+def pose_from_lengths(rig: Rig, L: np.ndarray, *, tol_m: float = FK_UNREACHABLE_TOL_M) -> tuple[np.ndarray, np.ndarray, float]:
+    """One set of lengths → (pose [m, rad] (6,), T (4, 4), residual [m]).
+
+    Nine lengths over-determine six pose coordinates: the pose is the least-squares fit and the
+    residual says how well it fits. Raises `UnreachableError` when it exceeds `tol_m`.
+    """
+    T, res = transforms_from_lengths(rig, np.asarray(L, dtype=float)[None])
+    if not res[0] <= tol_m:
+        raise UnreachableError("no platform pose has these cable lengths", residual_m=float(res[0]))
+    return poses_from_transforms(T[0]), T[0], float(res[0])
+
+
+__all__ = [
+    "FK_RESIDUAL_TOL_M",
+    "FK_UNREACHABLE_TOL_M",
+    "lengths_from_poses",
+    "lengths_from_transforms",
+    "platform_points_from_transforms",
+    "pose_from_lengths",
+    "rotations_from_euler_zyx",
+    "transforms_from_lengths",
+    "transforms_from_lengths_closed_form",
+    "transforms_from_lengths_numerical",
+    "unit_vectors_from_transforms",
+]

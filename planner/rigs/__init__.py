@@ -1,0 +1,1 @@
+"""Built-in rig files (package data)."""

@@ -1,0 +1,42 @@
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import settings
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _shared() -> Path:
+    for cand in (os.environ.get("VSS_SHARED"), ROOT.parent / "shared", ROOT / "shared"):
+        if cand and (Path(cand) / "reference" / "paper_cases.json").is_file():
+            return Path(cand)
+    # fallback: a copy kept in the repo so a clone without ../shared still tests the numbers
+    return ROOT / "tests" / "data"
+
+
+settings.register_profile("ci", max_examples=150, deadline=None, derandomize=True)
+settings.register_profile("dev", max_examples=60, deadline=None)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+@pytest.fixture(scope="session")
+def paper_cases() -> dict:
+    p = _shared() / "reference" / "paper_cases.json"
+    if not p.is_file():
+        p = ROOT / "tests" / "data" / "paper_cases.json"
+    return json.loads(p.read_text())
+
+
+@pytest.fixture(scope="session")
+def rig():
+    from planner.rig import load_rig
+
+    return load_rig("williams2007")
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(20071)
