@@ -72,11 +72,28 @@ class VerificationError(VssError):
         return {"error": "VerificationError", "message": str(self), "report": self.report}
 
 
+#: Union tags pydantic puts into error locations; users never wrote them.
+_UNION_TAGS = {"keyframe", "motion"}
+
+
+def _loc(parts: tuple) -> str:
+    out = ""
+    for p in parts:
+        if isinstance(p, int):
+            out += f"[{p}]"
+        elif p in _UNION_TAGS and out.endswith("]"):
+            continue
+        else:
+            out += f".{p}" if out else str(p)
+    return out
+
+
 def format_pydantic_errors(exc: Any, prefix: str = "") -> InputError:
-    """One `InputError` from a pydantic `ValidationError`, naming every offending field."""
+    """One `InputError` from a pydantic `ValidationError`, naming every offending field
+    (``keyframes[3].pose``)."""
     items = []
     for err in exc.errors():
-        loc = ".".join(str(p) for p in err.get("loc", ()))
+        loc = _loc(tuple(err.get("loc", ())))
         loc = f"{prefix}.{loc}" if prefix and loc else (prefix or loc)
         items.append({"loc": loc, "msg": err.get("msg", "invalid")})
     first = items[0] if items else {"loc": prefix, "msg": "invalid"}

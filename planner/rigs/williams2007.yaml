@@ -30,7 +30,7 @@ limits:
   length_min_m: 0.15
   length_max_m: 4.5
   cable_speed_max_m_s: 2.0
-  cable_accel_max_m_s2: 5.0
+  cable_accel_max_m_s2: 8.0
   cable_jerk_max_m_s3: 50.0
   tension_min_N: 20.0
   tension_max_N: 2500.0

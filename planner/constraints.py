@@ -1,0 +1,141 @@
+"""Physical limits reduced to TOPP-RA's canonical form (STYLE.md: one form between physics and solver).
+
+Along a path q(s) with u = s̈ and x = ṡ², every limit becomes, per grid point i,
+
+    a_i u + b_i x + c_i = v,     F_i v ≤ g_i.
+
+Producers here: cable speed and acceleration (exact, because the TOPP-RA path *is* the nine
+cable lengths L(s), `CablePath`) and tension feasibility with full rigid-body dynamics: the
+required wrench is affine in (u, x), w = A u + B x + C, and v = S⁺ w lies in the tension-margin
+polytope of `planner.feasibility`. The timing module consumes these arrays and knows nothing
+about cables.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .feasibility import facets_from_structure_matrices
+from .path import PathSample, PosePath
+from .rig import Rig
+from .statics import required_wrenches, structure_matrices_from_transforms
+
+
+def cable_derivatives_from_path(rig: Rig, ps: PathSample) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(L, dL/ds, d²L/ds²), each (N, n), from a path sample.
+
+    P_i' = p' + w × r_i, P_i'' = p'' + w' × r_i + w × (w × r_i), r_i = R a_i;
+    L' = −û·P', L'' = −û·P'' + (|P'|² − (û·P')²)/L.
+    """
+    r = np.einsum("nij,cj->nci", ps.R, rig.attachments)  # (N, n, 3)
+    d = rig.anchors - (r + ps.p[:, None, :])
+    L = np.linalg.norm(d, axis=-1)
+    u = d / L[..., None]
+    w = ps.w[:, None, :]
+    P1 = ps.dp[:, None, :] + np.cross(w, r)
+    P2 = ps.ddp[:, None, :] + np.cross(ps.dw[:, None, :], r) + np.cross(w, np.cross(w, r))
+    uP1 = np.sum(u * P1, axis=-1)
+    L1 = -uP1
+    L2 = -np.sum(u * P2, axis=-1) + (np.sum(P1 * P1, axis=-1) - uP1**2) / L
+    return L, L1, L2
+
+
+def wrench_coefficients_from_path(rig: Rig, ps: PathSample, external: np.ndarray | float = 0.0):
+    """(A, B, C), each (N, 6): the wrench the cables must supply is w = A s̈ + B ṡ² + C."""
+    T = ps.T
+    A = required_wrenches(rig, T, omega=0.0, acc=ps.dp, alpha=ps.w, gravity=False)
+    B = required_wrenches(rig, T, omega=ps.w, acc=ps.ddp, alpha=ps.dw, gravity=False)
+    C = required_wrenches(rig, T, external=external)
+    return A, B, C
+
+
+def pseudo_inverses(S: np.ndarray) -> np.ndarray:
+    """(..., 6, n) → S⁺ = Sᵀ (S Sᵀ)⁻¹ (..., n, 6)."""
+    St = np.swapaxes(S, -1, -2)
+    return np.swapaxes(np.linalg.solve(S @ St, S), -1, -2)
+
+
+class _Cache:
+    def __init__(self):
+        self.key = None
+        self.value = None
+
+
+def _toppra():
+    import toppra  # noqa: F401  (heavy: imported only when timing is needed)
+    import toppra.constraint as tc
+    from toppra.interpolator import AbstractGeometricPath
+
+    return tc, AbstractGeometricPath
+
+
+def make_cable_path(rig: Rig, path: PosePath):
+    """The nine cable lengths L(s) as a toppra geometric path (analytic derivatives)."""
+    _, AbstractGeometricPath = _toppra()
+
+    class CablePath(AbstractGeometricPath):
+        def __init__(self):
+            self.pose_path = path
+            self._cache = _Cache()
+
+        def _eval(self, s):
+            s = np.atleast_1d(np.asarray(s, dtype=float))
+            key = (s.shape, s.tobytes())
+            if self._cache.key != key:
+                self._cache.key = key
+                self._cache.value = cable_derivatives_from_path(rig, path.evaluate(s))
+            return self._cache.value
+
+        def __call__(self, path_positions, order=0):
+            scalar = np.isscalar(path_positions)
+            out = self._eval(path_positions)[order]
+            return out[0] if scalar else out
+
+        @property
+        def dof(self):
+            return rig.n_cables
+
+        @property
+        def path_interval(self):
+            return np.array([0.0, path.s_end])
+
+        @property
+        def duration(self):
+            return path.s_end
+
+    return CablePath()
+
+
+def make_tension_constraint(rig: Rig, path: PosePath, t_min: float, t_max: float, margin: float):
+    """Tension feasibility with dynamics as a toppra LinearConstraint (Interpolation scheme)."""
+    tc, _ = _toppra()
+
+    class TensionConstraint(tc.LinearConstraint):
+        def __init__(self):
+            super().__init__()
+            self.discretization_type = tc.DiscretizationType.Interpolation
+            self.identical = False
+
+        def compute_constraint_params(self, _cable_path, gridpoints, *args, **kwargs):
+            ps = path.evaluate(np.asarray(gridpoints, dtype=float))
+            S = structure_matrices_from_transforms(rig, ps.T)
+            P = pseudo_inverses(S)
+            A, B, C = wrench_coefficients_from_path(rig, ps)
+            a = np.einsum("nij,nj->ni", P, A)
+            b = np.einsum("nij,nj->ni", P, B)
+            c = np.einsum("nij,nj->ni", P, C)
+            F, g = facets_from_structure_matrices(S, t_min, t_max, margin)
+            return a, b, c, F, g, None, None
+
+    return TensionConstraint()
+
+
+def make_cable_constraints(v_max: float, a_max: float, n: int):
+    """Cable speed and acceleration limits on the cable path (toppra's own joint constraints)."""
+    tc, _ = _toppra()
+    vlim = np.tile([-v_max, v_max], (n, 1))
+    alim = np.tile([-a_max, a_max], (n, 1))
+    return [
+        tc.JointVelocityConstraint(vlim),
+        tc.JointAccelerationConstraint(alim, discretization_scheme=tc.DiscretizationType.Interpolation),
+    ]

@@ -1,0 +1,480 @@
+"""`compile_ride`: the single entry from a ride to a verified track (the CLI and the service
+only parse, call this, and map errors). Export is a separate step (`planner.export`).
+
+Stages: segments (ride → paths) → timing (authored s = t, or TOPP-RA time-optimal) → sampling
+at the output rate → tension distribution → independent verification.
+
+Timing semantics (README "Ride files"): the ride is cut into segments at *stops* (the first
+and last keyframe, keyframes with `hold` or `stop`, and both ends of canned motions). Between
+stops, keyframes form one C⁴ path. If every keyframe after the first of a segment has a `t`,
+the segment is *authored*: the path is the time spline through (t, pose) and is checked
+against every limit; otherwise it is *optimal*: TOPP-RA times it as fast as the limits allow.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from . import __version__
+from .constraints import cable_derivatives_from_path, pseudo_inverses, wrench_coefficients_from_path
+from .errors import InfeasibleError, InputError, VerificationError
+from .feasibility import tension_margins_from_particular
+from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
+from .rig import Limits, Rig, load_rig
+from .ride import Keyframe, RideFile, SineMotion
+from .statics import nullspace_bases_from_structure_matrices, required_wrenches, structure_matrices_from_transforms, tensions_bounded
+from .timing import TimeScaling, TimingFailed, time_optimal
+from .track import Track
+from .transforms import poses_from_poses_deg, quaternions_from_rotations, rotations_from_euler_zyx
+
+Progress = Callable[[str, float], None]
+
+#: Two keyframe times closer than this are the same instant [s].
+TIME_EPS_S = 1e-9
+#: Samples per second of path when checking authored segments and path-only limits.
+CHECK_RATE_HZ = 2000.0
+
+
+@dataclass(frozen=True, eq=False)
+class Segment:
+    """One piece of the ride: a path, its timing and where it came from."""
+
+    index: int
+    kind: str  # "hold" | "move" | "motion"
+    items: tuple[int, ...]  # indices into ride.keyframes
+    path: PosePath
+    timing: TimeScaling
+    start: float
+    authored: bool
+    optimal_duration: float | None = None  # TOPP-RA optimum of the same path (moves)
+
+    @property
+    def duration(self) -> float:
+        return self.timing.duration
+
+    @property
+    def end(self) -> float:
+        return self.start + self.duration
+
+    def describe(self) -> dict[str, Any]:
+        return {
+            "segment": self.index,
+            "kind": self.kind,
+            "keyframes": list(self.items),
+            "start_s": self.start,
+            "duration_s": self.duration,
+            "timing": "authored" if self.authored else ("optimal" if self.kind == "move" else "fixed"),
+            "optimal_duration_s": self.optimal_duration,
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledRide:
+    ride: RideFile
+    rig: Rig
+    limits: Limits
+    segments: tuple[Segment, ...]
+    track: Track
+    verification: dict[str, Any]
+    planning: dict[str, Any] = field(default_factory=dict)
+    timings_s: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def duration(self) -> float:
+        return self.track.duration
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "ride": self.ride.name,
+            "rig": self.rig.name,
+            "planner_version": __version__,
+            "duration_s": self.duration,
+            "samples": self.track.n_samples,
+            "output_rate_hz": self.track.rate_hz,
+            "segments": [s.describe() for s in self.segments],
+            "verification": {"ok": self.verification["ok"], "checks": self.verification["checks"]},
+            "planning": self.planning,
+        }
+
+
+def _noop(stage: str, fraction: float) -> None:
+    pass
+
+
+# ----------------------------------------------------------------------------------- entry
+
+
+def compile_ride(
+    ride: RideFile,
+    *,
+    rig: Rig | None = None,
+    progress: Progress | None = None,
+    verify: bool = True,
+) -> CompiledRide:
+    """Ride → verified track. Raises `InputError`, `InfeasibleError` or `VerificationError`."""
+    import time
+
+    progress = progress or _noop
+    clock: dict[str, float] = {}
+    t0 = time.perf_counter()
+    base_rig = rig if rig is not None else load_rig(ride.rig)
+    limits = base_rig.limits.with_overrides(ride.limits)
+    rig = base_rig if limits is base_rig.limits else base_rig.with_limits(limits)
+    opts = ride.planning
+    t_ref = opts.tension_reference_N
+    if t_ref is None:
+        t_ref = limits.tension_min_N + 0.1 * (limits.tension_max_N - limits.tension_min_N)
+    planning = {
+        "tension_margin_N": opts.tension_margin_N,
+        "tension_reference_N": t_ref,
+        "limit_fraction": opts.limit_fraction,
+        "grid_points": opts.grid_points,
+    }
+    if 2 * opts.tension_margin_N >= limits.tension_max_N - limits.tension_min_N:
+        raise InputError("the tension margin leaves no tension range", location="planning.tension_margin_N")
+    progress("segments", 0.0)
+    segments = build_segments(ride, rig, limits, progress=progress)
+    clock["segments_and_timing"] = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    progress("sampling", 0.0)
+    track = sample_segments(rig, segments, ride.output_rate_hz)
+    clock["sampling"] = time.perf_counter() - t1
+    t2 = time.perf_counter()
+    progress("tensions", 0.0)
+    track = distribute_tensions(rig, limits, track, segments, margin=opts.tension_margin_N, t_ref=t_ref)
+    clock["tensions"] = time.perf_counter() - t2
+    report: dict[str, Any] = {"ok": True, "checks": []}
+    if verify:
+        from .verify import verify_track
+
+        t3 = time.perf_counter()
+        progress("verification", 0.0)
+        report = verify_track(track, rig.to_json_dict(), limits.to_dict())
+        clock["verification"] = time.perf_counter() - t3
+        if not report["ok"]:
+            bad = [c for c in report["checks"] if not c["ok"]]
+            raise VerificationError(
+                "the sampled track failed verification: " + "; ".join(c["message"] for c in bad), report=report
+            )
+    progress("done", 1.0)
+    clock["compile_total"] = time.perf_counter() - t0
+    return CompiledRide(
+        ride=ride, rig=rig, limits=limits, segments=tuple(segments), track=track, verification=report,
+        planning=planning, timings_s=clock,
+    )
+
+
+# -------------------------------------------------------------------------------- segments
+
+
+def _pose(kf: Keyframe) -> tuple[np.ndarray, np.ndarray]:
+    q = poses_from_poses_deg(np.array(kf.pose, dtype=float))
+    return q[:3], rotations_from_euler_zyx(q[3:])
+
+
+def _is_stop(items, i: int) -> bool:
+    it = items[i]
+    last = i == len(items) - 1
+    nxt_motion = not last and isinstance(items[i + 1], SineMotion)
+    return last or it.hold > 0 or it.stop or nxt_motion
+
+
+def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop) -> list[Segment]:
+    items = ride.keyframes
+    opts = ride.planning
+    segs: list[Segment] = []
+    t_now = 0.0
+    first = items[0]
+    pos, rot = _pose(first)
+    _check_keyframe(rig, limits, opts.tension_margin_N, 0, pos, rot)
+
+    def add(kind, idx, path, timing, authored, opt=None):
+        nonlocal t_now
+        seg = Segment(len(segs), kind, tuple(idx), path, timing, t_now, authored, opt)
+        segs.append(seg)
+        t_now = seg.end
+
+    if first.hold > 0:
+        add("hold", [0], StationaryPath(pos, rot, first.hold), TimeScaling.identity(first.hold), True)
+    run = [0]
+    n_items = len(items)
+    for i in range(1, n_items):
+        it = items[i]
+        progress("timing", i / n_items)
+        if isinstance(it, SineMotion):
+            start = np.concatenate([pos, _euler_of(rot)])
+            amp = np.array(it.amplitude, dtype=float)
+            amp[3:] = np.deg2rad(amp[3:])
+            path = SinePath(start, amp, np.array(it.omega_rad_s), np.deg2rad(np.array(it.phase_deg)), it.duration, it.ramp)
+            seg_index = len(segs)
+            _check_authored(rig, limits, opts, path, seg_index, [i], t_now, "motion")
+            add("motion", [i], path, TimeScaling.identity(it.duration), True)
+            run = [i]  # the pose after the motion is its start pose
+            continue
+        pos_i, rot_i = _pose(it)
+        _check_keyframe(rig, limits, opts.tension_margin_N, i, pos_i, rot_i)
+        run.append(i)
+        if _is_stop(items, i):
+            _move(ride, rig, limits, run, segs, add, lambda: t_now)
+            pos, rot = pos_i, rot_i
+            # arrival at a timed stop keyframe earlier than its time: wait
+            if it.t is not None and it.t > t_now + TIME_EPS_S:
+                add("hold", [i], StationaryPath(pos, rot, it.t - t_now), TimeScaling.identity(it.t - t_now), True)
+            elif it.t is not None and it.t < t_now - TIME_EPS_S:
+                last = segs[-1]
+                raise InfeasibleError(
+                    f"keyframes[{i}].t = {it.t:.3f} s cannot be met: the platform arrives at {t_now:.3f} s at the earliest",
+                    report=_report(
+                        "requested time too short", segment=last.index, keyframe=i, constraint="arrival time",
+                        value=it.t, limit=t_now, time_s=t_now, min_feasible_duration_s=last.optimal_duration or last.duration,
+                    ),
+                )
+            if it.hold > 0:
+                add("hold", [i], StationaryPath(pos, rot, it.hold), TimeScaling.identity(it.hold), True)
+            run = [i]
+    return segs
+
+
+def _euler_of(R: np.ndarray) -> np.ndarray:
+    from .transforms import euler_zyx_from_rotations
+
+    return euler_zyx_from_rotations(R)
+
+
+def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, now) -> None:
+    items = ride.keyframes
+    opts = ride.planning
+    if len(run) < 2:
+        return
+    poses = [_pose(items[k]) if isinstance(items[k], Keyframe) else None for k in run]
+    if poses[0] is None:  # run starts right after a motion: at the motion's start pose
+        prev = segs[-1].path.evaluate(np.array([segs[-1].path.s_end]))
+        poses[0] = (prev.p[0], prev.R[0])
+    P = np.array([p for p, _ in poses])
+    R = np.array([r for _, r in poses])
+    knots = chord_knots(P, R)
+    steps = np.diff(knots)
+    for j, st in enumerate(steps):
+        if st < 1e-9:
+            raise InputError(
+                f"keyframes[{run[j + 1]}] repeats the pose of keyframes[{run[j]}]; use hold to stay", location=f"keyframes[{run[j + 1]}].pose"
+            )
+    timed = [items[k].t is not None for k in run[1:]]
+    seg_index = len(segs)
+    t_start = now()
+    if all(timed):
+        times = np.array([items[k].t for k in run[1:]], dtype=float) - t_start
+        if times[0] <= TIME_EPS_S:
+            raise InfeasibleError(
+                f"keyframes[{run[1]}].t = {items[run[1]].t:.3f} s is not after the segment start at {t_start:.3f} s",
+                report=_report("requested time too short", segment=seg_index, keyframe=run[1], constraint="keyframe time",
+                               value=float(items[run[1]].t), limit=t_start, time_s=t_start),
+            )
+        path = SplinePath(np.concatenate([[0.0], times]), P, R, ends="rest")
+        _check_authored(rig, limits, opts, path, seg_index, run, t_start, "move")
+        add("move", run, path, TimeScaling.identity(path.s_end), True)
+        return
+    if any(timed):
+        with_t = [run[1 + j] for j, x in enumerate(timed) if x]
+        without = [run[1 + j] for j, x in enumerate(timed) if not x]
+        raise InputError(
+            f"keyframes {with_t} have a time and {without} do not, between the same stops; give t to all or none "
+            f"of them, or add stop: true",
+            location=f"keyframes[{without[0]}].t",
+        )
+    path = SplinePath(knots, P, R, ends="free")
+    _check_path_only(rig, limits, opts, path, seg_index, run)
+    try:
+        ts = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points)
+    except TimingFailed as exc:
+        raise InfeasibleError(
+            f"segment {seg_index} (keyframes {run[0]}–{run[-1]}) could not be timed: {exc}",
+            report=_report("timing failed", segment=seg_index, keyframe=run[0], constraint="toppra", value=None, limit=None, time_s=t_start),
+        ) from None
+    add("move", run, path, ts, False, ts.duration)
+
+
+# -------------------------------------------------------------------------------- checking
+
+
+def _report(kind: str, **fields) -> dict[str, Any]:
+    return {"kind": kind, **{k: v for k, v in fields.items()}}
+
+
+def _check_keyframe(rig: Rig, limits: Limits, margin: float, i: int, p: np.ndarray, R: np.ndarray) -> None:
+    """A keyframe must be a reachable, statically wrench-feasible pose."""
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, p
+    from .kinematics import lengths_from_transforms
+    from .statics import static_wrenches
+
+    L = lengths_from_transforms(rig, T)
+    for c in range(rig.n_cables):
+        for bound, name, bad in ((limits.length_min_m, "length_min_m", L[c] < limits.length_min_m), (limits.length_max_m, "length_max_m", L[c] > limits.length_max_m)):
+            if bad:
+                raise InfeasibleError(
+                    f"keyframes[{i}]: cable {c + 1} would be {L[c]:.4f} m long, beyond {name} = {bound} m",
+                    report=_report("length out of range", keyframe=i, cable=c + 1, constraint=name, value=float(L[c]), limit=bound),
+                )
+    S = structure_matrices_from_transforms(rig, T)
+    m = float(tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), pseudo_inverses(S) @ static_wrenches(rig, T), limits.tension_min_N, limits.tension_max_N))
+    if m < margin:
+        raise InfeasibleError(
+            f"keyframes[{i}] is outside the wrench-feasible workspace: holding it needs a tension margin of {m:.1f} N, "
+            f"the ride requires {margin} N within [{limits.tension_min_N}, {limits.tension_max_N}] N",
+            report=_report("keyframe not wrench-feasible", keyframe=i, constraint="tension margin", value=m, limit=margin),
+        )
+
+
+def _check_path_only(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int]) -> None:
+    """Limits that no timing can fix: length range and static feasibility along the path."""
+    s = np.linspace(0.0, path.s_end, max(200, int(400 * path.s_end)) + 1)
+    ps = path.evaluate(s)
+    L, _, _ = cable_derivatives_from_path(rig, ps)
+    _length_range(limits, L, seg_index, run, where=lambda k: {"path_fraction": float(s[k] / path.s_end)})
+    S = structure_matrices_from_transforms(rig, ps.T)
+    w = required_wrenches(rig, ps.T)
+    m = tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), np.einsum("nij,nj->ni", pseudo_inverses(S), w), limits.tension_min_N, limits.tension_max_N)
+    k = int(np.argmin(m))
+    if m[k] < opts.tension_margin_N:
+        raise InfeasibleError(
+            f"segment {seg_index} (keyframes {run[0]}–{run[-1]}) leaves the wrench-feasible workspace at "
+            f"{100 * s[k] / path.s_end:.0f} % of its path: static tension margin {m[k]:.1f} N < {opts.tension_margin_N} N",
+            report=_report("path not wrench-feasible", segment=seg_index, keyframe=run[0], constraint="tension margin",
+                           value=float(m[k]), limit=opts.tension_margin_N, path_fraction=float(s[k] / path.s_end)),
+        )
+
+
+def _length_range(limits: Limits, L: np.ndarray, seg_index: int, run, where) -> None:
+    for name, bound, viol in (
+        ("length_min_m", limits.length_min_m, limits.length_min_m - L),
+        ("length_max_m", limits.length_max_m, L - limits.length_max_m),
+    ):
+        k, c = np.unravel_index(np.argmax(viol), viol.shape)
+        if viol[k, c] > 0:
+            raise InfeasibleError(
+                f"segment {seg_index}: cable {c + 1} reaches {L[k, c]:.4f} m, beyond {name} = {bound} m",
+                report=_report("length out of range", segment=seg_index, keyframe=run[0], cable=int(c) + 1, constraint=name,
+                               value=float(L[k, c]), limit=bound, **where(k)),
+            )
+
+
+def _check_authored(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float, kind: str) -> None:
+    """An authored segment (s = t) must meet every limit as written; otherwise report the worst
+    violation and the minimum feasible duration of the same path (TOPP-RA)."""
+    s = np.linspace(0.0, path.s_end, int(np.ceil(path.s_end * CHECK_RATE_HZ)) + 1)
+    ps = path.evaluate(s)
+    L, L1, L2 = cable_derivatives_from_path(rig, ps)
+    _length_range(limits, L, seg_index, run, where=lambda k: {"time_s": float(t_start + s[k])})
+    S = structure_matrices_from_transforms(rig, ps.T)
+    A, B, C = wrench_coefficients_from_path(rig, ps)
+    v = np.einsum("nij,nj->ni", pseudo_inverses(S), B + C)
+    m = tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), v, limits.tension_min_N, limits.tension_max_N)
+    problems = []
+    for name, val, lim in (
+        ("cable_speed_max_m_s", np.abs(L1), limits.cable_speed_max_m_s),
+        ("cable_accel_max_m_s2", np.abs(L2), limits.cable_accel_max_m_s2),
+    ):
+        k, c = np.unravel_index(np.argmax(val), val.shape)
+        if val[k, c] > lim:
+            problems.append(dict(constraint=name, cable=int(c) + 1, value=float(val[k, c]), limit=lim, time_s=float(t_start + s[k])))
+    k = int(np.argmin(m))
+    if m[k] < opts.tension_margin_N:
+        problems.append(dict(constraint="tension margin", cable=None, value=float(m[k]), limit=opts.tension_margin_N, time_s=float(t_start + s[k])))
+    if not problems:
+        return
+    try:
+        t_opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points).duration
+    except TimingFailed:
+        t_opt = None
+    what = "the motion" if kind == "motion" else f"keyframes {run[0]}–{run[-1]}"
+    p0 = problems[0]
+    cable = f" cable {p0['cable']}" if p0["cable"] else ""
+    hint = f"; the same path needs at least {t_opt:.3f} s (asked {path.s_end:.3f} s)" if t_opt else ""
+    raise InfeasibleError(
+        f"segment {seg_index} ({what}) as authored breaks {p0['constraint']}{cable}: {p0['value']:.3f} vs limit {p0['limit']} "
+        f"at t = {p0['time_s']:.3f} s{hint}",
+        report=_report("authored timing infeasible", segment=seg_index, keyframe=run[-1] if kind == "move" else run[0],
+                       requested_duration_s=path.s_end, min_feasible_duration_s=t_opt, violations=problems, **{k: p0[k] for k in ("constraint", "cable", "value", "limit", "time_s")}),
+    )
+
+
+# -------------------------------------------------------------------------------- sampling
+
+
+def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float) -> Track:
+    """Sample the ride at `rate_hz` from t = 0; the end is padded at rest to the next tick."""
+    total = segments[-1].end if segments else 0.0
+    K = int(np.ceil(total * rate_hz - 1e-9)) + 1
+    t = np.arange(K) / rate_hz
+    starts = np.array([s.start for s in segments])
+    idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(segments) - 1)
+    n = rig.n_cables
+    out = {k: np.zeros((K, 3)) for k in ("p", "v", "a", "omega", "alpha")}
+    q = np.zeros((K, 4))
+    Lk = np.zeros((K, n))
+    Ld = np.zeros((K, n))
+    Ldd = np.zeros((K, n))
+    for seg in segments:
+        sel = np.flatnonzero(idx == seg.index)
+        if sel.size == 0:
+            continue
+        s, sd, sdd = seg.timing.at_time(t[sel] - seg.start)
+        ps = seg.path.evaluate(s)
+        L, L1, L2 = cable_derivatives_from_path(rig, ps)
+        out["p"][sel] = ps.p
+        out["v"][sel] = ps.dp * sd[:, None]
+        out["a"][sel] = ps.dp * sdd[:, None] + ps.ddp * (sd**2)[:, None]
+        out["omega"][sel] = ps.w * sd[:, None]
+        out["alpha"][sel] = ps.w * sdd[:, None] + ps.dw * (sd**2)[:, None]
+        q[sel] = quaternions_from_rotations(ps.R)
+        Lk[sel] = L
+        Ld[sel] = L1 * sd[:, None]
+        Ldd[sel] = L1 * sdd[:, None] + L2 * (sd**2)[:, None]
+    # the final tick(s) past the end: at rest at the final pose
+    past = t > total + 1e-12
+    for name in ("v", "a", "omega", "alpha"):
+        out[name][past] = 0.0
+    Ld[past] = 0.0
+    Ldd[past] = 0.0
+    # keep quaternions in one hemisphere along time (continuity for consumers)
+    flip = np.concatenate([[False], np.sum(q[1:] * q[:-1], axis=-1) < 0])
+    sign = np.where(np.logical_xor.accumulate(flip), -1.0, 1.0)
+    q = q * sign[:, None]
+    jerk = np.zeros_like(Ldd)
+    if K > 1:
+        jerk[1:] = np.diff(Ldd, axis=0) * rate_hz
+    return Track(rate_hz=float(rate_hz), t=t, p=out["p"], q=q, v=out["v"], omega=out["omega"], a=out["a"], alpha=out["alpha"],
+                 lengths=Lk, speeds=Ld, accels=Ldd, jerks=jerk, tensions=np.zeros((K, n)), segment=idx)
+
+
+def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, margin: float, t_ref: float) -> Track:
+    """Tensions from the bounded QP (continuous in time) within the margined bounds; samples
+    where TOPP-RA's grid left no margin fall back to the plain bounds."""
+    from .transforms import rotations_from_quaternions
+
+    T = np.zeros((track.n_samples, 4, 4))
+    T[:, :3, :3] = rotations_from_quaternions(track.q)
+    T[:, :3, 3] = track.p
+    T[:, 3, 3] = 1.0
+    S = structure_matrices_from_transforms(rig, T)
+    w = required_wrenches(rig, T, omega=track.omega, acc=track.a, alpha=track.alpha)
+    lo, hi = limits.tension_min_N + margin, limits.tension_max_N - margin
+    t, ok = tensions_bounded(S, w, lo, hi, np.clip(t_ref, lo, hi))
+    if not ok.all():
+        bad = ~ok
+        t2, ok2 = tensions_bounded(S[bad], w[bad], limits.tension_min_N, limits.tension_max_N, np.clip(t_ref, lo, hi))
+        t[bad] = t2
+        if not ok2.all():
+            k = int(np.flatnonzero(bad)[np.flatnonzero(~ok2)[0]])
+            seg = segments[int(track.segment[k])]
+            raise InfeasibleError(
+                f"segment {seg.index}: no tensions within [{limits.tension_min_N}, {limits.tension_max_N}] N hold the "
+                f"platform on its trajectory at t = {track.t[k]:.4f} s",
+                report=_report("tension infeasible", segment=seg.index, keyframe=seg.items[0], constraint="tension bounds",
+                               value=None, limit=[limits.tension_min_N, limits.tension_max_N], time_s=float(track.t[k])),
+            )
+    return track.replace(tensions=t)

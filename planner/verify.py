@@ -1,0 +1,204 @@
+"""Independent verification of a sampled track.
+
+Trusts nothing from the planner but the samples: it takes the track arrays, the rig document
+and the limits (both as JSON-able dicts, exactly what an MCAP file carries) and recomputes every
+quantity with its own, deliberately plain code — its own rotation conversions (scipy), its own
+structure matrix and Newton–Euler, finite differences of the samples for cable speed,
+acceleration and jerk. Only forward kinematics comes from `planner.kinematics` (the check "FK
+of the lengths reproduces the pose" is a check *of* it); inverse kinematics is recomputed here.
+
+Report: {"ok", "samples", "duration_s", "checks": [{"name", "ok", "enforced", "worst", "limit",
+"margin", "unit", "time_s", "cable", "message"}]}; `ok` is the AND of the enforced checks.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+#: FK of the lengths must reproduce every platform point within this [m].
+FK_TOL_M = 1e-6
+#: IK of the pose must reproduce the lengths within this [m].
+IK_TOL_M = 1e-9
+#: ‖S t − w‖ / ‖w‖ must stay below this.
+EQUILIBRIUM_REL_TOL = 1e-6
+#: First and last sample: speeds below this count as rest [m/s, rad/s].
+REST_TOL = 1e-9
+#: Sample times must match k / rate within this [s].
+TIME_TOL_S = 1e-9
+
+
+def _rot(q: np.ndarray) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    return Rotation.from_quat(q).as_matrix()
+
+
+class _Checks:
+    def __init__(self, t: np.ndarray):
+        self.t = t
+        self.items: list[dict[str, Any]] = []
+
+    def add(self, name, worst, limit, unit, *, kind="max", k=None, cable=None, enforced=True, what=""):
+        worst = float(worst)
+        limit = None if limit is None else float(limit)
+        if limit is None:
+            ok, margin = True, None
+        elif kind == "max":
+            ok, margin = worst <= limit, limit - worst
+        else:
+            ok, margin = worst >= limit, worst - limit
+        ok = bool(ok and np.isfinite(worst))
+        time_s = None if k is None else float(self.t[k])
+        where = (f" on cable {cable}" if cable else "") + (f" at t = {time_s:.4f} s" if time_s is not None else "")
+        cmp = "≤" if kind == "max" else "≥"
+        msg = f"{what or name}: worst {worst:.6g} {unit}{where}" + ("" if limit is None else f" (limit {cmp} {limit:.6g} {unit})")
+        self.items.append(
+            {"name": name, "ok": ok if enforced else True, "enforced": enforced, "worst": worst, "limit": limit,
+             "margin": None if margin is None else float(margin), "unit": unit, "time_s": time_s, "cable": cable,
+             "message": msg if (ok or not enforced) else "FAILED " + msg}
+        )
+
+
+def _argmax2(a: np.ndarray) -> tuple[int, int | None]:
+    if a.ndim == 1:
+        return int(np.argmax(a)), None
+    k, c = np.unravel_index(int(np.argmax(a)), a.shape)
+    return int(k), int(c) + 1
+
+
+def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = False) -> dict[str, Any]:
+    """Verify `track` (a `planner.track.Track` or anything with the same arrays)."""
+    t = np.asarray(track.t, dtype=float)
+    K = t.size
+    chk = _Checks(t)
+    rate = float(track.rate_hz)
+    h = 1.0 / rate
+    anchors = np.array([c["anchor_m"] for c in rig_doc["cables"]], dtype=float)
+    attach = np.array([c["attachment_m"] for c in rig_doc["cables"]], dtype=float)
+    m = float(rig_doc["mass_kg"])
+    cg = np.array(rig_doc["cg_m"], dtype=float)
+    I_cg = np.array(rig_doc["inertia_kg_m2"], dtype=float)
+    g = float(rig_doc.get("gravity_m_s2", 9.81))
+    F_off = float(rig_doc.get("offload_force_N", 0.0))
+
+    arrays = {k: np.asarray(getattr(track, k), dtype=float) for k in ("p", "q", "v", "omega", "a", "alpha", "lengths", "speeds", "tensions")}
+    finite = all(np.all(np.isfinite(a)) for a in arrays.values())
+    chk.add("finite", 0.0 if finite else 1.0, 0.0, "", what="all samples finite")
+    if not finite or K < 2:
+        return {"ok": False, "samples": K, "duration_s": float(t[-1]) if K else 0.0, "checks": chk.items}
+    p, q, v, om, a, al = (arrays[k] for k in ("p", "q", "v", "omega", "a", "alpha"))
+    L, Ld, ten = arrays["lengths"], arrays["speeds"], arrays["tensions"]
+
+    # time base
+    dt_err = np.abs(t - np.arange(K) * h)
+    chk.add("time_base", dt_err.max(), TIME_TOL_S, "s", k=int(np.argmax(dt_err)), what=f"uniform samples at {rate:g} Hz from 0")
+
+    # IK (own code) and FK (planner's, checked here)
+    R = _rot(q)
+    r = np.einsum("kij,cj->kci", R, attach)
+    P = r + p[:, None, :]
+    d = anchors[None] - P
+    L_ik = np.sqrt(np.sum(d * d, axis=-1))
+    e = np.abs(L_ik - L)
+    k, c = _argmax2(e)
+    chk.add("ik_lengths", e[k, c - 1], IK_TOL_M, "m", k=k, cable=c, what="lengths match the pose (IK)")
+    from .kinematics import transforms_from_lengths
+    from .rig import rig_from_document
+
+    rig = rig_from_document(rig_doc)
+    T_fk, _ = transforms_from_lengths(rig, L)
+    P_fk = np.einsum("kij,cj->kci", T_fk[:, :3, :3], attach) + T_fk[:, None, :3, 3]
+    e = np.linalg.norm(P_fk - P, axis=-1).max(axis=-1)
+    k = int(np.argmax(e))
+    chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
+
+    # length range
+    lo = L.min(axis=0)
+    c = int(np.argmin(lo))
+    chk.add("length_min", lo[c], limits["length_min_m"], "m", kind="min", k=int(np.argmin(L[:, c])), cable=c + 1, what="shortest cable")
+    hi = L.max(axis=0)
+    c = int(np.argmax(hi))
+    chk.add("length_max", hi[c], limits["length_max_m"], "m", k=int(np.argmax(L[:, c])), cable=c + 1, what="longest cable")
+
+    # cable speed, acceleration, jerk from the samples
+    vel = np.gradient(L, h, axis=0, edge_order=2)
+    k, c = _argmax2(np.abs(vel))
+    chk.add("cable_speed", abs(vel[k, c - 1]), limits["cable_speed_max_m_s"], "m/s", k=k, cable=c, what="cable speed (finite differences)")
+    acc = np.zeros_like(L)
+    acc[1:-1] = (L[2:] - 2 * L[1:-1] + L[:-2]) / h**2
+    k, c = _argmax2(np.abs(acc))
+    chk.add("cable_accel", abs(acc[k, c - 1]), limits["cable_accel_max_m_s2"], "m/s²", k=k, cable=c, what="cable acceleration (finite differences)")
+    jerk = np.zeros_like(L)
+    jerk[2:-1] = (L[3:] - 3 * L[2:-1] + 3 * L[1:-2] - L[:-3]) / h**3
+    k, c = _argmax2(np.abs(jerk))
+    chk.add("cable_jerk", abs(jerk[k, c - 1]), limits["cable_jerk_max_m_s3"], "m/s³", k=k, cable=c, enforced=enforce_jerk,
+            what="cable jerk (finite differences" + ("" if enforce_jerk else "; reported, not enforced by TOPP-RA timing") + ")")
+    e = np.abs(vel - Ld)[1:-1]
+    k, c = _argmax2(e)
+    chk.add("speed_consistency", e[k, c - 1], h * limits["cable_accel_max_m_s2"], "m/s", k=k + 1, cable=c, what="sampled speeds match the lengths")
+
+    # pose derivatives match the pose samples
+    fd_v = (p[2:] - p[:-2]) / (2 * h)
+    amax = np.abs(a).max()
+    e = np.linalg.norm(fd_v - v[1:-1], axis=-1)
+    k = int(np.argmax(e))
+    chk.add("velocity_consistency", e[k], h * amax + 1e-9, "m/s", k=k + 1, what="velocity matches the positions")
+    from scipy.spatial.transform import Rotation
+
+    rel = Rotation.from_quat(q[2:]) * Rotation.from_quat(q[:-2]).inv()
+    fd_w = rel.as_rotvec() / (2 * h)
+    almax = np.abs(al).max()
+    e = np.linalg.norm(fd_w - om[1:-1], axis=-1)
+    k = int(np.argmax(e))
+    chk.add("angular_velocity_consistency", e[k], h * almax + 1e-9, "rad/s", k=k + 1, what="angular velocity matches the orientations")
+    for name, x, dx, unit in (("acceleration_consistency", v, a, "m/s²"), ("angular_acceleration_consistency", om, al, "rad/s²")):
+        fd = (x[2:] - x[:-2]) / (2 * h)
+        jump = 0.5 * (np.linalg.norm(dx[2:] - dx[1:-1], axis=-1) + np.linalg.norm(dx[1:-1] - dx[:-2], axis=-1))
+        e = np.linalg.norm(fd - dx[1:-1], axis=-1) - jump
+        k = int(np.argmax(e))
+        chk.add(name, max(e[k], 0.0), 1e-6 * (1 + np.abs(dx).max()), unit, k=k + 1, what=name.replace("_", " ").replace(" consistency", " matches the velocities"))
+
+    # rest at both ends
+    rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())
+    chk.add("rest_at_ends", rest, REST_TOL, "m/s", k=0 if np.abs(v[0]).max() > np.abs(v[-1]).max() else K - 1, what="first and last sample at rest")
+
+    # tensions
+    k, c = _argmax2(-ten)
+    chk.add("tension_min", ten[k, c - 1], limits["tension_min_N"], "N", kind="min", k=k, cable=c, what="lowest tension")
+    k, c = _argmax2(ten)
+    chk.add("tension_max", ten[k, c - 1], limits["tension_max_N"], "N", k=k, cable=c, what="highest tension")
+    if limits.get("tension_rate_max_N_s"):
+        rate_t = np.abs(np.diff(ten, axis=0)) * rate
+        k, c = _argmax2(rate_t)
+        chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, enforced=enforce_jerk,
+                what="tension rate" + ("" if enforce_jerk else " (reported, not enforced by TOPP-RA timing)"))
+
+    # dynamic equilibrium, own Newton–Euler: S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]
+    u = d / L_ik[..., None]
+    S_f = np.einsum("kci,kc->ki", u, ten)
+    S_n = np.einsum("kci,kc->ki", np.cross(r, u), ten)
+    rc = R @ cg
+    a_cg = a + np.cross(al, rc) + np.cross(om, np.cross(om, rc))
+    f = m * a_cg - m * np.array([0.0, 0.0, -g]) - np.array([0.0, 0.0, F_off])
+    IB = R @ I_cg @ np.swapaxes(R, -1, -2)
+    n_req = np.cross(rc, f) + np.einsum("kij,kj->ki", IB, al) + np.cross(om, np.einsum("kij,kj->ki", IB, om))
+    res = np.sqrt(np.sum((S_f - f) ** 2, axis=-1) + np.sum((S_n - n_req) ** 2, axis=-1))
+    scale = np.sqrt(np.sum(f**2, axis=-1) + np.sum(n_req**2, axis=-1))
+    rel_e = res / np.maximum(scale, 1.0)
+    k = int(np.argmax(rel_e))
+    chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
+
+    ok = all(c["ok"] for c in chk.items if c["enforced"])
+    return {"ok": bool(ok), "samples": int(K), "duration_s": float(t[-1]), "checks": chk.items}
+
+
+def summary(report: dict[str, Any]) -> dict[str, Any]:
+    """Compact JSON-able summary (for MCAP metadata)."""
+    return {
+        "ok": report["ok"],
+        "samples": report["samples"],
+        "duration_s": report["duration_s"],
+        "checks": {c["name"]: {"ok": c["ok"], "worst": c["worst"], "limit": c["limit"], "margin": c["margin"]} for c in report["checks"]},
+    }
