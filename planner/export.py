@@ -1,0 +1,274 @@
+"""MCAP export of a verified track: the interface to hardware (README "MCAP contract").
+
+Deterministic: log and publish times are ride time in ns from 0, no wall clock anywhere, fixed
+chunking and compression, so the same ride and rig give byte-identical files.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import __version__
+from .errors import InputError, VerificationError
+from .ros_msgs import (
+    QOS_YAML,
+    SCHEMAS,
+    decode_joint_states,
+    decode_pose_stamped,
+    decode_vector_pair_stamped,
+    encode_joint_states,
+    encode_pose_stamped,
+    encode_tf,
+    encode_vector_pair_stamped,
+)
+from .track import Track
+
+FORMAT = "vss-track/1"
+BASE_FRAME = "vss_base"
+PLATFORM_FRAME = "vss_platform"
+TOPIC_CABLES = "/vss/cables"
+TOPIC_POSE = "/vss/pose"
+TOPIC_TWIST = "/vss/twist"
+TOPIC_ACCEL = "/vss/accel"
+TOPIC_TF = "/tf"
+TOPIC_MARKERS = "/vss/markers"
+TF_RATE_HZ = 100.0
+MARKER_RATE_HZ = 30.0
+CHUNK_SIZE = 4 * 1024 * 1024
+
+
+def _ns(t: np.ndarray) -> np.ndarray:
+    return np.round(np.asarray(t) * 1e9).astype(np.int64)
+
+
+def _decimate(track: Track, rate: float) -> np.ndarray:
+    step = max(1, int(round(track.rate_hz / rate)))
+    idx = np.arange(0, track.n_samples, step)
+    if idx[-1] != track.n_samples - 1:
+        idx = np.append(idx, track.n_samples - 1)
+    return idx
+
+
+def _marker_messages(track: Track, rig_doc: dict, idx: np.ndarray) -> list[bytes]:
+    from mcap_ros2._dynamic import serialize_dynamic
+
+    from .transforms import rotations_from_quaternions
+
+    enc = serialize_dynamic("visualization_msgs/msg/MarkerArray", SCHEMAS["visualization_msgs/msg/MarkerArray"])[
+        "visualization_msgs/msg/MarkerArray"
+    ]
+    anchors = np.array([c["anchor_m"] for c in rig_doc["cables"]])
+    attach = np.array([c["attachment_m"] for c in rig_doc["cables"]])
+    R = rotations_from_quaternions(track.q[idx])
+    P = np.einsum("kij,cj->kci", R, attach) + track.p[idx][:, None, :]
+    # the platform outline: distinct attachment points in order of first use
+    uniq: list[int] = []
+    for i, a in enumerate(attach):
+        if all(np.linalg.norm(a - attach[j]) > 1e-9 for j in uniq):
+            uniq.append(i)
+    ns_t = _ns(track.t[idx])
+    ident = {"position": {"x": 0.0, "y": 0.0, "z": 0.0}, "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}
+    out = []
+    for k in range(idx.size):
+        stamp = {"sec": int(ns_t[k] // 1_000_000_000), "nanosec": int(ns_t[k] % 1_000_000_000)}
+        pt = lambda v: {"x": float(v[0]), "y": float(v[1]), "z": float(v[2])}  # noqa: E731
+        cables = [pt(x) for c in range(anchors.shape[0]) for x in (anchors[c], P[k, c])]
+        outline = [pt(P[k, i]) for i in uniq] + [pt(P[k, uniq[0]])]
+        base = {"header": {"stamp": stamp, "frame_id": BASE_FRAME}, "action": 0, "pose": ident,
+                "lifetime": {"sec": 0, "nanosec": 0}, "frame_locked": False, "colors": [], "text": "",
+                "mesh_resource": "", "mesh_use_embedded_materials": False}
+        msg = {"markers": [
+            {**base, "ns": "cables", "id": 0, "type": 5, "scale": {"x": 0.02, "y": 0.0, "z": 0.0},
+             "color": {"r": 1.0, "g": 0.8, "b": 0.1, "a": 1.0}, "points": cables},
+            {**base, "ns": "platform", "id": 1, "type": 4, "scale": {"x": 0.04, "y": 0.0, "z": 0.0},
+             "color": {"r": 0.2, "g": 0.6, "b": 1.0, "a": 1.0}, "points": outline},
+        ]}
+        out.append(enc(msg))
+    return out
+
+
+def track_mcap_bytes(
+    track: Track,
+    *,
+    rig_doc: dict,
+    limits: dict,
+    ride_doc: dict,
+    ride_sha256: str,
+    verification: dict,
+    cable_names: tuple[str, ...] | list[str],
+    planning: dict | None = None,
+) -> bytes:
+    """Encode a verified track as MCAP (ros2 profile). Refuses an unverified one."""
+    from mcap.writer import CompressionType, Writer
+
+    from .verify import summary
+
+    if not verification.get("ok"):
+        raise VerificationError("refusing to export a track that failed verification", report=verification)
+    K = track.n_samples
+    t_ns = _ns(track.t)
+    buf = io.BytesIO()
+    w = Writer(buf, chunk_size=CHUNK_SIZE, compression=CompressionType.ZSTD, enable_crcs=True, enable_data_crcs=True)
+    w.start(profile="ros2", library=f"vss-planner {__version__}")
+    qos = {"offered_qos_profiles": QOS_YAML}
+    ch = {}
+    for topic, schema in (
+        (TOPIC_CABLES, "sensor_msgs/msg/JointState"),
+        (TOPIC_POSE, "geometry_msgs/msg/PoseStamped"),
+        (TOPIC_TWIST, "geometry_msgs/msg/TwistStamped"),
+        (TOPIC_ACCEL, "geometry_msgs/msg/AccelStamped"),
+        (TOPIC_TF, "tf2_msgs/msg/TFMessage"),
+        (TOPIC_MARKERS, "visualization_msgs/msg/MarkerArray"),
+    ):
+        sid = w.register_schema(name=schema, encoding="ros2msg", data=SCHEMAS[schema].encode())
+        ch[topic] = w.register_channel(topic=topic, message_encoding="cdr", schema_id=sid, metadata=qos)
+    streams: list[tuple[int, np.ndarray, Any]] = [
+        (ch[TOPIC_CABLES], t_ns, encode_joint_states(t_ns, list(cable_names), track.lengths, track.speeds, track.tensions)),
+        (ch[TOPIC_POSE], t_ns, encode_pose_stamped(t_ns, track.p, track.q, BASE_FRAME)),
+        (ch[TOPIC_TWIST], t_ns, encode_vector_pair_stamped(t_ns, track.v, track.omega, BASE_FRAME)),
+        (ch[TOPIC_ACCEL], t_ns, encode_vector_pair_stamped(t_ns, track.a, track.alpha, BASE_FRAME)),
+    ]
+    itf = _decimate(track, TF_RATE_HZ)
+    streams.append((ch[TOPIC_TF], t_ns[itf], encode_tf(t_ns[itf], track.p[itf], track.q[itf], BASE_FRAME, PLATFORM_FRAME)))
+    imk = _decimate(track, MARKER_RATE_HZ)
+    streams.append((ch[TOPIC_MARKERS], t_ns[imk], _marker_messages(track, rig_doc, imk)))
+    # interleave by time (stable: channel order within one instant)
+    all_t = np.concatenate([s[1] for s in streams])
+    which = np.concatenate([np.full(s[1].size, j) for j, s in enumerate(streams)])
+    pos = np.concatenate([np.arange(s[1].size) for s in streams])
+    order = np.lexsort((which, all_t))
+    seq = [0] * len(streams)
+    add = w.add_message
+    data_lists = [s[2] if isinstance(s[2], list) else [r.tobytes() for r in s[2]] for s in streams]
+    ids = [s[0] for s in streams]
+    for o in order.tolist():
+        j = int(which[o])
+        tt = int(all_t[o])
+        add(channel_id=ids[j], log_time=tt, publish_time=tt, data=data_lists[j][int(pos[o])], sequence=seq[j])
+        seq[j] += 1
+    rig_json = json.dumps(rig_doc, sort_keys=True, separators=(",", ":"))
+    ver_json = json.dumps(verification, sort_keys=True, separators=(",", ":"))
+    meta = {
+        "format": FORMAT,
+        "rig": rig_json,
+        "limits": json.dumps(limits, sort_keys=True, separators=(",", ":")),
+        "ride_sha256": ride_sha256,
+        "planner_version": __version__,
+        "output_rate_hz": repr(float(track.rate_hz)),
+        "verification": json.dumps(summary(verification), sort_keys=True, separators=(",", ":")),
+        "duration_s": repr(track.duration),
+        "samples": str(K),
+        "cable_names": json.dumps(list(cable_names)),
+        "planning": json.dumps(planning or {}, sort_keys=True, separators=(",", ":")),
+    }
+    w.add_metadata("vss", meta)
+    for name, text in (
+        ("ride.json", json.dumps(ride_doc, sort_keys=True, indent=2)),
+        ("rig.json", json.dumps(rig_doc, sort_keys=True, indent=2)),
+        ("verification.json", json.dumps(verification, sort_keys=True, indent=2)),
+    ):
+        w.add_attachment(create_time=0, log_time=0, name=name, media_type="application/json", data=text.encode())
+    w.finish()
+    del ver_json, rig_json
+    return buf.getvalue()
+
+
+def export_compiled(compiled, path: str | Path) -> Path:
+    """Write a compiled ride's MCAP atomically (temp file, fsync, rename)."""
+    from .ride import ride_sha256
+
+    data = track_mcap_bytes(
+        compiled.track,
+        rig_doc=compiled.rig.to_json_dict(),
+        limits=compiled.limits.to_dict(),
+        ride_doc=compiled.ride.model_dump(mode="json"),
+        ride_sha256=ride_sha256(compiled.ride),
+        verification=compiled.verification,
+        cable_names=compiled.rig.cable_names,
+        planning=compiled.planning,
+    )
+    return write_atomic(path, data)
+
+
+def write_atomic(path: str | Path, data: bytes) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def read_track_mcap(path: str | Path) -> tuple[Track, dict[str, Any]]:
+    """A track and its metadata, using only what is inside the file."""
+    from mcap.exceptions import McapError
+    from mcap.reader import make_reader
+
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"no file {str(p)!r}", location="file")
+    try:
+        with open(p, "rb") as f:
+            reader = make_reader(f, validate_crcs=True)
+            header = reader.get_header()
+            if header.profile != "ros2":
+                raise InputError(f"{p}: profile {header.profile!r} is not ros2", location="file")
+            meta = {}
+            for m in reader.iter_metadata():
+                if m.name == "vss":
+                    meta = dict(m.metadata)
+            if meta.get("format") != FORMAT:
+                raise InputError(f"{p}: not a VSS track (metadata 'vss' with format {FORMAT} missing)", location="file")
+            raw: dict[str, list[bytes]] = {TOPIC_CABLES: [], TOPIC_POSE: [], TOPIC_TWIST: [], TOPIC_ACCEL: []}
+            for _, channel, message in reader.iter_messages(topics=list(raw)):
+                raw[channel.topic].append(message.data)
+    except (McapError, OSError, ValueError) as exc:
+        if isinstance(exc, InputError):
+            raise
+        raise InputError(f"{p}: unreadable MCAP: {exc}", location="file") from None
+    names = json.loads(meta["cable_names"])
+    js = decode_joint_states(raw[TOPIC_CABLES], names)
+    ps = decode_pose_stamped(raw[TOPIC_POSE], BASE_FRAME)
+    tw = decode_vector_pair_stamped(raw[TOPIC_TWIST], BASE_FRAME)
+    ac = decode_vector_pair_stamped(raw[TOPIC_ACCEL], BASE_FRAME)
+    K = js["position"].shape[0]
+    if not (ps["first"].shape[0] == tw["first"].shape[0] == ac["first"].shape[0] == K):
+        raise InputError(f"{p}: topics have different sample counts", location="file")
+    if not (np.array_equal(js["stamp_ns"], ps["stamp_ns"]) and np.array_equal(js["stamp_ns"], tw["stamp_ns"])):
+        raise InputError(f"{p}: topics are not sampled at the same instants", location="file")
+    rate = float(meta["output_rate_hz"])
+    L = js["position"]
+    acc = np.gradient(js["velocity"], 1.0 / rate, axis=0) if K > 2 else np.zeros_like(L)
+    jerk = np.zeros_like(L)
+    track = Track(
+        rate_hz=rate, t=js["stamp_ns"] / 1e9, p=ps["first"], q=ps["second"], v=tw["first"], omega=tw["second"],
+        a=ac["first"], alpha=ac["second"], lengths=L, speeds=js["velocity"], accels=acc, jerks=jerk, tensions=js["effort"],
+    )
+    info = {**meta, "rig_doc": json.loads(meta["rig"]), "limits_doc": json.loads(meta["limits"])}
+    return track, info
+
+
+def verify_mcap(path: str | Path) -> dict[str, Any]:
+    """Re-verify a file from its own contents."""
+    from .verify import verify_track
+
+    track, info = read_track_mcap(path)
+    report = verify_track(track, info["rig_doc"], info["limits_doc"])
+    report["file"] = str(path)
+    report["ride_sha256"] = info.get("ride_sha256")
+    return report
