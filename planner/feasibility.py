@@ -68,15 +68,27 @@ def facet_vectors_from_nullspaces(N: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return c, Ks, valid
 
 
+#: Poses per block in the margin computation (bounds the temporaries to ~30 MB).
+CHUNK = 4096
+
+
 def tension_margins_from_particular(
     N: np.ndarray, t_p: np.ndarray, t_min: float, t_max: float
 ) -> np.ndarray:
     """Exact tension margin δ* [N] (...) from null bases (..., n, 3) and any S t_p = w (..., n)."""
-    c, Ks, valid = facet_vectors_from_nullspaces(N)
-    d = np.asarray(t_p, dtype=float) - 0.5 * (t_min + t_max)
-    s = np.abs(np.einsum("...rj,...rj->...r", c, d[..., Ks]))
-    delta = np.where(valid, 0.5 * (t_max - t_min) - s, np.inf)
-    return np.min(delta, axis=-1)
+    N = np.asarray(N, dtype=float)
+    t_p = np.asarray(t_p, dtype=float)
+    batch = t_p.shape[:-1]
+    Nf = np.broadcast_to(N, batch + N.shape[-2:]).reshape(-1, *N.shape[-2:])
+    tf = t_p.reshape(-1, t_p.shape[-1])
+    out = np.empty(tf.shape[0])
+    mid, half = 0.5 * (t_min + t_max), 0.5 * (t_max - t_min)
+    for a in range(0, tf.shape[0], CHUNK):
+        c, Ks, valid = facet_vectors_from_nullspaces(Nf[a : a + CHUNK])
+        d = tf[a : a + CHUNK] - mid
+        s = np.abs(np.einsum("...rj,...rj->...r", c, d[..., Ks]))
+        out[a : a + CHUNK] = np.min(np.where(valid, half - s, np.inf), axis=-1)
+    return out.reshape(batch)
 
 
 def tension_margins_from_wrenches(S: np.ndarray, w: np.ndarray, t_min: float, t_max: float) -> np.ndarray:

@@ -257,6 +257,8 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
     R = np.array([r for _, r in poses])
     knots = chord_knots(P, R)
     steps = np.diff(knots)
+    if len(run) == 2 and steps[0] < 1e-9:
+        return  # a stop at the pose the platform is already at (e.g. after a canned motion)
     for j, st in enumerate(steps):
         if st < 1e-9:
             raise InputError(

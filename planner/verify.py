@@ -25,6 +25,8 @@ IK_TOL_M = 1e-9
 EQUILIBRIUM_REL_TOL = 1e-6
 #: First and last sample: speeds below this count as rest [m/s, rad/s].
 REST_TOL = 1e-9
+#: Unresolved sub-sample steps of the path acceleration allowed, relative to its maximum.
+ACCEL_CONSISTENCY_REL = 1e-4
 #: Sample times must match k / rate within this [s].
 TIME_TOL_S = 1e-9
 
@@ -154,11 +156,16 @@ def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = Fal
     k = int(np.argmax(e))
     chk.add("angular_velocity_consistency", e[k], h * almax + 1e-9, "rad/s", k=k + 1, what="angular velocity matches the orientations")
     for name, x, dx, unit in (("acceleration_consistency", v, a, "m/s²"), ("angular_acceleration_consistency", om, al, "rad/s²")):
+        # (x[i+1] − x[i−1]) / 2h is the mean of dx over [t−h, t+h]: it differs from dx[i] by the
+        # larger neighbouring change of dx (jumps of TOPP-RA's piecewise-constant s̈ included)
+        # plus the steps between grid points that fall between samples (ACCEL_CONSISTENCY_REL of
+        # the largest value); a wrong acceleration term shows up far above that.
         fd = (x[2:] - x[:-2]) / (2 * h)
-        jump = 0.5 * (np.linalg.norm(dx[2:] - dx[1:-1], axis=-1) + np.linalg.norm(dx[1:-1] - dx[:-2], axis=-1))
-        e = np.linalg.norm(fd - dx[1:-1], axis=-1) - jump
+        local = np.maximum(np.linalg.norm(dx[2:] - dx[1:-1], axis=-1), np.linalg.norm(dx[1:-1] - dx[:-2], axis=-1))
+        e = np.linalg.norm(fd - dx[1:-1], axis=-1) - local
         k = int(np.argmax(e))
-        chk.add(name, max(e[k], 0.0), 1e-6 * (1 + np.abs(dx).max()), unit, k=k + 1, what=name.replace("_", " ").replace(" consistency", " matches the velocities"))
+        chk.add(name, max(e[k], 0.0), ACCEL_CONSISTENCY_REL * (1 + np.abs(dx).max()), unit, k=k + 1,
+                what=name.replace("_consistency", "").replace("_", " ") + " matches the velocities (beyond the local change)")
 
     # rest at both ends
     rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())
