@@ -7,6 +7,7 @@ library for bad input.
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 
@@ -78,13 +79,15 @@ _UNION_TAGS = {"keyframe", "motion"}
 
 def _loc(parts: tuple) -> str:
     out = ""
+    prev_index = False
     for p in parts:
         if isinstance(p, int):
             out += f"[{p}]"
-        elif p in _UNION_TAGS and out.endswith("]"):
+            prev_index = True
             continue
-        else:
+        if not (p in _UNION_TAGS and prev_index):
             out += f".{p}" if out else str(p)
+        prev_index = False
     return out
 
 
@@ -94,8 +97,13 @@ def format_pydantic_errors(exc: Any, prefix: str = "") -> InputError:
     items = []
     for err in exc.errors():
         loc = _loc(tuple(err.get("loc", ())))
+        msg = str(err.get("msg", "invalid")).removeprefix("Value error, ")
+        m = re.match(r"^([A-Za-z_][\w\[\]\.]*): (.*)$", msg, re.S)
+        if m and "[" in m.group(1):  # a model validator naming its own field: keyframes[3].t: ...
+            loc = f"{loc}.{m.group(1)}" if loc else m.group(1)
+            msg = m.group(2)
         loc = f"{prefix}.{loc}" if prefix and loc else (prefix or loc)
-        items.append({"loc": loc, "msg": err.get("msg", "invalid")})
+        items.append({"loc": loc, "msg": msg})
     first = items[0] if items else {"loc": prefix, "msg": "invalid"}
     more = f" (and {len(items) - 1} more)" if len(items) > 1 else ""
     return InputError(f"{first['msg']}{more}", location=first["loc"] or None, errors=items)

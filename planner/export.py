@@ -217,30 +217,39 @@ def write_atomic(path: str | Path, data: bytes) -> Path:
 def read_track_mcap(path: str | Path) -> tuple[Track, dict[str, Any]]:
     """A track and its metadata, using only what is inside the file."""
     from mcap.exceptions import McapError
-    from mcap.reader import make_reader
+    from mcap.records import Channel, Header, Message, Metadata
+    from mcap.stream_reader import StreamReader
 
     p = Path(path)
     if not p.is_file():
         raise InputError(f"no file {str(p)!r}", location="file")
+    wanted = (TOPIC_CABLES, TOPIC_POSE, TOPIC_TWIST, TOPIC_ACCEL)
+    raw: dict[str, list[bytes]] = {t: [] for t in wanted}
+    meta: dict[str, str] = {}
+    profile = None
     try:
+        # one streaming pass validates every CRC (chunks and the whole data section)
         with open(p, "rb") as f:
-            reader = make_reader(f, validate_crcs=True)
-            header = reader.get_header()
-            if header.profile != "ros2":
-                raise InputError(f"{p}: profile {header.profile!r} is not ros2", location="file")
-            meta = {}
-            for m in reader.iter_metadata():
-                if m.name == "vss":
-                    meta = dict(m.metadata)
-            if meta.get("format") != FORMAT:
-                raise InputError(f"{p}: not a VSS track (metadata 'vss' with format {FORMAT} missing)", location="file")
-            raw: dict[str, list[bytes]] = {TOPIC_CABLES: [], TOPIC_POSE: [], TOPIC_TWIST: [], TOPIC_ACCEL: []}
-            for _, channel, message in reader.iter_messages(topics=list(raw)):
-                raw[channel.topic].append(message.data)
-    except (McapError, OSError, ValueError) as exc:
-        if isinstance(exc, InputError):
-            raise
-        raise InputError(f"{p}: unreadable MCAP: {exc}", location="file") from None
+            topic_of: dict[int, str] = {}
+            for rec in StreamReader(f, validate_crcs=True).records:
+                if isinstance(rec, Header):
+                    profile = rec.profile
+                elif isinstance(rec, Channel):
+                    topic_of[rec.id] = rec.topic
+                elif isinstance(rec, Message):
+                    t = topic_of.get(rec.channel_id)
+                    if t in raw:
+                        raw[t].append(rec.data)
+                elif isinstance(rec, Metadata) and rec.name == "vss":
+                    meta = dict(rec.metadata)
+    except (McapError, OSError, ValueError, EOFError) as exc:
+        raise InputError(f"{p}: unreadable or corrupt MCAP: {exc}", location="file") from None
+    except Exception as exc:  # the mcap reader raises plain exceptions for some corruptions
+        raise InputError(f"{p}: unreadable or corrupt MCAP: {type(exc).__name__}: {exc}", location="file") from None
+    if profile != "ros2":
+        raise InputError(f"{p}: profile {profile!r} is not ros2", location="file")
+    if meta.get("format") != FORMAT:
+        raise InputError(f"{p}: not a VSS track (metadata 'vss' with format {FORMAT} missing)", location="file")
     names = json.loads(meta["cable_names"])
     js = decode_joint_states(raw[TOPIC_CABLES], names)
     ps = decode_pose_stamped(raw[TOPIC_POSE], BASE_FRAME)

@@ -9,6 +9,8 @@ and last keyframe, keyframes with `hold` or `stop`, and both ends of canned moti
 stops, keyframes form one C⁴ path. If every keyframe after the first of a segment has a `t`,
 the segment is *authored*: the path is the time spline through (t, pose) and is checked
 against every limit; otherwise it is *optimal*: TOPP-RA times it as fast as the limits allow.
+A `t` on the closing stop of an optimal segment alone is an arrival time: the platform waits
+there until then (an error names the earliest possible arrival when it cannot make it).
 """
 
 from __future__ import annotations
@@ -279,12 +281,12 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
         _check_authored(rig, limits, opts, path, seg_index, run, t_start, "move")
         add("move", run, path, TimeScaling.identity(path.s_end), True)
         return
-    if any(timed):
+    if any(timed[:-1]):
         with_t = [run[1 + j] for j, x in enumerate(timed) if x]
         without = [run[1 + j] for j, x in enumerate(timed) if not x]
         raise InputError(
             f"keyframes {with_t} have a time and {without} do not, between the same stops; give t to all or none "
-            f"of them, or add stop: true",
+            f"of them (a time on the closing stop alone is an arrival time), or add stop: true",
             location=f"keyframes[{without[0]}].t",
         )
     path = SplinePath(knots, P, R, ends="free")

@@ -25,8 +25,11 @@ IK_TOL_M = 1e-9
 EQUILIBRIUM_REL_TOL = 1e-6
 #: First and last sample: speeds below this count as rest [m/s, rad/s].
 REST_TOL = 1e-9
-#: Unresolved sub-sample steps of the path acceleration allowed, relative to its maximum.
-ACCEL_CONSISTENCY_REL = 1e-4
+#: Unresolved sub-sample steps allowed in the derivative checks, relative to the largest value:
+#: velocities, and accelerations (TOPP-RA's piecewise-constant path acceleration chatters
+#: between grid points a few ms apart, so sub-sample steps of ~1 % of the peak are real).
+CONSISTENCY_REL = 1e-4
+ACCEL_CONSISTENCY_REL = 2e-2
 #: Sample times must match k / rate within this [s].
 TIME_TOL_S = 1e-9
 
@@ -141,31 +144,39 @@ def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = Fal
     k, c = _argmax2(e)
     chk.add("speed_consistency", e[k, c - 1], h * limits["cable_accel_max_m_s2"], "m/s", k=k + 1, cable=c, what="sampled speeds match the lengths")
 
-    # pose derivatives match the pose samples
-    fd_v = (p[2:] - p[:-2]) / (2 * h)
-    amax = np.abs(a).max()
-    e = np.linalg.norm(fd_v - v[1:-1], axis=-1)
-    k = int(np.argmax(e))
-    chk.add("velocity_consistency", e[k], h * amax + 1e-9, "m/s", k=k + 1, what="velocity matches the positions")
+    # pose derivatives match the pose samples. A central difference (x[i+1] − x[i−1]) / 2h is the
+    # mean of dx over [t−h, t+h]; it can differ from dx[i] by as much as dx varies near t_i.
+    # TOPP-RA's path acceleration is piecewise constant with steps between samples, so the
+    # allowance is the largest change of dx within ±2 samples (plus, for the velocities, h times
+    # that of the accelerations) and CONSISTENCY_REL of the largest value. A wrong or missing
+    # term shows up far above that.
     from scipy.spatial.transform import Rotation
 
+    def spread(x: np.ndarray) -> np.ndarray:
+        """Largest difference among the neighbours x[i±1], x[i±2] (x[i] itself excluded, so a
+        corrupted sample cannot excuse itself), interior samples i = 1..K−2."""
+        xp = np.concatenate([x[:1], x[:1], x, x[-1:], x[-1:]])
+        n = x.shape[0]
+        nb = [xp[2 + o : n + 2 + o] for o in (-2, -1, 1, 2)]
+        out = np.zeros(n)
+        for i in range(4):
+            for j in range(i + 1, 4):
+                out = np.maximum(out, np.linalg.norm(nb[i] - nb[j], axis=-1))
+        return out[1:-1]
+
     rel = Rotation.from_quat(q[2:]) * Rotation.from_quat(q[:-2]).inv()
-    fd_w = rel.as_rotvec() / (2 * h)
-    almax = np.abs(al).max()
-    e = np.linalg.norm(fd_w - om[1:-1], axis=-1)
-    k = int(np.argmax(e))
-    chk.add("angular_velocity_consistency", e[k], h * almax + 1e-9, "rad/s", k=k + 1, what="angular velocity matches the orientations")
-    for name, x, dx, unit in (("acceleration_consistency", v, a, "m/s²"), ("angular_acceleration_consistency", om, al, "rad/s²")):
-        # (x[i+1] − x[i−1]) / 2h is the mean of dx over [t−h, t+h]: it differs from dx[i] by the
-        # larger neighbouring change of dx (jumps of TOPP-RA's piecewise-constant s̈ included)
-        # plus the steps between grid points that fall between samples (ACCEL_CONSISTENCY_REL of
-        # the largest value); a wrong acceleration term shows up far above that.
-        fd = (x[2:] - x[:-2]) / (2 * h)
-        local = np.maximum(np.linalg.norm(dx[2:] - dx[1:-1], axis=-1), np.linalg.norm(dx[1:-1] - dx[:-2], axis=-1))
+    fd_q = rel.as_rotvec() / (2 * h)
+    for name, fd, dx, ddx, rel_tol, unit, what in (
+        ("velocity_consistency", (p[2:] - p[:-2]) / (2 * h), v, a, CONSISTENCY_REL, "m/s", "velocity matches the positions"),
+        ("angular_velocity_consistency", fd_q, om, al, CONSISTENCY_REL, "rad/s", "angular velocity matches the orientations"),
+        ("acceleration_consistency", (v[2:] - v[:-2]) / (2 * h), a, None, ACCEL_CONSISTENCY_REL, "m/s²", "acceleration matches the velocities"),
+        ("angular_acceleration_consistency", (om[2:] - om[:-2]) / (2 * h), al, None, ACCEL_CONSISTENCY_REL, "rad/s²",
+         "angular acceleration matches the angular velocities"),
+    ):
+        local = spread(dx) + (0.0 if ddx is None else h * spread(ddx))
         e = np.linalg.norm(fd - dx[1:-1], axis=-1) - local
         k = int(np.argmax(e))
-        chk.add(name, max(e[k], 0.0), ACCEL_CONSISTENCY_REL * (1 + np.abs(dx).max()), unit, k=k + 1,
-                what=name.replace("_consistency", "").replace("_", " ") + " matches the velocities (beyond the local change)")
+        chk.add(name, max(e[k], 0.0), rel_tol * (1 + np.abs(dx).max()), unit, k=k + 1, what=what + " (beyond the local variation)")
 
     # rest at both ends
     rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())

@@ -40,3 +40,28 @@ def rig():
 @pytest.fixture
 def rng():
     return np.random.default_rng(20071)
+
+
+RIDES = sorted((ROOT / "rides").glob("*.yaml"))
+
+
+@pytest.fixture(scope="session")
+def compiled_rides():
+    """Every sample ride compiled once per test session (name → CompiledRide)."""
+    from planner.pipeline import compile_ride
+    from planner.ride import load_ride
+
+    return {p.stem: compile_ride(load_ride(p)) for p in RIDES}
+
+
+def ride_doc(**over):
+    """A small valid ride document with overrides."""
+    doc = {
+        "format": "vss-ride/1",
+        "name": "t",
+        "rig": "williams2007",
+        "output_rate_hz": 200,
+        "keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 5, 3, 0]}],
+    }
+    doc.update(over)
+    return doc

@@ -1,0 +1,58 @@
+"""`vss compile | verify | plot` as a user runs them."""
+
+import json
+import subprocess
+import sys
+
+from tests.conftest import ROOT, ride_doc
+
+
+def vss(*args):
+    return subprocess.run([sys.executable, "-m", "planner.cli", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_compile_verify_plot(tmp_path):
+    out, rep = tmp_path / "o.mcap", tmp_path / "r.json"
+    p = vss("compile", str(ROOT / "rides" / "car_chicane.yaml"), "-o", str(out), "--report", str(rep), "--json")
+    assert p.returncode == 0, p.stderr
+    s = json.loads(p.stdout)
+    assert s["verification"]["ok"] and out.is_file() and json.loads(rep.read_text())["verification"]["ok"]
+    p = vss("verify", str(out), "--json")
+    assert p.returncode == 0 and json.loads(p.stdout)["ok"] is True
+    p = vss("plot", str(out), "-o", str(tmp_path / "plots"), "--json")
+    files = json.loads(p.stdout)["files"]
+    names = {f.rsplit("/", 1)[-1] for f in files}
+    assert {"7a_pose.png", "7b_lengths.png", "7c_tensions_particular.png", "7d_tensions_nnls.png", "7e_tensions_lower.png",
+            "speeds.png", "accelerations.png", "tension_margins.png"} <= names
+    assert all((tmp_path / "plots" / n).stat().st_size > 10_000 for n in names)
+
+
+def test_infeasible_ride_writes_no_mcap_and_a_report(tmp_path):
+    import yaml
+
+    ride = tmp_path / "bad.yaml"
+    ride.write_text(yaml.safe_dump(ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.4, 0.1, 1.7, 10, 5, 0], "t": 0.2}])))
+    out, rep = tmp_path / "o.mcap", tmp_path / "r.json"
+    p = vss("compile", str(ride), "-o", str(out), "--report", str(rep), "--quiet")
+    assert p.returncode == 3 and not out.exists()
+    r = json.loads(rep.read_text())["report"]
+    assert r["min_feasible_duration_s"] > 0.2 and r["segment"] == 0 and r["keyframe"] == 1
+    assert "at least" in p.stderr
+
+
+def test_bad_ride_file_exit_2(tmp_path):
+    ride = tmp_path / "bad.yaml"
+    ride.write_text("format: vss-ride/1\nname: x\nkeyframes:\n  - pose: [0, 0]\n")
+    p = vss("compile", str(ride), "-o", str(tmp_path / "o.mcap"))
+    assert p.returncode == 2 and "keyframes[0].pose" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_tampered_file_fails_verify(tmp_path):
+    out = tmp_path / "o.mcap"
+    assert vss("compile", str(ROOT / "rides" / "car_braking.yaml"), "-o", str(out), "--quiet").returncode == 0
+    data = bytearray(out.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    bad = tmp_path / "bad.mcap"
+    bad.write_bytes(bytes(data))
+    p = vss("verify", str(bad))
+    assert p.returncode in (2, 3) and "Traceback" not in p.stderr

@@ -1,0 +1,107 @@
+import numpy as np
+import pytest
+
+from planner.errors import InfeasibleError, InputError
+from planner.pipeline import compile_ride
+from planner.ride import ride_from_document
+from tests.conftest import RIDES, ride_doc
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", [p.stem for p in RIDES])
+def test_every_sample_ride_compiles_and_verifies(compiled_rides, name):
+    c = compiled_rides[name]
+    assert c.verification["ok"]
+    enforced = [ch for ch in c.verification["checks"] if ch["enforced"]]
+    assert all(ch["ok"] for ch in enforced) and len(enforced) >= 15
+    tr = c.track
+    assert tr.t[0] == 0 and np.allclose(np.diff(tr.t), 1 / tr.rate_hz)
+    assert np.all(tr.tensions >= c.limits.tension_min_N) and np.all(tr.tensions <= c.limits.tension_max_N)
+    assert np.abs(tr.v[[0, -1]]).max() == 0 and np.abs(tr.speeds[[0, -1]]).max() == 0
+
+
+def test_paper_ride_symmetries_survive_the_pipeline(compiled_rides):
+    tr = compiled_rides["paper_5_3_sine"].track
+    for group in ((0, 2, 4), (1, 3, 5), (6, 7, 8)):
+        np.testing.assert_allclose(tr.lengths[:, group], np.repeat(tr.lengths[:, group[:1]], 3, axis=1), atol=1e-9)
+    assert tr.duration == pytest.approx(10.0)
+    # between the ramps the motion is the paper's
+    k = (tr.t > 1.0) & (tr.t < 9.0)
+    np.testing.assert_allclose(tr.p[k, 2], 1.5 + np.sin(tr.t[k]), atol=1e-12)
+
+
+def test_optimal_moves_report_their_optimum(compiled_rides):
+    segs = compiled_rides["car_chicane"].segments
+    moves = [s for s in segs if s.kind == "move"]
+    assert moves and all(s.optimal_duration == pytest.approx(s.duration) for s in moves)
+    assert [s.kind for s in segs] == ["hold", "move", "hold"]
+
+
+def test_authored_times_are_met(compiled_rides):
+    c = compiled_rides["car_braking"]
+    r = c.ride
+    for i, kf in enumerate(r.keyframes):
+        if getattr(kf, "t", None) is not None:
+            k = int(round(kf.t * c.track.rate_hz))
+            np.testing.assert_allclose(c.track.p[k], np.array(kf.pose[:3]), atol=1e-9)
+
+
+def test_keyframe_outside_workspace_is_named():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.5, 0, 70, 0]}])
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride_from_document(doc))
+    assert "keyframes[1]" in str(ei.value) and "wrench-feasible" in str(ei.value)
+    rep = ei.value.report
+    assert rep["keyframe"] == 1 and rep["constraint"] == "tension margin" and rep["value"] < rep["limit"]
+
+
+def test_length_out_of_range_names_the_cable():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.5, 0, 0, 0], "hold": 1}], limits={"length_max_m": 2.0})
+    with pytest.raises(InputError, match="home pose|length"):
+        # the rig's home pose itself breaks the overridden range: caught when the limits apply
+        compile_ride(ride_from_document(doc))
+
+
+def test_length_out_of_range_at_a_keyframe():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 0.7, 0, 0, 0]}], limits={"length_min_m": 0.8})
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride_from_document(doc))
+    rep = ei.value.report
+    assert rep["cable"] in range(1, 10) and rep["constraint"] in ("length_min_m", "length_max_m") and rep["keyframe"] == 1
+
+
+def test_requested_time_too_short_reports_the_minimum():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.4, 0.1, 1.7, 10, 5, 0], "t": 0.3}])
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride_from_document(doc))
+    rep = ei.value.report
+    assert rep["segment"] == 0 and rep["keyframe"] == 1 and rep["requested_duration_s"] == pytest.approx(0.3)
+    assert rep["min_feasible_duration_s"] > 0.3 and rep["time_s"] is not None
+    assert rep["constraint"] in ("cable_speed_max_m_s", "cable_accel_max_m_s2", "tension margin")
+    assert "at least" in str(ei.value)
+    # and the reported minimum is enough... with the authored spline shape it need not be
+    # exactly feasible (a different time law), but a generous time is
+    doc["keyframes"][1]["t"] = 4 * rep["min_feasible_duration_s"]
+    assert compile_ride(ride_from_document(doc)).verification["ok"]
+
+
+def test_mixed_times_between_stops_are_refused():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.1, 0, 1.5, 0, 0, 0], "t": 2}, {"pose": [0.2, 0, 1.5, 0, 0, 0]}])
+    with pytest.raises(InputError, match="all or none"):
+        compile_ride(ride_from_document(doc))
+
+
+def test_hold_until_a_later_time_and_arrival_too_late():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0], "t": 5.0, "stop": True}])
+    c = compile_ride(ride_from_document(doc))
+    assert c.track.duration == pytest.approx(5.0, abs=1e-2)
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 0.05, "stop": True}])
+    with pytest.raises(InfeasibleError):
+        compile_ride(ride_from_document(doc))
+
+
+def test_tighter_margin_is_slower_or_equal():
+    base = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0.2, 1.9, 10, 5, 5]}])
+    a = compile_ride(ride_from_document(base | {"planning": {"tension_margin_N": 0.0}})).track.duration
+    b = compile_ride(ride_from_document(base | {"planning": {"tension_margin_N": 40.0}})).track.duration
+    assert a <= b + 1e-9

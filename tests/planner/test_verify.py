@@ -1,0 +1,68 @@
+"""Deliberately broken tracks must fail verification, each with the right check named."""
+
+import numpy as np
+import pytest
+
+from planner.verify import verify_track
+
+
+@pytest.fixture(scope="module")
+def good(request):
+    from planner.pipeline import compile_ride
+    from planner.ride import load_ride
+    from tests.conftest import ROOT
+
+    c = compile_ride(load_ride(ROOT / "rides" / "car_chicane.yaml"))
+    return c.track, c.rig.to_json_dict(), c.limits.to_dict()
+
+
+def _failed(track, rig_doc, limits):
+    rep = verify_track(track, rig_doc, limits)
+    return rep, {c["name"] for c in rep["checks"] if not c["ok"]}
+
+
+def test_good_track_passes(good):
+    rep, bad = _failed(*good)
+    assert rep["ok"] and not bad
+
+
+def _tamper(track, field, fn):
+    a = getattr(track, field).copy()
+    fn(a)
+    return track.replace(**{field: a})
+
+
+@pytest.mark.parametrize(
+    "field, fn, expect",
+    [
+        ("tensions", lambda a: a.__setitem__((500, 3), 5.0), {"tension_min", "equilibrium"}),
+        ("tensions", lambda a: a.__setitem__((500, 3), 9000.0), {"tension_max", "equilibrium"}),
+        ("tensions", lambda a: a.__imul__(1.001), {"equilibrium"}),
+        ("lengths", lambda a: a.__setitem__((700, 0), a[700, 0] + 1e-5), {"ik_lengths", "fk_pose", "cable_accel"}),
+        ("p", lambda a: a.__setitem__((300, 2), a[300, 2] + 1e-4), {"ik_lengths", "fk_pose", "velocity_consistency"}),
+        ("speeds", lambda a: a.__setitem__((400, 5), a[400, 5] + 0.5), {"speed_consistency"}),
+        ("v", lambda a: a.__setitem__((-1, 0), 0.1), {"rest_at_ends"}),
+        ("v", lambda a: a.__setitem__((600, 0), a[600, 0] + 0.1), {"velocity_consistency"}),
+        ("a", lambda a: a.__imul__(1.05), {"acceleration_consistency", "equilibrium"}),
+        ("alpha", lambda a: a.__iadd__(0.5), {"angular_acceleration_consistency", "equilibrium"}),
+        ("t", lambda a: a.__setitem__(10, a[10] + 1e-4), {"time_base"}),
+        ("tensions", lambda a: a.__setitem__((10, 0), np.nan), {"finite"}),
+    ],
+)
+def test_broken_tracks_fail(good, field, fn, expect):
+    track, rig_doc, limits = good
+    rep, bad = _failed(_tamper(track, field, fn), rig_doc, limits)
+    assert not rep["ok"]
+    assert expect <= bad, bad
+
+
+def test_limits_are_checked_against_the_samples(good):
+    track, rig_doc, limits = good
+    worst_speed = next(c for c in verify_track(track, rig_doc, limits)["checks"] if c["name"] == "cable_speed")["worst"]
+    rep, bad = _failed(track, rig_doc, limits | {"cable_speed_max_m_s": 0.9 * worst_speed})
+    assert bad == {"cable_speed"}
+    failed = next(c for c in rep["checks"] if c["name"] == "cable_speed")
+    assert failed["cable"] in range(1, 10) and failed["time_s"] is not None and failed["margin"] < 0
+    assert "FAILED" in failed["message"] and "cable" in failed["message"]
+    rep, bad = _failed(track, rig_doc, limits | {"length_max_m": 2.0})
+    assert "length_max" in bad
