@@ -6,7 +6,6 @@ chunking and compression, so the same ride and rig give byte-identical files.
 
 from __future__ import annotations
 
-import io
 import json
 import os
 import tempfile
@@ -24,6 +23,7 @@ from .ros_msgs import (
     decode_pose_stamped,
     decode_vector_pair_stamped,
     encode_joint_states,
+    encode_marker_arrays,
     encode_pose_stamped,
     encode_tf,
     encode_vector_pair_stamped,
@@ -56,42 +56,29 @@ def _decimate(track: Track, rate: float) -> np.ndarray:
     return idx
 
 
-def _marker_messages(track: Track, rig_doc: dict, idx: np.ndarray) -> list[bytes]:
-    from mcap_ros2._dynamic import serialize_dynamic
+#: The two markers of /vss/markers: the nine cables (LINE_LIST) and the platform outline.
+MARKERS = (
+    {"ns": "cables", "id": 0, "type": 5, "scale": (0.02, 0.0, 0.0), "color": (1.0, 0.8, 0.1, 1.0)},
+    {"ns": "platform", "id": 1, "type": 4, "scale": (0.04, 0.0, 0.0), "color": (0.2, 0.6, 1.0, 1.0)},
+)
 
+
+def _marker_messages(track: Track, rig_doc: dict, idx: np.ndarray) -> np.ndarray:
+    """MarkerArray rows: cables as anchor→attachment segments, platform outline closed."""
     from .transforms import rotations_from_quaternions
 
-    enc = serialize_dynamic("visualization_msgs/msg/MarkerArray", SCHEMAS["visualization_msgs/msg/MarkerArray"])[
-        "visualization_msgs/msg/MarkerArray"
-    ]
     anchors = np.array([c["anchor_m"] for c in rig_doc["cables"]])
     attach = np.array([c["attachment_m"] for c in rig_doc["cables"]])
     R = rotations_from_quaternions(track.q[idx])
     P = np.einsum("kij,cj->kci", R, attach) + track.p[idx][:, None, :]
-    # the platform outline: distinct attachment points in order of first use
     uniq: list[int] = []
     for i, a in enumerate(attach):
         if all(np.linalg.norm(a - attach[j]) > 1e-9 for j in uniq):
             uniq.append(i)
-    ns_t = _ns(track.t[idx])
-    ident = {"position": {"x": 0.0, "y": 0.0, "z": 0.0}, "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}}
-    out = []
-    for k in range(idx.size):
-        stamp = {"sec": int(ns_t[k] // 1_000_000_000), "nanosec": int(ns_t[k] % 1_000_000_000)}
-        pt = lambda v: {"x": float(v[0]), "y": float(v[1]), "z": float(v[2])}  # noqa: E731
-        cables = [pt(x) for c in range(anchors.shape[0]) for x in (anchors[c], P[k, c])]
-        outline = [pt(P[k, i]) for i in uniq] + [pt(P[k, uniq[0]])]
-        base = {"header": {"stamp": stamp, "frame_id": BASE_FRAME}, "action": 0, "pose": ident,
-                "lifetime": {"sec": 0, "nanosec": 0}, "frame_locked": False, "colors": [], "text": "",
-                "mesh_resource": "", "mesh_use_embedded_materials": False}
-        msg = {"markers": [
-            {**base, "ns": "cables", "id": 0, "type": 5, "scale": {"x": 0.02, "y": 0.0, "z": 0.0},
-             "color": {"r": 1.0, "g": 0.8, "b": 0.1, "a": 1.0}, "points": cables},
-            {**base, "ns": "platform", "id": 1, "type": 4, "scale": {"x": 0.04, "y": 0.0, "z": 0.0},
-             "color": {"r": 0.2, "g": 0.6, "b": 1.0, "a": 1.0}, "points": outline},
-        ]}
-        out.append(enc(msg))
-    return out
+    K = idx.size
+    cables = np.stack([np.broadcast_to(anchors, P.shape), P], axis=2).reshape(K, -1, 3)
+    outline = P[:, uniq + uniq[:1], :]
+    return encode_marker_arrays(_ns(track.t[idx]), BASE_FRAME, list(MARKERS), [cables, outline])
 
 
 def track_mcap_bytes(
@@ -106,78 +93,54 @@ def track_mcap_bytes(
     planning: dict | None = None,
 ) -> bytes:
     """Encode a verified track as MCAP (ros2 profile). Refuses an unverified one."""
-    from mcap.writer import CompressionType, Writer
-
+    from .mcap_bulk import Stream, write_mcap
     from .verify import summary
 
     if not verification.get("ok"):
         raise VerificationError("refusing to export a track that failed verification", report=verification)
     K = track.n_samples
     t_ns = _ns(track.t)
-    buf = io.BytesIO()
-    w = Writer(buf, chunk_size=CHUNK_SIZE, compression=CompressionType.ZSTD, enable_crcs=True, enable_data_crcs=True)
-    w.start(profile="ros2", library=f"vss-planner {__version__}")
-    qos = {"offered_qos_profiles": QOS_YAML}
-    ch = {}
-    for topic, schema in (
+    topics = (
         (TOPIC_CABLES, "sensor_msgs/msg/JointState"),
         (TOPIC_POSE, "geometry_msgs/msg/PoseStamped"),
         (TOPIC_TWIST, "geometry_msgs/msg/TwistStamped"),
         (TOPIC_ACCEL, "geometry_msgs/msg/AccelStamped"),
         (TOPIC_TF, "tf2_msgs/msg/TFMessage"),
         (TOPIC_MARKERS, "visualization_msgs/msg/MarkerArray"),
-    ):
-        sid = w.register_schema(name=schema, encoding="ros2msg", data=SCHEMAS[schema].encode())
-        ch[topic] = w.register_channel(topic=topic, message_encoding="cdr", schema_id=sid, metadata=qos)
-    streams: list[tuple[int, np.ndarray, Any]] = [
-        (ch[TOPIC_CABLES], t_ns, encode_joint_states(t_ns, list(cable_names), track.lengths, track.speeds, track.tensions)),
-        (ch[TOPIC_POSE], t_ns, encode_pose_stamped(t_ns, track.p, track.q, BASE_FRAME)),
-        (ch[TOPIC_TWIST], t_ns, encode_vector_pair_stamped(t_ns, track.v, track.omega, BASE_FRAME)),
-        (ch[TOPIC_ACCEL], t_ns, encode_vector_pair_stamped(t_ns, track.a, track.alpha, BASE_FRAME)),
-    ]
+    )
+    schemas = [(name, "ros2msg", SCHEMAS[name].encode()) for _, name in topics]
+    qos = {"offered_qos_profiles": QOS_YAML}
+    channels = [(topic, "cdr", i + 1, qos) for i, (topic, _) in enumerate(topics)]
     itf = _decimate(track, TF_RATE_HZ)
-    streams.append((ch[TOPIC_TF], t_ns[itf], encode_tf(t_ns[itf], track.p[itf], track.q[itf], BASE_FRAME, PLATFORM_FRAME)))
     imk = _decimate(track, MARKER_RATE_HZ)
-    streams.append((ch[TOPIC_MARKERS], t_ns[imk], _marker_messages(track, rig_doc, imk)))
-    # interleave by time (stable: channel order within one instant)
-    all_t = np.concatenate([s[1] for s in streams])
-    which = np.concatenate([np.full(s[1].size, j) for j, s in enumerate(streams)])
-    pos = np.concatenate([np.arange(s[1].size) for s in streams])
-    order = np.lexsort((which, all_t))
-    seq = [0] * len(streams)
-    add = w.add_message
-    data_lists = [s[2] if isinstance(s[2], list) else [r.tobytes() for r in s[2]] for s in streams]
-    ids = [s[0] for s in streams]
-    for o in order.tolist():
-        j = int(which[o])
-        tt = int(all_t[o])
-        add(channel_id=ids[j], log_time=tt, publish_time=tt, data=data_lists[j][int(pos[o])], sequence=seq[j])
-        seq[j] += 1
-    rig_json = json.dumps(rig_doc, sort_keys=True, separators=(",", ":"))
-    ver_json = json.dumps(verification, sort_keys=True, separators=(",", ":"))
+    streams = [
+        Stream(1, t_ns, encode_joint_states(t_ns, list(cable_names), track.lengths, track.speeds, track.tensions)),
+        Stream(2, t_ns, encode_pose_stamped(t_ns, track.p, track.q, BASE_FRAME)),
+        Stream(3, t_ns, encode_vector_pair_stamped(t_ns, track.v, track.omega, BASE_FRAME)),
+        Stream(4, t_ns, encode_vector_pair_stamped(t_ns, track.a, track.alpha, BASE_FRAME)),
+        Stream(5, t_ns[itf], encode_tf(t_ns[itf], track.p[itf], track.q[itf], BASE_FRAME, PLATFORM_FRAME)),
+        Stream(6, t_ns[imk], _marker_messages(track, rig_doc, imk)),
+    ]
+    dumps = lambda o: json.dumps(o, sort_keys=True, separators=(",", ":"))  # noqa: E731
     meta = {
         "format": FORMAT,
-        "rig": rig_json,
-        "limits": json.dumps(limits, sort_keys=True, separators=(",", ":")),
+        "rig": dumps(rig_doc),
+        "limits": dumps(limits),
         "ride_sha256": ride_sha256,
         "planner_version": __version__,
         "output_rate_hz": repr(float(track.rate_hz)),
-        "verification": json.dumps(summary(verification), sort_keys=True, separators=(",", ":")),
+        "verification": dumps(summary(verification)),
         "duration_s": repr(track.duration),
         "samples": str(K),
         "cable_names": json.dumps(list(cable_names)),
-        "planning": json.dumps(planning or {}, sort_keys=True, separators=(",", ":")),
+        "planning": dumps(planning or {}),
     }
-    w.add_metadata("vss", meta)
-    for name, text in (
-        ("ride.json", json.dumps(ride_doc, sort_keys=True, indent=2)),
-        ("rig.json", json.dumps(rig_doc, sort_keys=True, indent=2)),
-        ("verification.json", json.dumps(verification, sort_keys=True, indent=2)),
-    ):
-        w.add_attachment(create_time=0, log_time=0, name=name, media_type="application/json", data=text.encode())
-    w.finish()
-    del ver_json, rig_json
-    return buf.getvalue()
+    attachments = [
+        (name, "application/json", json.dumps(doc, sort_keys=True, indent=2).encode())
+        for name, doc in (("ride.json", ride_doc), ("rig.json", rig_doc), ("verification.json", verification))
+    ]
+    return write_mcap(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels,
+                      streams=streams, metadata=[("vss", meta)], attachments=attachments, chunk_size=CHUNK_SIZE)
 
 
 def export_compiled(compiled, path: str | Path) -> Path:

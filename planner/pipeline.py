@@ -36,8 +36,9 @@ Progress = Callable[[str, float], None]
 
 #: Two keyframe times closer than this are the same instant [s].
 TIME_EPS_S = 1e-9
-#: Samples per second of path when checking authored segments and path-only limits.
-CHECK_RATE_HZ = 2000.0
+#: Samples per second of path when pre-checking authored segments (for the error report; the
+#: final word is the verification of the sampled track at the output rate).
+CHECK_RATE_HZ = 500.0
 
 
 @dataclass(frozen=True, eq=False)

@@ -137,6 +137,47 @@ class CdrBuilder:
         return bytes(self.buf)
 
 
+def encode_marker_arrays(t_ns, frame_id: str, markers: list[dict], points: list[np.ndarray]) -> np.ndarray:
+    """MarkerArray messages of fixed shape: `markers` are constant fields per marker (ns, id,
+    type, scale (3,), color (4,)), `points[j]` (K, m_j, 3) the moving points of marker j."""
+    b = CdrBuilder()
+    b.uint32(len(markers))
+    for j, m in enumerate(markers):
+        b.int32(0, f"sec{j}")
+        b.uint32(0, f"nanosec{j}")
+        b.string(frame_id)
+        b.string(m["ns"])
+        b.int32(m["id"])
+        b.int32(m["type"])
+        b.int32(0)  # ADD
+        for v in (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0):  # identity pose
+            b.float64(v)
+        for v in m["scale"]:
+            b.float64(v)
+        for v in m["color"]:
+            b.float32(v)
+        b.int32(0)  # lifetime
+        b.uint32(0)
+        b.boolean(False)  # frame_locked
+        b.uint32(points[j].shape[1])
+        b.vec(f"points{j}", 3 * points[j].shape[1])
+        b.uint32(0)  # colors
+        b.string("")  # text
+        b.string("")  # mesh_resource
+        b.boolean(False)
+    K = len(t_ns)
+    raw = np.frombuffer(b.bytes(), dtype=np.uint8)
+    out = np.tile(raw, (K, 1))
+    sec, nsec = _stamps(t_ns)
+    o = b.offsets
+    for j in range(len(markers)):
+        out[:, o[f"sec{j}"] : o[f"sec{j}"] + 4] = sec.view(np.uint8).reshape(K, 4)
+        out[:, o[f"nanosec{j}"] : o[f"nanosec{j}"] + 4] = nsec.view(np.uint8).reshape(K, 4)
+        a = np.ascontiguousarray(points[j], dtype="<f8").reshape(K, -1)
+        out[:, o[f"points{j}"] : o[f"points{j}"] + 8 * a.shape[1]] = a.view(np.uint8)
+    return out
+
+
 def _stamps(t_ns: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     t_ns = np.asarray(t_ns, dtype=np.int64)
     return (t_ns // 1_000_000_000).astype("<i4"), (t_ns % 1_000_000_000).astype("<u4")

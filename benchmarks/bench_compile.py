@@ -1,0 +1,86 @@
+"""End-to-end compile of a generated 180 s ride with 60 keyframes at 1 kHz.
+
+    python benchmarks/bench_compile.py [--rate 1000] [--out /tmp/bench_180s.mcap]
+
+Prints per-stage and end-to-end times, peak memory (max RSS) and the MCAP size. The ride
+alternates authored runs (keyframe times given) and time-optimal runs (TOPP-RA) closed by a
+timed stop, so both timing paths are exercised; seeded, so every run plans the same ride.
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import time
+
+
+def make_ride(rate_hz: float = 1000.0, seed: int = 7) -> dict:
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+
+    def pose():
+        return [float(rng.uniform(-0.3, 0.3)), float(rng.uniform(-0.3, 0.3)), float(rng.uniform(1.2, 1.9)),
+                float(rng.uniform(-10, 10)), float(rng.uniform(-8, 8)), float(rng.uniform(-8, 8))]
+
+    kfs: list[dict] = [{"pose": [0.0, 0.0, 1.5, 0.0, 0.0, 0.0]}]
+    period = 9.0
+    for r in range(20):
+        start = r * period
+        n = 3 if r < 19 else 2
+        authored = r % 2 == 0
+        for j in range(1, n + 1):
+            kf = {"pose": pose()}
+            if authored:
+                kf["t"] = round(start + j * (period - 1.5) / n, 6)
+            if j == n:
+                if authored:
+                    kf["hold"] = 1.5
+                else:
+                    kf["t"] = start + period  # arrival time: wait here until then
+                    kf["stop"] = True
+            kfs.append(kf)
+    return {"format": "vss-ride/1", "name": "bench_180s", "rig": "williams2007", "output_rate_hz": rate_hz, "keyframes": kfs}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rate", type=float, default=1000.0)
+    ap.add_argument("--out", default="/tmp/bench_180s.mcap")
+    args = ap.parse_args()
+
+    t_import = time.perf_counter()
+    from planner.export import export_compiled
+    from planner.pipeline import compile_ride
+    from planner.ride import ride_from_document
+
+    import toppra  # noqa: F401  (counted as import time, not compile time)
+
+    t0 = time.perf_counter()
+    ride = ride_from_document(make_ride(args.rate))
+    t1 = time.perf_counter()
+    compiled = compile_ride(ride)
+    t2 = time.perf_counter()
+    path = export_compiled(compiled, args.out)
+    t3 = time.perf_counter()
+    rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    kf = len(ride.keyframes)
+    segs = compiled.segments
+    print(f"ride: {kf} keyframes, {len(segs)} segments ({sum(s.kind == 'move' and not s.authored for s in segs)} time-optimal, "
+          f"{sum(s.kind == 'move' and s.authored for s in segs)} authored, {sum(s.kind == 'hold' for s in segs)} holds), "
+          f"{compiled.duration:.3f} s, {compiled.track.n_samples} samples at {args.rate:g} Hz")
+    print(f"{'stage':28s} {'seconds':>9s}")
+    print(f"{'imports':28s} {t0 - t_import:9.3f}")
+    print(f"{'parse':28s} {t1 - t0:9.3f}")
+    for k, v in compiled.timings_s.items():
+        if k != "compile_total":
+            print(f"{k:28s} {v:9.3f}")
+    print(f"{'compile (total)':28s} {t2 - t1:9.3f}")
+    print(f"{'export MCAP':28s} {t3 - t2:9.3f}")
+    print(f"{'end to end (parse→file)':28s} {t3 - t0:9.3f}")
+    print(f"peak memory (max RSS): {rss_mb:.0f} MB; file: {path.stat().st_size / 1e6:.1f} MB ({path})")
+    print(f"verification ok: {compiled.verification['ok']}")
+
+
+if __name__ == "__main__":
+    main()
