@@ -33,6 +33,7 @@ test-fast: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_statics.py
+	$(PY) benchmarks/bench_compile.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info

@@ -21,22 +21,30 @@ from .rig import Rig
 from .statics import required_wrenches, structure_matrices_from_transforms
 
 
+def _cross_cols(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross products with the vector components on axis 1: (N, 3, m) × (N, 3, m) → (N, 3, m)."""
+    return np.stack(
+        [a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1
+    )
+
+
 def cable_derivatives_from_path(rig: Rig, ps: PathSample) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(L, dL/ds, d²L/ds²), each (N, n), from a path sample.
 
     P_i' = p' + w × r_i, P_i'' = p'' + w' × r_i + w × (w × r_i), r_i = R a_i;
     L' = −û·P', L'' = −û·P'' + (|P'|² − (û·P')²)/L.
     """
-    r = np.einsum("nij,cj->nci", ps.R, rig.attachments)  # (N, n, 3)
-    d = rig.anchors - (r + ps.p[:, None, :])
-    L = np.linalg.norm(d, axis=-1)
-    u = d / L[..., None]
-    w = ps.w[:, None, :]
-    P1 = ps.dp[:, None, :] + np.cross(w, r)
-    P2 = ps.ddp[:, None, :] + np.cross(ps.dw[:, None, :], r) + np.cross(w, np.cross(w, r))
-    uP1 = np.sum(u * P1, axis=-1)
+    r = ps.R @ rig.attachments.T  # (N, 3, n): vectors along axis 1
+    d = rig.anchors.T - (r + ps.p[:, :, None])
+    L = np.sqrt(np.sum(d * d, axis=1))
+    u = d / L[:, None, :]
+    w = ps.w[:, :, None]
+    wxr = _cross_cols(np.broadcast_to(w, r.shape), r)
+    P1 = ps.dp[:, :, None] + wxr
+    P2 = ps.ddp[:, :, None] + _cross_cols(np.broadcast_to(ps.dw[:, :, None], r.shape), r) + _cross_cols(np.broadcast_to(w, r.shape), wxr)
+    uP1 = np.sum(u * P1, axis=1)
     L1 = -uP1
-    L2 = -np.sum(u * P2, axis=-1) + (np.sum(P1 * P1, axis=-1) - uP1**2) / L
+    L2 = -np.sum(u * P2, axis=1) + (np.sum(P1 * P1, axis=1) - uP1**2) / L
     return L, L1, L2
 
 

@@ -59,7 +59,7 @@ def write_mcap(
     metadata: list[tuple[str, dict[str, str]]],
     attachments: list[tuple[str, str, bytes]],
     chunk_size: int = 4 * 1024 * 1024,
-    zstd_level: int = 3,
+    zstd_level: int = 1,
 ) -> bytes:
     """The whole file as bytes. Schema ids and channel ids are 1-based in list order."""
     import zstandard

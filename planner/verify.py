@@ -102,7 +102,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = Fal
 
     # IK (own code) and FK (planner's, checked here)
     R = _rot(q)
-    r = np.einsum("kij,cj->kci", R, attach)
+    r = np.swapaxes(R @ attach.T, -1, -2)  # (K, n, 3)
     P = r + p[:, None, :]
     d = anchors[None] - P
     L_ik = np.sqrt(np.sum(d * d, axis=-1))
@@ -114,7 +114,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = Fal
 
     rig = rig_from_document(rig_doc)
     T_fk, _ = transforms_from_lengths(rig, L)
-    P_fk = np.einsum("kij,cj->kci", T_fk[:, :3, :3], attach) + T_fk[:, None, :3, 3]
+    P_fk = np.swapaxes(T_fk[:, :3, :3] @ attach.T, -1, -2) + T_fk[:, None, :3, 3]
     e = np.linalg.norm(P_fk - P, axis=-1).max(axis=-1)
     k = int(np.argmax(e))
     chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
@@ -195,13 +195,13 @@ def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = Fal
 
     # dynamic equilibrium, own Newton–Euler: S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]
     u = d / L_ik[..., None]
-    S_f = np.einsum("kci,kc->ki", u, ten)
-    S_n = np.einsum("kci,kc->ki", np.cross(r, u), ten)
+    S_f = (ten[:, None, :] @ u)[:, 0, :]
+    S_n = (ten[:, None, :] @ np.cross(r, u))[:, 0, :]
     rc = R @ cg
     a_cg = a + np.cross(al, rc) + np.cross(om, np.cross(om, rc))
     f = m * a_cg - m * np.array([0.0, 0.0, -g]) - np.array([0.0, 0.0, F_off])
     IB = R @ I_cg @ np.swapaxes(R, -1, -2)
-    n_req = np.cross(rc, f) + np.einsum("kij,kj->ki", IB, al) + np.cross(om, np.einsum("kij,kj->ki", IB, om))
+    n_req = np.cross(rc, f) + (IB @ al[..., None])[..., 0] + np.cross(om, (IB @ om[..., None])[..., 0])
     res = np.sqrt(np.sum((S_f - f) ** 2, axis=-1) + np.sum((S_n - n_req) ** 2, axis=-1))
     scale = np.sqrt(np.sum(f**2, axis=-1) + np.sum(n_req**2, axis=-1))
     rel_e = res / np.maximum(scale, 1.0)
