@@ -105,3 +105,17 @@ def test_tighter_margin_is_slower_or_equal():
     a = compile_ride(ride_from_document(base | {"planning": {"tension_margin_N": 0.0}})).track.duration
     b = compile_ride(ride_from_document(base | {"planning": {"tension_margin_N": 40.0}})).track.duration
     assert a <= b + 1e-9
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("key", ["cable_speed_max_m_s", "cable_accel_max_m_s2", "tension_max_N", "tension_min_N"])
+def test_loosening_a_limit_never_lengthens_a_ride(compiled_rides, key):
+    """Ride level: the chicane (time-optimal) with one limit loosened by 30 %."""
+    c = compiled_rides["car_chicane"]
+    value = getattr(c.limits, key)
+    looser = value / 1.3 if key == "tension_min_N" else value * 1.3
+    doc = c.ride.model_dump(mode="json")
+    doc["limits"] = {key: looser}
+    loose = compile_ride(ride_from_document(doc))
+    assert loose.track.duration <= c.track.duration
+    assert loose.verification["ok"]
