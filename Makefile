@@ -9,6 +9,8 @@ PY      = $(VENV)/bin/python
 VSS     = $(VENV)/bin/vss
 STAMP   = $(VENV)/.installed-stamp
 PYTEST_ARGS ?=
+HOST ?= 127.0.0.1
+PORT ?= 8000
 
 .PHONY: all venv serve test test-fast bench clean
 
@@ -23,7 +25,7 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 serve: $(STAMP)
-	$(VSS) --help
+	$(VSS) serve --host $(HOST) --port $(PORT)
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2 $(PYTEST_ARGS)

@@ -180,11 +180,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _register_more(sub) -> None:
     """Commands of later modules (compile, verify, plot, serve) register here."""
-    try:
-        from .cli_ride import register
-    except ImportError:  # pragma: no cover - during bootstrap
-        return
-    register(sub)
+    from .cli_ride import register as ride_commands
+    from .cli_service import register as service_commands
+
+    ride_commands(sub)
+    service_commands(sub)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,103 @@
+"""The service: `create_app(settings)` (no objects at import time), one router per resource."""
+
+from __future__ import annotations
+
+import logging
+from contextlib import asynccontextmanager
+from pathlib import Path
+
+from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+
+from planner import __version__
+
+from . import problems
+from .db import make_engine, migrate, sessions
+from .jobs import JobRunner
+from .settings import Settings
+
+log = logging.getLogger("vss.api")
+
+
+def bootstrap(settings: Settings, Session) -> str | None:
+    """First start: tenant 'default' with a key (printed once, or VSS_BOOTSTRAP_API_KEY) and the
+    sample rides. Returns the new key when one was generated."""
+    from sqlalchemy import func, select
+
+    from .db import ApiKey
+    from .security import create_key, hash_key
+
+    with Session() as s:
+        if settings.bootstrap_api_key:
+            if s.scalar(select(ApiKey).where(ApiKey.key_hash == hash_key(settings.bootstrap_api_key))) is None:
+                create_key(s, "default", settings.bootstrap_api_key)
+                _load_samples(s, settings)
+            return None
+        if s.scalar(select(func.count()).select_from(ApiKey)) == 0:
+            key = create_key(s, "default")
+            _load_samples(s, settings)
+            return key
+    return None
+
+
+def _load_samples(session, settings: Settings) -> None:
+    if not settings.load_sample_rides:
+        return
+    from planner.ride import load_ride, ride_sha256
+
+    from .db import RideRevision, RideRow, Tenant
+    from sqlalchemy import select
+
+    rides_dir = Path(__file__).resolve().parents[1] / "rides"
+    tenant = session.scalar(select(Tenant).where(Tenant.name == "default"))
+    for p in sorted(rides_dir.glob("*.yaml")):
+        ride = load_ride(p)
+        row = RideRow(tenant_id=tenant.id, revision=1)
+        session.add(row)
+        session.flush()
+        session.add(RideRevision(ride_id=row.id, revision=1, doc=ride.model_dump(mode="json"), sha256=ride_sha256(ride)))
+    session.commit()
+
+
+def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> FastAPI:
+    settings = settings or Settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):
+        settings.data_dir.mkdir(parents=True, exist_ok=True)
+        settings.artifact_dir.mkdir(parents=True, exist_ok=True)
+        migrate(settings.db_url)
+        engine = make_engine(settings.db_url)
+        app.state.engine = engine
+        app.state.Session = sessions(engine)
+        key = bootstrap(settings, app.state.Session)
+        if key:
+            print(f"vss: created API key for tenant 'default' (shown once): {key}", flush=True)
+        runner = None
+        if run_jobs:
+            runner = JobRunner(settings.db_url, settings.artifact_dir, workers=settings.workers,
+                               lease_s=settings.job_lease_s, max_attempts=settings.job_max_attempts)
+            runner.start()
+        app.state.runner = runner
+        yield
+        if runner:
+            runner.stop()
+        engine.dispose()
+
+    app = FastAPI(
+        title="VSS ride planner",
+        version=__version__,
+        summary="Rides, compile jobs and verified MCAP tracks for the nine-cable Vehicle Simulation System.",
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    problems.install(app)
+    from .routers import analysis, jobs, meta, rides, rigs
+
+    for r in (meta.router, rigs.router, rides.router, jobs.router, analysis.router):
+        app.include_router(r)
+    if settings.cors_origins:
+        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"], allow_headers=["*"],
+                           expose_headers=["ETag", "Location", "Content-Length", "Content-Range"])
+    app.add_middleware(problems.BodySizeLimit, limit=settings.max_body_bytes)
+    return app
