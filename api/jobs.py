@@ -154,6 +154,7 @@ class JobRunner:
     # lifecycle
     def start(self) -> None:
         self.recover()
+        self.sweep_temp_files()
         if self.workers > 0:
             self._thread = threading.Thread(target=self._loop, name="vss-job-runner", daemon=True)
             self._thread.start()
@@ -185,6 +186,21 @@ class JobRunner:
                 if dead_here or stale:
                     n += self._requeue(s, job, "its worker stopped" if dead_here else "its worker went silent")
             s.commit()
+        return n
+
+    def sweep_temp_files(self) -> int:
+        """Remove temp files of artifact writes that a killed process left behind (older than
+        the lease, so no live writer on any host is touched). They were never visible as
+        artifacts: those appear only by an atomic rename."""
+        cutoff = time.time() - self.lease_s
+        n = 0
+        for p in self.artifact_dir.glob("*/.*"):
+            try:
+                if p.is_file() and p.stat().st_mtime < cutoff:
+                    p.unlink()
+                    n += 1
+            except OSError:
+                pass
         return n
 
     def _requeue(self, s, job: JobRow, why: str) -> int:

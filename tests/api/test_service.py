@@ -1,0 +1,185 @@
+"""The service over a real uvicorn process on loopback, on SQLite and on PostgreSQL."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tests.api.conftest import SMALL_RIDE, wait_job
+
+
+def test_health_and_openapi(server):
+    c = server.client()
+    assert c.get("/healthz").json() == {"status": "ok"}
+    assert c.get("/readyz").json()["database"] == ("sqlite" if server.extra["backend"] == "sqlite" else "postgresql")
+    spec = c.get("/openapi.json").json()
+    assert spec["openapi"].startswith("3.1")
+    assert {"/v1/rides", "/v1/rides/{ride_id}/compile", "/v1/jobs/{job_id}/track.mcap", "/v1/analysis/ik"} <= set(spec["paths"])
+    schema = c.get("/v1/schemas/ride").json()
+    assert schema["additionalProperties"] is False
+
+
+def test_auth_required(server):
+    import httpx
+
+    r = httpx.get(f"{server.url}/v1/rides")
+    assert r.status_code == 401 and r.headers["content-type"] == "application/problem+json"
+    assert r.headers["www-authenticate"] == "Bearer"
+    r = httpx.get(f"{server.url}/v1/rides", headers={"Authorization": "Bearer nope"})
+    assert r.status_code == 401
+
+
+def test_create_compile_poll_download_verify(server, tmp_path):
+    c = server.client()
+    r = c.post("/v1/rides", json=SMALL_RIDE)
+    assert r.status_code == 201, r.text
+    ride = r.json()
+    assert ride["id"] and ride["revision"] == 1 and ride["name"] == "small" and ride["keyframes"][1]["hold"] == 0.2
+    assert r.headers["etag"] and r.headers["location"] == f"/v1/rides/{ride['id']}"
+    r = c.post(f"/v1/rides/{ride['id']}/compile")
+    assert r.status_code == 202
+    job = wait_job(c, r.headers["location"].rsplit("/", 1)[-1])
+    assert job["state"] == "succeeded", job
+    assert all(0 <= p <= 1 for _, p in job["_seen"]) and job["progress"] == 1.0
+    assert job["report"]["verification"]["ok"] is True
+    r = c.get(job["track_url"])
+    assert r.status_code == 200
+    data = r.content
+    assert int(r.headers["content-length"]) == len(data) == job["track_bytes"]
+    assert r.headers["etag"] == f'"{hashlib.sha256(data).hexdigest()}"' == f'"{job["track_sha256"]}"'
+    part = c.get(job["track_url"], headers={"Range": "bytes=10-109"})
+    assert part.status_code == 206 and part.content == data[10:110]
+    assert c.get(job["track_url"], headers={"If-None-Match": r.headers["etag"]}).status_code == 304
+    path = tmp_path / "t.mcap"
+    path.write_bytes(data)
+    p = server.vss("verify", str(path), "--json")
+    assert p.returncode == 0 and json.loads(p.stdout)["ok"] is True
+    from rosbags.highlevel import AnyReader
+
+    with AnyReader([path]) as reader:
+        n = sum(1 for _ in reader.messages())
+    assert n > 4 * job["report"]["samples"]
+    # the same revision + rig + planner reuses the artifact
+    r = c.post(f"/v1/rides/{ride['id']}/compile")
+    again = c.get(r.headers["location"]).json()
+    assert again["state"] == "succeeded" and again["reused_from"] == job["id"] and again["track_sha256"] == job["track_sha256"]
+
+
+def test_lost_update_and_revisions(server):
+    c = server.client()
+    r = c.post("/v1/rides", json=SMALL_RIDE)
+    rid, tag1 = r.json()["id"], r.headers["etag"]
+    doc = dict(SMALL_RIDE, name="small-2")
+    r = c.put(f"/v1/rides/{rid}", json=doc, headers={"If-Match": tag1})
+    assert r.status_code == 200 and r.json()["revision"] == 2 and r.headers["etag"] != tag1
+    stale = c.put(f"/v1/rides/{rid}", json=dict(SMALL_RIDE, name="lost"), headers={"If-Match": tag1})
+    assert stale.status_code == 412 and stale.json()["current_revision"] == 2
+    assert c.get(f"/v1/rides/{rid}").json()["name"] == "small-2"
+    assert c.get(f"/v1/rides/{rid}/revisions/1").json()["name"] == "small"
+    assert c.delete(f"/v1/rides/{rid}", headers={"If-Match": tag1}).status_code == 412
+    assert c.delete(f"/v1/rides/{rid}", headers={"If-Match": r.headers["etag"]}).status_code == 204
+    assert c.get(f"/v1/rides/{rid}").status_code == 404
+
+
+def test_pagination(server):
+    c = server.client()
+    for i in range(3):
+        c.post("/v1/rides", json=dict(SMALL_RIDE, name=f"page-{i}"))
+    first = c.get("/v1/rides", params={"limit": 2}).json()
+    assert len(first["items"]) == 2 and first["next_offset"] == 2 and first["total"] >= 3
+    second = c.get("/v1/rides", params={"limit": 2, "offset": first["next_offset"]}).json()
+    assert {i["id"] for i in first["items"]}.isdisjoint(i["id"] for i in second["items"])
+
+
+def test_tenant_isolation(server):
+    a = server.client()
+    p = server.vss("keys", "create", "--tenant", "other-studio")
+    assert p.returncode == 0, p.stderr
+    b = server.client(p.stdout.strip())
+    rid = a.post("/v1/rides", json=SMALL_RIDE).json()["id"]
+    job = a.post(f"/v1/rides/{rid}/compile").headers["location"].rsplit("/", 1)[-1]
+    for path in (f"/v1/rides/{rid}", f"/v1/jobs/{job}", f"/v1/jobs/{job}/track.mcap", f"/v1/rides/{rid}/revisions/1"):
+        assert b.get(path).status_code == 404, path
+    assert b.post(f"/v1/rides/{rid}/compile").status_code == 404
+    assert b.put(f"/v1/rides/{rid}", json=SMALL_RIDE).status_code == 404
+    assert b.delete(f"/v1/jobs/{job}").status_code == 404
+    assert rid not in {i["id"] for i in b.get("/v1/rides").json()["items"]}
+    assert job not in {j["id"] for j in b.get("/v1/jobs").json()}
+    rig = a.post("/v1/rigs", json=_custom_rig(a))
+    assert rig.status_code == 201, rig.text
+    assert b.get(f"/v1/rigs/{rig.json()['id']}").status_code == 404
+    assert b.post("/v1/rides", json=dict(SMALL_RIDE, rig=rig.json()["id"])).status_code == 422
+    assert a.post("/v1/rides", json=dict(SMALL_RIDE, rig=rig.json()["id"])).status_code == 201
+
+
+def _custom_rig(c):
+    doc = c.get("/v1/rigs/williams2007").json()
+    doc.pop("id"), doc.pop("builtin")
+    doc["name"] = "studio-a-rig"
+    doc["mass_kg"] = 120.0
+    return doc
+
+
+def test_body_size_limit(server):
+    c = server.client()
+    big = dict(SMALL_RIDE, description="x" * 300_000)
+    r = c.post("/v1/rides", json=big)
+    assert r.status_code == 413 and r.headers["content-type"] == "application/problem+json"
+
+
+@pytest.mark.parametrize(
+    "doc, status, words",
+    [
+        (dict(SMALL_RIDE, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [1, 2]}]), 422, "keyframes[1].pose"),
+        (dict(SMALL_RIDE, rig="/etc/passwd"), 422, "neither built-in"),
+        (dict(SMALL_RIDE, output_rate_hz=5000), 422, "output_rate_hz"),
+        (dict(SMALL_RIDE, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}] + [{"pose": [0.001 * i, 0, 1.5, 0, 0, 0]} for i in range(1, 120)]), 422, "service limit"),
+        (dict(SMALL_RIDE, colour="red"), 422, "colour"),
+    ],
+)
+def test_bad_rides_are_problems_not_500s(server, doc, status, words):
+    r = server.client().post("/v1/rides", json=doc)
+    assert r.status_code == status, r.text
+    body = r.json()
+    assert r.headers["content-type"] == "application/problem+json" and words in json.dumps(body)
+
+
+def test_infeasible_ride_fails_with_a_report(server):
+    c = server.client()
+    doc = dict(SMALL_RIDE, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.4, 0.1, 1.7, 10, 5, 0], "t": 0.2}])
+    rid = c.post("/v1/rides", json=doc).json()["id"]
+    job = wait_job(c, c.post(f"/v1/rides/{rid}/compile").json()["id"])
+    assert job["state"] == "failed" and job["track_url"] is None
+    rep = job["error"]["report"]
+    assert rep["min_feasible_duration_s"] > 0.2 and rep["keyframe"] == 1 and rep["segment"] == 0
+    assert c.get(f"/v1/jobs/{job['id']}/track.mcap").status_code == 409
+
+
+def test_cancel(server):
+    c = server.client()
+    doc = dict(SMALL_RIDE, name="long", output_rate_hz=1000, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]},
+               {"motion": "sine", "duration": 60, "amplitude": [0, 0, 0.2, 5, 0, 0], "omega_rad_s": [0, 0, 1, 1, 0, 0]}])
+    rid = c.post("/v1/rides", json=doc).json()["id"]
+    jid = c.post(f"/v1/rides/{rid}/compile").json()["id"]
+    r = c.delete(f"/v1/jobs/{jid}")
+    assert r.status_code == 200 and r.json()["state"] == "cancelled"
+    assert wait_job(c, jid)["state"] == "cancelled"
+    assert c.delete(f"/v1/jobs/{jid}").status_code == 409
+
+
+def test_analysis_matches_the_paper(server):
+    c = server.client()
+    ik = c.post("/v1/analysis/ik", json={"pose": [0.2, 0.6, 1.5, 15, 10, 5]}).json()
+    np.testing.assert_allclose(ik["lengths_m"], [2.1224, 2.1153, 2.8805, 3.0514, 2.5667, 3.0092, 1.3142, 1.7152, 1.618], atol=5e-5)
+    fk = c.post("/v1/analysis/fk", json={"lengths": ik["lengths_m"]}).json()
+    assert fk["pose"]["alpha_deg"] == pytest.approx(15) and fk["residual_m"] < 1e-9
+    t = c.post("/v1/analysis/tensions", json={"pose": [0.2, 0.6, 1.5, 15, 10, 5], "method": "lower", "lower": [50, 50, 50]}).json()
+    np.testing.assert_allclose(t["tensions_N"][:6], [408.0, 439.76, 216.85, 186.81, 381.99, 173.33], atol=0.006)
+    f = c.post("/v1/analysis/feasibility", json={"pose": [0.2, 0.6, 1.5, 15, 10, 5], "margin_N": 10}).json()
+    assert f["feasible"] is True and f["tension_margin_N"] > 10
+    bad = c.post("/v1/analysis/fk", json={"lengths": [9] * 9})
+    assert bad.status_code == 422 and "residual" in bad.json()["detail"]
