@@ -27,11 +27,31 @@ TENSION_METHODS: tuple[str, ...] = ("particular", "nnls", "lower", "qp")
 EQUILIBRIUM_REL_TOL = 1e-6
 
 
+#: Largest |coordinate| a pose may have [m, deg]: far beyond any rig, short of float overflow.
+POSE_BOUND = (1000.0, 720.0)
+
+
 def _transform(pose_deg) -> np.ndarray:
     q = np.asarray(pose_deg, dtype=float)
     if q.shape != (6,) or not np.all(np.isfinite(q)):
         raise InputError("a pose is six finite numbers x y z [m] alpha beta gamma [deg]", location="pose")
+    if np.any(np.abs(q[:3]) > POSE_BOUND[0]) or np.any(np.abs(q[3:]) > POSE_BOUND[1]):
+        raise InputError(f"pose coordinates must be within ±{POSE_BOUND[0]:g} m and ±{POSE_BOUND[1]:g}°", location="pose")
     return transforms_from_poses(poses_from_poses_deg(q))
+
+
+def _singular(fn):
+    """A pose where the structure matrix is singular is bad input, not a crash."""
+    import functools
+
+    @functools.wraps(fn)
+    def wrapper(*a, **k):
+        try:
+            return fn(*a, **k)
+        except np.linalg.LinAlgError:
+            raise InputError("the structure matrix is singular at this pose (no wrench can be resolved)", location="pose") from None
+
+    return wrapper
 
 
 def _points(rig: Rig, T: np.ndarray) -> dict[str, list[float]]:
@@ -52,9 +72,10 @@ def ik(rig: Rig, pose_deg) -> dict:
     return {"lengths_m": lengths_from_transforms(rig, T).tolist(), "platform_points_m": _points(rig, T)}
 
 
+@_singular
 def fk(rig: Rig, lengths, tol_m: float | None = None) -> dict:
     L = np.asarray(lengths, dtype=float)
-    if L.shape != (rig.n_cables,) or not np.all(np.isfinite(L)):
+    if L.shape != (rig.n_cables,) or not np.all(np.isfinite(L)) or np.any(np.abs(L) > POSE_BOUND[0]):
         raise InputError(f"give {rig.n_cables} finite cable lengths [m]", location="lengths")
     q, T, res = pose_from_lengths(rig, L) if tol_m is None else pose_from_lengths(rig, L, tol_m=tol_m)
     qd = poses_deg_from_poses(q)
@@ -62,6 +83,7 @@ def fk(rig: Rig, lengths, tol_m: float | None = None) -> dict:
     return {"pose": dict(zip(keys, qd.tolist())), "T": T.tolist(), "residual_m": res}
 
 
+@_singular
 def tensions(rig: Rig, pose_deg, method: str = "qp", lower=None, reference_N: float | None = None) -> dict:
     """Static tensions with zero external wrench (the paper's case)."""
     if method not in TENSION_METHODS:
@@ -98,6 +120,7 @@ def tensions(rig: Rig, pose_deg, method: str = "qp", lower=None, reference_N: fl
     }
 
 
+@_singular
 def feasibility(rig: Rig, pose_deg, margin_N: float = 0.0) -> dict:
     """Exact static wrench feasibility of a pose with the tension margin."""
     T = _transform(pose_deg)

@@ -62,7 +62,7 @@ def compile_ride_job(ride_id: str, session: SessionDep, who: PrincipalDep, setti
 
 @router.get("/v1/jobs", response_model=list[JobOut])
 def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: str | None = None,
-              limit: Annotated[int, Query(ge=1, le=500)] = 100, offset: Annotated[int, Query(ge=0)] = 0):
+              limit: Annotated[int, Query(ge=1, le=500)] = 100, offset: Annotated[int, Query(ge=0, le=2**31 - 1)] = 0):
     q = select(JobRow).where(JobRow.tenant_id == who.tenant_id)
     if ride_id:
         q = q.where(JobRow.ride_id == ride_id)

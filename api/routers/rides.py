@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Body, Header, Query, Response
+from fastapi import APIRouter, Body, Header, Path, Query, Response
 from sqlalchemy import func, select
 
 from planner.ride import RideFile, ride_sha256
@@ -68,7 +68,7 @@ def create_ride(body: Annotated[RideFile, Body()], session: SessionDep, who: Pri
 
 
 @router.get("", response_model=RidePage)
-def list_rides(session: SessionDep, who: PrincipalDep, limit: Annotated[int, Query(ge=1, le=200)] = 50, offset: Annotated[int, Query(ge=0)] = 0):
+def list_rides(session: SessionDep, who: PrincipalDep, limit: Annotated[int, Query(ge=1, le=200)] = 50, offset: Annotated[int, Query(ge=0, le=2**31 - 1)] = 0):
     q = select(RideRow).where(RideRow.tenant_id == who.tenant_id, RideRow.deleted.is_(False))
     total = session.scalar(select(func.count()).select_from(q.subquery()))
     rows = session.scalars(q.order_by(RideRow.created, RideRow.id).limit(limit).offset(offset)).all()
@@ -85,7 +85,7 @@ def get_ride(ride_id: str, session: SessionDep, who: PrincipalDep, response: Res
 
 
 @router.get("/{ride_id}/revisions/{revision}", response_model=RideOut)
-def get_revision(ride_id: str, revision: int, session: SessionDep, who: PrincipalDep):
+def get_revision(ride_id: str, revision: Annotated[int, Path(ge=1, le=2**31 - 1)], session: SessionDep, who: PrincipalDep):
     row = get_ride_row(session, who, ride_id)
     rev = session.scalar(select(RideRevision).where(RideRevision.ride_id == row.id, RideRevision.revision == revision))
     if rev is None:
