@@ -91,6 +91,7 @@ def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> Fa
         lifespan=lifespan,
     )
     app.state.settings = settings
+    app.state.key_cache = {}
     problems.install(app)
     from .routers import analysis, jobs, meta, rides, rigs
 

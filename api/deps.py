@@ -24,16 +24,36 @@ def get_session(request: Request) -> Iterator[Session]:
         yield s
 
 
-def get_principal(
-    request: Request,
-    creds: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
-    session: Annotated[Session, Depends(get_session)],
-) -> Principal:
+#: Seconds a verified key stays in the in-process cache (a revoked key may live this long).
+KEY_CACHE_S = 30.0
+
+
+def _lookup(Session, key: str) -> Principal | None:
+    with Session() as s:
+        return principal_for(s, key)
+
+
+async def get_principal(request: Request, creds: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)]) -> Principal:
+    """The tenant of the API key; verified keys are cached for KEY_CACHE_S (no DB hit per request)."""
+    import time
+
+    from starlette.concurrency import run_in_threadpool
+
+    from .security import hash_key
+
     if creds is None or not creds.credentials:
         raise Problem(401, "Unauthorized", "send an API key as `Authorization: Bearer KEY`", headers={"WWW-Authenticate": "Bearer"})
-    p = principal_for(session, creds.credentials)
+    cache: dict = request.app.state.key_cache
+    h = hash_key(creds.credentials)
+    hit = cache.get(h)
+    if hit is not None and hit[1] > time.monotonic():
+        return hit[0]
+    p = await run_in_threadpool(_lookup, request.app.state.Session, creds.credentials)
     if p is None:
         raise Problem(401, "Unauthorized", "unknown API key", headers={"WWW-Authenticate": "Bearer"})
+    if len(cache) > 10_000:
+        cache.clear()
+    cache[h] = (p, time.monotonic() + KEY_CACHE_S)
     return p
 
 
