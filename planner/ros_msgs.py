@@ -197,38 +197,38 @@ def _fill(template: CdrBuilder, K: int, t_ns: np.ndarray, fields: dict[str, np.n
     return out
 
 
-def encode_joint_states(t_ns, names, position, velocity, effort, frame_id: str = "") -> np.ndarray:
+def _joint_state_template(names, frame_id: str) -> CdrBuilder:
     n = len(names)
     b = CdrBuilder()
     b.header(frame_id)
     b.uint32(n)
     for s in names:
         b.string(s)
-    b.float64_array([0.0] * n, "position")
-    b.float64_array([0.0] * n, "velocity")
-    b.float64_array([0.0] * n, "effort")
-    return _fill(b, len(t_ns), t_ns, {"position": position, "velocity": velocity, "effort": effort})
-
-
-def _stamped_pair(frame_id: str) -> CdrBuilder:
-    b = CdrBuilder()
-    b.header(frame_id)
-    b.vec("first", 3)
-    b.vec("second", 4)
+    for field in ("position", "velocity", "effort"):
+        b.float64_array([0.0] * n, field)
     return b
 
 
+def _pair_template(frame_id: str, n_second: int) -> CdrBuilder:
+    """Header + Vector3 + (Quaternion | Vector3): PoseStamped, TwistStamped, AccelStamped."""
+    b = CdrBuilder()
+    b.header(frame_id)
+    b.vec("first", 3)
+    b.vec("second", n_second)
+    return b
+
+
+def encode_joint_states(t_ns, names, position, velocity, effort, frame_id: str = "") -> np.ndarray:
+    return _fill(_joint_state_template(names, frame_id), len(t_ns), t_ns, {"position": position, "velocity": velocity, "effort": effort})
+
+
 def encode_pose_stamped(t_ns, p, q, frame_id: str) -> np.ndarray:
-    return _fill(_stamped_pair(frame_id), len(t_ns), t_ns, {"first": p, "second": q})
+    return _fill(_pair_template(frame_id, 4), len(t_ns), t_ns, {"first": p, "second": q})
 
 
 def encode_vector_pair_stamped(t_ns, lin, ang, frame_id: str) -> np.ndarray:
     """TwistStamped or AccelStamped (same layout)."""
-    b = CdrBuilder()
-    b.header(frame_id)
-    b.vec("first", 3)
-    b.vec("second", 3)
-    return _fill(b, len(t_ns), t_ns, {"first": lin, "second": ang})
+    return _fill(_pair_template(frame_id, 3), len(t_ns), t_ns, {"first": lin, "second": ang})
 
 
 def encode_tf(t_ns, p, q, parent: str, child: str) -> np.ndarray:
@@ -261,24 +261,12 @@ def _decode_fixed(data: list[bytes] | np.ndarray, template: CdrBuilder, fields: 
 
 def decode_joint_states(data, names, frame_id: str = ""):
     n = len(names)
-    b = CdrBuilder()
-    b.header(frame_id)
-    b.uint32(n)
-    for s in names:
-        b.string(s)
-    b.float64_array([0.0] * n, "position")
-    b.float64_array([0.0] * n, "velocity")
-    b.float64_array([0.0] * n, "effort")
-    return _decode_fixed(data, b, {"position": n, "velocity": n, "effort": n})
+    return _decode_fixed(data, _joint_state_template(names, frame_id), {"position": n, "velocity": n, "effort": n})
 
 
 def decode_pose_stamped(data, frame_id: str):
-    return _decode_fixed(data, _stamped_pair(frame_id), {"first": 3, "second": 4})
+    return _decode_fixed(data, _pair_template(frame_id, 4), {"first": 3, "second": 4})
 
 
 def decode_vector_pair_stamped(data, frame_id: str):
-    b = CdrBuilder()
-    b.header(frame_id)
-    b.vec("first", 3)
-    b.vec("second", 3)
-    return _decode_fixed(data, b, {"first": 3, "second": 3})
+    return _decode_fixed(data, _pair_template(frame_id, 3), {"first": 3, "second": 3})
