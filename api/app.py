@@ -70,11 +70,18 @@ def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> Fa
         engine = make_engine(settings.db_url)
         app.state.engine = engine
         app.state.Session = sessions(engine)
+        app.state.queue = None
+        if settings.job_backend == "procrastinate":
+            from .queue_pg import apply_schema, make_app
+
+            apply_schema(settings)
+            app.state.queue = make_app(settings)
+            app.state.queue.open()
         key = bootstrap(settings, app.state.Session)
         if key:
             print(f"vss: created API key for tenant 'default' (shown once): {key}", flush=True)
         runner = None
-        if run_jobs:
+        if run_jobs and settings.job_backend == "local":
             runner = JobRunner(settings.db_url, settings.artifact_dir, workers=settings.workers,
                                lease_s=settings.job_lease_s, max_attempts=settings.job_max_attempts)
             runner.start()
@@ -82,6 +89,8 @@ def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> Fa
         yield
         if runner:
             runner.stop()
+        if app.state.queue is not None:
+            app.state.queue.close()
         engine.dispose()
 
     app = FastAPI(

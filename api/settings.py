@@ -13,6 +13,8 @@ class Settings(BaseSettings):
 
     data_dir: Path = Field(default=Path("data"), description="artifact store and the embedded SQLite database")
     database_url: str | None = Field(default=None, description="SQLAlchemy URL; default sqlite:///<data_dir>/vss.db")
+    job_backend: str = Field(default="local", pattern="^(local|procrastinate)$",
+                             description="local: a process pool in this service; procrastinate: PostgreSQL job engine, `vss worker`s run jobs")
     workers: int = Field(default=1, ge=0, le=64, description="local compile worker processes (0: only external `vss worker`s)")
     bootstrap_api_key: str | None = Field(default=None, description="API key created for tenant 'default' on first start")
     cors_origins: list[str] = Field(default_factory=list, description="allowed origins of the authoring tool")

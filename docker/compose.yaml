@@ -18,7 +18,8 @@ services:
     environment:
       VSS_DATABASE_URL: postgresql://vss:vss@postgres:5432/vss
       VSS_DATA_DIR: /data
-      VSS_WORKERS: "0"            # compiles run in the worker service
+      VSS_JOB_BACKEND: procrastinate   # compiles run in the worker service
+      VSS_WORKERS: "0"
       VSS_BOOTSTRAP_API_KEY: ${VSS_BOOTSTRAP_API_KEY:-}
     ports: ["8000:8000"]
     volumes: [artifacts:/data]
@@ -26,8 +27,10 @@ services:
 
   worker:
     build: {context: .., dockerfile: docker/Dockerfile}
-    command: ["vss", "worker", "--workers", "2"]
+    command: ["vss", "worker"]
+    deploy: {replicas: 2}
     environment:
+      VSS_JOB_BACKEND: procrastinate
       VSS_DATABASE_URL: postgresql://vss:vss@postgres:5432/vss
       VSS_DATA_DIR: /data
     volumes: [artifacts:/data]

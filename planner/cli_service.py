@@ -32,6 +32,15 @@ def cmd_worker(args) -> int:
 
     settings = Settings(**({"workers": args.workers} if args.workers else {}))
     migrate(settings.db_url)
+    if settings.job_backend == "procrastinate":
+        import asyncio
+
+        from api.queue_pg import apply_schema, run_worker
+
+        apply_schema(settings)
+        print(f"vss: procrastinate worker on {settings.db_url.split('@')[-1]}", flush=True)
+        asyncio.run(run_worker(settings, concurrency=1))
+        return 0
     settings.artifact_dir.mkdir(parents=True, exist_ok=True)
     runner = JobRunner(settings.db_url, settings.artifact_dir, workers=max(1, settings.workers), lease_s=settings.job_lease_s,
                        max_attempts=settings.job_max_attempts)

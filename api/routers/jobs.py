@@ -37,7 +37,7 @@ def _job(session, who, job_id: str) -> JobRow:
 
 
 @router.post("/v1/rides/{ride_id}/compile", status_code=202, response_model=JobOut)
-def compile_ride_job(ride_id: str, session: SessionDep, who: PrincipalDep, settings: SettingsDep, response: Response):
+def compile_ride_job(ride_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep, response: Response):
     """Queue a compile of the ride's current revision. The same revision, rig and planner version
     reuse the earlier verified artifact instead of recompiling."""
     row = get_ride_row(session, who, ride_id)
@@ -56,6 +56,9 @@ def compile_ride_job(ride_id: str, session: SessionDep, who: PrincipalDep, setti
         job = JobRow(tenant_id=who.tenant_id, ride_id=row.id, revision=row.revision, cache_key=key, ride_doc=doc, rig_doc=rig_doc)
     session.add(job)
     session.commit()
+    queue = getattr(request.app.state, "queue", None)
+    if queue is not None and job.state == "queued":
+        queue.vss_compile.defer(job_id=job.id)
     response.headers["Location"] = f"/v1/jobs/{job.id}"
     return job_out(job)
 
