@@ -77,7 +77,6 @@ def time_optimal(
 ) -> TimeScaling:
     """The time-optimal rest-to-rest scaling of `path` under cable speed, acceleration and
     tension (with dynamics) limits. Raises `TimingFailed`."""
-    import toppra
     import toppra.algorithm as ta
 
     logging.getLogger("toppra").setLevel(logging.ERROR)
@@ -89,5 +88,4 @@ def time_optimal(
     _, sd, _, _ = algo.compute_parameterization(0.0, 0.0, return_data=True)
     if algo.problem_data.return_code != ta.ParameterizationReturnCode.Ok or sd is None:
         raise TimingFailed(str(algo.problem_data.return_code))
-    del toppra
     return TimeScaling.from_grid(grid, sd)

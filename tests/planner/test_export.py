@@ -1,10 +1,8 @@
 """MCAP contract: determinism, our own reader, and two readers written by others."""
 
 import json
-import os
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
