@@ -37,7 +37,9 @@ def lengths_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
 
 def lengths_from_poses(rig: Rig, poses: np.ndarray) -> np.ndarray:
     """(..., 6) pose vectors [m, rad] → (..., n) cable lengths [m]."""
-    return lengths_from_transforms(rig, transforms_from_poses(poses))
+    q = np.asarray(poses, dtype=float)
+    d = rig.anchors.T - (rotations_from_euler_zyx(q[..., 3:]) @ rig.attachments.T + q[..., :3, None])
+    return np.sqrt(np.einsum("...in,...in->...n", d, d))
 
 
 def unit_vectors_from_transforms(rig: Rig, T: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
