@@ -46,7 +46,7 @@ class Segment:
     """One piece of the ride: a path, its timing and where it came from."""
 
     index: int
-    kind: str  # "hold" | "move" | "motion"
+    kind: str  # "hold" | "move" | "motion" | "ptp"
     items: tuple[int, ...]  # indices into ride.keyframes
     path: PosePath
     timing: TimeScaling
@@ -69,7 +69,7 @@ class Segment:
             "keyframes": list(self.items),
             "start_s": self.start,
             "duration_s": self.duration,
-            "timing": "authored" if self.authored else ("optimal" if self.kind == "move" else "fixed"),
+            "timing": "authored" if self.authored else ("optimal" if self.kind in ("move", "ptp") else "fixed"),
             "optimal_duration_s": self.optimal_duration,
         }
 
@@ -181,8 +181,9 @@ def _pose(kf: Keyframe) -> tuple[np.ndarray, np.ndarray]:
 def _is_stop(items, i: int) -> bool:
     it = items[i]
     last = i == len(items) - 1
-    nxt_motion = not last and isinstance(items[i + 1], SineMotion)
-    return last or it.hold > 0 or it.stop or nxt_motion
+    nxt = None if last else items[i + 1]
+    nxt_rest = isinstance(nxt, SineMotion) or (isinstance(nxt, Keyframe) and nxt.interpolation == "ptp")
+    return last or it.hold > 0 or it.stop or nxt_rest or it.interpolation == "ptp"
 
 
 def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop) -> list[Segment]:
@@ -200,6 +201,10 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         segs.append(seg)
         t_now = seg.end
 
+    if ride.transitions.from_home:
+        hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
+        path = _ptp(rig, limits, opts, hp, hr, pos, rot, len(segs), [0], t_now, None, what="the transition from home")
+        add("ptp", [0], path, TimeScaling.identity(path.s_end), False, path.s_end)
     if first.hold > 0:
         add("hold", [0], StationaryPath(pos, rot, first.hold), TimeScaling.identity(first.hold), True)
     run = [0]
@@ -220,6 +225,18 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         pos_i, rot_i = _pose(it)
         _check_keyframe(rig, limits, opts.tension_margin_N, i, pos_i, rot_i)
         run.append(i)
+        if _is_stop(items, i) and it.interpolation == "ptp":
+            start = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
+            p_from = start.p[0] if start is not None else _pose(items[0])[0]
+            r_from = start.R[0] if start is not None else _pose(items[0])[1]
+            requested = None if it.t is None else it.t - t_now
+            path = _ptp(rig, limits, opts, p_from, r_from, pos_i, rot_i, len(segs), run, t_now, requested, what=f"the PTP move into keyframes[{i}]")
+            add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else path.s_end)
+            pos, rot = pos_i, rot_i
+            if it.hold > 0:
+                add("hold", [i], StationaryPath(pos, rot, it.hold), TimeScaling.identity(it.hold), True)
+            run = [i]
+            continue
         if _is_stop(items, i):
             _move(ride, rig, limits, run, segs, add, lambda: t_now)
             pos, rot = pos_i, rot_i
@@ -238,7 +255,33 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
             if it.hold > 0:
                 add("hold", [i], StationaryPath(pos, rot, it.hold), TimeScaling.identity(it.hold), True)
             run = [i]
+    if ride.transitions.to_home:
+        end = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
+        p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
+        hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
+        if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > 1e-9:
+            path = _ptp(rig, limits, opts, p_from, r_from, hp, hr, len(segs), [n_items - 1], t_now, None, what="the transition to home")
+            add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, path.s_end)
     return segs
+
+
+def _ptp(rig, limits, opts, p0, R0, p1, R1, seg_index, run, t_start, requested, *, what):
+    """A verified Ruckig PTP move, or an InfeasibleError naming why."""
+    from .ptp import plan_ptp
+
+    def check(path):
+        return authored_violations(rig, limits, opts, path, seg_index, run, t_start)
+
+    try:
+        path, scale, tries = plan_ptp(rig, limits, check, p0, R0, p1, R1, limit_fraction=opts.limit_fraction, requested=requested)
+    except ValueError as exc:
+        msg, minimum = exc.args[0], (exc.args[1] if len(exc.args) > 1 else None)
+        raise InfeasibleError(
+            f"segment {seg_index} ({what}): {msg}",
+            report=_report("ptp infeasible", segment=seg_index, keyframe=run[-1], constraint="ptp", value=requested,
+                           limit=None, time_s=t_start, requested_duration_s=requested, min_feasible_duration_s=minimum),
+        ) from None
+    return path
 
 
 def _euler_of(R: np.ndarray) -> np.ndarray:
@@ -367,9 +410,8 @@ def _length_range(limits: Limits, L: np.ndarray, seg_index: int, run, where) -> 
             )
 
 
-def _check_authored(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float, kind: str) -> None:
-    """An authored segment (s = t) must meet every limit as written; otherwise report the worst
-    violation and the minimum feasible duration of the same path (TOPP-RA)."""
+def authored_violations(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float) -> list[dict]:
+    """Violations of an s = t segment (speed, acceleration, tension margin; lengths raise)."""
     s = np.linspace(0.0, path.s_end, int(np.ceil(path.s_end * CHECK_RATE_HZ)) + 1)
     ps = path.evaluate(s)
     L, L1, L2 = cable_derivatives_from_path(rig, ps)
@@ -389,6 +431,13 @@ def _check_authored(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: i
     k = int(np.argmin(m))
     if m[k] < opts.tension_margin_N:
         problems.append(dict(constraint="tension margin", cable=None, value=float(m[k]), limit=opts.tension_margin_N, time_s=float(t_start + s[k])))
+    return problems
+
+
+def _check_authored(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float, kind: str) -> None:
+    """An authored segment (s = t) must meet every limit as written; otherwise report the worst
+    violation and the minimum feasible duration of the same path (TOPP-RA)."""
+    problems = authored_violations(rig, limits, opts, path, seg_index, run, t_start)
     if not problems:
         return
     try:

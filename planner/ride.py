@@ -36,6 +36,11 @@ class Keyframe(_Frozen):
     t: float | None = Field(default=None, ge=0, le=MAX_DURATION_S, description="absolute ride time wanted here [s]")
     hold: float = Field(default=0.0, ge=0, le=MAX_DURATION_S, description="seconds at rest here [s]")
     stop: bool = Field(default=False, description="come to rest here even without a hold")
+    interpolation: Literal["spline", "ptp"] = Field(
+        default="spline",
+        description="spline: pass smoothly through (C⁴ path between stops); ptp: a jerk-limited rest-to-rest move "
+        "(Ruckig) from the previous keyframe to this one",
+    )
     label: str | None = Field(default=None, max_length=200)
 
 
@@ -84,6 +89,13 @@ class Planning(_Frozen):
     grid_points: int | None = Field(default=None, ge=20, le=20000, description="TOPP-RA grid points per segment")
 
 
+class Transitions(_Frozen):
+    """Optional moves between the rig's home pose and the ride (jerk-limited PTP, verified)."""
+
+    from_home: bool = Field(default=False, description="start at the home pose and move to the first keyframe")
+    to_home: bool = Field(default=False, description="after the last keyframe, move back to the home pose")
+
+
 class RideFile(_Frozen):
     format: Literal["vss-ride/1"] = "vss-ride/1"
     name: str = Field(min_length=1, max_length=200)
@@ -92,6 +104,7 @@ class RideFile(_Frozen):
     output_rate_hz: float = Field(default=1000.0, gt=0, le=MAX_RATE_HZ)
     limits: LimitsOverride = Field(default_factory=LimitsOverride)
     planning: Planning = Field(default_factory=Planning)
+    transitions: Transitions = Field(default_factory=Transitions)
     keyframes: list[Item] = Field(min_length=1, max_length=MAX_ITEMS)
 
     @model_validator(mode="after")
@@ -99,6 +112,8 @@ class RideFile(_Frozen):
         if not isinstance(self.keyframes[0], Keyframe):
             raise ValueError("keyframes[0]: a ride starts with a pose keyframe (the start pose)")
         last_t = 0.0
+        if self.keyframes[0].interpolation == "ptp":
+            raise ValueError("keyframes[0].interpolation: the first keyframe is the start pose; ptp applies to the move into a keyframe")
         for i, it in enumerate(self.keyframes):
             if isinstance(it, Keyframe) and it.t is not None:
                 if i == 0 and it.t != 0:
