@@ -15,6 +15,7 @@ import hashlib
 import json
 import logging
 import os
+import re
 import socket
 import threading
 import time
@@ -189,19 +190,7 @@ class JobRunner:
         return n
 
     def sweep_temp_files(self) -> int:
-        """Remove temp files of artifact writes that a killed process left behind (older than
-        the lease, so no live writer on any host is touched). They were never visible as
-        artifacts: those appear only by an atomic rename."""
-        cutoff = time.time() - self.lease_s
-        n = 0
-        for p in self.artifact_dir.glob("*/.*"):
-            try:
-                if p.is_file() and p.stat().st_mtime < cutoff:
-                    p.unlink()
-                    n += 1
-            except OSError:
-                pass
-        return n
+        return sweep_temp_files(self.artifact_dir, self.lease_s)
 
     def _requeue(self, s, job: JobRow, why: str) -> int:
         if job.attempts >= self.max_attempts:
@@ -221,6 +210,7 @@ class JobRunner:
                 self._reap()
                 if time.monotonic() - last_recover > max(1.0, self.lease_s / 4):
                     self.recover()
+                    self.sweep_temp_files()
                     last_recover = time.monotonic()
                 while len(self._inflight) < self.workers and self._claim_one():
                     pass
@@ -257,6 +247,27 @@ class JobRunner:
                     if job is not None and job.state == "running":
                         self._requeue(s, job, f"its worker process died ({type(exc).__name__})")
                     s.commit()
+
+
+def sweep_temp_files(artifact_dir: Path, lease_s: float) -> int:
+    """Remove temp files of artifact writes that a killed process left behind: at once when
+    the writer (host-pid in the name) is a dead process on this host, else after the lease.
+    They were never visible as artifacts: those appear only by an atomic rename."""
+    host = socket.gethostname()
+    cutoff = time.time() - lease_s
+    n = 0
+    for p in Path(artifact_dir).glob("*/.*"):
+        try:
+            if not p.is_file():
+                continue
+            m = re.search(r"\.mcap\.(.+)-(\d+)\.[^.]+$", p.name)
+            dead_here = m is not None and m.group(1) == host and not _alive(int(m.group(2)))
+            if dead_here or p.stat().st_mtime < cutoff:
+                p.unlink()
+                n += 1
+        except OSError:
+            pass
+    return n
 
 
 def _alive(pid: int) -> bool:

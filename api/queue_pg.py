@@ -15,7 +15,7 @@ import logging
 from sqlalchemy import text, update
 
 from .db import JobRow, make_engine, now, sessions
-from .jobs import run_job, worker_id
+from .jobs import run_job, sweep_temp_files, worker_id
 from .settings import Settings
 
 log = logging.getLogger("vss.queue")
@@ -87,6 +87,7 @@ async def run_worker(settings: Settings, concurrency: int = 1) -> None:
             while True:
                 await asyncio.sleep(max(1.0, settings.job_lease_s / 3))
                 try:
+                    sweep_temp_files(settings.artifact_dir, settings.job_lease_s)
                     for job in await app.job_manager.get_stalled_jobs(seconds_since_heartbeat=settings.job_lease_s, queue=QUEUE):
                         log.warning("retrying stalled job %s", job.id)
                         await app.job_manager.retry_job(job)

@@ -161,9 +161,12 @@ def export_compiled(compiled, path: str | Path) -> Path:
 
 
 def write_atomic(path: str | Path, data: bytes) -> Path:
+    import socket
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    # the temp name says who writes it (host, pid): a sweeper can tell a dead writer's leftovers
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.{socket.gethostname()}-{os.getpid()}.", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
