@@ -118,7 +118,8 @@ def make_server(tmp: Path, backend: str, **env_over) -> tuple[Server, callable]:
 @pytest.fixture(scope="module", params=BACKENDS)
 def server(request, tmp_path_factory):
     srv, cleanup = make_server(tmp_path_factory.mktemp(f"srv-{request.param}"), request.param, VSS_MAX_KEYFRAMES=100,
-                               VSS_MAX_OUTPUT_RATE_HZ=1000, VSS_MAX_BODY_BYTES=262144)
+                               VSS_MAX_OUTPUT_RATE_HZ=1000, VSS_MAX_BODY_BYTES=262144,
+                               VSS_CORS_ORIGINS='["http://authoring.test"]')
     srv.extra["backend"] = request.param
     srv.start()
     yield srv

@@ -182,3 +182,15 @@ def test_analysis_matches_the_paper(server):
     assert f["feasible"] is True and f["tension_margin_N"] > 10
     bad = c.post("/v1/analysis/fk", json={"lengths": [9] * 9})
     assert bad.status_code == 422 and "residual" in bad.json()["detail"]
+
+
+def test_cors_for_the_authoring_tool(server):
+    import httpx
+
+    pre = httpx.options(f"{server.url}/v1/rides", headers={"Origin": "http://authoring.test", "Access-Control-Request-Method": "POST",
+                                                        "Access-Control-Request-Headers": "authorization,content-type"})
+    assert pre.status_code == 200 and pre.headers["access-control-allow-origin"] == "http://authoring.test"
+    r = server.client().get("/v1/rides", headers={"Origin": "http://authoring.test"})
+    assert r.headers["access-control-allow-origin"] == "http://authoring.test" and "ETag" in r.headers["access-control-expose-headers"]
+    other = httpx.options(f"{server.url}/v1/rides", headers={"Origin": "http://evil.test", "Access-Control-Request-Method": "POST"})
+    assert "access-control-allow-origin" not in other.headers
