@@ -66,7 +66,7 @@ def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
     """Compile, verify and store one job. Runs in a worker process; returns the final state."""
     from planner.errors import VssError
     from planner.export import track_mcap_bytes, write_atomic
-    from planner.pipeline import compile_ride
+    from planner.pipeline import compile_ride, overall_progress
     from planner.rig import load_rig
     from planner.ride import RideFile, ride_sha256
 
@@ -82,9 +82,7 @@ def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
         if t - last[0] < 0.25 and stage != "done":
             return
         last[0] = t
-        order = ["segments", "timing", "sampling", "tensions", "verification", "export", "done"]
-        i = order.index(stage) if stage in order else 0
-        p = min(0.99, (i + max(0.0, min(1.0, fraction))) / len(order))
+        p = min(0.99, overall_progress(stage, fraction))  # 1.0 only once the artifact is stored
         with _session(db_url) as s:
             res = s.execute(
                 update(JobRow).where(JobRow.id == job_id, JobRow.state == "running", JobRow.worker == owner)

@@ -56,15 +56,10 @@ def _singular(fn):
 
 def _points(rig: Rig, T: np.ndarray) -> dict[str, list[float]]:
     """Distinct attachment points P1, P2, ... in order of first use by a cable."""
+    from .rig import distinct_point_indices
+
     pts = platform_points_from_transforms(rig, T)
-    out: dict[str, list[float]] = {}
-    seen: list[np.ndarray] = []
-    for i, a in enumerate(rig.attachments):
-        if any(np.linalg.norm(a - s) < 1e-9 for s in seen):
-            continue
-        seen.append(a)
-        out[f"P{len(seen)}"] = pts[i].tolist()
-    return out
+    return {f"P{k + 1}": pts[i].tolist() for k, i in enumerate(distinct_point_indices(rig.attachments))}
 
 
 def ik(rig: Rig, pose_deg) -> dict:

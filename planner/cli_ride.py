@@ -24,11 +24,10 @@ def _progress(enabled: bool):
     with Progress(TextColumn("{task.description:<14}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"), TimeElapsedColumn(),
                   console=Console(stderr=True), transient=True) as bar:
         task = bar.add_task("compiling", total=1.0)
-        order = ["segments", "timing", "sampling", "tensions", "verification", "export", "done"]
+        from .pipeline import overall_progress
 
         def cb(stage: str, fraction: float) -> None:
-            i = order.index(stage) if stage in order else 0
-            bar.update(task, description=stage, completed=min(1.0, (i + min(max(fraction, 0.0), 1.0)) / (len(order) - 1)))
+            bar.update(task, description=stage, completed=overall_progress(stage, fraction))
 
         yield cb
 

@@ -71,10 +71,9 @@ def _marker_messages(track: Track, rig_doc: dict, idx: np.ndarray) -> np.ndarray
     attach = np.array([c["attachment_m"] for c in rig_doc["cables"]])
     R = rotations_from_quaternions(track.q[idx])
     P = np.einsum("kij,cj->kci", R, attach) + track.p[idx][:, None, :]
-    uniq: list[int] = []
-    for i, a in enumerate(attach):
-        if all(np.linalg.norm(a - attach[j]) > 1e-9 for j in uniq):
-            uniq.append(i)
+    from .rig import distinct_point_indices
+
+    uniq = distinct_point_indices(attach)
     K = idx.size
     cables = np.stack([np.broadcast_to(anchors, P.shape), P], axis=2).reshape(K, -1, 3)
     outline = P[:, uniq + uniq[:1], :]

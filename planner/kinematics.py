@@ -13,7 +13,7 @@ import numpy as np
 
 from .errors import UnreachableError
 from .rig import Rig
-from .transforms import poses_from_transforms, rotations_from_euler_zyx, transforms_from_poses
+from .transforms import poses_from_transforms, rotations_from_euler_zyx, transforms_from_poses, transforms_from_rotations
 
 #: Target accuracy of FK on exact lengths: refinement runs when the residual exceeds this [m].
 FK_RESIDUAL_TOL_M = 1e-9
@@ -154,11 +154,7 @@ def _transforms_from_points(topo: Topology, P1, P2, P3, P4) -> np.ndarray:
     F_body = _frames(U[0], U[1], U[2])
     F_base = _frames(P1, P2, P3)
     R = F_base @ F_body.T
-    T = np.zeros(R.shape[:-2] + (4, 4))
-    T[..., :3, :3] = R
-    T[..., :3, 3] = P4 - R @ topo.lower_point
-    T[..., 3, 3] = 1.0
-    return T
+    return transforms_from_rotations(R, P4 - R @ topo.lower_point)
 
 
 def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:

@@ -36,11 +36,9 @@ class PathSample:
 
     @property
     def T(self) -> np.ndarray:
-        T = np.zeros(self.R.shape[:-2] + (4, 4))
-        T[..., :3, :3] = self.R
-        T[..., :3, 3] = self.p
-        T[..., 3, 3] = 1.0
-        return T
+        from .transforms import transforms_from_rotations
+
+        return transforms_from_rotations(self.R, self.p)
 
 
 class PosePath:

@@ -21,18 +21,27 @@ from typing import Any, Callable
 import numpy as np
 
 from . import __version__
-from .constraints import cable_derivatives_from_path, pseudo_inverses, wrench_coefficients_from_path
+from .constraints import cable_derivatives_from_path, wrench_coefficients_from_path
 from .errors import InfeasibleError, InputError, VerificationError
-from .feasibility import tension_margins_from_particular
+from .feasibility import tension_margins_from_wrenches
 from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from .rig import Limits, Rig, load_rig
 from .ride import Keyframe, RideFile, SineMotion
-from .statics import nullspace_bases_from_structure_matrices, required_wrenches, structure_matrices_from_transforms, tensions_bounded
+from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded
 from .timing import TimeScaling, TimingFailed, time_optimal
 from .track import Track
 from .transforms import poses_from_poses_deg, quaternions_from_rotations, rotations_from_euler_zyx
 
 Progress = Callable[[str, float], None]
+
+#: The stages `compile_ride` reports to its progress callback (plus "export" by the shells).
+STAGES = ("segments", "timing", "sampling", "tensions", "verification", "export", "done")
+
+
+def overall_progress(stage: str, fraction: float) -> float:
+    """A stage and the fraction done within it → the fraction of the whole compile, 0..1."""
+    i = STAGES.index(stage) if stage in STAGES else 0
+    return min(1.0, (i + min(max(fraction, 0.0), 1.0)) / (len(STAGES) - 1))
 
 #: Two keyframe times closer than this are the same instant [s].
 TIME_EPS_S = 1e-9
@@ -354,8 +363,9 @@ def _report(kind: str, **fields) -> dict[str, Any]:
 
 def _check_keyframe(rig: Rig, limits: Limits, margin: float, i: int, p: np.ndarray, R: np.ndarray) -> None:
     """A keyframe must be a reachable, statically wrench-feasible pose."""
-    T = np.eye(4)
-    T[:3, :3], T[:3, 3] = R, p
+    from .transforms import transforms_from_rotations
+
+    T = transforms_from_rotations(R, p)
     from .kinematics import lengths_from_transforms
     from .statics import static_wrenches
 
@@ -368,7 +378,7 @@ def _check_keyframe(rig: Rig, limits: Limits, margin: float, i: int, p: np.ndarr
                     report=_report("length out of range", keyframe=i, cable=c + 1, constraint=name, value=float(L[c]), limit=bound),
                 )
     S = structure_matrices_from_transforms(rig, T)
-    m = float(tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), pseudo_inverses(S) @ static_wrenches(rig, T), limits.tension_min_N, limits.tension_max_N))
+    m = float(tension_margins_from_wrenches(S, static_wrenches(rig, T), limits.tension_min_N, limits.tension_max_N))
     if m < margin:
         raise InfeasibleError(
             f"keyframes[{i}] is outside the wrench-feasible workspace: holding it needs a tension margin of {m:.1f} N, "
@@ -385,7 +395,7 @@ def _check_path_only(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: 
     _length_range(limits, L, seg_index, run, where=lambda k: {"path_fraction": float(s[k] / path.s_end)})
     S = structure_matrices_from_transforms(rig, ps.T)
     w = required_wrenches(rig, ps.T)
-    m = tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), np.einsum("nij,nj->ni", pseudo_inverses(S), w), limits.tension_min_N, limits.tension_max_N)
+    m = tension_margins_from_wrenches(S, w, limits.tension_min_N, limits.tension_max_N)
     k = int(np.argmin(m))
     if m[k] < opts.tension_margin_N:
         raise InfeasibleError(
@@ -417,9 +427,8 @@ def authored_violations(rig: Rig, limits: Limits, opts, path: PosePath, seg_inde
     L, L1, L2 = cable_derivatives_from_path(rig, ps)
     _length_range(limits, L, seg_index, run, where=lambda k: {"time_s": float(t_start + s[k])})
     S = structure_matrices_from_transforms(rig, ps.T)
-    A, B, C = wrench_coefficients_from_path(rig, ps)
-    v = np.einsum("nij,nj->ni", pseudo_inverses(S), B + C)
-    m = tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), v, limits.tension_min_N, limits.tension_max_N)
+    _, B, C = wrench_coefficients_from_path(rig, ps)
+    m = tension_margins_from_wrenches(S, B + C, limits.tension_min_N, limits.tension_max_N)  # s = t: ṡ = 1, s̈ = 0
     problems = []
     for name, val, lim in (
         ("cable_speed_max_m_s", np.abs(L1), limits.cable_speed_max_m_s),
@@ -508,12 +517,9 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float) -> Track:
 def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, margin: float, t_ref: float) -> Track:
     """Tensions from the bounded QP (continuous in time) within the margined bounds; samples
     where TOPP-RA's grid left no margin fall back to the plain bounds."""
-    from .transforms import rotations_from_quaternions
+    from .transforms import rotations_from_quaternions, transforms_from_rotations
 
-    T = np.zeros((track.n_samples, 4, 4))
-    T[:, :3, :3] = rotations_from_quaternions(track.q)
-    T[:, :3, 3] = track.p
-    T[:, 3, 3] = 1.0
+    T = transforms_from_rotations(rotations_from_quaternions(track.q), track.p)
     S = structure_matrices_from_transforms(rig, T)
     w = required_wrenches(rig, T, omega=track.omega, acc=track.a, alpha=track.alpha)
     lo, hi = limits.tension_min_N + margin, limits.tension_max_N - margin

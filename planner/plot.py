@@ -24,7 +24,7 @@ def plot_track(track: Track, rig: Rig, out_dir: str | Path, *, title: str = "", 
         tensions_nnls,
         tensions_particular,
     )
-    from .transforms import euler_zyx_from_rotations, rotations_from_quaternions
+    from .transforms import euler_zyx_from_rotations, rotations_from_quaternions, transforms_from_rotations
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -32,8 +32,7 @@ def plot_track(track: Track, rig: Rig, out_dir: str | Path, *, title: str = "", 
     k = np.arange(0, track.n_samples, step)
     t = track.t[k]
     R = rotations_from_quaternions(track.q[k])
-    T = np.zeros((k.size, 4, 4))
-    T[:, :3, :3], T[:, :3, 3], T[:, 3, 3] = R, track.p[k], 1.0
+    T = transforms_from_rotations(R, track.p[k])
     S = structure_matrices_from_transforms(rig, T)
     w = required_wrenches(rig, T, omega=track.omega[k], acc=track.a[k], alpha=track.alpha[k])
     lim = rig.limits

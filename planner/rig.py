@@ -249,6 +249,17 @@ def _check_home(rig: Rig) -> None:
         )
 
 
+def distinct_point_indices(points: np.ndarray, tol: float = POINT_TOL_M) -> list[int]:
+    """Indices of the first occurrence of each distinct point (n, 3), in order: the cables that
+    introduce P1, P2, ... when several cables share an attachment."""
+    pts = np.asarray(points, dtype=float)
+    out: list[int] = []
+    for i, a in enumerate(pts):
+        if all(np.linalg.norm(a - pts[j]) > tol for j in out):
+            out.append(i)
+    return out
+
+
 BUILTIN_RIGS = ("williams2007",)
 
 

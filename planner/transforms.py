@@ -39,14 +39,20 @@ def euler_zyx_from_rotations(R: np.ndarray) -> np.ndarray:
     return np.stack([alpha, beta, gamma], axis=-1)
 
 
+def transforms_from_rotations(R: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """(..., 3, 3) rotations and (..., 3) positions [m] → (..., 4, 4) homogeneous transforms."""
+    R = np.asarray(R, dtype=float)
+    T = np.zeros(R.shape[:-2] + (4, 4))
+    T[..., :3, :3] = R
+    T[..., :3, 3] = p
+    T[..., 3, 3] = 1.0
+    return T
+
+
 def transforms_from_poses(poses: np.ndarray) -> np.ndarray:
     """(..., 6) pose vectors [m, rad] → (..., 4, 4) homogeneous transforms."""
     q = np.asarray(poses, dtype=float)
-    T = np.zeros(q.shape[:-1] + (4, 4))
-    T[..., :3, :3] = rotations_from_euler_zyx(q[..., 3:6])
-    T[..., :3, 3] = q[..., :3]
-    T[..., 3, 3] = 1.0
-    return T
+    return transforms_from_rotations(rotations_from_euler_zyx(q[..., 3:6]), q[..., :3])
 
 
 def poses_from_transforms(T: np.ndarray) -> np.ndarray:
