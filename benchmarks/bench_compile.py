@@ -2,9 +2,11 @@
 
     python benchmarks/bench_compile.py [--rate 1000] [--out /tmp/bench_180s.mcap]
 
-Prints per-stage and end-to-end times, peak memory (max RSS) and the MCAP size. The ride
-alternates authored runs (keyframe times given) and time-optimal runs (TOPP-RA) closed by a
+Prints per-stage and end-to-end times, peak memory (max RSS) and the MCAP size, and for the
+planned runs the jerk-limited durations relative to TOPP-RA's optimum. The ride alternates
+authored runs (keyframe times given) and planned runs (TOPP-RA, then jerk-limited) closed by a
 timed stop, so both timing paths are exercised; seeded, so every run plans the same ride.
+Target: the jerk-limited compile of this ride in at most 5 s (issue 4).
 """
 
 from __future__ import annotations
@@ -66,7 +68,7 @@ def main() -> None:
     rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     kf = len(ride.keyframes)
     segs = compiled.segments
-    print(f"ride: {kf} keyframes, {len(segs)} segments ({sum(s.kind == 'move' and not s.authored for s in segs)} time-optimal, "
+    print(f"ride: {kf} keyframes, {len(segs)} segments ({sum(s.kind == 'move' and not s.authored for s in segs)} jerk-limited, "
           f"{sum(s.kind == 'move' and s.authored for s in segs)} authored, {sum(s.kind == 'hold' for s in segs)} holds), "
           f"{compiled.duration:.3f} s, {compiled.track.n_samples} samples at {args.rate:g} Hz")
     print(f"{'stage':28s} {'seconds':>9s}")
@@ -80,6 +82,18 @@ def main() -> None:
     print(f"{'end to end (parse→file)':28s} {t3 - t0:9.3f}")
     print(f"peak memory (max RSS): {rss_mb:.0f} MB; file: {path.stat().st_size / 1e6:.1f} MB ({path})")
     print(f"verification ok: {compiled.verification['ok']}")
+    planned = [s for s in segs if s.kind == "move" and not s.authored]
+    if planned:
+        import numpy as np
+
+        ratio = np.array([s.duration / s.optimal_duration for s in planned])
+        lps = sum(s.stats["lp_solves"] for s in planned)
+        print(f"jerk-limited / TOPP-RA duration: min {ratio.min():.3f}, median {np.median(ratio):.3f}, max {ratio.max():.3f} "
+              f"over {ratio.size} runs ({lps} LPs)")
+    jerk = next(c for c in compiled.verification["checks"] if c["name"] == "cable_jerk")
+    print(f"max cable jerk {jerk['worst']:.2f} m/s³ (limit {jerk['limit']:g}); safe stops: {compiled.verification['safe_stop']}")
+    total = t2 - t1
+    print(f"compile {total:.2f} s vs target 5 s: {'met' if total <= 5.0 else 'MISSED'} ({total / 5.0:.2f}× the target)")
 
 
 if __name__ == "__main__":

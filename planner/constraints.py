@@ -48,6 +48,22 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample) -> tuple[np.ndarray, n
     return L, L1, L2
 
 
+def cable_jerk_terms_from_path(rig: Rig, path: PosePath, s: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(L, L', L'', L''') at path positions s, each (N, n). L''' is the central difference of
+    the exact L'' (one-sided within FD_STEP of the ends); the paths are C⁴ where it matters."""
+    s = np.asarray(s, dtype=float)
+    h = FD_STEP * max(path.s_end, 1.0)
+    sp, sm = np.minimum(s + h, path.s_end), np.maximum(s - h, 0.0)
+    L, L1, L2 = cable_derivatives_from_path(rig, path.evaluate(s))
+    _, _, L2pm = cable_derivatives_from_path(rig, path.evaluate(np.concatenate([sp, sm])))
+    L3 = (L2pm[: s.size] - L2pm[s.size :]) / np.maximum(sp - sm, 1e-300)[:, None]
+    return L, L1, L2, L3
+
+
+#: Relative step of the s-difference that gives L''' (of the path length; L'' is exact).
+FD_STEP = 1e-5
+
+
 def wrench_coefficients_from_path(rig: Rig, ps: PathSample, external: np.ndarray | float = 0.0):
     """(A, B, C), each (N, 6): the wrench the cables must supply is w = A s̈ + B ṡ² + C."""
     T = ps.T
@@ -125,17 +141,51 @@ def make_tension_constraint(rig: Rig, path: PosePath, t_min: float, t_max: float
             self.identical = False
 
         def compute_constraint_params(self, _cable_path, gridpoints, *args, **kwargs):
-            ps = path.evaluate(np.asarray(gridpoints, dtype=float))
-            S = structure_matrices_from_transforms(rig, ps.T)
-            P = pseudo_inverses(S)
-            A, B, C = wrench_coefficients_from_path(rig, ps)
-            a = np.einsum("nij,nj->ni", P, A)
-            b = np.einsum("nij,nj->ni", P, B)
-            c = np.einsum("nij,nj->ni", P, C)
-            F, g = facets_from_structure_matrices(S, t_min, t_max, margin)
-            return a, b, c, F, g, None, None
+            return (*tension_canonical_from_path(rig, path.evaluate(np.asarray(gridpoints, dtype=float)), t_min, t_max, margin), None, None)
 
     return TensionConstraint()
+
+
+def tension_canonical_from_path(rig: Rig, ps: PathSample, t_min: float, t_max: float, margin: float):
+    """Tension feasibility with dynamics in canonical form at path samples: (a, b, c) (N, n) with
+    v = a u + b x + c = S⁺ w, and facets (F, g) (N, 2C, n), (N, 2C): F v ≤ g."""
+    S = structure_matrices_from_transforms(rig, ps.T)
+    P = pseudo_inverses(S)
+    A, B, C = wrench_coefficients_from_path(rig, ps)
+    a = np.einsum("nij,nj->ni", P, A)
+    b = np.einsum("nij,nj->ni", P, B)
+    c = np.einsum("nij,nj->ni", P, C)
+    F, g = facets_from_structure_matrices(S, t_min, t_max, margin)
+    return a, b, c, F, g
+
+
+def third_order_problem_from_path(rig: Rig, path: PosePath, grid: np.ndarray, limits, *, tension_margin: float,
+                                  speed_fraction: float, accel_fraction: float, jerk_fraction: float):
+    """Every limit of a cable-robot path in the solver's canonical third-order form (see
+    `planner.timing.ThirdOrderProblem`): cable speed as x ≤ x_max; cable acceleration and
+    tension feasibility as node rows Hu u + Hx x ≤ h, cable acceleration also at the interval
+    midpoints; cable jerk as interval rows
+    |ṡ (L' u_s + 3 L'' u + L''' x)| ≤ j_max at the interval midpoints."""
+    from .timing import ThirdOrderProblem
+
+    grid = np.asarray(grid, dtype=float)
+    mid = 0.5 * (grid[1:] + grid[:-1])
+    n_nodes = grid.size
+    _, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, np.concatenate([grid, mid]))
+    v_max = speed_fraction * limits.cable_speed_max_m_s
+    a_max = accel_fraction * limits.cable_accel_max_m_s2
+    L1n, L2n = L1[:n_nodes], L2[:n_nodes]
+    x_max = v_max**2 / np.maximum(np.max(L1n**2, axis=1), 1e-300)
+    a, b, c, F, g = tension_canonical_from_path(rig, path.evaluate(grid), limits.tension_min_N, limits.tension_max_N, tension_margin)
+    Hu = np.concatenate([L1n, -L1n, np.einsum("nkj,nj->nk", F, a)], axis=1)
+    Hx = np.concatenate([L2n, -L2n, np.einsum("nkj,nj->nk", F, b)], axis=1)
+    h = np.concatenate([np.full(L1n.shape, a_max), np.full(L1n.shape, a_max), g - np.einsum("nkj,nj->nk", F, c)], axis=1)
+    return ThirdOrderProblem(
+        s=grid, x_max=x_max, Hu=Hu, Hx=Hx, h=h,
+        r_us=L1[n_nodes:], r_u=3 * L2[n_nodes:], r_x=L3[n_nodes:], r_c=np.zeros_like(L1[n_nodes:]),
+        r_max=jerk_fraction * limits.cable_jerk_max_m_s3,
+        m_u=L1[n_nodes:], m_x=L2[n_nodes:], m_max=a_max,
+    )
 
 
 def make_cable_constraints(v_max: float, a_max: float, n: int):

@@ -28,7 +28,7 @@ from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from .rig import Limits, Rig, load_rig
 from .ride import Keyframe, RideFile, SineMotion
 from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded
-from .timing import TimeScaling, TimingFailed, time_optimal
+from .timing import TimeScaling, TimingFailed, jerk_limited, time_optimal
 from .track import Track
 from .transforms import poses_from_poses_deg, quaternions_from_rotations, rotations_from_euler_zyx
 
@@ -47,7 +47,7 @@ def overall_progress(stage: str, fraction: float) -> float:
 TIME_EPS_S = 1e-9
 #: Samples per second of path when pre-checking authored segments (for the error report; the
 #: final word is the verification of the sampled track at the output rate).
-CHECK_RATE_HZ = 500.0
+CHECK_RATE_HZ = 1000.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,6 +62,8 @@ class Segment:
     start: float
     authored: bool
     optimal_duration: float | None = None  # TOPP-RA optimum of the same path (moves)
+    stretch: float = 1.0  # authored segments played slower (planning.stretch_infeasible)
+    stats: dict[str, Any] | None = None  # jerk-limited timing statistics
 
     @property
     def duration(self) -> float:
@@ -78,8 +80,11 @@ class Segment:
             "keyframes": list(self.items),
             "start_s": self.start,
             "duration_s": self.duration,
-            "timing": "authored" if self.authored else ("optimal" if self.kind in ("move", "ptp") else "fixed"),
+            "timing": ("authored" if self.stretch == 1.0 else "authored, stretched") if self.authored else (
+                "jerk-limited" if self.kind in ("move", "ptp") else "fixed"),
             "optimal_duration_s": self.optimal_duration,
+            "ratio_to_optimal": None if not self.optimal_duration else self.duration / self.optimal_duration,
+            "stretch_factor": self.stretch,
         }
 
 
@@ -135,6 +140,14 @@ def compile_ride(
     base_rig = rig if rig is not None else load_rig(ride.rig)
     limits = base_rig.limits.with_overrides(ride.limits)
     rig = base_rig if limits is base_rig.limits else base_rig.with_limits(limits)
+    if ride.safety.model_dump(exclude_none=True):
+        from .safety import effective_safety
+
+        try:
+            safety, _ = effective_safety(rig.file.safety, ride.safety)
+        except ValueError as exc:
+            raise InputError(str(exc), location="safety") from None
+        rig = rig.with_safety(safety)
     opts = ride.planning
     t_ref = opts.tension_reference_N
     if t_ref is None:
@@ -204,11 +217,14 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     pos, rot = _pose(first)
     _check_keyframe(rig, limits, opts.tension_margin_N, 0, pos, rot)
 
-    def add(kind, idx, path, timing, authored, opt=None):
-        nonlocal t_now
-        seg = Segment(len(segs), kind, tuple(idx), path, timing, t_now, authored, opt)
+    delay = 0.0  # how much later than authored the ride runs after stretched segments
+
+    def add(kind, idx, path, timing, authored, opt=None, stretch=1.0, stats=None):
+        nonlocal t_now, delay
+        seg = Segment(len(segs), kind, tuple(idx), path, timing, t_now, authored, opt, stretch, stats)
         segs.append(seg)
         t_now = seg.end
+        delay += seg.duration - path.s_end if stretch != 1.0 else 0.0
 
     if ride.transitions.from_home:
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
@@ -227,8 +243,8 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
             amp[3:] = np.deg2rad(amp[3:])
             path = SinePath(start, amp, np.array(it.omega_rad_s), np.deg2rad(np.array(it.phase_deg)), it.duration, it.ramp)
             seg_index = len(segs)
-            _check_authored(rig, limits, opts, path, seg_index, [i], t_now, "motion")
-            add("motion", [i], path, TimeScaling.identity(it.duration), True)
+            k = _check_authored(rig, limits, opts, path, seg_index, [i], t_now, "motion")
+            add("motion", [i], path, _authored_timing(path, k), True, stretch=k)
             run = [i]  # the pose after the motion is its start pose
             continue
         pos_i, rot_i = _pose(it)
@@ -238,7 +254,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
             start = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
             p_from = start.p[0] if start is not None else _pose(items[0])[0]
             r_from = start.R[0] if start is not None else _pose(items[0])[1]
-            requested = None if it.t is None else it.t - t_now
+            requested = None if it.t is None else it.t + delay - t_now
             path = _ptp(rig, limits, opts, p_from, r_from, pos_i, rot_i, len(segs), run, t_now, requested, what=f"the PTP move into keyframes[{i}]")
             add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else path.s_end)
             pos, rot = pos_i, rot_i
@@ -247,12 +263,13 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
             run = [i]
             continue
         if _is_stop(items, i):
-            _move(ride, rig, limits, run, segs, add, lambda: t_now)
+            _move(ride, rig, limits, run, segs, add, lambda: t_now, delay)
             pos, rot = pos_i, rot_i
             # arrival at a timed stop keyframe earlier than its time: wait
-            if it.t is not None and it.t > t_now + TIME_EPS_S:
-                add("hold", [i], StationaryPath(pos, rot, it.t - t_now), TimeScaling.identity(it.t - t_now), True)
-            elif it.t is not None and it.t < t_now - TIME_EPS_S:
+            due = None if it.t is None else it.t + delay
+            if due is not None and due > t_now + TIME_EPS_S:
+                add("hold", [i], StationaryPath(pos, rot, due - t_now), TimeScaling.identity(due - t_now), True)
+            elif due is not None and due < t_now - TIME_EPS_S:
                 last = segs[-1]
                 raise InfeasibleError(
                     f"keyframes[{i}].t = {it.t:.3f} s cannot be met: the platform arrives at {t_now:.3f} s at the earliest",
@@ -279,7 +296,7 @@ def _ptp(rig, limits, opts, p0, R0, p1, R1, seg_index, run, t_start, requested, 
     from .ptp import plan_ptp
 
     def check(path):
-        return authored_violations(rig, limits, opts, path, seg_index, run, t_start)
+        return timed_violations(rig, limits, opts, path, TimeScaling.identity(path.s_end), seg_index, run, t_start)
 
     try:
         path, scale, tries = plan_ptp(rig, limits, check, p0, R0, p1, R1, limit_fraction=opts.limit_fraction, requested=requested)
@@ -299,7 +316,11 @@ def _euler_of(R: np.ndarray) -> np.ndarray:
     return euler_zyx_from_rotations(R)
 
 
-def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, now) -> None:
+def _authored_timing(path: PosePath, factor: float) -> TimeScaling:
+    return TimeScaling.identity(path.s_end) if factor == 1.0 else TimeScaling.stretched(path.s_end, factor)
+
+
+def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, now, delay: float) -> None:
     items = ride.keyframes
     opts = ride.planning
     if len(run) < 2:
@@ -323,7 +344,7 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
     seg_index = len(segs)
     t_start = now()
     if all(timed):
-        times = np.array([items[k].t for k in run[1:]], dtype=float) - t_start
+        times = np.array([items[k].t for k in run[1:]], dtype=float) + delay - t_start
         if times[0] <= TIME_EPS_S:
             raise InfeasibleError(
                 f"keyframes[{run[1]}].t = {items[run[1]].t:.3f} s is not after the segment start at {t_start:.3f} s",
@@ -331,8 +352,8 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
                                value=float(items[run[1]].t), limit=t_start, time_s=t_start),
             )
         path = SplinePath(np.concatenate([[0.0], times]), P, R, ends="rest")
-        _check_authored(rig, limits, opts, path, seg_index, run, t_start, "move")
-        add("move", run, path, TimeScaling.identity(path.s_end), True)
+        k = _check_authored(rig, limits, opts, path, seg_index, run, t_start, "move")
+        add("move", run, path, _authored_timing(path, k), True, stretch=k)
         return
     if any(timed[:-1]):
         with_t = [run[1 + j] for j, x in enumerate(timed) if x]
@@ -344,14 +365,44 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
         )
     path = SplinePath(knots, P, R, ends="free")
     _check_path_only(rig, limits, opts, path, seg_index, run)
-    try:
-        ts = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points)
-    except TimingFailed as exc:
-        raise InfeasibleError(
-            f"segment {seg_index} (keyframes {run[0]}–{run[-1]}) could not be timed: {exc}",
-            report=_report("timing failed", segment=seg_index, keyframe=run[0], constraint="toppra", value=None, limit=None, time_s=t_start),
-        ) from None
-    add("move", run, path, ts, False, ts.duration)
+    ts, opt, stats = _plan_move(rig, limits, opts, path, seg_index, run, t_start)
+    add("move", run, path, ts, False, opt.duration, stats=stats)
+
+
+#: Fractions of the limits a planned move is retried at when its check fails (speed and
+#: acceleration, jerk): the discrete plan can overshoot between grid points.
+RETRY_FRACTIONS = ((1.0, 1.0), (0.97, 0.9), (0.93, 0.8))
+
+
+def _plan_move(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float):
+    """TOPP-RA's optimum, then the jerk-limited timing warm-started from it, checked against
+    every limit (retried at lower fractions of the limits when the check fails)."""
+    where = f"segment {seg_index} (keyframes {run[0]}–{run[-1]})"
+    problems: list[dict] = []
+    for f_va, f_j in RETRY_FRACTIONS:
+        fraction = opts.limit_fraction * f_va
+        try:
+            opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction, n_points=opts.grid_points)
+            ts, stats = jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
+                                     jerk_fraction=opts.jerk_fraction * f_j, optimal=opt)
+        except TimingFailed as exc:
+            raise InfeasibleError(
+                f"{where} could not be timed: {exc}",
+                report=_report("timing failed", segment=seg_index, keyframe=run[0], constraint="timing", value=None, limit=None, time_s=t_start),
+            ) from None
+        mids = 0.5 * (ts.t[1:] + ts.t[:-1])
+        problems = timed_violations(rig, limits, opts, path, ts, seg_index, run, t_start, tension_times=np.concatenate([ts.t, mids]))
+        if not problems:
+            if f_va != 1.0:
+                opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points)
+            return ts, opt, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j}
+    p0 = problems[0]
+    cable = f" cable {p0['cable']}" if p0["cable"] else ""
+    raise InfeasibleError(
+        f"{where}: the jerk-limited timing still breaks {p0['constraint']}{cable} ({p0['value']:.3f} vs limit {p0['limit']} at "
+        f"t = {p0['time_s']:.3f} s) at {RETRY_FRACTIONS[-1][0]:.0%} of the limits",
+        report=_report("timing failed", segment=seg_index, keyframe=run[0], violations=problems, **{k: p0[k] for k in ("constraint", "cable", "value", "limit", "time_s")}),
+    )
 
 
 # -------------------------------------------------------------------------------- checking
@@ -420,49 +471,104 @@ def _length_range(limits: Limits, L: np.ndarray, seg_index: int, run, where) -> 
             )
 
 
-def authored_violations(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float) -> list[dict]:
-    """Violations of an s = t segment (speed, acceleration, tension margin; lengths raise)."""
-    s = np.linspace(0.0, path.s_end, int(np.ceil(path.s_end * CHECK_RATE_HZ)) + 1)
-    ps = path.evaluate(s)
-    L, L1, L2 = cable_derivatives_from_path(rig, ps)
-    _length_range(limits, L, seg_index, run, where=lambda k: {"time_s": float(t_start + s[k])})
-    S = structure_matrices_from_transforms(rig, ps.T)
-    _, B, C = wrench_coefficients_from_path(rig, ps)
-    m = tension_margins_from_wrenches(S, B + C, limits.tension_min_N, limits.tension_max_N)  # s = t: ṡ = 1, s̈ = 0
+def timed_violations(rig: Rig, limits: Limits, opts, path: PosePath, timing, seg_index: int, run: list[int], t_start: float,
+                     *, tension_times: np.ndarray | None = None) -> list[dict]:
+    """Violations of a timed segment, checked at CHECK_RATE_HZ: exact cable speed, acceleration
+    and jerk (the path's s-derivatives with the timing's), and the tension margin with full
+    dynamics at `tension_times` (default: every other instant). Lengths out of range raise."""
+    from .constraints import cable_jerk_terms_from_path
+
+    t = np.linspace(0.0, timing.duration, int(np.ceil(timing.duration * CHECK_RATE_HZ)) + 1)
+    s, sd, sdd = timing.at_time(t)
+    sddd = timing.jerk_at(t)
+    L, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
+    _length_range(limits, L, seg_index, run, where=lambda k: {"time_s": float(t_start + t[k])})
+    sd_, sdd_, sddd_ = sd[:, None], sdd[:, None], sddd[:, None]
     problems = []
     for name, val, lim in (
-        ("cable_speed_max_m_s", np.abs(L1), limits.cable_speed_max_m_s),
-        ("cable_accel_max_m_s2", np.abs(L2), limits.cable_accel_max_m_s2),
+        ("cable_speed_max_m_s", np.abs(L1 * sd_), limits.cable_speed_max_m_s),
+        ("cable_accel_max_m_s2", np.abs(L1 * sdd_ + L2 * sd_**2), limits.cable_accel_max_m_s2),
+        ("cable_jerk_max_m_s3", np.abs(L1 * sddd_ + 3 * L2 * sd_ * sdd_ + L3 * sd_**3), limits.cable_jerk_max_m_s3),
     ):
         k, c = np.unravel_index(np.argmax(val), val.shape)
         if val[k, c] > lim:
-            problems.append(dict(constraint=name, cable=int(c) + 1, value=float(val[k, c]), limit=lim, time_s=float(t_start + s[k])))
+            problems.append(dict(constraint=name, cable=int(c) + 1, value=float(val[k, c]), limit=lim, time_s=float(t_start + t[k])))
+    tt = t[::2] if tension_times is None else np.asarray(tension_times, dtype=float)
+    s, sd, sdd = timing.at_time(tt)
+    ps = path.evaluate(s)
+    S = structure_matrices_from_transforms(rig, ps.T)
+    A, B, C = wrench_coefficients_from_path(rig, ps)
+    m = tension_margins_from_wrenches(S, A * sdd[:, None] + B * (sd**2)[:, None] + C, limits.tension_min_N, limits.tension_max_N)
     k = int(np.argmin(m))
     if m[k] < opts.tension_margin_N:
-        problems.append(dict(constraint="tension margin", cable=None, value=float(m[k]), limit=opts.tension_margin_N, time_s=float(t_start + s[k])))
+        problems.append(dict(constraint="tension margin", cable=None, value=float(m[k]), limit=opts.tension_margin_N, time_s=float(t_start + tt[k])))
     return problems
 
 
-def _check_authored(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float, kind: str) -> None:
-    """An authored segment (s = t) must meet every limit as written; otherwise report the worst
-    violation and the minimum feasible duration of the same path (TOPP-RA)."""
-    problems = authored_violations(rig, limits, opts, path, seg_index, run, t_start)
+def _check_authored(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float, kind: str) -> float:
+    """An authored segment (s = t) must meet every limit as written, jerk included. Returns the
+    factor it is played slower by: 1, or with `planning.stretch_infeasible` the smallest uniform
+    stretch (within STRETCH_TOL) that meets every limit. Otherwise the error names the worst
+    violation and the minimum feasible duration of the same path: the shorter of the uniform
+    stretch and the jerk-limited optimum (when the path can be retimed freely)."""
+    problems = timed_violations(rig, limits, opts, path, TimeScaling.identity(path.s_end), seg_index, run, t_start)
     if not problems:
-        return
-    try:
-        t_opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points).duration
-    except TimingFailed:
-        t_opt = None
+        return 1.0
+    factor = _stretch(rig, limits, opts, path, seg_index, run, t_start)
+    if opts.stretch_infeasible and factor is not None:
+        return factor
+    t_opt = minimum_duration(rig, limits, opts, path)
+    if factor is not None:
+        t_opt = factor * path.s_end if t_opt is None else min(t_opt, factor * path.s_end)
     what = "the motion" if kind == "motion" else f"keyframes {run[0]}–{run[-1]}"
     p0 = problems[0]
     cable = f" cable {p0['cable']}" if p0["cable"] else ""
     hint = f"; the same path needs at least {t_opt:.3f} s (asked {path.s_end:.3f} s)" if t_opt else ""
+    if opts.stretch_infeasible:
+        hint += f"; no stretch up to {MAX_STRETCH:g}× fixes it"
+    elif factor is not None:
+        hint += "; planning.stretch_infeasible: true would play it slower by that much"
     raise InfeasibleError(
         f"segment {seg_index} ({what}) as authored breaks {p0['constraint']}{cable}: {p0['value']:.3f} vs limit {p0['limit']} "
         f"at t = {p0['time_s']:.3f} s{hint}",
         report=_report("authored timing infeasible", segment=seg_index, keyframe=run[-1] if kind == "move" else run[0],
                        requested_duration_s=path.s_end, min_feasible_duration_s=t_opt, violations=problems, **{k: p0[k] for k in ("constraint", "cable", "value", "limit", "time_s")}),
     )
+
+
+#: Authored segments stretch by at most this factor, found to this relative tolerance.
+MAX_STRETCH = 8.0
+STRETCH_TOL = 0.005
+
+
+def _stretch(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float) -> float | None:
+    """The smallest factor k ≤ MAX_STRETCH (to STRETCH_TOL) with which s = t / k meets every limit."""
+
+    def ok(k: float) -> bool:
+        return not timed_violations(rig, limits, opts, path, TimeScaling.stretched(path.s_end, k), seg_index, run, t_start)
+
+    lo, hi = 1.0, 1.25
+    while not ok(hi):
+        lo, hi = hi, hi * 1.6
+        if hi > MAX_STRETCH:
+            return None
+    while hi / lo > 1 + STRETCH_TOL:
+        mid = np.sqrt(lo * hi)
+        lo, hi = (lo, mid) if ok(mid) else (mid, hi)
+    return float(hi)
+
+
+def minimum_duration(rig: Rig, limits: Limits, opts, path: PosePath) -> float | None:
+    """The shortest duration of `path` within every limit: jerk-limited (or, failing that, the
+    TOPP-RA optimum, a lower bound); None when no timing exists."""
+    try:
+        opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points)
+    except TimingFailed:
+        return None
+    try:
+        return jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, optimal=opt)[0].duration
+    except TimingFailed:
+        return opt.duration
 
 
 # -------------------------------------------------------------------------------- sampling

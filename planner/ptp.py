@@ -4,7 +4,7 @@ The move runs on four coordinates that Ruckig synchronises: the three position c
 P and the angle θ along the SO(3) geodesic R(θ) = R₀ exp(θ k̂) from the start to the goal
 orientation (so orientation is never interpolated as Euler angles). ω = θ̇ R₀k̂, α = θ̈ R₀k̂.
 Ruckig limits live in pose space; cable limits and tensions do not, so the move is checked at
-`CHECK_RATE_HZ` against every cable limit (speed, acceleration, jerk), the length range and the
+the pipeline's check rate against every cable limit (speed, acceleration, jerk), the length range and the
 tension margin, and the pose-space limits are scaled down until it passes.
 No intermediate waypoints (the community edition sends those to a remote server) and no Ruckig
 position limits (silently ignored there): positions are checked here.
@@ -22,7 +22,6 @@ ANGULAR_LEVER_M = 0.6
 #: Pose-space limits shrink by this factor per failed check.
 SCALE_STEP = 0.8
 MAX_TRIES = 30
-CHECK_RATE_HZ = 1000.0
 
 
 def _exp(k: np.ndarray, theta: np.ndarray) -> np.ndarray:
@@ -70,23 +69,11 @@ class PtpPath(PosePath):
                           w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base)
 
 
-def cable_jerk_violation(rig: Rig, path: PosePath, limits: Limits) -> tuple[float, int, float]:
-    """Worst |d³L/dt³| [m/s³] of an s = t path (finite differences of the exact cable
-    accelerations at CHECK_RATE_HZ), its cable (1-based) and time."""
-    from .constraints import cable_derivatives_from_path
-
-    t = np.linspace(0.0, path.s_end, max(3, int(np.ceil(path.s_end * CHECK_RATE_HZ)) + 1))
-    _, _, L2 = cable_derivatives_from_path(rig, path.evaluate(t))
-    jerk = np.abs(np.diff(L2, axis=0)) / np.diff(t)[:, None]
-    k, c = np.unravel_index(int(np.argmax(jerk)), jerk.shape)
-    return float(jerk[k, c]), int(c) + 1, float(t[k])
-
-
 def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction: float, requested: float | None = None):
     """The fastest verified PTP move (or the move lasting `requested` seconds).
 
-    `check(path) -> list of violations` (empty when the move meets the cable limits, lengths and
-    tension margin). Returns (path, scale, tries); raises ValueError with the last violation.
+    `check(path) -> list of violations` (empty when the move meets the cable limits, jerk
+    included, the lengths and the tension margin). Returns (path, scale, tries); raises ValueError with the last violation.
     """
     f = limit_fraction
     v = (f * limits.cable_speed_max_m_s, f * limits.cable_speed_max_m_s / ANGULAR_LEVER_M)
@@ -100,9 +87,6 @@ def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction:
         if requested is not None and path.s_end > requested + 1e-9:
             raise ValueError(f"needs at least {path.s_end:.3f} s within the limits (asked {requested:.3f} s)", path.s_end)
         problems = list(check(path))
-        worst_j, cable, tj = cable_jerk_violation(rig, path, limits)
-        if worst_j > limits.cable_jerk_max_m_s3:
-            problems.append(dict(constraint="cable_jerk_max_m_s3", cable=cable, value=worst_j, limit=limits.cable_jerk_max_m_s3, time_s=tj))
         if not problems:
             return path, scale, tries
         last = problems[0]

@@ -12,6 +12,7 @@ import json
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
+from .safety import SafetyOverride
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
 from .errors import InputError, format_pydantic_errors
@@ -86,7 +87,15 @@ class Planning(_Frozen):
     limit_fraction: float = Field(
         default=0.99, gt=0.5, le=1.0, description="plan speeds and accelerations to this fraction of the limits"
     )
-    grid_points: int | None = Field(default=None, ge=20, le=20000, description="TOPP-RA grid points per segment")
+    grid_points: int | None = Field(default=None, ge=20, le=20000, description="timing grid points per segment")
+    jerk_fraction: float = Field(
+        default=0.97, gt=0.5, le=1.0, description="plan cable jerk to this fraction of its limit"
+    )
+    stretch_infeasible: bool = Field(
+        default=False,
+        description="play an authored segment that breaks a limit uniformly slower, by the smallest factor that meets every limit "
+        "(reported per segment), instead of failing",
+    )
 
 
 class Transitions(_Frozen):
@@ -103,6 +112,7 @@ class RideFile(_Frozen):
     rig: str = Field(default="williams2007", description="built-in rig name or rig file path")
     output_rate_hz: float = Field(default=1000.0, gt=0, le=MAX_RATE_HZ)
     limits: LimitsOverride = Field(default_factory=LimitsOverride)
+    safety: SafetyOverride = Field(default_factory=SafetyOverride, description="tighter rider/interference settings than the rig's")
     planning: Planning = Field(default_factory=Planning)
     transitions: Transitions = Field(default_factory=Transitions)
     keyframes: list[Item] = Field(min_length=1, max_length=MAX_ITEMS)

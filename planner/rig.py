@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
+from .safety import SafetyFile
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from .errors import InputError, format_pydantic_errors
@@ -98,6 +99,7 @@ class RigFile(_Frozen):
     offload_force_N: float = Field(default=0.0, ge=0, description="constant upward gravity-offload force at the CG [N]")
     limits: LimitsFile
     home_pose: Pose6 = Field(description="[x, y, z, alpha, beta, gamma]: metres and degrees, Z-Y-X")
+    safety: SafetyFile = Field(default_factory=SafetyFile, description="rider envelope, motion-sickness dose, interference")
 
     @model_validator(mode="after")
     def _geometry(self) -> RigFile:
@@ -184,6 +186,12 @@ class Rig:
         """Same rig, other limits (a ride's overrides)."""
         data = self.file.model_dump()
         data["limits"] = limits.to_dict()
+        return rig_from_file(RigFile.model_validate(data))
+
+    def with_safety(self, safety: SafetyFile) -> Rig:
+        """Same rig, other safety settings (a ride's tightening, see `planner.safety`)."""
+        data = self.file.model_dump()
+        data["safety"] = safety.model_dump()
         return rig_from_file(RigFile.model_validate(data))
 
     def to_json_dict(self) -> dict[str, Any]:

@@ -45,9 +45,18 @@ class TimeScaling:
         """s = t (authored timing, canned motions, holds)."""
         return cls(s=np.array([0.0, duration]), sd=np.array([1.0, 1.0]), t=np.array([0.0, duration]), u=np.array([0.0]))
 
+    @classmethod
+    def stretched(cls, s_end: float, factor: float) -> TimeScaling:
+        """s = t / factor: an authored s = t segment played `factor` times slower."""
+        return cls.from_grid(np.array([0.0, s_end]), np.full(2, 1.0 / factor))
+
     @property
     def is_identity(self) -> bool:
         return self.s.size == 2 and self.sd[0] == 1.0 and self.sd[1] == 1.0
+
+    def jerk_at(self, t: np.ndarray) -> np.ndarray:
+        """s⃛ at times t (zero inside the constant-acceleration pieces)."""
+        return np.zeros_like(np.asarray(t, dtype=float))
 
     def at_time(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(s, ṡ, s̈) at times t (clipped to [0, duration])."""
@@ -72,6 +81,14 @@ def grid_for(path: PosePath, n_points: int | None) -> np.ndarray:
     return np.linspace(0.0, path.s_end, n_points + 1)
 
 
+def jerk_grid_for(path: PosePath, n_points: int | None) -> np.ndarray:
+    """The jerk-limited timing's grid: coarser than TOPP-RA's by default (its LPs grow with the
+    grid; on the sample rides 120 intervals time within 0.1 % of 330)."""
+    if n_points is None:
+        n_points = int(np.clip(50 * path.s_end + 60, 100, 600))
+    return np.linspace(0.0, path.s_end, n_points + 1)
+
+
 def time_optimal(
     rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, n_points: int | None = None
 ) -> TimeScaling:
@@ -89,3 +106,374 @@ def time_optimal(
     if algo.problem_data.return_code != ta.ParameterizationReturnCode.Ok or sd is None:
         raise TimingFailed(str(algo.problem_data.return_code))
     return TimeScaling.from_grid(grid, sd)
+
+
+# ------------------------------------------------------------------------- jerk-limited timing
+
+
+@dataclass(frozen=True, eq=False)
+class ThirdOrderProblem:
+    """A rest-to-rest time-scaling problem of third order in canonical form (no cables here).
+
+    Variables at the N+1 grid nodes s_i: x_i = ṡ², u_i = s̈. The path acceleration is linear in
+    s between nodes, so x_{i+1} − x_i = Δs_i (u_i + u_{i+1}) (d(ṡ²)/ds = 2 s̈). Limits:
+
+        speed type      0 ≤ x_i ≤ x_max_i                                   (N+1,)
+        node rows       Hu_ik u_i + Hx_ik x_i ≤ h_ik                        (N+1, K)
+        midpoint rows   |m_u u + m_x x| ≤ m_max                             (N, J), per interval
+        rate rows       |ṡ (r_us u_s + r_u u + r_x x + r_c)| ≤ r_max        (N, J), per interval
+
+    A rate row bounds the time derivative of a node quantity q = a u + b x + c:
+    dq/dt = ṡ (a u_s + (a' + 2b) u + b' x + c') with u_s = du/ds; it is imposed at each interval's
+    midpoint with u_s = Δu/Δs and u, x the interval means (so are the midpoint rows). For cable
+    acceleration m_u = L', m_x = L''; for cable jerk a = L', b = L''.
+    Both ends are at rest with zero path acceleration (x = u = 0), so segments join with
+    continuous acceleration.
+    """
+
+    s: np.ndarray
+    x_max: np.ndarray
+    Hu: np.ndarray
+    Hx: np.ndarray
+    h: np.ndarray
+    r_us: np.ndarray
+    r_u: np.ndarray
+    r_x: np.ndarray
+    r_c: np.ndarray
+    r_max: float | np.ndarray  # scalar or one bound per interval (N,)
+    m_u: np.ndarray
+    m_x: np.ndarray
+    m_max: float | np.ndarray  # scalar or one bound per interval (N,)
+
+
+@dataclass(frozen=True, eq=False)
+class SmoothTimeScaling:
+    """A C² time scaling: quintic Hermite pieces through (s_i, ṡ_i, s̈_i) at knot times t_i, so
+    the path jerk s⃛ is bounded and continuous inside pieces. A value: `duration`, `at_time`."""
+
+    s: np.ndarray
+    sd: np.ndarray
+    sdd: np.ndarray
+    t: np.ndarray
+    is_identity = False
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1])
+
+    @property
+    def _poly(self):
+        poly = self.__dict__.get("_bpoly")
+        if poly is None:
+            from scipy.interpolate import BPoly
+
+            poly = BPoly.from_derivatives(self.t, np.stack([self.s, self.sd, self.sdd], axis=1))
+            object.__setattr__(self, "_bpoly", poly)
+        return poly
+
+    @classmethod
+    def from_nodes(cls, s: np.ndarray, x: np.ndarray, u: np.ndarray) -> SmoothTimeScaling:
+        """Knot times from (s, ṡ = √x, s̈ = u): each Δt solves Δs = Δt (ṡ₀ + ṡ₁)/2 − Δt² (s̈₁ − s̈₀)/12
+        (the trapezoid rule with its end correction, exact when s is a quartic in t)."""
+        sd = np.sqrt(np.clip(x, 0.0, None))
+        ds = np.diff(s)
+        vs = sd[:-1] + sd[1:]
+        da = (u[1:] - u[:-1]) / 12.0
+        disc = vs**2 / 4 - 4 * da * ds
+        trap = 2 * ds / np.maximum(vs, 1e-300)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            root = (vs / 2 - np.sqrt(np.maximum(disc, 0.0))) / (2 * da)
+        dt = np.where((np.abs(da) > 1e-12 * np.maximum(vs, 1e-12)) & (disc >= 0) & (root > 0), root, trap)
+        return cls(s=np.asarray(s, float), sd=sd, sdd=np.asarray(u, float), t=np.concatenate([[0.0], np.cumsum(dt)]))
+
+    def at_time(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        t = np.clip(np.asarray(t, dtype=float), 0.0, self.duration)
+        p = self._poly
+        return np.clip(p(t), self.s[0], self.s[-1]), p(t, 1), p(t, 2)
+
+    def jerk_at(self, t: np.ndarray) -> np.ndarray:
+        """s⃛ at times t."""
+        return self._poly(np.clip(np.asarray(t, dtype=float), 0.0, self.duration), 3)
+
+
+
+
+class _ThirdOrderLP:
+    """The linearised problem as one sparse LP over z = [x_0..x_N, u_0..u_N]; only bounds and
+    the objective change between iterations, so the matrix (and the solver) are built once."""
+
+    def __init__(self, prob: ThirdOrderProblem, solver: str, x_ceiling: np.ndarray):
+        import scipy.sparse as sp
+
+        s = prob.s
+        n1 = s.size
+        N = n1 - 1
+        ds = np.diff(s)
+        X = x_ceiling
+        self.n1, self.ds, self.solver = n1, ds, solver
+        # the u range the node rows allow for some x in [0, X] (a sound box for pruning)
+        Hu, Hx, h = prob.Hu, prob.Hx, prob.h
+        rhs = h - np.minimum(0.0, Hx * X[:, None])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            q = rhs / Hu
+        u_hi = np.min(np.where(Hu > 1e-12, q, np.inf), axis=1)
+        u_lo = np.max(np.where(Hu < -1e-12, q, -np.inf), axis=1)
+        u_hi, u_lo = np.maximum(u_hi, 0.0), np.minimum(u_lo, 0.0)
+        with np.errstate(invalid="ignore"):
+            box_u = np.where(Hu > 0, Hu * u_hi[:, None], np.where(Hu < 0, Hu * u_lo[:, None], 0.0))
+        box_max = box_u + np.maximum(0.0, Hx * X[:, None])
+        keep = box_max > h - 1e-9 * (1 + np.abs(h))  # rows that can bind somewhere in the box
+        ii, kk = np.nonzero(keep)
+        self.rows_kept = int(ii.size)
+        self.rows_total = int(keep.size)
+        r_eq = np.arange(N)
+        eq_rows = np.concatenate([r_eq, r_eq, r_eq, r_eq])
+        eq_cols = np.concatenate([r_eq + 1, r_eq, n1 + r_eq, n1 + r_eq + 1])
+        # the two end intervals leave or reach rest with constant path jerk: there
+        # x₁ = (3/2) Δs u₁ exactly (linear u in s would make x₁ = Δs u₁, which no C² s(t) has)
+        ends = np.zeros(N)
+        ends[[0, -1]] = 1.0
+        ds_eff = ds * (1 + 0.5 * ends)
+        eq_vals = np.concatenate([np.ones(N), -np.ones(N), -ds_eff, -ds_eff])
+        m0 = N
+        nr = ii.size
+        node_rows = m0 + np.concatenate([np.arange(nr), np.arange(nr)])
+        node_cols = np.concatenate([ii, n1 + ii])
+        node_vals = np.concatenate([Hx[ii, kk], Hu[ii, kk]])
+        m1 = m0 + nr
+        J = prob.r_us.shape[1]
+        iv, jv = np.meshgrid(np.arange(N), np.arange(J), indexing="ij")
+        iv, jv = iv.ravel(), jv.ravel()
+        nrr = iv.size
+        rr = m1 + np.arange(nrr)
+        # interior intervals: u_s = Δu/Δs and interval means; end intervals (constant path jerk
+        # j = u₁ṡ₁/(3Δs) from or to rest): u_s = Δu/(3Δs) and the moving node's u, x (the largest)
+        end_iv = ends[iv]
+        cu = prob.r_us[iv, jv] / (ds[iv] * (1 + 2 * end_iv))
+        self.rate_scale = np.broadcast_to(np.asarray(prob.r_max, dtype=float), (N,))[iv]
+        hu = 0.5 * prob.r_u[iv, jv] * (1 + end_iv)
+        hx = 0.5 * prob.r_x[iv, jv] * (1 + end_iv)
+        rate_rows = np.concatenate([rr, rr, rr, rr])
+        rate_cols = np.concatenate([n1 + iv, n1 + iv + 1, iv, iv + 1])
+        rate_vals = np.concatenate([hu - cu, hu + cu, hx, hx])
+        m2 = m1 + nrr
+        mr = m2 + np.arange(nrr)
+        mu, mx = 0.5 * prob.m_u[iv, jv], 0.5 * prob.m_x[iv, jv]
+        mid_rows = np.concatenate([mr, mr, mr, mr])
+        mid_cols = np.concatenate([n1 + iv, n1 + iv + 1, iv, iv + 1])
+        mid_vals = np.concatenate([mu, mu, mx, mx])
+        m = m2 + nrr
+        A = sp.csc_matrix(
+            (np.concatenate([eq_vals, node_vals, rate_vals, mid_vals]),
+             (np.concatenate([eq_rows, node_rows, rate_rows, mid_rows]), np.concatenate([eq_cols, node_cols, rate_cols, mid_cols]))),
+            shape=(m, 2 * n1),
+        )
+        self.A = A
+        self.mid_ub = np.broadcast_to(np.asarray(prob.m_max, dtype=float), (N,))[iv]
+        self.m_eq, self.m_node, self.m = m0, m1, m
+        self.node_ub = h[ii, kk]
+        self.rate_c = prob.r_c[iv, jv]
+        self.rate_iv = iv
+        self._casadi = None
+        self._rate_base, self._mid_base = self.rate_scale.copy(), self.mid_ub.copy()
+
+    def set_scales(self, r_scale: np.ndarray | None, m_scale: np.ndarray | None) -> None:
+        """Scale the rate and midpoint bounds per interval (1 = as built)."""
+        iv = self.rate_iv
+        self.rate_scale = self._rate_base * (1.0 if r_scale is None else np.asarray(r_scale)[iv])
+        self.mid_ub = self._mid_base * (1.0 if m_scale is None else np.asarray(m_scale)[iv])
+
+    def solve(self, c: np.ndarray, x_cap: np.ndarray, sd_ref: np.ndarray) -> np.ndarray | None:
+        """Minimise c·x subject to the rows with rate bounds r_max / ṡ_ref per interval and
+        0 ≤ x ≤ x_cap; x and u are zero at both ends. Returns z or None if the LP failed."""
+        n1 = self.n1
+        b = self.rate_scale / np.maximum(sd_ref, 1e-9)[self.rate_iv]
+        lba = np.concatenate([np.zeros(self.m_eq), np.full(self.m_node - self.m_eq, -np.inf), -b - self.rate_c, -self.mid_ub])
+        uba = np.concatenate([np.zeros(self.m_eq), self.node_ub, b - self.rate_c, self.mid_ub])
+        lbx = np.concatenate([np.zeros(n1), np.full(n1, -np.inf)])
+        ubx = np.concatenate([x_cap, np.full(n1, np.inf)])
+        for k in (0, n1 - 1):
+            ubx[k] = 0.0
+            lbx[n1 + k] = ubx[n1 + k] = 0.0
+        g = np.concatenate([c, np.zeros(n1)])
+        if self.solver == "scipy":
+            return _solve_lp_scipy(self.A, g, lba, uba, lbx, ubx, self.m_eq)
+        return self._solve_casadi(g, lba, uba, lbx, ubx)
+
+    def _solve_casadi(self, g, lba, uba, lbx, ubx):
+        import casadi as ca
+
+        if self._casadi is None:
+            A = ca.DM(self.A)
+            self._A_dm = A
+            self._casadi = ca.conic("third_order_lp", "highs", {"a": A.sparsity(), "h": ca.Sparsity(self.A.shape[1], self.A.shape[1])},
+                                    {"error_on_fail": False, "highs": {"output_flag": False}})
+        r = self._casadi(g=g, a=self._A_dm, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
+        if not self._casadi.stats().get("success", False):
+            return None
+        return np.asarray(r["x"]).ravel()
+
+
+def _solve_lp_scipy(A, g, lba, uba, lbx, ubx, m_eq):
+    """The same LP through scipy's HiGHS (an independent oracle for the CasADi path in tests)."""
+    import scipy.sparse as sp
+    from scipy.optimize import linprog
+
+    A = sp.csr_matrix(A)
+    eq = np.arange(m_eq)
+    ineq = np.arange(m_eq, A.shape[0])
+    up = ineq[np.isfinite(uba[ineq])]
+    lo = ineq[np.isfinite(lba[ineq])]
+    A_ub = sp.vstack([A[up], -A[lo]])
+    b_ub = np.concatenate([uba[up], -lba[lo]])
+    res = linprog(g, A_ub=A_ub, b_ub=b_ub, A_eq=A[eq], b_eq=uba[eq], bounds=list(zip(lbx, ubx)), method="highs")
+    return res.x if res.status == 0 else None
+
+
+#: Caps never exceed TOPP-RA's ṡ² by more than this factor. The time-optimal profile is the
+#: pointwise upper envelope of all feasible ones, so this only bounds the search box (and lets
+#: the node rows that cannot bind below it be pruned); the slack absorbs the different
+#: discretisations of the two problems.
+TOPP_ENVELOPE_SLACK = 1.05
+#: Relative growth the trust caps allow per iteration where they bind.
+TRUST_GROWTH = 1.0
+#: Sequential-LP iterations at most, and the relative duration change that ends them.
+SLP_MAX_ITER = 6
+SLP_TOL = 2e-3
+#: Cap slack and first δ of a warm start; iterations of a warm-started refinement round.
+WARM_DELTA = 0.04
+WARM_ITER = 2
+
+
+def third_order_timing(
+    prob: ThirdOrderProblem, x_start: np.ndarray, *, solver: str = "casadi", x_warm: np.ndarray | None = None, max_iter: int | None = None,
+    lp: _ThirdOrderLP | None = None, r_scale: np.ndarray | None = None, m_scale: np.ndarray | None = None,
+) -> tuple[SmoothTimeScaling, dict]:
+    """Jerk-limited (third-order) rest-to-rest timing by sequential linear programming.
+
+    The rate rows are nonlinear only through ṡ = √x. Each iteration fixes a trust cap x ≤ c
+    and imposes |G| ≤ r_max / √c, which implies |ṡ G| ≤ r_max for every x the LP may choose:
+    every iterate is feasible for the discretised problem, not only the last one. The
+    objective is the duration linearised at the caps. Caps start at `x_start` (TOPP-RA's ṡ², an
+    upper envelope of every feasible profile), then follow the iterates: where a cap binds it
+    grows by TRUST_GROWTH, elsewhere by a shrinking δ so the √c over-estimate vanishes.
+    `x_warm` (a previous solution of a nearby problem) starts the caps just above it instead;
+    `lp` reuses a built LP of the same problem, with its rate and midpoint bounds scaled per
+    interval by `r_scale`, `m_scale`.
+    Returns the best iterate and solver statistics.
+    """
+    s = prob.s
+    ceiling = np.minimum(prob.x_max, TOPP_ENVELOPE_SLACK * np.clip(x_start, 0.0, None))
+    if lp is None:
+        lp = _ThirdOrderLP(prob, solver, ceiling)
+    lp.set_scales(r_scale, m_scale)
+    n1 = s.size
+    cap = np.minimum(np.clip(x_start, 0.0, None), ceiling)
+    delta = 0.5
+    if x_warm is not None:
+        cap = np.minimum(ceiling, np.clip(x_warm, 0.0, None) * (1 + WARM_DELTA))
+        delta = WARM_DELTA
+    best = None
+    best_T = np.inf
+    history = []
+    for it in range(max_iter or SLP_MAX_ITER):
+        cap_ref = np.maximum(cap, 1e-12)
+        sd_ref = np.sqrt(np.maximum(cap_ref[:-1], cap_ref[1:]))
+        sq = np.sqrt(cap_ref)
+        dT = -np.diff(s) / (sq[:-1] + sq[1:]) ** 2  # ∂Δt_i/∂√x at either end
+        grad = np.zeros(n1)
+        grad[:-1] += dT / (2 * sq[:-1])
+        grad[1:] += dT / (2 * sq[1:])
+        grad[[0, -1]] = 0.0
+        z = lp.solve(grad / np.abs(grad).max(), cap, sd_ref)
+        if z is None:
+            break
+        x, u = np.clip(z[:n1], 0.0, None), z[n1:]
+        T = SmoothTimeScaling.from_nodes(s, x, u).duration
+        history.append(T)
+        if T < best_T:
+            improved = (best_T - T) / T if np.isfinite(best_T) else np.inf
+            best, best_T = (x, u), T
+        else:
+            improved = 0.0
+        binding = x >= cap * (1 - 1e-6) - 1e-12
+        binding[[0, -1]] = False
+        if improved < SLP_TOL and delta < 0.05 and not binding.any():
+            break
+        cap = np.minimum(ceiling, x * (1 + np.where(binding, TRUST_GROWTH, delta)))
+        delta *= 0.5
+    if best is None:
+        raise TimingFailed("the jerk-limited linear programs found no timing")
+    x, u = best
+    stats = {"iterations": len(history), "durations_s": history, "rows_kept": lp.rows_kept, "rows_total": lp.rows_total}
+    return SmoothTimeScaling.from_nodes(s, x, u), stats
+
+
+#: Points per knot interval where the reconstructed cable jerk is measured, and how many
+#: times intervals whose measured peak exceeds the planned bound get a tightened bound.
+PEAK_POINTS = 12
+REFINE_ROUNDS = 4
+
+
+def cable_rates_at_times(rig: Rig, path: PosePath, scaling, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Exact cable speed, acceleration and jerk (K, n) of a timed path at times t:
+    L' ṡ, L' s̈ + L'' ṡ², L' s⃛ + 3 L'' ṡ s̈ + L''' ṡ³."""
+    from .constraints import cable_jerk_terms_from_path
+
+    s, sd, sdd = scaling.at_time(t)
+    sddd = scaling.jerk_at(t)
+    _, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
+    sd, sdd, sddd = sd[:, None], sdd[:, None], sddd[:, None]
+    return L1 * sd, L1 * sdd + L2 * sd**2, L1 * sddd + 3 * L2 * sd * sdd + L3 * sd**3
+
+
+def jerk_limited(
+    rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
+    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = "casadi",
+) -> tuple[SmoothTimeScaling, dict]:
+    """The jerk-limited rest-to-rest scaling of `path` (cable speed, acceleration and jerk,
+    tension feasibility with dynamics), warm-started from the TOPP-RA optimum `optimal` (computed
+    when not given, on the same grid). Raises `TimingFailed`.
+
+    The LP bounds jerk and acceleration at nodes and interval midpoints; the C² reconstruction
+    can peak above that inside an interval. So the reconstructed cable jerk and acceleration
+    are measured PEAK_POINTS times per interval, and each interval that peaks above its planned
+    bound gets that bound scaled down by the excess, up to REFINE_ROUNDS times (the rest of the
+    profile keeps its bounds).
+    """
+    from .constraints import third_order_problem_from_path
+
+    if optimal is None:
+        optimal = time_optimal(rig, path, limits, tension_margin=tension_margin, limit_fraction=limit_fraction, n_points=n_points)
+    grid = jerk_grid_for(path, n_points)
+    prob = third_order_problem_from_path(
+        rig, path, grid, limits, tension_margin=tension_margin,
+        speed_fraction=limit_fraction, accel_fraction=limit_fraction, jerk_fraction=jerk_fraction,
+    )
+    x_topp = np.interp(grid, optimal.s, optimal.sd**2)  # TOPP-RA's ṡ² is piecewise linear in s
+    target = jerk_fraction * limits.cable_jerk_max_m_s3
+    a_target = limit_fraction * limits.cable_accel_max_m_s2
+    N = grid.size - 1
+    scale = np.ones(N)
+    a_scale = np.ones(N)
+    frac = (np.arange(PEAK_POINTS) + 0.5) / PEAK_POINTS
+    stats: dict = {"rounds": 0, "lp_solves": 0}
+    lp = _ThirdOrderLP(prob, solver, np.minimum(prob.x_max, TOPP_ENVELOPE_SLACK * x_topp))
+    for rnd in range(REFINE_ROUNDS + 1):
+        sc, st = third_order_timing(prob, x_topp, solver=solver, x_warm=None if rnd == 0 else sc.sd**2,
+                                    max_iter=None if rnd == 0 else WARM_ITER, lp=lp, r_scale=scale, m_scale=a_scale)
+        stats["lp_solves"] += st["iterations"]
+        stats.update(rows_kept=st["rows_kept"], rows_total=st["rows_total"], rounds=rnd + 1)
+        t = (sc.t[:-1, None] + frac[None, :] * np.diff(sc.t)[:, None]).ravel()
+        _, acc, jerk = cable_rates_at_times(rig, path, sc, t)
+        peak = np.abs(jerk).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
+        a_peak = np.abs(acc).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
+        over, a_over = peak > target, a_peak > a_target
+        stats["peak_jerk_m_s3"] = float(peak.max())
+        stats["peak_accel_m_s2"] = float(a_peak.max())
+        if not (over.any() or a_over.any()):
+            break
+        scale[over] *= 0.98 * target / peak[over]
+        a_scale[a_over] *= 0.995 * a_target / a_peak[a_over]
+    stats["tightened_intervals"] = int(np.count_nonzero((scale < 1) | (a_scale < 1)))
+    return sc, stats

@@ -25,11 +25,10 @@ IK_TOL_M = 1e-9
 EQUILIBRIUM_REL_TOL = 1e-6
 #: First and last sample: speeds below this count as rest [m/s, rad/s].
 REST_TOL = 1e-9
-#: Unresolved sub-sample steps allowed in the derivative checks, relative to the largest value:
-#: velocities, and accelerations (TOPP-RA's piecewise-constant path acceleration chatters
-#: between grid points a few ms apart, so sub-sample steps of ~1 % of the peak are real).
+#: Unresolved sub-sample steps allowed in the derivative checks, relative to the largest value
+#: (velocities; accelerations, whose jerk-limited steps between samples are larger).
 CONSISTENCY_REL = 1e-4
-ACCEL_CONSISTENCY_REL = 2e-2
+ACCEL_CONSISTENCY_REL = 1e-3
 #: Sample times must match k / rate within this [s].
 TIME_TOL_S = 1e-9
 
@@ -73,7 +72,7 @@ def _argmax2(a: np.ndarray) -> tuple[int, int | None]:
     return int(k), int(c) + 1
 
 
-def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = False) -> dict[str, Any]:
+def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
     """Verify `track` (a `planner.track.Track` or anything with the same arrays)."""
     t = np.asarray(track.t, dtype=float)
     K = t.size
@@ -138,18 +137,16 @@ def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = Fal
     jerk = np.zeros_like(L)
     jerk[2:-1] = (L[3:] - 3 * L[2:-1] + 3 * L[1:-2] - L[:-3]) / h**3
     k, c = _argmax2(np.abs(jerk))
-    chk.add("cable_jerk", abs(jerk[k, c - 1]), limits["cable_jerk_max_m_s3"], "m/s³", k=k, cable=c, enforced=enforce_jerk,
-            what="cable jerk (finite differences" + ("" if enforce_jerk else "; reported, not enforced by TOPP-RA timing") + ")")
+    chk.add("cable_jerk", abs(jerk[k, c - 1]), limits["cable_jerk_max_m_s3"], "m/s³", k=k, cable=c, what="cable jerk (finite differences)")
     e = np.abs(vel - Ld)[1:-1]
     k, c = _argmax2(e)
     chk.add("speed_consistency", e[k, c - 1], h * limits["cable_accel_max_m_s2"], "m/s", k=k + 1, cable=c, what="sampled speeds match the lengths")
 
     # pose derivatives match the pose samples. A central difference (x[i+1] − x[i−1]) / 2h is the
     # mean of dx over [t−h, t+h]; it can differ from dx[i] by as much as dx varies near t_i.
-    # TOPP-RA's path acceleration is piecewise constant with steps between samples, so the
-    # allowance is the largest change of dx within ±2 samples (plus, for the velocities, h times
-    # that of the accelerations) and CONSISTENCY_REL of the largest value. A wrong or missing
-    # term shows up far above that.
+    # Accelerations change within a sample period, so the allowance is the largest change of dx
+    # within ±2 samples (plus, for the velocities, h times that of the accelerations) and
+    # CONSISTENCY_REL of the largest value. A wrong or missing term shows up far above that.
     from scipy.spatial.transform import Rotation
 
     def spread(x: np.ndarray) -> np.ndarray:
@@ -190,8 +187,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = Fal
     if limits.get("tension_rate_max_N_s"):
         rate_t = np.abs(np.diff(ten, axis=0)) * rate
         k, c = _argmax2(rate_t)
-        chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, enforced=enforce_jerk,
-                what="tension rate" + ("" if enforce_jerk else " (reported, not enforced by TOPP-RA timing)"))
+        chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
 
     # dynamic equilibrium, own Newton–Euler: S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]
     u = d / L_ik[..., None]
@@ -208,8 +204,25 @@ def verify_track(track, rig_doc: dict, limits: dict, *, enforce_jerk: bool = Fal
     k = int(np.argmax(rel_e))
     chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
 
+    # rider envelope, motion-sickness dose, interference (planner.safety)
+    from .safety import SafetyFile, safety_checks
+
+    safety = safety_checks(chk, SafetyFile.model_validate(rig_doc.get("safety") or {}), t=t, h=h, R=R, p=p, v=v, omega=om, a=a,
+                           alpha=al, anchors=anchors, attach=attach, gravity=g)
+
+    # a safe stop from every sample (planner.safestop: from the samples and the rig alone)
+    from .safestop import safe_stops_from_track
+
+    stops = safe_stops_from_track(rig, limits, track)
+    worst = stops.worst(t)
+    bad = np.flatnonzero(~stops.ok)
+    k = int(bad[0]) if bad.size else int(np.argmax(np.where(np.isfinite(stops.time_s), stops.time_s, -1.0)))
+    chk.add("safe_stop", worst["failed_samples"], 0, "samples", k=k,
+            what=f"samples without a safe stop within every limit (longest stop {worst['max_stop_time_s']:.3f} s at "
+                 f"t = {worst['at_time_s']:.3f} s, farthest {worst['max_stop_distance_m']:.3f} m)")
+
     ok = all(c["ok"] for c in chk.items if c["enforced"])
-    return {"ok": bool(ok), "samples": int(K), "duration_s": float(t[-1]), "checks": chk.items}
+    return {"ok": bool(ok), "samples": int(K), "duration_s": float(t[-1]), "checks": chk.items, "safe_stop": worst, "safety": safety}
 
 
 def summary(report: dict[str, Any]) -> dict[str, Any]:
@@ -219,4 +232,6 @@ def summary(report: dict[str, Any]) -> dict[str, Any]:
         "samples": report["samples"],
         "duration_s": report["duration_s"],
         "checks": {c["name"]: {"ok": c["ok"], "worst": c["worst"], "limit": c["limit"], "margin": c["margin"]} for c in report["checks"]},
+        "safe_stop": report.get("safe_stop"),
+        "safety": report.get("safety"),
     }

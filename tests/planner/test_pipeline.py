@@ -6,6 +6,10 @@ from planner.pipeline import compile_ride
 from planner.ride import ride_from_document
 from tests.conftest import RIDES, ride_doc
 
+#: Stated bound on jerk-limited / TOPP-RA durations of the sample rides' planned moves (measured
+#: 1.16–1.71; the short 0.3 s moves of the aircraft ride are the highest: jerk ramps dominate).
+JERK_RATIO_MAX = 1.8
+
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", [p.stem for p in RIDES])
@@ -33,7 +37,8 @@ def test_paper_ride_symmetries_survive_the_pipeline(compiled_rides):
 def test_optimal_moves_report_their_optimum(compiled_rides):
     segs = compiled_rides["car_chicane"].segments
     moves = [s for s in segs if s.kind == "move"]
-    assert moves and all(s.optimal_duration == pytest.approx(s.duration) for s in moves)
+    # jerk-limited: never faster than TOPP-RA's optimum of the same path, within the stated factor
+    assert moves and all(s.optimal_duration <= s.duration <= JERK_RATIO_MAX * s.optimal_duration for s in moves)
     assert [s.kind for s in segs] == ["hold", "move", "hold"]
 
 
@@ -111,11 +116,59 @@ def test_tighter_margin_is_slower_or_equal():
 @pytest.mark.parametrize("key", ["cable_speed_max_m_s", "cable_accel_max_m_s2", "tension_max_N", "tension_min_N"])
 def test_loosening_a_limit_never_lengthens_a_ride(compiled_rides, key):
     """Ride level: the chicane (time-optimal) with one limit loosened by 30 %."""
+    from planner.safety import SafetyOverride, effective_safety
+
     c = compiled_rides["car_chicane"]
     value = getattr(c.limits, key)
     looser = value / 1.3 if key == "tension_min_N" else value * 1.3
     doc = c.ride.model_dump(mode="json")
-    doc["limits"] = {key: looser}
-    loose = compile_ride(ride_from_document(doc))
+    doc["limits"] = doc["limits"] | {key: looser}
+    # the faster ride may leave the default rider envelope: that is not what is tested here
+    wide = c.rig.file.safety.model_copy(update={"max_ride_envelope_scale": 3.0})
+    rig = c.rig.with_safety(effective_safety(wide, SafetyOverride(envelope_scale=3.0))[0])
+    loose = compile_ride(ride_from_document(doc), rig=rig)
     assert loose.track.duration <= c.track.duration
     assert loose.verification["ok"]
+
+
+@pytest.mark.parametrize("name", [p.stem for p in RIDES])
+def test_sample_rides_are_jerk_limited_within_the_stated_factor(compiled_rides, name):
+    c = compiled_rides[name]
+    jerk = next(x for x in c.verification["checks"] if x["name"] == "cable_jerk")
+    assert jerk["enforced"] and jerk["ok"] and jerk["worst"] <= c.limits.cable_jerk_max_m_s3
+    for s in c.segments:
+        if s.kind == "move" and not s.authored:
+            assert s.optimal_duration <= s.duration <= JERK_RATIO_MAX * s.optimal_duration
+            assert s.describe()["timing"] == "jerk-limited"
+
+
+FAST = [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 0.6}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 2.0},
+        {"pose": [0.0, 0, 1.5, 0, 0, 0], "t": 4.0}]
+
+
+def test_authored_jerk_violation_names_the_jerk_and_the_minimum():
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride_from_document(ride_doc(keyframes=FAST[:2])))
+    rep = e.value.report
+    assert rep["constraint"] == "cable_jerk_max_m_s3" and rep["value"] > rep["limit"] == 50.0 and rep["cable"]
+    assert rep["segment"] == 0 and rep["keyframe"] == 1
+    assert 0.6 < rep["min_feasible_duration_s"] < 2.0
+    assert "cable_jerk_max_m_s3" in str(e.value) and "needs at least" in str(e.value)
+
+
+def test_stretch_slows_only_the_infeasible_segment_and_reports_it():
+    doc = ride_doc(keyframes=[FAST[0], FAST[1] | {"stop": True}, FAST[3] | {"stop": True}], planning={"stretch_infeasible": True})
+    c = compile_ride(ride_from_document(doc))
+    moves = [s for s in c.segments if s.kind == "move"]
+    first, second = moves
+    assert first.stretch > 1.0 and first.describe()["timing"] == "authored, stretched"
+    assert first.duration == pytest.approx(0.6 * first.stretch)
+    assert second.stretch == 1.0 and second.duration == pytest.approx(4.0 - 0.6)  # keeps its authored length
+    assert c.duration == pytest.approx(4.0 + first.duration - 0.6, abs=1.0 / c.track.rate_hz)
+    assert c.verification["ok"]
+    # the smallest stretch: 1 % less breaks a limit
+    from planner.pipeline import timed_violations
+    from planner.timing import TimeScaling
+
+    assert timed_violations(c.rig, c.limits, c.ride.planning, first.path, TimeScaling.stretched(first.path.s_end, first.stretch / 1.01),
+                            0, [0, 1], 0.0)

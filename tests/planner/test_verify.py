@@ -60,7 +60,7 @@ def test_limits_are_checked_against_the_samples(good):
     track, rig_doc, limits = good
     worst_speed = next(c for c in verify_track(track, rig_doc, limits)["checks"] if c["name"] == "cable_speed")["worst"]
     rep, bad = _failed(track, rig_doc, limits | {"cable_speed_max_m_s": 0.9 * worst_speed})
-    assert bad == {"cable_speed"}
+    assert bad == {"cable_speed", "safe_stop"}  # a stop starts at the sample's (too high) speed
     failed = next(c for c in rep["checks"] if c["name"] == "cable_speed")
     assert failed["cable"] in range(1, 10) and failed["time_s"] is not None and failed["margin"] < 0
     assert "FAILED" in failed["message"] and "cable" in failed["message"]

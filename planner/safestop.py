@@ -1,0 +1,183 @@
+"""Safe stops: from every sample of a track, a jerk-limited stop along the path that keeps every
+cable limit and a feasible tension distribution, with its stopping time and distance.
+
+The stop follows the track's own path by slowing its clock: the platform is at the nominal
+state of time σ(τ), with σ̇ going from 1 to 0 in a jerk-limited three-phase profile of length T
+(σ⃛ = −β for T/4, σ̈ = −α for T/2, σ⃛ = +β for T/4; α = 4/(3T), β = 16/(3T²), so the stop covers
+T/2 of nominal time). Then, with ℓ the nominal cable lengths as functions of nominal time,
+
+    cable speed  ℓ' σ̇,   acceleration  ℓ'' σ̇² + ℓ' σ̈,   jerk  ℓ''' σ̇³ + 3 ℓ'' σ̇ σ̈ + ℓ' σ⃛
+
+and the required wrench is w = w_s + σ̇² (w_n − w_s) + σ̈ W_v (static, nominal, and the inertial
+wrench of accelerating along the velocity), so the tensions
+
+    t = t_s + σ̇² (t_n − t_s) + σ̈ S⁺ W_v
+
+hold it exactly (S t = w) — a certificate: if they lie in [t_min, t_max] the stop is
+tension-feasible. t_n are the track's tensions, t_s the bounded-QP static tensions.
+Cable speed, acceleration and jerk are bounded over the whole stop: between consecutive
+STOP_INSTANTS the nominal |ℓ'|, |ℓ''|, |ℓ'''| are taken at their worst over the samples the
+stop passes, and σ̇, |σ̈|, |σ⃛| at their worst over the window, so nothing peaks unchecked.
+The tension certificate is evaluated at the instants (the nominal sample at or before each σ).
+Each sample gets the shortest T of STOP_TIMES_S that passes. Samples at rest need no stop.
+Everything is computed from the samples and the rig alone, so `planner.verify` runs it on
+any track, including one read back from an MCAP file.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Stop durations tried, shortest first [s].
+STOP_TIMES_S = (0.05, 0.08, 0.12, 0.18, 0.25, 0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 3.0, 4.0)
+#: Fractions of T where a stop is checked (both sides of the jerk switches at T/4 and 3T/4).
+_E = 1e-6
+STOP_INSTANTS = np.array([_E, 1 / 8, 1 / 4 - _E, 1 / 4 + _E, 3 / 8, 1 / 2, 5 / 8, 3 / 4 - _E, 3 / 4 + _E, 7 / 8, 1 - _E])
+#: Checked instants per second of stop (at least STOP_INSTANTS): narrow windows keep the
+#: worst-over-window bounds tight on long stops.
+INSTANTS_PER_S = 60
+
+
+def stop_instants(T: float) -> np.ndarray:
+    """Fractions of a stop of length T where it is checked (always both sides of the switches)."""
+    m = int(np.clip(np.ceil(T * INSTANTS_PER_S), STOP_INSTANTS.size, 600))
+    return np.unique(np.concatenate([STOP_INSTANTS, np.linspace(_E, 1 - _E, m)]))
+#: A sample whose fastest cable moves slower than this is at rest [m/s].
+MOVING_M_S = 1e-6
+
+
+@dataclass(frozen=True)
+class SafeStops:
+    time_s: np.ndarray  # (K,) stopping time per sample (0 at rest, inf where none passed)
+    distance_m: np.ndarray  # (K,) platform travel until rest [m]
+    ok: np.ndarray  # (K,) bool
+
+    def worst(self, t: np.ndarray) -> dict:
+        finite = np.where(np.isfinite(self.time_s), self.time_s, -1.0)
+        k = int(np.argmax(finite))
+        kd = int(np.argmax(np.where(np.isfinite(self.distance_m), self.distance_m, -1.0)))
+        bad = np.flatnonzero(~self.ok)
+        return {
+            "max_stop_time_s": float(self.time_s[k]), "at_time_s": float(t[k]),
+            "max_stop_distance_m": float(self.distance_m[kd]), "distance_at_time_s": float(t[kd]),
+            "failed_samples": int(bad.size), "first_failure_time_s": None if bad.size == 0 else float(t[bad[0]]),
+        }
+
+
+def warp_states(T: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(Δσ, σ̇, σ̈, σ⃛) at times f·T of a stop of length T (broadcast: T (K, 1), f (M,))."""
+    tau = T * f
+    a, b = 4 / (3 * T), 16 / (3 * T**2)
+    t1, t3 = T / 4, 3 * T / 4
+    # phase A: 0..T/4
+    dA, vA, aA, jA = tau - b * tau**3 / 6, 1 - b * tau**2 / 2, -b * tau, -b
+    s1, v1 = t1 - b * t1**3 / 6, 1 - b * t1**2 / 2
+    u = tau - t1
+    dB, vB, aB = s1 + v1 * u - a * u**2 / 2, v1 - a * u, -a
+    s3, v3 = s1 + v1 * (t3 - t1) - a * (t3 - t1) ** 2 / 2, v1 - a * (t3 - t1)
+    w = tau - t3
+    dC, vC, aC = s3 + v3 * w - a * w**2 / 2 + b * w**3 / 6, v3 - a * w + b * w**2 / 2, -a + b * w
+    inA, inB = tau < t1, tau < t3
+    d = np.where(inA, dA, np.where(inB, dB, dC))
+    v = np.where(inA, vA, np.where(inB, vB, vC))
+    acc = np.where(inA, aA, np.where(inB, aB, aC))
+    j = np.where(inA, jA, np.where(inB, 0.0, b))
+    return d, np.maximum(v, 0.0), acc * np.ones_like(tau), j * np.ones_like(tau)
+
+
+def sparse_table(x: np.ndarray, levels: int = 12) -> list[np.ndarray]:
+    """Range-maximum tables: level L holds max(x[i : i + 2^L]) (clipped at the end)."""
+    out = [x]
+    for L in range(1, levels):
+        prev, step = out[-1], 1 << (L - 1)
+        if step >= x.shape[0]:
+            break
+        nxt = prev.copy()
+        nxt[:-step] = np.maximum(prev[:-step], prev[step:])
+        out.append(nxt)
+    return out
+
+
+def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> SafeStops:
+    """The safe stop of every sample (see the module docstring). `limits` as a dict."""
+    from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded
+    from .transforms import rotations_from_quaternions, transforms_from_rotations
+    from .constraints import pseudo_inverses
+
+    t = np.asarray(track.t, dtype=float)
+    K = t.size
+    rate = float(track.rate_hz)
+    time_s = np.zeros(K)
+    dist = np.zeros(K)
+    ok = np.ones(K, dtype=bool)
+    # the nominal ℓ', and ℓ'', ℓ''' by differences of the samples (the same for a track read back)
+    speeds = np.asarray(track.speeds, dtype=float)
+    accels = np.gradient(speeds, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
+    jerks = np.gradient(accels, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
+    moving = np.flatnonzero(np.abs(speeds).max(axis=1) > MOVING_M_S)
+    if moving.size == 0:
+        return SafeStops(time_s, dist, ok)
+    V, A, J = limits["cable_speed_max_m_s"], limits["cable_accel_max_m_s2"], limits["cable_jerk_max_m_s3"]
+    lo, hi = limits["tension_min_N"] + margin, limits["tension_max_N"] - margin
+    # per-sample tension pieces, only where a stop can pass (moving samples and up to 2 s after)
+    need = np.zeros(K, dtype=bool)
+    reach = int(np.ceil(max(STOP_TIMES_S) / 2 * rate)) + 1
+    need[moving] = True
+    need = np.convolve(need, np.ones(reach), mode="full")[:K] > 0
+    idx = np.flatnonzero(need)
+    Tm = transforms_from_rotations(rotations_from_quaternions(np.asarray(track.q)[idx]), np.asarray(track.p)[idx])
+    S = structure_matrices_from_transforms(rig, Tm)
+    t_s, ok_s = tensions_bounded(S, required_wrenches(rig, Tm), lo, hi, 0.5 * (lo + hi))
+    W_v = required_wrenches(rig, Tm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
+    P_v = np.einsum("kij,kj->ki", pseudo_inverses(S), W_v)
+    n = speeds.shape[1]
+    full = lambda x: (lambda out: (out.__setitem__(idx, x), out)[1])(np.zeros((K, n)))  # noqa: E731
+    t_s, P_v = full(t_s), full(P_v)
+    static_ok = np.zeros(K, dtype=bool)
+    static_ok[idx] = ok_s
+    t_n = np.asarray(track.tensions)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(np.asarray(track.p), axis=0), axis=1))])
+    # padded (K + 2 rows) so a window may end past the last sample (the track ends at rest)
+    pad = lambda x: np.concatenate([x, x[-1:], x[-1:]])  # noqa: E731
+    abs1, abs2, abs3 = (sparse_table(pad(np.abs(x))) for x in (speeds, accels, jerks))
+    table1 = abs1
+    todo = moving.copy()
+    time_s[todo], dist[todo], ok[todo] = np.inf, np.inf, False
+    for T in STOP_TIMES_S:
+        if todo.size == 0:
+            break
+        d, sv, sa, sj = (x[0] for x in warp_states(np.array([[T]]), stop_instants(T)[None, :]))  # the same for every sample
+        # nominal samples at the instants: bounds hold over each window between two instants
+        j = np.clip(np.floor(t[todo, None] * rate + d[None, :] * rate + 1e-9).astype(int), 0, K - 1)
+        j[:, 1:] = np.maximum(j[:, 1:], j[:, :-1])
+        jl, jr = j[:, :-1], j[:, 1:] + 1  # windows [j_m, j_{m+1} + 1], inclusive
+        lev = np.minimum(np.floor(np.log2(jr - jl + 1)).astype(int), len(table1) - 1)
+        jr2 = jr - (1 << lev) + 1
+
+        def wmax(tables):  # range maximum from the sparse table: two overlapping power-of-2 blocks
+            out = np.empty(jl.shape + (tables[0].shape[1],))
+            for L in np.unique(lev):
+                m = lev == L
+                out[m] = np.maximum(tables[L][jl[m]], tables[L][jr2[m]])
+            return out
+
+        v_l = sv[None, :-1, None]  # σ̇ decreases: its window maximum is at the left instant
+        a_m = np.maximum(np.abs(sa[:-1]), np.abs(sa[1:]))[None, :, None]  # σ̈ piecewise linear
+        j_m = np.maximum(np.abs(sj[:-1]), np.abs(sj[1:]))[None, :, None]  # σ⃛ constant in between
+        W1, W2, W3 = wmax(abs1), wmax(abs2), wmax(abs3)
+        good = np.all(W1 * v_l <= V, axis=(1, 2))
+        good &= np.all(W2 * v_l**2 + W1 * a_m <= A, axis=(1, 2))
+        good &= np.all(W3 * v_l**3 + 3 * W2 * v_l * a_m + W1 * j_m <= J, axis=(1, 2))
+        # tensions at the instants (the nominal sample at or before each σ)
+        g = np.flatnonzero(good)
+        jg = np.minimum(j[g], K - 1)
+        ten = t_s[jg] + (sv**2)[None, :, None] * (t_n[jg] - t_s[jg]) + sa[None, :, None] * P_v[jg]
+        good[g] = np.all((ten >= lo) & (ten <= hi), axis=(1, 2)) & np.all(static_ok[jg], axis=1)
+        k = todo[good]
+        time_s[k] = T
+        dist[k] = arc[j[good, -1]] - arc[k]
+        ok[k] = True
+        todo = todo[~good]
+    return SafeStops(time_s, dist, ok)

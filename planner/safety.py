@@ -1,0 +1,306 @@
+"""Rider and machine safety beyond the cable limits: what the rider feels, the motion-sickness
+dose, cable interference, floor and ceiling (issue 6). Pure functions over sample arrays, used
+by `planner.verify`; the rig file's `safety` section configures them (`SafetyFile`), a ride may
+only tighten it (`SafetyOverride`).
+
+Rider frame: the rider sits at `rider_point_m` in {P} facing +x, +y to the left, +z up (the
+platform axes). G = Rᵀ (a_point − g) / g₀, so a rider at rest reads (0, 0, +1) g.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+G0 = 9.80665
+Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Entry = Annotated[list[float], Field(min_length=2, max_length=2)]
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+def _default_envelope() -> dict[str, dict[str, list[list[float]]]]:
+    return {
+        "x": {"max": [[0.0, 1.0], [0.2, 0.7], [2.0, 0.5]], "min": [[0.0, -1.0], [0.2, -0.7], [2.0, -0.5]]},
+        "y": {"max": [[0.0, 0.8], [0.2, 0.6], [2.0, 0.4]], "min": [[0.0, -0.8], [0.2, -0.6], [2.0, -0.4]]},
+        "z": {"max": [[0.0, 2.0], [0.2, 1.8], [2.0, 1.5]], "min": [[0.0, 0.0], [0.2, 0.2], [2.0, 0.5]]},
+    }
+
+
+class AxisEnvelope(_Frozen):
+    """Allowed G on one rider axis versus duration: each [d, g] of `max` means G may exceed g
+    for at most d seconds at a time (d = 0: never); `min` likewise for G below g."""
+
+    max: list[Entry]
+    min: list[Entry]
+
+    @model_validator(mode="after")
+    def _valid(self) -> AxisEnvelope:
+        for side in (self.max, self.min):
+            if not side or any(d < 0 for d, _ in side) or not any(d == 0 for d, _ in side):
+                raise ValueError("each side needs entries [duration_s ≥ 0, g], one of them with duration 0 (never beyond)")
+        return self
+
+
+class BoxFile(_Frozen):
+    center_m: Vec3 = Field(default=[0.0, 0.0, 0.2], description="cockpit box centre in {P} [m]")
+    half_extents_m: Vec3 = Field(default=[0.2, 0.2, 0.2], description="half sizes along the {P} axes [m]")
+
+
+class SafetyFile(_Frozen):
+    """Rider envelope, motion-sickness dose and interference settings of a rig (all have defaults)."""
+
+    rider_point_m: Vec3 = Field(default=[0.0, 0.0, 0.35], description="rider reference point (head) in {P} [m]")
+    envelope: dict[str, AxisEnvelope] = Field(default_factory=lambda: {k: AxisEnvelope(**v) for k, v in _default_envelope().items()})
+    onset_max_g_s: float = Field(default=8.0, gt=0, description="largest |dG/dt| on any rider axis [g/s]")
+    msdv_max_m_s15: float = Field(default=30.0, gt=0, description="ISO 2631-1 motion-sickness dose value limit per axis [m/s^1.5]")
+    body_box: BoxFile = Field(default_factory=BoxFile, description="the cockpit body in {P}, a box")
+    clearance_m: float = Field(default=0.02, ge=0, description="least distance between cables, and cables and the body [m]")
+    attachment_exclusion_m: float = Field(default=0.1, ge=0, description="cable length next to its attachment not checked against the body [m]")
+    floor_z_m: float | None = Field(default=None, description="floor height in {B} (default: the lowest anchor) [m]")
+    ceiling_z_m: float | None = Field(default=None, description="ceiling height in {B} (default: the highest anchor) [m]")
+    max_ride_envelope_scale: float = Field(default=1.0, gt=0, description="rides may scale the envelope up to this (1: only tighten)")
+
+
+class SafetyOverride(_Frozen):
+    """Per-ride safety settings: only tighter than the rig's (unless the rig allows more)."""
+
+    rider_point_m: Vec3 | None = None
+    envelope_scale: float | None = Field(default=None, gt=0, description="scale of the G deviations from rest (0, 0, 1) allowed")
+    onset_max_g_s: float | None = Field(default=None, gt=0)
+    msdv_max_m_s15: float | None = Field(default=None, gt=0)
+    clearance_m: float | None = Field(default=None, ge=0)
+
+
+def effective_safety(rig: SafetyFile, ride: SafetyOverride | None) -> tuple[SafetyFile, float]:
+    """The rig's settings with a ride's tightening applied, and the envelope scale. Raises
+    ValueError naming the field that would loosen the rig's settings."""
+    if ride is None:
+        return rig, 1.0
+    scale = 1.0 if ride.envelope_scale is None else ride.envelope_scale
+    if scale > rig.max_ride_envelope_scale:
+        raise ValueError(f"safety.envelope_scale: {scale} would loosen the rig's envelope (the rig allows up to {rig.max_ride_envelope_scale})")
+    for name, looser in (("onset_max_g_s", lambda a, b: a > b), ("msdv_max_m_s15", lambda a, b: a > b), ("clearance_m", lambda a, b: a < b)):
+        v = getattr(ride, name)
+        if v is not None and looser(v, getattr(rig, name)):
+            raise ValueError(f"safety.{name}: {v} would loosen the rig's {getattr(rig, name)}")
+    data = rig.model_dump() | ride.model_dump(exclude_none=True, exclude={"envelope_scale"})
+    env = {
+        ax: {side: [[d, (1.0 if ax == "z" else 0.0) + scale * (g - (1.0 if ax == "z" else 0.0))] for d, g in getattr(e, side)]
+             for side in ("max", "min")}
+        for ax, e in rig.envelope.items()
+    }
+    data["envelope"] = env
+    return SafetyFile.model_validate(data), scale
+
+
+# ----------------------------------------------------------------------------- rider
+
+
+def rider_g_from_samples(p, q_R, v, omega, a, alpha, point, gravity=9.81):
+    """Specific force at the rider point in the rider (platform) frame [g], (K, 3).
+    q_R: (K, 3, 3) rotation matrices; a, alpha, omega in {B}."""
+    r = q_R @ np.asarray(point, dtype=float)
+    a_pt = a + np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
+    f = a_pt - np.array([0.0, 0.0, -gravity])
+    return np.einsum("kji,kj->ki", q_R, f) / G0
+
+
+def longest_runs(mask: np.ndarray, h: float) -> tuple[float, int]:
+    """Longest run of True in a 1-D mask [s] (runs of n samples last n·h) and where it starts."""
+    if not mask.any():
+        return 0.0, -1
+    m = np.concatenate([[False], mask, [False]]).astype(np.int8)
+    d = np.diff(m)
+    starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1)
+    k = int(np.argmax(ends - starts))
+    return float((ends[k] - starts[k]) * h), int(starts[k])
+
+
+def envelope_violations(G: np.ndarray, envelope: dict, h: float) -> list[dict]:
+    """Every (axis, side, entry) of the envelope with the longest time beyond it: a list of
+    {axis, side, g, allowed_s, longest_s, start_index, worst_g}."""
+    out = []
+    for i, ax in enumerate("xyz"):
+        e = envelope[ax]
+        for side in ("max", "min"):
+            for d, g in (e[side] if isinstance(e, dict) else getattr(e, side)):
+                beyond = G[:, i] > g if side == "max" else G[:, i] < g
+                longest, k = longest_runs(beyond, h)
+                worst = float(G[:, i].max() if side == "max" else G[:, i].min())
+                out.append({"axis": ax, "side": side, "g": float(g), "allowed_s": float(d), "longest_s": longest, "start_index": k,
+                            "worst_g": worst})
+    return out
+
+
+# ----------------------------------------------------------------------------- ISO 2631-1
+
+
+#: The dose is filtered at this rate (block means of the samples): Wf has no gain above ~2 Hz,
+#: and second-order sections at 1 kHz with 0.06 Hz corners would be needlessly stiff.
+MSDV_RATE_HZ = 50.0
+
+
+def wf_weighting(rate_hz: float):
+    """ISO 2631-1 frequency weighting Wf (motion sickness) as digital second-order sections:
+    band limits 0.08 / 0.63 Hz (2nd-order Butterworth), a-v transition f4 = 0.25 Hz (Q 0.86),
+    upward step f5 = 0.0625 Hz (Q 0.80) / f6 = 0.1 Hz (Q 0.80); bilinear transform."""
+    from scipy import signal
+
+    b, a = wf_analog()
+    z, p, k = signal.tf2zpk(b, a)
+    zd, pd, kd = signal.bilinear_zpk(z, p, k, fs=rate_hz)
+    return signal.zpk2sos(zd, pd, kd)
+
+
+def wf_analog():
+    """Wf as an analog transfer function (b, a) in s [rad/s]."""
+    w = {k: 2 * np.pi * f for k, f in {"1": 0.08, "2": 0.63, "4": 0.25, "5": 0.0625, "6": 0.1}.items()}
+    q1, q4, q5, q6 = 1 / np.sqrt(2), 0.86, 0.80, 0.80
+    hp = ([1.0, 0.0, 0.0], [1.0, w["1"] / q1, w["1"] ** 2])
+    lp = ([w["2"] ** 2], [1.0, w["2"] / q1, w["2"] ** 2])
+    tr = ([w["4"] ** 2], [1.0, w["4"] / q4, w["4"] ** 2])
+    st = ([1.0, w["5"] / q5, w["5"] ** 2], [1.0, w["6"] / q6, w["6"] ** 2])
+    b, a = np.array([1.0]), np.array([1.0])
+    for nb, na in (hp, lp, tr, st):
+        b, a = np.polymul(b, nb), np.polymul(a, na)
+    return b, a
+
+
+def msdv_from_accelerations(acc: np.ndarray, rate_hz: float) -> np.ndarray:
+    """ISO 2631-1 motion-sickness dose value per column, MSDV = (∫ a_w² dt)^½ [m/s^1.5], a_w the
+    Wf-weighted acceleration (K, m) [m/s²]."""
+    from scipy import signal
+
+    step = max(1, int(round(rate_hz / MSDV_RATE_HZ)))
+    n = (acc.shape[0] // step) * step
+    x = acc[:n].reshape(-1, step, acc.shape[1]).mean(axis=1) if step > 1 else acc
+    fs = rate_hz / step
+    aw = signal.sosfilt(wf_weighting(fs), x - x[:1], axis=0)  # from the resting value (no step)
+    return np.sqrt(np.sum(aw**2, axis=0) / fs)
+
+
+# ----------------------------------------------------------------------------- geometry
+
+
+def segment_distances(p1, q1, p2, q2) -> np.ndarray:
+    """Closest distances between segments [p1, q1] and [p2, q2], batched (..., 3) → (...)
+    (Ericson, Real-Time Collision Detection §5.1.9, with the degenerate cases)."""
+    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
+    a = np.sum(d1 * d1, -1)
+    e = np.sum(d2 * d2, -1)
+    f = np.sum(d2 * r, -1)
+    c = np.sum(d1 * r, -1)
+    b = np.sum(d1 * d2, -1)
+    den = a * e - b * b
+    eps = 1e-14
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(den > eps * np.maximum(a * e, eps), np.clip((b * f - c * e) / den, 0.0, 1.0), 0.0)
+        t = np.where(e > eps, (b * s + f) / e, 0.0)
+        s = np.where(t < 0, np.where(a > eps, np.clip(-c / a, 0, 1), 0.0), np.where(t > 1, np.where(a > eps, np.clip((b - c) / a, 0, 1), 0.0), s))
+        t = np.clip(t, 0.0, 1.0)
+        # a point for the second segment: t = 0 and the nearest point of the first
+        s = np.where(e > eps, s, np.where(a > eps, np.clip(-c / a, 0.0, 1.0), 0.0))
+    diff = (p1 + s[..., None] * d1) - (p2 + t[..., None] * d2)
+    return np.linalg.norm(diff, axis=-1)
+
+
+def point_box_distances(x: np.ndarray, center, half) -> np.ndarray:
+    """Distance from points (..., 3) to an axis-aligned box (0 inside)."""
+    d = np.maximum(np.abs(x - np.asarray(center)) - np.asarray(half), 0.0)
+    return np.linalg.norm(d, axis=-1)
+
+
+def segment_box_distances(p: np.ndarray, q: np.ndarray, center, half, iters: int = 28) -> tuple[np.ndarray, np.ndarray]:
+    """Least distance from segments [p, q] (..., 3) to an axis-aligned box, and the segment
+    parameter where it occurs: the distance is convex along the segment (golden-section search)."""
+    lo = np.zeros(p.shape[:-1])
+    hi = np.ones(p.shape[:-1])
+    gr = (np.sqrt(5) - 1) / 2
+
+    def f(u):
+        return point_box_distances(p + u[..., None] * (q - p), center, half)
+
+    x1, x2 = hi - gr * (hi - lo), lo + gr * (hi - lo)
+    f1, f2 = f(x1), f(x2)
+    for _ in range(iters):
+        left = f1 <= f2  # the minimum is in [lo, x2]; otherwise in [x1, hi]
+        hi = np.where(left, x2, hi)
+        lo = np.where(left, lo, x1)
+        x1n = np.where(left, hi - gr * (hi - lo), x2)
+        x2n = np.where(left, x1, lo + gr * (hi - lo))
+        f1n = np.where(left, f(x1n), f2)
+        f2n = np.where(left, f1, f(x2n))
+        x1, x2, f1, f2 = x1n, x2n, f1n, f2n
+    u = 0.5 * (lo + hi)
+    cands = np.stack([f(np.zeros_like(u)), f(np.ones_like(u)), f(u)])
+    k = np.argmin(cands, axis=0)
+    return cands.min(axis=0), np.choose(k, [np.zeros_like(u), np.ones_like(u), u])
+
+
+def cable_pairs(anchors: np.ndarray, attachments: np.ndarray, tol: float = 1e-9) -> list[tuple[int, int]]:
+    """Cable pairs that can touch away from their ends: pairs sharing an anchor or an
+    attachment point meet there by construction and are left out."""
+    n = anchors.shape[0]
+    return [(i, j) for i in range(n) for j in range(i + 1, n)
+            if np.linalg.norm(anchors[i] - anchors[j]) > tol and np.linalg.norm(attachments[i] - attachments[j]) > tol]
+
+
+def safety_checks(chk, sf: SafetyFile, *, t, h, R, p, v, omega, a, alpha, anchors, attach, gravity) -> dict:
+    """Add the rider, dose and interference checks to a verification `chk` (planner.verify's
+    check list); returns the per-axis figures for the report."""
+    G = rider_g_from_samples(p, R, v, omega, a, alpha, sf.rider_point_m, gravity)
+    env = {ax: {"max": e.max, "min": e.min} for ax, e in sf.envelope.items()}
+    viol = envelope_violations(G, env, h)
+    out: dict = {"rider_point_m": list(sf.rider_point_m), "peak_g": {}, "msdv_m_s15": {}}
+    for i, ax in enumerate("xyz"):
+        rows = [r for r in viol if r["axis"] == ax]
+        worst = max(rows, key=lambda r: r["longest_s"] - r["allowed_s"])
+        excess = worst["longest_s"] - worst["allowed_s"] if worst["longest_s"] > 0 else -worst["allowed_s"] - h
+        beyond = "above" if worst["side"] == "max" else "below"
+        k = worst["start_index"] if worst["start_index"] >= 0 else int(np.argmax(np.abs(G[:, i] - (1.0 if ax == "z" else 0.0))))
+        out["peak_g"][ax] = [float(G[:, i].min()), float(G[:, i].max())]
+        chk.add(f"rider_g{ax}", excess, 0.0, "s", k=k,
+                what=f"rider G{ax} at the rider point: G {beyond} {worst['g']:g} g for {worst['longest_s']:.3f} s "
+                     f"(allowed {worst['allowed_s']:g} s; range {G[:, i].min():.3f}…{G[:, i].max():.3f} g); excess time")
+    onset = np.abs(np.gradient(G, h, axis=0))
+    k, c = np.unravel_index(int(np.argmax(onset)), onset.shape)
+    chk.add("rider_onset", onset[k, c], sf.onset_max_g_s, "g/s", k=int(k), what=f"rider G onset |dG/dt| (axis {'xyz'[c]})")
+    ms = msdv_from_accelerations(G * G0, 1.0 / h)
+    for i, ax in enumerate("xyz"):
+        out["msdv_m_s15"][ax] = float(ms[i])
+        chk.add(f"msdv_{ax}", ms[i], sf.msdv_max_m_s15, "m/s^1.5", what=f"ISO 2631-1 motion-sickness dose value, {ax} axis (Wf)")
+    # interference: cable–cable, cable–body, body–floor/ceiling
+    P = np.einsum("kij,nj->kni", R, attach) + p[:, None, :]
+    pairs = cable_pairs(anchors, attach)
+    if pairs:
+        I, J = np.array(pairs).T
+        B = np.broadcast_to(anchors, P.shape)
+        dcc = segment_distances(B[:, I], P[:, I], B[:, J], P[:, J])
+        k, m = np.unravel_index(int(np.argmin(dcc)), dcc.shape)
+        out["cable_cable_min_m"] = float(dcc[k, m])
+        chk.add("cable_cable_clearance", dcc[k, m], sf.clearance_m, "m", kind="min", k=int(k),
+                what=f"least distance between cables {I[m] + 1} and {J[m] + 1}")
+    box = sf.body_box
+    BP = np.einsum("kji,knj->kni", R, anchors[None] - p[:, None, :])  # anchors in {P}
+    d = BP - attach[None]
+    u = d / np.linalg.norm(d, axis=-1, keepdims=True)
+    start = attach[None] + np.minimum(sf.attachment_exclusion_m, np.linalg.norm(d, axis=-1))[..., None] * u
+    dcb, _ = segment_box_distances(BP, start, box.center_m, box.half_extents_m)
+    k, c = np.unravel_index(int(np.argmin(dcb)), dcb.shape)
+    out["cable_body_min_m"] = float(dcb[k, c])
+    chk.add("cable_body_clearance", dcb[k, c], sf.clearance_m, "m", kind="min", k=int(k), cable=int(c) + 1,
+            what="least distance between a cable and the cockpit body")
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * np.asarray(box.half_extents_m) + np.asarray(box.center_m)
+    zc = np.einsum("kij,mj->kmi", R, corners)[..., 2] + p[:, None, 2]
+    floor = float(anchors[:, 2].min()) if sf.floor_z_m is None else sf.floor_z_m
+    ceiling = float(anchors[:, 2].max()) if sf.ceiling_z_m is None else sf.ceiling_z_m
+    lo_k = int(np.argmin(zc.min(axis=1)))
+    hi_k = int(np.argmax(zc.max(axis=1)))
+    chk.add("floor_clearance", zc[lo_k].min() - floor, sf.clearance_m, "m", kind="min", k=lo_k, what=f"cockpit above the floor (z = {floor:g} m)")
+    chk.add("ceiling_clearance", ceiling - zc[hi_k].max(), sf.clearance_m, "m", kind="min", k=hi_k, what=f"cockpit below the ceiling (z = {ceiling:g} m)")
+    return out

@@ -1,0 +1,110 @@
+"""Rider envelope, motion-sickness dose and interference (planner.safety)."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
+from planner.errors import InputError, VerificationError
+from planner.pipeline import compile_ride
+from planner.ride import ride_from_document
+from planner.safety import (
+    G0, msdv_from_accelerations, point_box_distances, segment_box_distances, segment_distances, wf_analog, wf_weighting,
+)
+from tests.conftest import ride_doc
+
+pts = arrays(np.float64, (4, 3), elements=st.floats(-2, 2, allow_nan=False))
+
+
+def _brute_segments(p1, q1, p2, q2, n=801):
+    u = np.linspace(0, 1, n)
+    a = p1 + u[:, None] * (q1 - p1)
+    b = p2 + u[:, None] * (q2 - p2)
+    return np.sqrt(((a[:, None, :] - b[None, :, :]) ** 2).sum(-1)).min()
+
+
+@settings(max_examples=150, deadline=None)
+@given(pts)
+def test_segment_distance_agrees_with_brute_force(P):
+    p1, q1, p2, q2 = P
+    d = float(segment_distances(p1, q1, p2, q2))
+    brute = _brute_segments(p1, q1, p2, q2)
+    step = max(np.linalg.norm(q1 - p1), np.linalg.norm(q2 - p2)) / 800
+    assert d <= brute + 1e-9 and brute - d <= step
+
+
+@settings(max_examples=150, deadline=None)
+@given(pts)
+def test_segment_box_distance_agrees_with_brute_force(P):
+    p, q, c, h = P[0], P[1], P[2] * 0.3, np.abs(P[3]) * 0.3 + 0.01
+    d, _ = segment_box_distances(p, q, c, h)
+    u = np.linspace(0, 1, 20001)
+    brute = point_box_distances(p + u[:, None] * (q - p), c, h).min()
+    assert abs(float(d) - brute) <= np.linalg.norm(q - p) / 20000 + 1e-9
+
+
+def test_wf_digital_filter_matches_the_iso_analog_weighting():
+    from scipy import signal
+
+    fs = 50.0
+    f = np.array([0.05, 0.1, 0.16, 0.25, 0.4, 0.63, 1.0])
+    _, hd = signal.sosfreqz(wf_weighting(fs), worN=f, fs=fs)
+    b, a = wf_analog()
+    _, ha = signal.freqs(b, a, worN=2 * np.pi * f)
+    np.testing.assert_allclose(np.abs(hd), np.abs(ha), rtol=1e-2)
+    # ISO 2631-1 weighting factors of Wf (its table, third-octave centres): 0.695, 1.006, 0.854
+    np.testing.assert_allclose(np.abs(ha[[1, 2, 3]]), [0.695, 1.006, 0.854], atol=2e-3)
+
+
+def test_msdv_of_a_sine_is_its_weighted_rms_times_root_time():
+    from scipy import signal
+
+    fs, f0, A, T = 1000.0, 0.2, 2.0, 300.0
+    t = np.arange(int(T * fs)) / fs
+    acc = (A * np.sin(2 * np.pi * f0 * t))[:, None]
+    b, a = wf_analog()
+    gain = abs(signal.freqs(b, a, worN=[2 * np.pi * f0])[1][0])
+    expected = A * gain * np.sqrt(T / 2)
+    assert msdv_from_accelerations(acc, fs)[0] == pytest.approx(expected, rel=0.03)
+
+
+def _fails(doc, name):
+    with pytest.raises(VerificationError) as e:
+        compile_ride(ride_from_document(doc))
+    bad = {c["name"]: c for c in e.value.report["checks"] if not c["ok"]}
+    assert name in bad, list(bad)
+    return bad[name], str(e.value)
+
+
+def test_hard_braking_breaks_the_rider_envelope():
+    doc = ride_doc(keyframes=[{"pose": [-0.3, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0]}], safety={"envelope_scale": 0.6})
+    chk, msg = _fails(doc, "rider_gx")
+    assert chk["worst"] > 0 and chk["time_s"] is not None and "rider Gx" in msg and "allowed" in msg
+
+
+def test_slow_heave_at_0_2_hz_has_a_high_dose():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]},
+                              {"motion": "sine", "duration": 60, "amplitude": [0, 0, 0.5, 0, 0, 0], "omega_rad_s": [0, 0, 1.2566, 0, 0, 0],
+                               "phase_deg": [0, 0, 0, 0, 0, 0], "ramp": 3}], safety={"msdv_max_m_s15": 3.0})
+    chk, msg = _fails(doc, "msdv_z")
+    assert chk["worst"] > 3.0 and "motion-sickness dose" in msg
+
+
+def test_cables_closer_than_the_clearance_are_named():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 20, 10, 10]}], safety={"clearance_m": 0.62})
+    chk, msg = _fails(doc, "cable_cable_clearance")
+    assert chk["worst"] < 0.62 and "between cables" in msg and chk["time_s"] is not None
+
+
+def test_a_ride_cannot_loosen_the_rigs_safety():
+    for over in ({"envelope_scale": 1.5}, {"msdv_max_m_s15": 100.0}, {"clearance_m": 0.0}):
+        with pytest.raises(InputError):
+            compile_ride(ride_from_document(ride_doc(safety=over)))
+
+
+def test_rider_g_at_rest_is_one_g_up(compiled_rides):
+    c = compiled_rides["car_braking"]
+    s = c.verification["safety"]
+    assert s["peak_g"]["z"][0] < 1.0 + 1e-6 < s["peak_g"]["z"][1] + 1e-3
+    assert G0 == pytest.approx(9.80665)
