@@ -22,8 +22,9 @@ def make_ride(rate_hz: float = 1000.0, seed: int = 7) -> dict:
     rng = np.random.default_rng(seed)
 
     def pose():
-        return [float(rng.uniform(-0.3, 0.3)), float(rng.uniform(-0.3, 0.3)), float(rng.uniform(1.2, 1.9)),
-                float(rng.uniform(-10, 10)), float(rng.uniform(-8, 8)), float(rng.uniform(-8, 8))]
+        # moderate poses: planned moves between them stay inside the default rider G envelope
+        return [float(rng.uniform(-0.2, 0.2)), float(rng.uniform(-0.2, 0.2)), float(rng.uniform(1.3, 1.8)),
+                float(rng.uniform(-6, 6)), float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5))]
 
     kfs: list[dict] = [{"pose": [0.0, 0.0, 1.5, 0.0, 0.0, 0.0]}]
     period = 9.0
@@ -42,7 +43,8 @@ def make_ride(rate_hz: float = 1000.0, seed: int = 7) -> dict:
                     kf["t"] = start + period  # arrival time: wait here until then
                     kf["stop"] = True
             kfs.append(kf)
-    return {"format": "vss-ride/1", "name": "bench_180s", "rig": "williams2007", "output_rate_hz": rate_hz, "keyframes": kfs}
+    return {"format": "vss-ride/1", "name": "bench_180s", "rig": "williams2007", "output_rate_hz": rate_hz,
+            "limits": {"cable_accel_max_m_s2": 4.0}, "keyframes": kfs}
 
 
 def main() -> None:

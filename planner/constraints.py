@@ -1,4 +1,4 @@
-"""Physical limits reduced to TOPP-RA's canonical form (STYLE.md: one form between physics and solver).
+"""Physical limits reduced to the solvers' canonical forms (STYLE.md: one form between physics and solver).
 
 Along a path q(s) with u = s̈ and x = ṡ², every limit becomes, per grid point i,
 
@@ -48,20 +48,32 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample) -> tuple[np.ndarray, n
     return L, L1, L2
 
 
-def cable_jerk_terms_from_path(rig: Rig, path: PosePath, s: np.ndarray) -> tuple[np.ndarray, ...]:
-    """(L, L', L'', L''') at path positions s, each (N, n). L''' is the central difference of
-    the exact L'' (one-sided within FD_STEP of the ends); the paths are C⁴ where it matters."""
+#: Relative step of the s-difference that gives L''' (of the path length; L'' is exact).
+FD_STEP = 1e-5
+
+
+def cable_jerk_terms_from_path(rig: Rig, path: PosePath, s: np.ndarray, *, with_sample: bool = False) -> tuple:
+    """(L, L', L'', L''') at path positions s, each (N, n), and with `with_sample` also the
+    `PathSample` at s. L''' is the central difference of the exact L'' (one-sided within
+    FD_STEP of the ends); the paths are C⁴ where it matters."""
     s = np.asarray(s, dtype=float)
     h = FD_STEP * max(path.s_end, 1.0)
     sp, sm = np.minimum(s + h, path.s_end), np.maximum(s - h, 0.0)
-    L, L1, L2 = cable_derivatives_from_path(rig, path.evaluate(s))
+    ps = path.evaluate(s)
+    L, L1, L2 = cable_derivatives_from_path(rig, ps)
     _, _, L2pm = cable_derivatives_from_path(rig, path.evaluate(np.concatenate([sp, sm])))
     L3 = (L2pm[: s.size] - L2pm[s.size :]) / np.maximum(sp - sm, 1e-300)[:, None]
-    return L, L1, L2, L3
+    return (L, L1, L2, L3, ps) if with_sample else (L, L1, L2, L3)
 
 
-#: Relative step of the s-difference that gives L''' (of the path length; L'' is exact).
-FD_STEP = 1e-5
+def cable_rates_at_times(rig: Rig, path: PosePath, scaling, t: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Lengths and exact cable speed, acceleration and jerk (K, n) of a timed path at times t:
+    L, L' ṡ, L' s̈ + L'' ṡ², L' s⃛ + 3 L'' ṡ s̈ + L''' ṡ³ (the chain rule through s(t))."""
+    s, sd, sdd = scaling.at_time(t)
+    sddd = scaling.jerk_at(t)
+    L, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
+    sd, sdd, sddd = sd[:, None], sdd[:, None], sddd[:, None]
+    return L, L1 * sd, L1 * sdd + L2 * sd**2, L1 * sddd + 3 * L2 * sd * sdd + L3 * sd**3
 
 
 def wrench_coefficients_from_path(rig: Rig, ps: PathSample, external: np.ndarray | float = 0.0):
@@ -171,12 +183,12 @@ def third_order_problem_from_path(rig: Rig, path: PosePath, grid: np.ndarray, li
     grid = np.asarray(grid, dtype=float)
     mid = 0.5 * (grid[1:] + grid[:-1])
     n_nodes = grid.size
-    _, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, np.concatenate([grid, mid]))
+    _, L1, L2, L3, ps = cable_jerk_terms_from_path(rig, path, np.concatenate([grid, mid]), with_sample=True)
     v_max = speed_fraction * limits.cable_speed_max_m_s
     a_max = accel_fraction * limits.cable_accel_max_m_s2
     L1n, L2n = L1[:n_nodes], L2[:n_nodes]
     x_max = v_max**2 / np.maximum(np.max(L1n**2, axis=1), 1e-300)
-    a, b, c, F, g = tension_canonical_from_path(rig, path.evaluate(grid), limits.tension_min_N, limits.tension_max_N, tension_margin)
+    a, b, c, F, g = tension_canonical_from_path(rig, ps.take(np.arange(n_nodes)), limits.tension_min_N, limits.tension_max_N, tension_margin)
     Hu = np.concatenate([L1n, -L1n, np.einsum("nkj,nj->nk", F, a)], axis=1)
     Hx = np.concatenate([L2n, -L2n, np.einsum("nkj,nj->nk", F, b)], axis=1)
     h = np.concatenate([np.full(L1n.shape, a_max), np.full(L1n.shape, a_max), g - np.einsum("nkj,nj->nk", F, c)], axis=1)

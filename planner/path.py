@@ -40,6 +40,10 @@ class PathSample:
 
         return transforms_from_rotations(self.R, self.p)
 
+    def take(self, idx) -> PathSample:
+        """The samples at `idx` (an index array or slice)."""
+        return PathSample(*(getattr(self, f)[idx] for f in ("s", "p", "dp", "ddp", "R", "w", "dw")))
+
 
 class PosePath:
     """Abstract geometric path on s ∈ [0, s_end]."""

@@ -1,15 +1,16 @@
 """`compile_ride`: the single entry from a ride to a verified track (the CLI and the service
 only parse, call this, and map errors). Export is a separate step (`planner.export`).
 
-Stages: segments (ride → paths) → timing (authored s = t, or TOPP-RA time-optimal) → sampling
-at the output rate → tension distribution → independent verification.
+Stages: segments (ride → paths) → timing (authored s = t, or planned: TOPP-RA's optimum, then
+jerk-limited) → sampling at the output rate → tension distribution → independent verification.
 
 Timing semantics (README "Ride files"): the ride is cut into segments at *stops* (the first
 and last keyframe, keyframes with `hold` or `stop`, and both ends of canned motions). Between
 stops, keyframes form one C⁴ path. If every keyframe after the first of a segment has a `t`,
 the segment is *authored*: the path is the time spline through (t, pose) and is checked
-against every limit; otherwise it is *optimal*: TOPP-RA times it as fast as the limits allow.
-A `t` on the closing stop of an optimal segment alone is an arrival time: the platform waits
+against every limit; otherwise it is *planned*: as fast as the limits allow, jerk included
+(TOPP-RA's time-optimal scaling warm-starts the jerk-limited one, `planner.timing`).
+A `t` on the closing stop of a planned segment alone is an arrival time: the platform waits
 there until then (an error names the earliest possible arrival when it cannot make it).
 """
 
@@ -21,14 +22,14 @@ from typing import Any, Callable
 import numpy as np
 
 from . import __version__
-from .constraints import cable_derivatives_from_path, wrench_coefficients_from_path
+from .constraints import cable_derivatives_from_path, cable_rates_at_times, wrench_coefficients_from_path
 from .errors import InfeasibleError, InputError, VerificationError
 from .feasibility import tension_margins_from_wrenches
 from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from .rig import Limits, Rig, load_rig
 from .ride import Keyframe, RideFile, SineMotion
 from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded
-from .timing import TimeScaling, TimingFailed, jerk_limited, time_optimal
+from .timing import SmoothTimeScaling, TimeScaling, TimingFailed, jerk_limited, time_optimal
 from .track import Track
 from .transforms import poses_from_poses_deg, quaternions_from_rotations, rotations_from_euler_zyx
 
@@ -45,8 +46,8 @@ def overall_progress(stage: str, fraction: float) -> float:
 
 #: Two keyframe times closer than this are the same instant [s].
 TIME_EPS_S = 1e-9
-#: Samples per second of path when pre-checking authored segments (for the error report; the
-#: final word is the verification of the sampled track at the output rate).
+#: Instants per second at which a timed segment (authored, planned or PTP) is checked before
+#: sampling (for the error report; the final word is the verification of the sampled track).
 CHECK_RATE_HZ = 1000.0
 
 
@@ -58,7 +59,7 @@ class Segment:
     kind: str  # "hold" | "move" | "motion" | "ptp"
     items: tuple[int, ...]  # indices into ride.keyframes
     path: PosePath
-    timing: TimeScaling
+    timing: TimeScaling | SmoothTimeScaling
     start: float
     authored: bool
     optimal_duration: float | None = None  # TOPP-RA optimum of the same path (moves)
@@ -379,12 +380,15 @@ def _plan_move(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, r
     every limit (retried at lower fractions of the limits when the check fails)."""
     where = f"segment {seg_index} (keyframes {run[0]}–{run[-1]})"
     problems: list[dict] = []
+    optimum = None  # TOPP-RA at the ride's own fraction: what the result is compared with
     for f_va, f_j in RETRY_FRACTIONS:
         fraction = opts.limit_fraction * f_va
         try:
             opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction, n_points=opts.grid_points)
+            if optimum is None:
+                optimum = opt
             ts, stats = jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
-                                     jerk_fraction=opts.jerk_fraction * f_j, optimal=opt)
+                                     jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt)
         except TimingFailed as exc:
             raise InfeasibleError(
                 f"{where} could not be timed: {exc}",
@@ -393,14 +397,13 @@ def _plan_move(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, r
         mids = 0.5 * (ts.t[1:] + ts.t[:-1])
         problems = timed_violations(rig, limits, opts, path, ts, seg_index, run, t_start, tension_times=np.concatenate([ts.t, mids]))
         if not problems:
-            if f_va != 1.0:
-                opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points)
-            return ts, opt, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j}
+            return ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j}
     p0 = problems[0]
     cable = f" cable {p0['cable']}" if p0["cable"] else ""
     raise InfeasibleError(
         f"{where}: the jerk-limited timing still breaks {p0['constraint']}{cable} ({p0['value']:.3f} vs limit {p0['limit']} at "
-        f"t = {p0['time_s']:.3f} s) at {RETRY_FRACTIONS[-1][0]:.0%} of the limits",
+        f"t = {p0['time_s']:.3f} s) even planned at {opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the speed and "
+        f"acceleration limits and {opts.jerk_fraction * RETRY_FRACTIONS[-1][1]:.0%} of the jerk limit",
         report=_report("timing failed", segment=seg_index, keyframe=run[0], violations=problems, **{k: p0[k] for k in ("constraint", "cable", "value", "limit", "time_s")}),
     )
 
@@ -476,19 +479,14 @@ def timed_violations(rig: Rig, limits: Limits, opts, path: PosePath, timing, seg
     """Violations of a timed segment, checked at CHECK_RATE_HZ: exact cable speed, acceleration
     and jerk (the path's s-derivatives with the timing's), and the tension margin with full
     dynamics at `tension_times` (default: every other instant). Lengths out of range raise."""
-    from .constraints import cable_jerk_terms_from_path
-
     t = np.linspace(0.0, timing.duration, int(np.ceil(timing.duration * CHECK_RATE_HZ)) + 1)
-    s, sd, sdd = timing.at_time(t)
-    sddd = timing.jerk_at(t)
-    L, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
+    L, vel, acc, jerk = cable_rates_at_times(rig, path, timing, t)
     _length_range(limits, L, seg_index, run, where=lambda k: {"time_s": float(t_start + t[k])})
-    sd_, sdd_, sddd_ = sd[:, None], sdd[:, None], sddd[:, None]
     problems = []
     for name, val, lim in (
-        ("cable_speed_max_m_s", np.abs(L1 * sd_), limits.cable_speed_max_m_s),
-        ("cable_accel_max_m_s2", np.abs(L1 * sdd_ + L2 * sd_**2), limits.cable_accel_max_m_s2),
-        ("cable_jerk_max_m_s3", np.abs(L1 * sddd_ + 3 * L2 * sd_ * sdd_ + L3 * sd_**3), limits.cable_jerk_max_m_s3),
+        ("cable_speed_max_m_s", np.abs(vel), limits.cable_speed_max_m_s),
+        ("cable_accel_max_m_s2", np.abs(acc), limits.cable_accel_max_m_s2),
+        ("cable_jerk_max_m_s3", np.abs(jerk), limits.cable_jerk_max_m_s3),
     ):
         k, c = np.unravel_index(np.argmax(val), val.shape)
         if val[k, c] > lim:
@@ -549,9 +547,9 @@ def _stretch(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run
 
     lo, hi = 1.0, 1.25
     while not ok(hi):
-        lo, hi = hi, hi * 1.6
-        if hi > MAX_STRETCH:
+        if hi >= MAX_STRETCH:
             return None
+        lo, hi = hi, min(hi * 1.6, MAX_STRETCH)
     while hi / lo > 1 + STRETCH_TOL:
         mid = np.sqrt(lo * hi)
         lo, hi = (lo, mid) if ok(mid) else (mid, hi)
@@ -566,7 +564,8 @@ def minimum_duration(rig: Rig, limits: Limits, opts, path: PosePath) -> float | 
     except TimingFailed:
         return None
     try:
-        return jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, optimal=opt)[0].duration
+        return jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction,
+                            jerk_fraction=opts.jerk_fraction, n_points=opts.grid_points, optimal=opt)[0].duration
     except TimingFailed:
         return opt.duration
 
@@ -622,7 +621,7 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float) -> Track:
 
 def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, margin: float, t_ref: float) -> Track:
     """Tensions from the bounded QP (continuous in time) within the margined bounds; samples
-    where TOPP-RA's grid left no margin fall back to the plain bounds."""
+    where the timing grid left no margin fall back to the plain bounds."""
     from .transforms import rotations_from_quaternions, transforms_from_rotations
 
     T = transforms_from_rotations(rotations_from_quaternions(track.q), track.p)

@@ -12,11 +12,11 @@ import json
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-from .safety import SafetyOverride
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
 from .errors import InputError, format_pydantic_errors
 from .rig import LimitsOverride, parse_document
+from .safety import SafetyOverride
 
 Pose6 = Annotated[list[float], Field(min_length=6, max_length=6)]
 Vec6 = Annotated[list[float], Field(min_length=6, max_length=6)]

@@ -17,10 +17,10 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from .safety import SafetyFile
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from .errors import InputError, format_pydantic_errors
+from .safety import SafetyFile
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Pose6 = Annotated[list[float], Field(min_length=6, max_length=6)]

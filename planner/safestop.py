@@ -1,5 +1,6 @@
-"""Safe stops: from every sample of a track, a jerk-limited stop along the path that keeps every
-cable limit and a feasible tension distribution, with its stopping time and distance.
+"""Safe stops: from every sample of a track, a jerk-limited stop along the path within the cable
+speed, acceleration and jerk limits and with tensions in [t_min, t_max] (a tension-rate limit,
+when set, is not checked for the stop), with its stopping time and distance.
 
 The stop follows the track's own path by slowing its clock: the platform is at the nominal
 state of time σ(τ), with σ̇ going from 1 to 0 in a jerk-limited three-phase profile of length T
@@ -16,8 +17,9 @@ wrench of accelerating along the velocity), so the tensions
 hold it exactly (S t = w) — a certificate: if they lie in [t_min, t_max] the stop is
 tension-feasible. t_n are the track's tensions, t_s the bounded-QP static tensions.
 Cable speed, acceleration and jerk are bounded over the whole stop: between consecutive
-STOP_INSTANTS the nominal |ℓ'|, |ℓ''|, |ℓ'''| are taken at their worst over the samples the
-stop passes, and σ̇, |σ̈|, |σ⃛| at their worst over the window, so nothing peaks unchecked.
+checked instants (`stop_instants`) the nominal |ℓ'|, |ℓ''|, |ℓ'''| are taken at their worst
+over the samples the stop passes, and σ̇, |σ̈|, |σ⃛| at their worst over the window, so
+nothing peaks unchecked.
 The tension certificate is evaluated at the instants (the nominal sample at or before each σ).
 Each sample gets the shortest T of STOP_TIMES_S that passes. Samples at rest need no stop.
 Everything is computed from the samples and the rig alone, so `planner.verify` runs it on
@@ -32,20 +34,20 @@ import numpy as np
 
 #: Stop durations tried, shortest first [s].
 STOP_TIMES_S = (0.05, 0.08, 0.12, 0.18, 0.25, 0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 3.0, 4.0)
-#: Fractions of T where a stop is checked (both sides of the jerk switches at T/4 and 3T/4).
 _E = 1e-6
+#: Fractions of T where every stop is checked (both sides of the jerk switches at T/4, 3T/4).
 STOP_INSTANTS = np.array([_E, 1 / 8, 1 / 4 - _E, 1 / 4 + _E, 3 / 8, 1 / 2, 5 / 8, 3 / 4 - _E, 3 / 4 + _E, 7 / 8, 1 - _E])
 #: Checked instants per second of stop (at least STOP_INSTANTS): narrow windows keep the
 #: worst-over-window bounds tight on long stops.
 INSTANTS_PER_S = 60
+#: A sample whose fastest cable moves slower than this is at rest [m/s].
+MOVING_M_S = 1e-6
 
 
 def stop_instants(T: float) -> np.ndarray:
     """Fractions of a stop of length T where it is checked (always both sides of the switches)."""
     m = int(np.clip(np.ceil(T * INSTANTS_PER_S), STOP_INSTANTS.size, 600))
     return np.unique(np.concatenate([STOP_INSTANTS, np.linspace(_E, 1 - _E, m)]))
-#: A sample whose fastest cable moves slower than this is at rest [m/s].
-MOVING_M_S = 1e-6
 
 
 @dataclass(frozen=True)
@@ -55,19 +57,20 @@ class SafeStops:
     ok: np.ndarray  # (K,) bool
 
     def worst(self, t: np.ndarray) -> dict:
-        finite = np.where(np.isfinite(self.time_s), self.time_s, -1.0)
-        k = int(np.argmax(finite))
+        """The longest and farthest stops and the failures, with their times and sample indices."""
+        k = int(np.argmax(np.where(np.isfinite(self.time_s), self.time_s, -1.0)))
         kd = int(np.argmax(np.where(np.isfinite(self.distance_m), self.distance_m, -1.0)))
         bad = np.flatnonzero(~self.ok)
         return {
-            "max_stop_time_s": float(self.time_s[k]), "at_time_s": float(t[k]),
+            "max_stop_time_s": float(self.time_s[k]), "at_time_s": float(t[k]), "at_index": k,
             "max_stop_distance_m": float(self.distance_m[kd]), "distance_at_time_s": float(t[kd]),
             "failed_samples": int(bad.size), "first_failure_time_s": None if bad.size == 0 else float(t[bad[0]]),
+            "first_failure_index": None if bad.size == 0 else int(bad[0]),
         }
 
 
-def warp_states(T: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, ...]:
-    """(Δσ, σ̇, σ̈, σ⃛) at times f·T of a stop of length T (broadcast: T (K, 1), f (M,))."""
+def warp_states(T: float | np.ndarray, f: np.ndarray) -> tuple[np.ndarray, ...]:
+    """(Δσ, σ̇, σ̈, σ⃛) at times f·T of a stop of length T (T and f broadcast together)."""
     tau = T * f
     a, b = 4 / (3 * T), 16 / (3 * T**2)
     t1, t3 = T / 4, 3 * T / 4
@@ -87,24 +90,30 @@ def warp_states(T: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, ...]:
     return d, np.maximum(v, 0.0), acc * np.ones_like(tau), j * np.ones_like(tau)
 
 
-def sparse_table(x: np.ndarray, levels: int = 12) -> list[np.ndarray]:
-    """Range-maximum tables: level L holds max(x[i : i + 2^L]) (clipped at the end)."""
+def sparse_table(x: np.ndarray, longest: int) -> np.ndarray:
+    """Range-maximum table along axis 0 for windows of up to `longest` rows: level L holds
+    max(x[i : i + 2^L]) (clipped at the end); (levels, *x.shape)."""
     out = [x]
-    for L in range(1, levels):
-        prev, step = out[-1], 1 << (L - 1)
-        if step >= x.shape[0]:
-            break
+    while (1 << len(out)) <= min(longest, x.shape[0]):
+        prev, step = out[-1], 1 << (len(out) - 1)
         nxt = prev.copy()
         nxt[:-step] = np.maximum(prev[:-step], prev[step:])
         out.append(nxt)
-    return out
+    return np.stack(out)
+
+
+def range_max(table: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """max(x[lo : hi + 1]) for index arrays lo ≤ hi from `sparse_table(x, longest)`, windows of
+    at most `longest` rows: two overlapping power-of-two blocks."""
+    lev = np.floor(np.log2(hi - lo + 1)).astype(int)
+    return np.maximum(table[lev, lo], table[lev, hi - (1 << lev) + 1])
 
 
 def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> SafeStops:
-    """The safe stop of every sample (see the module docstring). `limits` as a dict."""
-    from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded
+    """The safe stop of every sample (see the module docstring). `limits` as a dict; the track's
+    time base must be uniform (verification checks it first)."""
+    from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded, tensions_particular
     from .transforms import rotations_from_quaternions, transforms_from_rotations
-    from .constraints import pseudo_inverses
 
     t = np.asarray(track.t, dtype=float)
     K = t.size
@@ -112,7 +121,8 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> S
     time_s = np.zeros(K)
     dist = np.zeros(K)
     ok = np.ones(K, dtype=bool)
-    # the nominal ℓ', and ℓ'', ℓ''' by differences of the samples (the same for a track read back)
+    # the nominal first derivative ℓ' and, by differences of the samples, the second and third
+    # (the same for a track read back from a file)
     speeds = np.asarray(track.speeds, dtype=float)
     accels = np.gradient(speeds, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
     jerks = np.gradient(accels, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
@@ -121,58 +131,45 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> S
         return SafeStops(time_s, dist, ok)
     V, A, J = limits["cable_speed_max_m_s"], limits["cable_accel_max_m_s2"], limits["cable_jerk_max_m_s3"]
     lo, hi = limits["tension_min_N"] + margin, limits["tension_max_N"] - margin
-    # per-sample tension pieces, only where a stop can pass (moving samples and up to 2 s after)
-    need = np.zeros(K, dtype=bool)
+    # static tensions t_s and S⁺W_v, only where a stop can pass (moving samples and up to 2 s after)
     reach = int(np.ceil(max(STOP_TIMES_S) / 2 * rate)) + 1
+    need = np.zeros(K, dtype=bool)
     need[moving] = True
-    need = np.convolve(need, np.ones(reach), mode="full")[:K] > 0
-    idx = np.flatnonzero(need)
+    idx = np.flatnonzero(np.convolve(need, np.ones(reach), mode="full")[:K] > 0)
     Tm = transforms_from_rotations(rotations_from_quaternions(np.asarray(track.q)[idx]), np.asarray(track.p)[idx])
     S = structure_matrices_from_transforms(rig, Tm)
-    t_s, ok_s = tensions_bounded(S, required_wrenches(rig, Tm), lo, hi, 0.5 * (lo + hi))
-    W_v = required_wrenches(rig, Tm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
-    P_v = np.einsum("kij,kj->ki", pseudo_inverses(S), W_v)
     n = speeds.shape[1]
-    full = lambda x: (lambda out: (out.__setitem__(idx, x), out)[1])(np.zeros((K, n)))  # noqa: E731
-    t_s, P_v = full(t_s), full(P_v)
+    t_s, P_v = np.zeros((K, n)), np.zeros((K, n))
     static_ok = np.zeros(K, dtype=bool)
-    static_ok[idx] = ok_s
+    t_s[idx], static_ok[idx] = tensions_bounded(S, required_wrenches(rig, Tm), lo, hi)
+    W_v = required_wrenches(rig, Tm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
+    P_v[idx] = tensions_particular(S, W_v)
     t_n = np.asarray(track.tensions)
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(np.asarray(track.p), axis=0), axis=1))])
-    # padded (K + 2 rows) so a window may end past the last sample (the track ends at rest)
-    pad = lambda x: np.concatenate([x, x[-1:], x[-1:]])  # noqa: E731
-    abs1, abs2, abs3 = (sparse_table(pad(np.abs(x))) for x in (speeds, accels, jerks))
-    table1 = abs1
+    # one padding row: a window may end one sample past the last (the track ends at rest);
+    # the longest window between two checked instants sets the tables' depth
+    longest = 2 + int(np.ceil(rate * max(np.diff(warp_states(T, stop_instants(T))[0]).max() for T in STOP_TIMES_S)))
+    W1t, W2t, W3t = (sparse_table(np.abs(np.concatenate([x, x[-1:]])), longest) for x in (speeds, accels, jerks))
     todo = moving.copy()
     time_s[todo], dist[todo], ok[todo] = np.inf, np.inf, False
     for T in STOP_TIMES_S:
         if todo.size == 0:
             break
-        d, sv, sa, sj = (x[0] for x in warp_states(np.array([[T]]), stop_instants(T)[None, :]))  # the same for every sample
-        # nominal samples at the instants: bounds hold over each window between two instants
-        j = np.clip(np.floor(t[todo, None] * rate + d[None, :] * rate + 1e-9).astype(int), 0, K - 1)
+        d, sv, sa, sj = warp_states(T, stop_instants(T))  # the same for every sample
+        # nominal samples at the instants (sample k is at t = k / rate): bounds over each window
+        j = np.clip(np.floor(todo[:, None] + d[None, :] * rate + 1e-9).astype(int), 0, K - 1)
         j[:, 1:] = np.maximum(j[:, 1:], j[:, :-1])
         jl, jr = j[:, :-1], j[:, 1:] + 1  # windows [j_m, j_{m+1} + 1], inclusive
-        lev = np.minimum(np.floor(np.log2(jr - jl + 1)).astype(int), len(table1) - 1)
-        jr2 = jr - (1 << lev) + 1
-
-        def wmax(tables):  # range maximum from the sparse table: two overlapping power-of-2 blocks
-            out = np.empty(jl.shape + (tables[0].shape[1],))
-            for L in np.unique(lev):
-                m = lev == L
-                out[m] = np.maximum(tables[L][jl[m]], tables[L][jr2[m]])
-            return out
-
         v_l = sv[None, :-1, None]  # σ̇ decreases: its window maximum is at the left instant
         a_m = np.maximum(np.abs(sa[:-1]), np.abs(sa[1:]))[None, :, None]  # σ̈ piecewise linear
         j_m = np.maximum(np.abs(sj[:-1]), np.abs(sj[1:]))[None, :, None]  # σ⃛ constant in between
-        W1, W2, W3 = wmax(abs1), wmax(abs2), wmax(abs3)
+        W1, W2, W3 = (range_max(tb, jl, jr) for tb in (W1t, W2t, W3t))
         good = np.all(W1 * v_l <= V, axis=(1, 2))
         good &= np.all(W2 * v_l**2 + W1 * a_m <= A, axis=(1, 2))
         good &= np.all(W3 * v_l**3 + 3 * W2 * v_l * a_m + W1 * j_m <= J, axis=(1, 2))
         # tensions at the instants (the nominal sample at or before each σ)
         g = np.flatnonzero(good)
-        jg = np.minimum(j[g], K - 1)
+        jg = j[g]
         ten = t_s[jg] + (sv**2)[None, :, None] * (t_n[jg] - t_s[jg]) + sa[None, :, None] * P_v[jg]
         good[g] = np.all((ten >= lo) & (ten <= hi), axis=(1, 2)) & np.all(static_ok[jg], axis=1)
         k = todo[good]

@@ -4,7 +4,8 @@ by `planner.verify`; the rig file's `safety` section configures them (`SafetyFil
 only tighten it (`SafetyOverride`).
 
 Rider frame: the rider sits at `rider_point_m` in {P} facing +x, +y to the left, +z up (the
-platform axes). G = Rᵀ (a_point − g) / g₀, so a rider at rest reads (0, 0, +1) g.
+platform axes). G = Rᵀ (a_point − g) / g₀ (g₀ the standard 9.80665 m/s²), so a rider at rest reads
+(0, 0, g/g₀) ≈ (0, 0, +1) g.
 """
 
 from __future__ import annotations
@@ -101,13 +102,16 @@ def effective_safety(rig: SafetyFile, ride: SafetyOverride | None) -> tuple[Safe
 # ----------------------------------------------------------------------------- rider
 
 
-def rider_g_from_samples(p, q_R, v, omega, a, alpha, point, gravity=9.81):
+def accelerations_of_points(a, alpha, omega, r):
+    """Acceleration of the body points at offsets r (in {B}) from P: a + α × r + ω × (ω × r)."""
+    return a + np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
+
+
+def rider_g_from_samples(R, omega, a, alpha, point, gravity=9.81):
     """Specific force at the rider point in the rider (platform) frame [g], (K, 3).
-    q_R: (K, 3, 3) rotation matrices; a, alpha, omega in {B}."""
-    r = q_R @ np.asarray(point, dtype=float)
-    a_pt = a + np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
-    f = a_pt - np.array([0.0, 0.0, -gravity])
-    return np.einsum("kji,kj->ki", q_R, f) / G0
+    R: (K, 3, 3) platform rotations; a, alpha, omega (K, 3) of P in {B}."""
+    f = accelerations_of_points(a, alpha, omega, R @ np.asarray(point, dtype=float)) - np.array([0.0, 0.0, -gravity])
+    return np.einsum("kji,kj->ki", R, f) / G0
 
 
 def longest_runs(mask: np.ndarray, h: float) -> tuple[float, int]:
@@ -121,14 +125,13 @@ def longest_runs(mask: np.ndarray, h: float) -> tuple[float, int]:
     return float((ends[k] - starts[k]) * h), int(starts[k])
 
 
-def envelope_violations(G: np.ndarray, envelope: dict, h: float) -> list[dict]:
+def envelope_violations(G: np.ndarray, envelope: dict[str, AxisEnvelope], h: float) -> list[dict]:
     """Every (axis, side, entry) of the envelope with the longest time beyond it: a list of
     {axis, side, g, allowed_s, longest_s, start_index, worst_g}."""
     out = []
     for i, ax in enumerate("xyz"):
-        e = envelope[ax]
         for side in ("max", "min"):
-            for d, g in (e[side] if isinstance(e, dict) else getattr(e, side)):
+            for d, g in getattr(envelope[ax], side):
                 beyond = G[:, i] > g if side == "max" else G[:, i] < g
                 longest, k = longest_runs(beyond, h)
                 worst = float(G[:, i].max() if side == "max" else G[:, i].min())
@@ -215,31 +218,45 @@ def point_box_distances(x: np.ndarray, center, half) -> np.ndarray:
     return np.linalg.norm(d, axis=-1)
 
 
-def segment_box_distances(p: np.ndarray, q: np.ndarray, center, half, iters: int = 28) -> tuple[np.ndarray, np.ndarray]:
-    """Least distance from segments [p, q] (..., 3) to an axis-aligned box, and the segment
-    parameter where it occurs: the distance is convex along the segment (golden-section search)."""
-    lo = np.zeros(p.shape[:-1])
-    hi = np.ones(p.shape[:-1])
-    gr = (np.sqrt(5) - 1) / 2
+def segment_box_distances(p: np.ndarray, q: np.ndarray, center, half) -> np.ndarray:
+    """Least distance from segments [p, q] (..., 3) to an axis-aligned box, exactly.
 
-    def f(u):
-        return point_box_distances(p + u[..., None] * (q - p), center, half)
+    Along the segment the squared distance is a convex piecewise quadratic whose pieces start
+    where a coordinate crosses a face plane (≤ 6 points). The minimum is at an end, at a
+    crossing, or at the stationary point of a piece (computed from the faces active there)."""
+    c, h = np.asarray(center, dtype=float), np.asarray(half, dtype=float)
+    lo, hi = c - h, c + h
+    e = q - p
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = np.concatenate([(lo - p) / e, (hi - p) / e], axis=-1)
+    cross = np.clip(np.where(np.isfinite(cross), cross, 0.0), 0.0, 1.0)
+    ts = np.sort(np.concatenate([np.zeros(p.shape[:-1] + (1,)), np.ones(p.shape[:-1] + (1,)), cross], axis=-1), axis=-1)
+    a, b = ts[..., :-1], ts[..., 1:]
+    xm = p[..., None, :] + (0.5 * (a + b))[..., None] * e[..., None, :]  # piece midpoints (..., 7, 3)
+    bound = np.where(xm > hi, hi, np.where(xm < lo, lo, np.nan))  # the faces the piece is outside of
+    act = np.isfinite(bound)
+    ee = np.where(act, e[..., None, :], 0.0)
+    num = np.sum(ee * np.where(act, bound - p[..., None, :], 0.0), axis=-1)
+    den = np.sum(ee * ee, axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tstar = np.clip(np.where(den > 0, num / den, a), a, b)
+    t = np.concatenate([ts, tstar], axis=-1)
+    return point_box_distances(p[..., None, :] + t[..., None] * e[..., None, :], c, h).min(axis=-1)
 
-    x1, x2 = hi - gr * (hi - lo), lo + gr * (hi - lo)
-    f1, f2 = f(x1), f(x2)
-    for _ in range(iters):
-        left = f1 <= f2  # the minimum is in [lo, x2]; otherwise in [x1, hi]
-        hi = np.where(left, x2, hi)
-        lo = np.where(left, lo, x1)
-        x1n = np.where(left, hi - gr * (hi - lo), x2)
-        x2n = np.where(left, x1, lo + gr * (hi - lo))
-        f1n = np.where(left, f(x1n), f2)
-        f2n = np.where(left, f1, f(x2n))
-        x1, x2, f1, f2 = x1n, x2n, f1n, f2n
-    u = 0.5 * (lo + hi)
-    cands = np.stack([f(np.zeros_like(u)), f(np.ones_like(u)), f(u)])
-    k = np.argmin(cands, axis=0)
-    return cands.min(axis=0), np.choose(k, [np.zeros_like(u), np.ones_like(u), u])
+
+def cable_body_distances(p: np.ndarray, q: np.ndarray, center, half) -> np.ndarray:
+    """`segment_box_distances` where it can be the smallest; elsewhere the distance to the box
+    centre, an upper bound of the exact value that cannot be the minimum (the exact value is at
+    least that bound minus the box's circumradius). So min and argmin are exact."""
+    c, h = np.asarray(center, dtype=float), np.asarray(half, dtype=float)
+    e = q - p
+    tc = np.clip(np.sum((c - p) * e, axis=-1) / np.maximum(np.sum(e * e, axis=-1), 1e-300), 0.0, 1.0)
+    upper = np.linalg.norm(p + tc[..., None] * e - c, axis=-1)  # the centre is inside the box
+    lower = upper - np.linalg.norm(h)
+    out = upper.copy()
+    near = lower <= upper.min()
+    out[near] = segment_box_distances(p[near], q[near], c, h)
+    return out
 
 
 def cable_pairs(anchors: np.ndarray, attachments: np.ndarray, tol: float = 1e-9) -> list[tuple[int, int]]:
@@ -250,12 +267,12 @@ def cable_pairs(anchors: np.ndarray, attachments: np.ndarray, tol: float = 1e-9)
             if np.linalg.norm(anchors[i] - anchors[j]) > tol and np.linalg.norm(attachments[i] - attachments[j]) > tol]
 
 
-def safety_checks(chk, sf: SafetyFile, *, t, h, R, p, v, omega, a, alpha, anchors, attach, gravity) -> dict:
+def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anchors, attach, gravity) -> dict:
     """Add the rider, dose and interference checks to a verification `chk` (planner.verify's
-    check list); returns the per-axis figures for the report."""
-    G = rider_g_from_samples(p, R, v, omega, a, alpha, sf.rider_point_m, gravity)
-    env = {ax: {"max": e.max, "min": e.min} for ax, e in sf.envelope.items()}
-    viol = envelope_violations(G, env, h)
+    check list); returns the per-axis figures for the report. P (K, n, 3) are the platform
+    attachment points in {B}, d = anchors − P and L = |d| (what verification already has)."""
+    G = rider_g_from_samples(R, omega, a, alpha, sf.rider_point_m, gravity)
+    viol = envelope_violations(G, sf.envelope, h)
     out: dict = {"rider_point_m": list(sf.rider_point_m), "peak_g": {}, "msdv_m_s15": {}}
     for i, ax in enumerate("xyz"):
         rows = [r for r in viol if r["axis"] == ax]
@@ -275,7 +292,6 @@ def safety_checks(chk, sf: SafetyFile, *, t, h, R, p, v, omega, a, alpha, anchor
         out["msdv_m_s15"][ax] = float(ms[i])
         chk.add(f"msdv_{ax}", ms[i], sf.msdv_max_m_s15, "m/s^1.5", what=f"ISO 2631-1 motion-sickness dose value, {ax} axis (Wf)")
     # interference: cable–cable, cable–body, body–floor/ceiling
-    P = np.einsum("kij,nj->kni", R, attach) + p[:, None, :]
     pairs = cable_pairs(anchors, attach)
     if pairs:
         I, J = np.array(pairs).T
@@ -286,11 +302,9 @@ def safety_checks(chk, sf: SafetyFile, *, t, h, R, p, v, omega, a, alpha, anchor
         chk.add("cable_cable_clearance", dcc[k, m], sf.clearance_m, "m", kind="min", k=int(k),
                 what=f"least distance between cables {I[m] + 1} and {J[m] + 1}")
     box = sf.body_box
-    BP = np.einsum("kji,knj->kni", R, anchors[None] - p[:, None, :])  # anchors in {P}
-    d = BP - attach[None]
-    u = d / np.linalg.norm(d, axis=-1, keepdims=True)
-    start = attach[None] + np.minimum(sf.attachment_exclusion_m, np.linalg.norm(d, axis=-1))[..., None] * u
-    dcb, _ = segment_box_distances(BP, start, box.center_m, box.half_extents_m)
+    d_P = np.einsum("kji,knj->kni", R, d)  # the cables in {P}, from their attachments
+    start = attach[None] + (np.minimum(sf.attachment_exclusion_m, L) / L)[..., None] * d_P
+    dcb = cable_body_distances(attach[None] + d_P, start, box.center_m, box.half_extents_m)
     k, c = np.unravel_index(int(np.argmin(dcb)), dcb.shape)
     out["cable_body_min_m"] = float(dcb[k, c])
     chk.add("cable_body_clearance", dcb[k, c], sf.clearance_m, "m", kind="min", k=int(k), cable=int(c) + 1,

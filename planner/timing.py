@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .constraints import make_cable_constraints, make_cable_path, make_tension_constraint
+from .constraints import cable_rates_at_times, make_cable_constraints, make_cable_path, make_tension_constraint
 from .path import PosePath
 from .rig import Limits, Rig
 
@@ -72,7 +72,7 @@ class TimeScaling:
 
 
 class TimingFailed(Exception):
-    """TOPP-RA found no parameterisation (the path leaves the feasible set somewhere)."""
+    """No timing was found (TOPP-RA found no parameterisation, or no jerk-limited LP solved)."""
 
 
 def grid_for(path: PosePath, n_points: int | None) -> np.ndarray:
@@ -196,8 +196,6 @@ class SmoothTimeScaling:
         return self._poly(np.clip(np.asarray(t, dtype=float), 0.0, self.duration), 3)
 
 
-
-
 class _ThirdOrderLP:
     """The linearised problem as one sparse LP over z = [x_0..x_N, u_0..u_N]; only bounds and
     the objective change between iterations, so the matrix (and the solver) are built once."""
@@ -210,7 +208,8 @@ class _ThirdOrderLP:
         N = n1 - 1
         ds = np.diff(s)
         X = x_ceiling
-        self.n1, self.ds, self.solver = n1, ds, solver
+        self.n1, self.solver = n1, solver
+        self.ceiling = X
         # the u range the node rows allow for some x in [0, X] (a sound box for pruning)
         Hu, Hx, h = prob.Hu, prob.Hx, prob.h
         rhs = h - np.minimum(0.0, Hx * X[:, None])
@@ -270,7 +269,7 @@ class _ThirdOrderLP:
         )
         self.A = A
         self.mid_ub = np.broadcast_to(np.asarray(prob.m_max, dtype=float), (N,))[iv]
-        self.m_eq, self.m_node, self.m = m0, m1, m
+        self.m_eq, self.m_node = m0, m1
         self.node_ub = h[ii, kk]
         self.rate_c = prob.r_c[iv, jv]
         self.rate_iv = iv
@@ -335,6 +334,11 @@ def _solve_lp_scipy(A, g, lba, uba, lbx, ubx, m_eq):
 #: the node rows that cannot bind below it be pruned); the slack absorbs the different
 #: discretisations of the two problems.
 TOPP_ENVELOPE_SLACK = 1.05
+def envelope_ceiling(prob: ThirdOrderProblem, x_topp: np.ndarray) -> np.ndarray:
+    """Upper bound of ṡ² for the search: the speed limit and TOPP_ENVELOPE_SLACK × TOPP-RA's."""
+    return np.minimum(prob.x_max, TOPP_ENVELOPE_SLACK * np.clip(x_topp, 0.0, None))
+
+
 #: Relative growth the trust caps allow per iteration where they bind.
 TRUST_GROWTH = 1.0
 #: Sequential-LP iterations at most, and the relative duration change that ends them.
@@ -363,9 +367,9 @@ def third_order_timing(
     Returns the best iterate and solver statistics.
     """
     s = prob.s
-    ceiling = np.minimum(prob.x_max, TOPP_ENVELOPE_SLACK * np.clip(x_start, 0.0, None))
     if lp is None:
-        lp = _ThirdOrderLP(prob, solver, ceiling)
+        lp = _ThirdOrderLP(prob, solver, envelope_ceiling(prob, x_start))
+    ceiling = lp.ceiling
     lp.set_scales(r_scale, m_scale)
     n1 = s.size
     cap = np.minimum(np.clip(x_start, 0.0, None), ceiling)
@@ -376,7 +380,7 @@ def third_order_timing(
     best = None
     best_T = np.inf
     history = []
-    for it in range(max_iter or SLP_MAX_ITER):
+    for _ in range(max_iter or SLP_MAX_ITER):
         cap_ref = np.maximum(cap, 1e-12)
         sd_ref = np.sqrt(np.maximum(cap_ref[:-1], cap_ref[1:]))
         sq = np.sqrt(cap_ref)
@@ -415,25 +419,13 @@ PEAK_POINTS = 12
 REFINE_ROUNDS = 4
 
 
-def cable_rates_at_times(rig: Rig, path: PosePath, scaling, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Exact cable speed, acceleration and jerk (K, n) of a timed path at times t:
-    L' ṡ, L' s̈ + L'' ṡ², L' s⃛ + 3 L'' ṡ s̈ + L''' ṡ³."""
-    from .constraints import cable_jerk_terms_from_path
-
-    s, sd, sdd = scaling.at_time(t)
-    sddd = scaling.jerk_at(t)
-    _, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
-    sd, sdd, sddd = sd[:, None], sdd[:, None], sddd[:, None]
-    return L1 * sd, L1 * sdd + L2 * sd**2, L1 * sddd + 3 * L2 * sd * sdd + L3 * sd**3
-
-
 def jerk_limited(
     rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
     n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = "casadi",
 ) -> tuple[SmoothTimeScaling, dict]:
     """The jerk-limited rest-to-rest scaling of `path` (cable speed, acceleration and jerk,
-    tension feasibility with dynamics), warm-started from the TOPP-RA optimum `optimal` (computed
-    when not given, on the same grid). Raises `TimingFailed`.
+    tension feasibility with dynamics) on `jerk_grid_for(path, n_points)`, warm-started from the
+    TOPP-RA optimum `optimal` (computed on its own grid when not given). Raises `TimingFailed`.
 
     The LP bounds jerk and acceleration at nodes and interval midpoints; the C² reconstruction
     can peak above that inside an interval. So the reconstructed cable jerk and acceleration
@@ -458,14 +450,14 @@ def jerk_limited(
     a_scale = np.ones(N)
     frac = (np.arange(PEAK_POINTS) + 0.5) / PEAK_POINTS
     stats: dict = {"rounds": 0, "lp_solves": 0}
-    lp = _ThirdOrderLP(prob, solver, np.minimum(prob.x_max, TOPP_ENVELOPE_SLACK * x_topp))
+    lp = _ThirdOrderLP(prob, solver, envelope_ceiling(prob, x_topp))
     for rnd in range(REFINE_ROUNDS + 1):
         sc, st = third_order_timing(prob, x_topp, solver=solver, x_warm=None if rnd == 0 else sc.sd**2,
                                     max_iter=None if rnd == 0 else WARM_ITER, lp=lp, r_scale=scale, m_scale=a_scale)
         stats["lp_solves"] += st["iterations"]
         stats.update(rows_kept=st["rows_kept"], rows_total=st["rows_total"], rounds=rnd + 1)
         t = (sc.t[:-1, None] + frac[None, :] * np.diff(sc.t)[:, None]).ravel()
-        _, acc, jerk = cable_rates_at_times(rig, path, sc, t)
+        _, _, acc, jerk = cable_rates_at_times(rig, path, sc, t)
         peak = np.abs(jerk).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
         a_peak = np.abs(acc).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
         over, a_over = peak > target, a_peak > a_target

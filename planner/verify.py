@@ -4,11 +4,15 @@ Trusts nothing from the planner but the samples: it takes the track arrays, the 
 and the limits (both as JSON-able dicts, exactly what an MCAP file carries) and recomputes every
 quantity with its own, deliberately plain code — its own rotation conversions (scipy), its own
 structure matrix and Newton–Euler, finite differences of the samples for cable speed,
-acceleration and jerk. Only forward kinematics comes from `planner.kinematics` (the check "FK
-of the lengths reproduces the pose" is a check *of* it); inverse kinematics is recomputed here.
+acceleration and jerk. Forward kinematics comes from `planner.kinematics` (the check "FK of the
+lengths reproduces the pose" is a check *of* it); inverse kinematics is recomputed here. The
+safe-stop certificate (`planner.safestop`) builds its stop tensions with the planner's statics
+(structure matrix, Newton–Euler, bounded QP) from the samples; the rider, dose and
+interference checks are `planner.safety`, which the planner does not use.
 
 Report: {"ok", "samples", "duration_s", "checks": [{"name", "ok", "enforced", "worst", "limit",
-"margin", "unit", "time_s", "cable", "message"}]}; `ok` is the AND of the enforced checks.
+"margin", "unit", "time_s", "cable", "message"}], "safe_stop": {...}, "safety": {...}}; `ok` is
+the AND of the enforced checks (all of them today; the key stays for readers of the format).
 """
 
 from __future__ import annotations
@@ -190,11 +194,13 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
         chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
 
     # dynamic equilibrium, own Newton–Euler: S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]
+    from .safety import accelerations_of_points
+
     u = d / L_ik[..., None]
     S_f = (ten[:, None, :] @ u)[:, 0, :]
     S_n = (ten[:, None, :] @ np.cross(r, u))[:, 0, :]
     rc = R @ cg
-    a_cg = a + np.cross(al, rc) + np.cross(om, np.cross(om, rc))
+    a_cg = accelerations_of_points(a, al, om, rc)
     f = m * a_cg - m * np.array([0.0, 0.0, -g]) - np.array([0.0, 0.0, F_off])
     IB = R @ I_cg @ np.swapaxes(R, -1, -2)
     n_req = np.cross(rc, f) + (IB @ al[..., None])[..., 0] + np.cross(om, (IB @ om[..., None])[..., 0])
@@ -207,18 +213,17 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
     # rider envelope, motion-sickness dose, interference (planner.safety)
     from .safety import SafetyFile, safety_checks
 
-    safety = safety_checks(chk, SafetyFile.model_validate(rig_doc.get("safety") or {}), t=t, h=h, R=R, p=p, v=v, omega=om, a=a,
-                           alpha=al, anchors=anchors, attach=attach, gravity=g)
+    safety = safety_checks(chk, SafetyFile.model_validate(rig_doc.get("safety") or {}), h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,
+                           a=a, alpha=al, anchors=anchors, attach=attach, gravity=g)
 
     # a safe stop from every sample (planner.safestop: from the samples and the rig alone)
     from .safestop import safe_stops_from_track
 
     stops = safe_stops_from_track(rig, limits, track)
     worst = stops.worst(t)
-    bad = np.flatnonzero(~stops.ok)
-    k = int(bad[0]) if bad.size else int(np.argmax(np.where(np.isfinite(stops.time_s), stops.time_s, -1.0)))
+    k = worst["first_failure_index"] if worst["failed_samples"] else worst["at_index"]
     chk.add("safe_stop", worst["failed_samples"], 0, "samples", k=k,
-            what=f"samples without a safe stop within every limit (longest stop {worst['max_stop_time_s']:.3f} s at "
+            what=f"samples without a safe stop within the cable and tension limits (longest stop {worst['max_stop_time_s']:.3f} s at "
                  f"t = {worst['at_time_s']:.3f} s, farthest {worst['max_stop_distance_m']:.3f} m)")
 
     ok = all(c["ok"] for c in chk.items if c["enforced"])

@@ -38,7 +38,7 @@ def test_segment_distance_agrees_with_brute_force(P):
 @given(pts)
 def test_segment_box_distance_agrees_with_brute_force(P):
     p, q, c, h = P[0], P[1], P[2] * 0.3, np.abs(P[3]) * 0.3 + 0.01
-    d, _ = segment_box_distances(p, q, c, h)
+    d = segment_box_distances(p, q, c, h)
     u = np.linspace(0, 1, 20001)
     brute = point_box_distances(p + u[:, None] * (q - p), c, h).min()
     assert abs(float(d) - brute) <= np.linalg.norm(q - p) / 20000 + 1e-9
@@ -108,3 +108,15 @@ def test_rider_g_at_rest_is_one_g_up(compiled_rides):
     s = c.verification["safety"]
     assert s["peak_g"]["z"][0] < 1.0 + 1e-6 < s["peak_g"]["z"][1] + 1e-3
     assert G0 == pytest.approx(9.80665)
+
+
+def test_cable_body_pruning_keeps_the_exact_minimum():
+    from planner.safety import cable_body_distances
+
+    rng = np.random.default_rng(3)
+    p, q = rng.uniform(-2, 2, (500, 9, 3)), rng.uniform(-2, 2, (500, 9, 3))
+    c, h = np.array([0.1, 0.0, 0.2]), np.array([0.3, 0.2, 0.25])
+    exact = segment_box_distances(p, q, c, h)
+    pruned = cable_body_distances(p, q, c, h)
+    assert pruned.min() == exact.min() and np.argmin(pruned) == np.argmin(exact)
+    assert np.all(pruned >= exact - 1e-12)

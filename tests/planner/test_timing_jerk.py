@@ -3,10 +3,8 @@
 import numpy as np
 import pytest
 
-from planner.constraints import third_order_problem_from_path
-from planner.timing import (
-    SmoothTimeScaling, _ThirdOrderLP, cable_rates_at_times, jerk_grid_for, jerk_limited, third_order_timing, time_optimal,
-)
+from planner.constraints import cable_rates_at_times, third_order_problem_from_path
+from planner.timing import SmoothTimeScaling, _ThirdOrderLP, jerk_grid_for, jerk_limited, third_order_timing, time_optimal
 from tests.planner.test_timing import MARGIN, PATH, RIG
 
 LIM = RIG.limits
@@ -35,7 +33,7 @@ def test_jerk_limited_is_slower_than_toppra_but_meets_every_cable_limit(timed):
     opt, jl, _ = timed
     assert opt.duration < jl.duration < 1.8 * opt.duration
     t = np.linspace(0, jl.duration, int(jl.duration * 4000) + 1)
-    vel, acc, jerk = cable_rates_at_times(RIG, PATH, jl, t)
+    _, vel, acc, jerk = cable_rates_at_times(RIG, PATH, jl, t)
     assert np.abs(vel).max() <= LIM.cable_speed_max_m_s
     assert np.abs(acc).max() <= LIM.cable_accel_max_m_s2
     assert np.abs(jerk).max() <= LIM.cable_jerk_max_m_s3
