@@ -7,7 +7,8 @@ from planner.ride import ride_from_document
 from tests.conftest import RIDES, ride_doc
 
 #: Stated bound on jerk-limited / TOPP-RA durations of the sample rides' planned moves (measured
-#: 1.16–1.71; the short 0.3 s moves of the aircraft ride are the highest: jerk ramps dominate).
+#: 1.10 chicane, 1.25 coaster, 1.34 aircraft, whose short moves are dominated by jerk ramps; 1.71
+#: for those at the machine's full limits).
 JERK_RATIO_MAX = 1.8
 
 
