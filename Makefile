@@ -36,6 +36,7 @@ test-fast: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_statics.py
 	$(PY) benchmarks/bench_compile.py
+	$(PY) benchmarks/bench_workspace.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info

@@ -1,4 +1,7 @@
-"""Compile jobs: state in the database, work in worker processes, artifacts content-addressed.
+"""Jobs: state in the database, work in worker processes, artifacts content-addressed.
+
+Two kinds: "compile" (a ride revision → verified MCAP track) and "workspace" (a rig and a
+`planner.workspace.WorkspaceSpec` → the map's summary as the report, its plot as a PNG).
 
 The embedded default runs a `JobRunner` inside the service: a dispatcher thread claims queued
 jobs (an atomic conditional UPDATE, safe for several runners on one database) and hands them to
@@ -32,14 +35,20 @@ STATES = ("queued", "running", "succeeded", "failed", "cancelled")
 FINAL = ("succeeded", "failed", "cancelled")
 
 
-def artifact_path(artifact_dir: Path, sha: str) -> Path:
-    return Path(artifact_dir) / sha[:2] / f"{sha}.mcap"
+#: File extension of each job kind's artifact.
+ARTIFACT_EXT = {"compile": "mcap", "workspace": "png"}
 
 
-def cache_key(ride_doc: dict, rig_doc: dict) -> str:
+def artifact_path(artifact_dir: Path, sha: str, kind: str = "compile") -> Path:
+    return Path(artifact_dir) / sha[:2] / f"{sha}.{ARTIFACT_EXT[kind]}"
+
+
+def cache_key(doc: dict, rig_doc: dict, kind: str = "compile") -> str:
+    """Same input document (ride, or workspace request), rig and planner version → same key."""
     from planner import __version__
 
-    blob = json.dumps({"ride": ride_doc, "rig": rig_doc, "planner": __version__}, sort_keys=True, separators=(",", ":"))
+    blob = json.dumps({"ride" if kind == "compile" else kind: doc, "rig": rig_doc, "planner": __version__},
+                      sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
@@ -62,19 +71,48 @@ def _session(db_url: str):
     return _ENGINES[db_url]()
 
 
-def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
-    """Compile, verify and store one job. Runs in a worker process; returns the final state."""
-    from planner.errors import VssError
-    from planner.export import track_mcap_bytes, write_atomic
-    from planner.pipeline import compile_ride, overall_progress
+def _compile(ride_doc: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
+    """A compile job's work: the verified MCAP and the report."""
+    from planner.export import track_mcap_bytes
+    from planner.pipeline import compile_ride
     from planner.rig import load_rig
     from planner.ride import RideFile, ride_sha256
+
+    ride = RideFile.model_validate(ride_doc)
+    compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress)
+    progress("export", 0.0)
+    data = track_mcap_bytes(
+        compiled.track, rig_doc=compiled.rig.to_json_dict(), limits=compiled.limits.to_dict(),
+        ride_doc=compiled.ride.model_dump(mode="json"), ride_sha256=ride_sha256(compiled.ride),
+        verification=compiled.verification, cable_names=compiled.rig.cable_names, planning=compiled.planning,
+    )
+    summary = compiled.summary()
+    return data, {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": summary["segments"],
+                  "verification": compiled.verification}
+
+
+def _workspace(params: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
+    """A workspace job's work: the plot and the map's summary."""
+    from planner.rig import load_rig
+    from planner.workspace import WorkspaceSpec, workspace_png
+
+    ws = WorkspaceSpec.model_validate(params).compute(load_rig(rig_doc), progress=progress)
+    progress("plot", 0.0)
+    return workspace_png(ws), ws.summary()
+
+
+def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
+    """Run, verify and store one job of either kind. Runs in a worker process; returns the final state."""
+    from planner.errors import VssError
+    from planner.export import write_atomic
+    from planner.pipeline import overall_progress
 
     with _session(db_url) as s:
         job = s.get(JobRow, job_id)
         if job is None or job.state != "running" or job.worker != owner:
             return "skipped"
-        ride_doc, rig_doc = job.ride_doc, job.rig_doc
+        kind, ride_doc, rig_doc, params = job.kind, job.ride_doc, job.rig_doc, job.params
+    overall = overall_progress if kind == "compile" else (lambda stage, fraction: 0.95 * fraction if stage == "workspace" else 0.95)
     last = [0.0]
 
     def progress(stage: str, fraction: float) -> None:
@@ -82,7 +120,7 @@ def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
         if t - last[0] < 0.25 and stage != "done":
             return
         last[0] = t
-        p = min(0.99, overall_progress(stage, fraction))  # 1.0 only once the artifact is stored
+        p = min(0.99, overall(stage, fraction))  # 1.0 only once the artifact is stored
         with _session(db_url) as s:
             res = s.execute(
                 update(JobRow).where(JobRow.id == job_id, JobRow.state == "running", JobRow.worker == owner)
@@ -99,23 +137,16 @@ def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
             s.commit()
 
     try:
-        ride = RideFile.model_validate(ride_doc)
-        rig = load_rig(rig_doc)
-        compiled = compile_ride(ride, rig=rig, progress=progress)
-        progress("export", 0.0)
-        data = track_mcap_bytes(
-            compiled.track, rig_doc=compiled.rig.to_json_dict(), limits=compiled.limits.to_dict(),
-            ride_doc=compiled.ride.model_dump(mode="json"), ride_sha256=ride_sha256(compiled.ride),
-            verification=compiled.verification, cable_names=compiled.rig.cable_names, planning=compiled.planning,
-        )
+        if kind == "workspace":
+            data, report = _workspace(params or {}, rig_doc, progress)
+        else:
+            data, report = _compile(ride_doc, rig_doc, progress)
         sha = hashlib.sha256(data).hexdigest()
-        path = artifact_path(Path(artifact_dir), sha)
+        path = artifact_path(Path(artifact_dir), sha, kind)
         if not path.is_file():
             write_atomic(path, data)
-        summary = compiled.summary()
         finish(state="succeeded", progress=1.0, stage="done", artifact_sha256=sha, artifact_size=len(data),
-               report={"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": summary["segments"],
-                       "verification": compiled.verification})
+               report=json.loads(json.dumps(report, default=float)))
         return "succeeded"
     except Cancelled:
         return "cancelled"
@@ -258,7 +289,7 @@ def sweep_temp_files(artifact_dir: Path, lease_s: float) -> int:
         try:
             if not p.is_file():
                 continue
-            m = re.search(r"\.mcap\.(.+)-(\d+)\.[^.]+$", p.name)
+            m = re.search(r"\.(?:mcap|png)\.(.+)-(\d+)\.[^.]+$", p.name)
             dead_here = m is not None and m.group(1) == host and not _alive(int(m.group(2)))
             if dead_here or p.stat().st_mtime < cutoff:
                 p.unlink()

@@ -46,8 +46,10 @@ class RigSummary(_Out):
 
 class JobOut(_Out):
     id: str
-    ride_id: str
-    revision: int
+    kind: Literal["compile", "workspace"] = Field(default="compile", description="compile: ride → track; workspace: rig → workspace map")
+    ride_id: str | None = Field(default=None, description="the compiled ride (compile jobs)")
+    revision: int | None = Field(default=None, description="the compiled ride revision (compile jobs)")
+    params: dict[str, Any] | None = Field(default=None, description="the workspace request (workspace jobs)")
     state: Literal["queued", "running", "succeeded", "failed", "cancelled"]
     progress: float = Field(ge=0, le=1)
     stage: str
@@ -57,10 +59,11 @@ class JobOut(_Out):
     reused_from: str | None = None
     note: str | None = None
     error: dict[str, Any] | None = Field(default=None, description="infeasibility or failure report")
-    report: dict[str, Any] | None = Field(default=None, description="verification report of the track")
+    report: dict[str, Any] | None = Field(default=None, description="verification report of the track, or the workspace summary")
     track_url: str | None = None
     track_sha256: str | None = None
     track_bytes: int | None = None
+    plot_url: str | None = Field(default=None, description="the workspace plot (PNG) of a succeeded workspace job")
 
 
 class PoseRequest(BaseModel):

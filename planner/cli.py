@@ -25,13 +25,14 @@ def _console():
 
 
 def _table(title: str, columns: Sequence[str], rows: Sequence[Sequence[Any]]) -> None:
+    from rich.markup import escape
     from rich.table import Table
 
-    t = Table(title=title)
+    t = Table(title=escape(title))
     for c in columns:
-        t.add_column(c, justify="right" if c not in ("name", "check", "cable") else "left")
+        t.add_column(escape(c), justify="right" if c not in ("name", "check", "cable") else "left")
     for r in rows:
-        t.add_row(*[f"{v:.4f}" if isinstance(v, float) else str(v) for v in r])
+        t.add_row(*[escape(f"{v:.4f}" if isinstance(v, float) else str(v)) for v in r])
     _console().print(t)
 
 
@@ -95,6 +96,56 @@ def cmd_feasibility(args) -> int:
     else:
         verdict = "feasible" if out["feasible"] else "NOT feasible"
         _console().print(f"{verdict}: tension margin {out['tension_margin_N']:.2f} N (required {args.margin} N)")
+    return 0
+
+
+def cmd_workspace(args) -> int:
+    from pydantic import ValidationError
+
+    from .cli_ride import _progress
+    from .errors import format_pydantic_errors
+    from .workspace import WorkspaceSpec, plot_workspace
+
+    try:
+        spec = WorkspaceSpec(orientation_deg=args.orientation, accel_m_s2=args.accel, angular_accel_rad_s2=args.angular_accel,
+                             margin_N=args.margin, grid=args.grid,
+                             bounds_m=None if args.bounds is None else [args.bounds[0:2], args.bounds[2:4], args.bounds[4:6]])
+    except ValidationError as exc:
+        raise format_pydantic_errors(exc) from None
+    rig = _rig(args)
+    with _progress(not args.json, overall=lambda stage, fraction: fraction) as cb:
+        ws = spec.compute(rig, progress=cb)
+    out = ws.summary()
+    if args.plot != "-":
+        out["plot"] = str(plot_workspace(ws, args.plot))
+    if args.npz:
+        out["npz"] = str(ws.save_npz(args.npz))
+    if args.json:
+        _print_json(out)
+        return 0
+    a, b, g = out["orientation_deg"]
+    fails = out["failing_points"]
+    _table(
+        f"workspace of {rig.name} at α β γ = {a:g}° {b:g}° {g:g}°",
+        ["check", "value"],
+        [
+            ("volume [m³]", out["volume_m3"]),
+            ("wrench-feasible volume [m³]", out["wrench_feasible_volume_m3"]),
+            ("feasible points", f"{out['feasible_points']} of {out['points']} ({100 * out['feasible_fraction']:.1f} %)"),
+            ("grid", "×".join(map(str, out["grid"])) + f", cell {out['cell_m3'] * 1e6:.0f} cm³"),
+            ("acceleration box", f"|a| ≤ {args.accel:g} m/s², |α| ≤ {args.angular_accel:g} rad/s²"),
+            ("tension margin", f"≥ {args.margin:g} N (best {out['best_tension_margin_N']:.1f} N)"),
+            ("feasible extent [m]", "" if out["feasible_extent_m"] is None else
+             "  ".join(f"{n} {lo:.2f}…{hi:.2f}" for n, (lo, hi) in zip("xyz", out["feasible_extent_m"]))),
+            ("out: tension / length", f"{fails['tension']} / {fails['length']}"),
+            ("out: cable–cable / cable–body", f"{fails['cable_cable']} / {fails['cable_body']}"),
+            ("out: floor / ceiling", f"{fails['floor']} / {fails['ceiling']}"),
+            ("computed in [s]", out["seconds"]),
+        ],
+    )
+    for k in ("plot", "npz"):
+        if k in out:
+            _console().print(f"wrote {out[k]}")
     return 0
 
 
@@ -165,6 +216,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--margin", type=float, default=0.0, help="required tension margin [N]")
     _common(p)
     p.set_defaults(func=cmd_feasibility)
+
+    p = sub.add_parser("workspace", help="wrench-feasible, interference-free workspace at one orientation on a grid: volume and plot")
+    p.add_argument("--orientation", nargs=3, type=float, default=[0.0, 0.0, 0.0], metavar=("ALPHA", "BETA", "GAMMA"),
+                   help="Z-Y-X Euler angles [deg] (default 0 0 0)")
+    p.add_argument("--accel", type=float, default=0.0, metavar="A",
+                   help="every point must support every linear acceleration with |a_x|, |a_y|, |a_z| ≤ A [m/s²] (default 0: static)")
+    p.add_argument("--angular-accel", type=float, default=0.0, metavar="B", help="… and angular acceleration |α_i| ≤ B [rad/s²] (default 0)")
+    p.add_argument("--margin", type=float, default=0.0, help="required tension margin [N] (default 0)")
+    p.add_argument("--grid", type=int, default=50, help="points per axis (default 50)")
+    p.add_argument("--bounds", nargs=6, type=float, default=None, metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
+                   help="grid box [m] (default: the anchors' bounding box, floor to ceiling)")
+    p.add_argument("--plot", default="workspace.png", metavar="PNG", help="plot file (default workspace.png; '-' for none)")
+    p.add_argument("--npz", default=None, metavar="FILE", help="also save the grid arrays as numpy .npz")
+    _common(p)
+    p.set_defaults(func=cmd_workspace)
 
     p = sub.add_parser("rigs", help="list the built-in rigs")
     p.add_argument("--json", action="store_true")

@@ -13,21 +13,23 @@ def _print_json(obj) -> None:
 
 
 @contextmanager
-def _progress(enabled: bool):
-    """A rich progress bar on a terminal; a no-op callback otherwise."""
+def _progress(enabled: bool, overall=None):
+    """A rich progress bar on a terminal; a no-op callback otherwise. `overall(stage,
+    fraction)` maps a stage's progress to the whole (default: the compile's stages)."""
     if not enabled or not sys.stderr.isatty():
         yield lambda stage, fraction: None
         return
     from rich.console import Console
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
+    if overall is None:
+        from .pipeline import overall_progress as overall
     with Progress(TextColumn("{task.description:<14}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"), TimeElapsedColumn(),
                   console=Console(stderr=True), transient=True) as bar:
-        task = bar.add_task("compiling", total=1.0)
-        from .pipeline import overall_progress
+        task = bar.add_task("starting", total=1.0)
 
         def cb(stage: str, fraction: float) -> None:
-            bar.update(task, description=stage, completed=overall_progress(stage, fraction))
+            bar.update(task, description=stage, completed=overall(stage, fraction))
 
         yield cb
 

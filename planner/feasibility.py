@@ -59,12 +59,15 @@ def facet_vectors_from_nullspaces(N: np.ndarray) -> tuple[np.ndarray, np.ndarray
     scaled so that Σ|c| = 1.
     """
     triples, Ks, (tri, sign) = _facet_tables(N.shape[-2])
-    a, b, c3 = N[..., triples[:, 0], :], N[..., triples[:, 1], :], N[..., triples[:, 2], :]
-    det = np.einsum("...k,...k->...", a, np.cross(b, c3))  # (..., 84)
+    x, y, z = N[..., 0], N[..., 1], N[..., 2]  # (..., n) each: component-wise is ~10× np.cross here
+    i, j, k = triples.T
+    det = (x[..., i] * (y[..., j] * z[..., k] - z[..., j] * y[..., k])
+           + y[..., i] * (z[..., j] * x[..., k] - x[..., j] * z[..., k])
+           + z[..., i] * (x[..., j] * y[..., k] - y[..., j] * x[..., k]))  # (..., 84) triple products
     c = det[..., tri] * sign  # (..., C, 4)
     l1 = np.abs(c).sum(axis=-1)
     valid = l1 > RANK_REL_TOL * np.max(l1, axis=-1, keepdims=True)
-    c = np.where(valid[..., None], c / np.where(valid, l1, 1.0)[..., None], 0.0)
+    c *= np.where(valid, 1.0 / np.where(valid, l1, 1.0), 0.0)[..., None]
     return c, Ks, valid
 
 
@@ -73,20 +76,28 @@ CHUNK = 4096
 
 
 def tension_margins_from_particular(
-    N: np.ndarray, t_p: np.ndarray, t_min: float, t_max: float
+    N: np.ndarray, t_p: np.ndarray, t_min: float, t_max: float, spread: np.ndarray | None = None
 ) -> np.ndarray:
-    """Exact tension margin δ* [N] (...) from null bases (..., n, 3) and any S t_p = w (..., n)."""
+    """Exact tension margin δ* [N] (...) from null bases (..., n, 3) and any S t_p = w (..., n).
+
+    With `spread` (..., m, n), the particular tensions of the half-axes of a box of wrenches
+    around w (w + Σ_j λ_j S spread_j, |λ_j| ≤ 1), the margin is the worst over the whole box,
+    exactly: each facet's value is linear in λ, so its worst case is |c·d| + Σ_j |c·spread_j|.
+    """
     N = np.asarray(N, dtype=float)
     t_p = np.asarray(t_p, dtype=float)
     batch = t_p.shape[:-1]
     Nf = np.broadcast_to(N, batch + N.shape[-2:]).reshape(-1, *N.shape[-2:])
     tf = t_p.reshape(-1, t_p.shape[-1])
+    sf = None if spread is None else np.broadcast_to(spread, batch + spread.shape[-2:]).reshape(-1, *spread.shape[-2:])
     out = np.empty(tf.shape[0])
     mid, half = 0.5 * (t_min + t_max), 0.5 * (t_max - t_min)
     for a in range(0, tf.shape[0], CHUNK):
         c, Ks, valid = facet_vectors_from_nullspaces(Nf[a : a + CHUNK])
         d = tf[a : a + CHUNK] - mid
         s = np.abs(np.einsum("...rj,...rj->...r", c, d[..., Ks]))
+        if sf is not None:
+            s = s + np.abs(np.einsum("...rj,...mrj->...mr", c, sf[a : a + CHUNK][..., Ks])).sum(axis=-2)
         out[a : a + CHUNK] = np.min(np.where(valid, half - s, np.inf), axis=-1)
     return out.reshape(batch)
 

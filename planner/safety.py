@@ -244,17 +244,18 @@ def segment_box_distances(p: np.ndarray, q: np.ndarray, center, half) -> np.ndar
     return point_box_distances(p[..., None, :] + t[..., None] * e[..., None, :], c, h).min(axis=-1)
 
 
-def cable_body_distances(p: np.ndarray, q: np.ndarray, center, half) -> np.ndarray:
-    """`segment_box_distances` where it can be the smallest; elsewhere the distance to the box
-    centre, an upper bound of the exact value that cannot be the minimum (the exact value is at
-    least that bound minus the box's circumradius). So min and argmin are exact."""
+def cable_body_distances(p: np.ndarray, q: np.ndarray, center, half, threshold: float | None = None) -> np.ndarray:
+    """`segment_box_distances` where it can matter; elsewhere the distance to the box centre,
+    an upper bound of the exact value (which is at least that bound minus the box's
+    circumradius). Without `threshold` "can matter" means "can be the smallest", so min and
+    argmin are exact; with it, "can be ≤ threshold", so every comparison with it is exact."""
     c, h = np.asarray(center, dtype=float), np.asarray(half, dtype=float)
     e = q - p
     tc = np.clip(np.sum((c - p) * e, axis=-1) / np.maximum(np.sum(e * e, axis=-1), 1e-300), 0.0, 1.0)
     upper = np.linalg.norm(p + tc[..., None] * e - c, axis=-1)  # the centre is inside the box
     lower = upper - np.linalg.norm(h)
     out = upper.copy()
-    near = lower <= upper.min()
+    near = lower <= (upper.min() if threshold is None else threshold)
     out[near] = segment_box_distances(p[near], q[near], c, h)
     return out
 
@@ -292,29 +293,51 @@ def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anc
         out["msdv_m_s15"][ax] = float(ms[i])
         chk.add(f"msdv_{ax}", ms[i], sf.msdv_max_m_s15, "m/s^1.5", what=f"ISO 2631-1 motion-sickness dose value, {ax} axis (Wf)")
     # interference: cable–cable, cable–body, body–floor/ceiling
-    pairs = cable_pairs(anchors, attach)
-    if pairs:
-        I, J = np.array(pairs).T
-        B = np.broadcast_to(anchors, P.shape)
-        dcc = segment_distances(B[:, I], P[:, I], B[:, J], P[:, J])
+    gap = interference_distances(sf, anchors, attach, R, p, P=P, d=d, L=L)
+    if gap["pairs"]:
+        I, J = np.array(gap["pairs"]).T
+        dcc = gap["cable_cable"]
         k, m = np.unravel_index(int(np.argmin(dcc)), dcc.shape)
         out["cable_cable_min_m"] = float(dcc[k, m])
         chk.add("cable_cable_clearance", dcc[k, m], sf.clearance_m, "m", kind="min", k=int(k),
                 what=f"least distance between cables {I[m] + 1} and {J[m] + 1}")
-    box = sf.body_box
-    d_P = np.einsum("kji,knj->kni", R, d)  # the cables in {P}, from their attachments
-    start = attach[None] + (np.minimum(sf.attachment_exclusion_m, L) / L)[..., None] * d_P
-    dcb = cable_body_distances(attach[None] + d_P, start, box.center_m, box.half_extents_m)
+    dcb = gap["cable_body"]
     k, c = np.unravel_index(int(np.argmin(dcb)), dcb.shape)
     out["cable_body_min_m"] = float(dcb[k, c])
     chk.add("cable_body_clearance", dcb[k, c], sf.clearance_m, "m", kind="min", k=int(k), cable=int(c) + 1,
             what="least distance between a cable and the cockpit body")
+    lo_k, hi_k = int(np.argmin(gap["floor"])), int(np.argmin(gap["ceiling"]))
+    chk.add("floor_clearance", gap["floor"][lo_k], sf.clearance_m, "m", kind="min", k=lo_k, what=f"cockpit (box and attachments) above the floor (z = {gap['floor_z']:g} m)")
+    chk.add("ceiling_clearance", gap["ceiling"][hi_k], sf.clearance_m, "m", kind="min", k=hi_k, what=f"cockpit (box and attachments) below the ceiling (z = {gap['ceiling_z']:g} m)")
+    return out
+
+
+def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=None, L=None, body_threshold: float | None = None) -> dict:
+    """Clearances of K poses (R (K, 3, 3), p (K, 3) of P in {B}) [m]:
+    "cable_cable" (K, pairs) between the `cable_pairs`, "cable_body" (K, n) from each cable
+    (less its `attachment_exclusion_m`) to the body box (exact as `cable_body_distances` with
+    `body_threshold`), "floor" and "ceiling" (K) from the box corners and the attachment points
+    (the cockpit and its fittings). P (K, n, 3) attachment
+    points in {B}, d = anchors − P and L = |d| are computed unless given."""
+    if P is None:
+        P = np.einsum("kij,nj->kni", R, attach) + p[:, None, :]
+    if d is None:
+        d = anchors[None] - P
+        L = np.linalg.norm(d, axis=-1)
+    pairs = cable_pairs(anchors, attach)
+    out: dict = {"pairs": pairs}
+    if pairs:
+        I, J = np.array(pairs).T
+        B = np.broadcast_to(anchors, P.shape)
+        out["cable_cable"] = segment_distances(B[:, I], P[:, I], B[:, J], P[:, J])
+    box = sf.body_box
+    d_P = np.einsum("kji,knj->kni", R, d)  # the cables in {P}, from their attachments
+    start = attach[None] + (np.minimum(sf.attachment_exclusion_m, L) / L)[..., None] * d_P
+    out["cable_body"] = cable_body_distances(attach[None] + d_P, start, box.center_m, box.half_extents_m, body_threshold)
     corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * np.asarray(box.half_extents_m) + np.asarray(box.center_m)
-    zc = np.einsum("kij,mj->kmi", R, corners)[..., 2] + p[:, None, 2]
-    floor = float(anchors[:, 2].min()) if sf.floor_z_m is None else sf.floor_z_m
-    ceiling = float(anchors[:, 2].max()) if sf.ceiling_z_m is None else sf.ceiling_z_m
-    lo_k = int(np.argmin(zc.min(axis=1)))
-    hi_k = int(np.argmax(zc.max(axis=1)))
-    chk.add("floor_clearance", zc[lo_k].min() - floor, sf.clearance_m, "m", kind="min", k=lo_k, what=f"cockpit above the floor (z = {floor:g} m)")
-    chk.add("ceiling_clearance", ceiling - zc[hi_k].max(), sf.clearance_m, "m", kind="min", k=hi_k, what=f"cockpit below the ceiling (z = {ceiling:g} m)")
+    zc = np.concatenate([np.einsum("kij,mj->kmi", R, corners)[..., 2] + p[:, None, 2], P[..., 2]], axis=1)  # box corners, attachments
+    out["floor_z"] = float(anchors[:, 2].min()) if sf.floor_z_m is None else sf.floor_z_m
+    out["ceiling_z"] = float(anchors[:, 2].max()) if sf.ceiling_z_m is None else sf.ceiling_z_m
+    out["floor"] = zc.min(axis=1) - out["floor_z"]
+    out["ceiling"] = out["ceiling_z"] - zc.max(axis=1)
     return out

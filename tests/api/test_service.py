@@ -194,3 +194,31 @@ def test_cors_for_the_authoring_tool(server):
     assert r.headers["access-control-allow-origin"] == "http://authoring.test" and "ETag" in r.headers["access-control-expose-headers"]
     other = httpx.options(f"{server.url}/v1/rides", headers={"Origin": "http://evil.test", "Access-Control-Request-Method": "POST"})
     assert "access-control-allow-origin" not in other.headers
+
+
+def test_workspace_job(server, tmp_path):
+    """A workspace map runs as a job in a worker process: summary as the report, PNG plot,
+    the same request reused; bad requests are problems; the map equals the CLI's."""
+    c = server.client()
+    body = {"grid": 12, "accel_m_s2": 1.0, "orientation_deg": [10, 0, 0]}
+    r = c.post("/v1/rigs/williams2007/workspace", json=body)
+    assert r.status_code == 202, r.text
+    assert r.json()["kind"] == "workspace" and r.json()["ride_id"] is None
+    job = wait_job(c, r.headers["location"].rsplit("/", 1)[-1])
+    assert job["state"] == "succeeded", job
+    assert job["params"]["grid"] == 12 and job["track_url"] is None and job["plot_url"] == f"/v1/jobs/{job['id']}/workspace.png"
+    rep = job["report"]
+    assert rep["grid"] == [12, 12, 12] and rep["accel_m_s2"] == 1.0 and 0 < rep["volume_m3"] <= rep["wrench_feasible_volume_m3"]
+    png = c.get(job["plot_url"])
+    assert png.status_code == 200 and png.headers["content-type"] == "image/png" and png.content[:4] == b"\x89PNG"
+    assert png.headers["etag"] == f'"{hashlib.sha256(png.content).hexdigest()}"'
+    assert c.get(f"/v1/jobs/{job['id']}/track.mcap").status_code == 404
+    cli = json.loads(server.vss("workspace", "--grid", "12", "--accel", "1", "--orientation", "10", "0", "0", "--plot", "-", "--json").stdout)
+    assert cli["volume_m3"] == rep["volume_m3"] and cli["failing_points"] == rep["failing_points"]
+    again = c.get(c.post("/v1/rigs/williams2007/workspace", json=body).headers["location"]).json()
+    assert again["state"] == "succeeded" and again["reused_from"] == job["id"]
+    assert [j["id"] for j in c.get("/v1/jobs", params={"kind": "workspace"}).json()] == [job["id"], again["id"]]
+    assert c.post("/v1/rigs/williams2007/workspace", json={"grid": 0}).status_code == 422
+    assert c.post("/v1/rigs/williams2007/workspace", json={"grid": 500}).status_code == 422
+    assert c.post("/v1/rigs/williams2007/workspace", json={"grid": 10, "speed": 1}).status_code == 422
+    assert c.post("/v1/rigs/nope/workspace", json={"grid": 10}).status_code == 404
