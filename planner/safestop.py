@@ -40,6 +40,8 @@ STOP_INSTANTS = np.array([_E, 1 / 8, 1 / 4 - _E, 1 / 4 + _E, 3 / 8, 1 / 2, 5 / 8
 #: Checked instants per second of stop (at least STOP_INSTANTS): narrow windows keep the
 #: worst-over-window bounds tight on long stops.
 INSTANTS_PER_S = 60
+#: Windows per block of the stop check: a sample failing in a block skips the rest.
+BLOCK_INSTANTS = 12
 #: A sample whose fastest cable moves slower than this is at rest [m/s].
 MOVING_M_S = 1e-6
 
@@ -105,8 +107,18 @@ def sparse_table(x: np.ndarray, longest: int) -> np.ndarray:
 def range_max(table: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """max(x[lo : hi + 1]) for index arrays lo ≤ hi from `sparse_table(x, longest)`, windows of
     at most `longest` rows: two overlapping power-of-two blocks."""
-    lev = np.floor(np.log2(hi - lo + 1)).astype(int)
-    return np.maximum(table[lev, lo], table[lev, hi - (1 << lev) + 1])
+    return range_max_at(table.reshape(-1, *table.shape[2:]), *window_rows(lo, hi, table.shape[1]))
+
+
+def window_rows(lo: np.ndarray, hi: np.ndarray, rows: int) -> tuple[np.ndarray, np.ndarray]:
+    """The two rows of a flattened sparse table ((levels · rows), ...) whose maximum is the
+    maximum over [lo, hi] (computed once, used for every table of the same length)."""
+    lev = np.floor(np.log2(hi - lo + 1)).astype(np.intp)
+    return lev * rows + lo, lev * rows + hi - (1 << lev) + 1
+
+
+def range_max_at(flat: np.ndarray, ia: np.ndarray, ib: np.ndarray) -> np.ndarray:
+    return np.maximum(np.take(flat, ia, axis=0), np.take(flat, ib, axis=0))
 
 
 def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> SafeStops:
@@ -145,36 +157,61 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> S
     W_v = required_wrenches(rig, Tm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
     P_v[idx] = tensions_particular(S, W_v)
     t_n = np.asarray(track.tensions)
+    # one gather per instant: [t_s, t_n, S⁺W_v] per sample; NaN marks samples without a
+    # feasible static distribution, so every comparison with them fails
+    TEN = np.stack([np.where(static_ok[:, None], t_s, np.nan), t_n, P_v], axis=1)  # (K, 3, n)
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(np.asarray(track.p), axis=0), axis=1))])
     # one padding row: a window may end one sample past the last (the track ends at rest);
     # the longest window between two checked instants sets the tables' depth
     longest = 2 + int(np.ceil(rate * max(np.diff(warp_states(T, stop_instants(T))[0]).max() for T in STOP_TIMES_S)))
     W1t, W2t, W3t = (sparse_table(np.abs(np.concatenate([x, x[-1:]])), longest) for x in (speeds, accels, jerks))
+    rows = W1t.shape[1]
+    W1t, W2t, W3t = (tb.reshape(-1, n) for tb in (W1t, W2t, W3t))
     todo = moving.copy()
     time_s[todo], dist[todo], ok[todo] = np.inf, np.inf, False
     for T in STOP_TIMES_S:
         if todo.size == 0:
             break
         d, sv, sa, sj = warp_states(T, stop_instants(T))  # the same for every sample
-        # nominal samples at the instants (sample k is at t = k / rate): bounds over each window
-        j = np.clip(np.floor(todo[:, None] + d[None, :] * rate + 1e-9).astype(int), 0, K - 1)
-        j[:, 1:] = np.maximum(j[:, 1:], j[:, :-1])
-        jl, jr = j[:, :-1], j[:, 1:] + 1  # windows [j_m, j_{m+1} + 1], inclusive
-        v_l = sv[None, :-1, None]  # σ̇ decreases: its window maximum is at the left instant
-        a_m = np.maximum(np.abs(sa[:-1]), np.abs(sa[1:]))[None, :, None]  # σ̈ piecewise linear
-        j_m = np.maximum(np.abs(sj[:-1]), np.abs(sj[1:]))[None, :, None]  # σ⃛ constant in between
-        W1, W2, W3 = (range_max(tb, jl, jr) for tb in (W1t, W2t, W3t))
-        good = np.all(W1 * v_l <= V, axis=(1, 2))
-        good &= np.all(W2 * v_l**2 + W1 * a_m <= A, axis=(1, 2))
-        good &= np.all(W3 * v_l**3 + 3 * W2 * v_l * a_m + W1 * j_m <= J, axis=(1, 2))
-        # tensions at the instants (the nominal sample at or before each σ)
-        g = np.flatnonzero(good)
-        jg = j[g]
-        ten = t_s[jg] + (sv**2)[None, :, None] * (t_n[jg] - t_s[jg]) + sa[None, :, None] * P_v[jg]
-        good[g] = np.all((ten >= lo) & (ten <= hi), axis=(1, 2)) & np.all(static_ok[jg], axis=1)
-        k = todo[good]
+        m = d.size
+        alive = np.arange(todo.size)  # candidates (into todo) that pass every block so far
+        # blocks of instants in stop order: a sample that fails early is not gathered further
+        for w0 in range(0, m - 1, BLOCK_INSTANTS):
+            w1 = min(w0 + BLOCK_INSTANTS, m - 1)
+            kk = todo[alive]
+            # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
+            j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + 1e-9).astype(int), 0, K - 1), axis=1)
+            ia, ib = window_rows(j[:, :-1], j[:, 1:] + 1, rows)  # windows [j_m, j_{m+1} + 1], inclusive
+            v_l = sv[None, w0:w1, None]  # σ̇ decreases: its window maximum is at the left instant
+            a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :, None]  # σ̈ piecewise linear
+            j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[None, :, None]  # σ⃛ constant in between
+            W1 = range_max_at(W1t, ia, ib)
+            good = np.all(W1 * v_l <= V, axis=(1, 2))
+            g = np.flatnonzero(good)
+            W1, W2 = W1[g], range_max_at(W2t, ia[g], ib[g])
+            g2 = np.all(W2 * v_l**2 + W1 * a_m <= A, axis=(1, 2))
+            g, W1, W2 = g[g2], W1[g2], W2[g2]
+            W3 = range_max_at(W3t, ia[g], ib[g])
+            g = g[np.all(W3 * v_l**3 + 3 * W2 * v_l * a_m + W1 * j_m <= J, axis=(1, 2))]
+            # tensions at the instants w0..w1−1 (and the last one with the last block): the
+            # nominal sample at or before each σ
+            last = w1 == m - 1
+            inst = slice(w0, w1 + 1) if last else slice(w0, w1)
+            coef = np.stack([1.0 - sv[inst] ** 2, sv[inst] ** 2, sa[inst]], axis=-1)  # (instants, 3)
+            ten = np.einsum("kiqn,iq->kin", np.take(TEN, j[g] if last else j[g, :-1], axis=0), coef)
+            good = np.zeros(alive.size, dtype=bool)
+            good[g] = np.all((ten >= lo) & (ten <= hi), axis=(1, 2))
+            alive = alive[good]
+            if last:
+                jend = j[good, -1]
+            if alive.size == 0:
+                break
+        passed = np.zeros(todo.size, dtype=bool)
+        passed[alive] = True
+        k = todo[passed]
         time_s[k] = T
-        dist[k] = arc[j[good, -1]] - arc[k]
+        if alive.size:
+            dist[k] = arc[jend] - arc[k]
         ok[k] = True
-        todo = todo[~good]
+        todo = todo[~passed]
     return SafeStops(time_s, dist, ok)

@@ -260,6 +260,39 @@ def cable_body_distances(p: np.ndarray, q: np.ndarray, center, half, threshold: 
     return out
 
 
+#: Samples between the exact evaluations of `coherent_minimum` (the rest are bounded).
+COHERENCE_STRIDE = 16
+
+
+def coherent_minimum(distance, moves, K: int, m: int, stride: int = COHERENCE_STRIDE) -> np.ndarray:
+    """Distances (K, m) along a sampled motion with exact minimum and argmin, at a fraction of
+    the cost of computing them all.
+
+    `distance(k, j)` is the exact distance of entry j at sample k (index arrays of one shape);
+    `moves(k0)` (K, m) bounds how much each distance can differ between sample k and sample
+    k0[k]. For a segment's distance to a fixed convex set, or to another segment, the largest
+    endpoint displacement (summed over the two segments) is such a bound: the distance is
+    1-Lipschitz in it. Exact values at every `stride`-th sample (and the last), then exactly
+    wherever d(k0) − moves does not clear the least exact value: the minimum and where it is
+    are exact; every other entry is a lower bound of its own value that lies above it."""
+    D = np.unique(np.r_[np.arange(0, K, stride), K - 1])
+    pos = np.minimum(np.rint(np.arange(K) / stride).astype(int), D.size - 1)  # nearest exact sample
+    exact = distance(np.repeat(D[:, None], m, axis=1), np.broadcast_to(np.arange(m), (D.size, m)))
+    out = exact[pos] - moves(D[pos])
+    out[D] = exact
+    need = out <= exact.min()
+    need[D] = False
+    kk, jj = np.nonzero(need)
+    if kk.size:
+        out[kk, jj] = distance(kk, jj)
+    return out
+
+
+def displacements(x: np.ndarray, k0: np.ndarray) -> np.ndarray:
+    """|x[k] − x[k0[k]]| over the last axis: (K, ..., 3) → (K, ...)."""
+    return np.linalg.norm(x - x[k0], axis=-1)
+
+
 def cable_pairs(anchors: np.ndarray, attachments: np.ndarray, tol: float = 1e-9) -> list[tuple[int, int]]:
     """Cable pairs that can touch away from their ends: pairs sharing an anchor or an
     attachment point meet there by construction and are left out."""
@@ -315,10 +348,12 @@ def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anc
 def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=None, L=None, body_threshold: float | None = None) -> dict:
     """Clearances of K poses (R (K, 3, 3), p (K, 3) of P in {B}) [m]:
     "cable_cable" (K, pairs) between the `cable_pairs`, "cable_body" (K, n) from each cable
-    (less its `attachment_exclusion_m`) to the body box (exact as `cable_body_distances` with
-    `body_threshold`), "floor" and "ceiling" (K) from the box corners and the attachment points
-    (the cockpit and its fittings). P (K, n, 3) attachment
-    points in {B}, d = anchors − P and L = |d| are computed unless given."""
+    (less its `attachment_exclusion_m`) to the body box, "floor" and "ceiling" (K) from the box
+    corners and the attachment points (the cockpit and its fittings). Without `body_threshold`
+    the poses are a sampled motion and the two distance arrays are exact in their minimum and
+    its place (`coherent_minimum`); with it every pose is on its own, the cable–cable
+    distances are exact and the cable–body ones wherever they can be ≤ the threshold.
+    P (K, n, 3) attachment points in {B}, d = anchors − P and L = |d| are computed unless given."""
     if P is None:
         P = np.einsum("kij,nj->kni", R, attach) + p[:, None, :]
     if d is None:
@@ -326,14 +361,28 @@ def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=N
         L = np.linalg.norm(d, axis=-1)
     pairs = cable_pairs(anchors, attach)
     out: dict = {"pairs": pairs}
+    # along a track (no threshold) only the least distances matter: `coherent_minimum`
+    along = body_threshold is None
+    K = P.shape[0]
     if pairs:
         I, J = np.array(pairs).T
-        B = np.broadcast_to(anchors, P.shape)
-        out["cable_cable"] = segment_distances(B[:, I], P[:, I], B[:, J], P[:, J])
+        if along:  # the anchors stay put: a pair's distance moves at most as far as its two attachments
+            out["cable_cable"] = coherent_minimum(
+                lambda k, j: segment_distances(anchors[I[j]], P[k, I[j]], anchors[J[j]], P[k, J[j]]),
+                lambda k0: (dP := displacements(P, k0))[:, I] + dP[:, J], K, len(pairs))
+        else:
+            B = np.broadcast_to(anchors, P.shape)
+            out["cable_cable"] = segment_distances(B[:, I], P[:, I], B[:, J], P[:, J])
     box = sf.body_box
     d_P = np.einsum("kji,knj->kni", R, d)  # the cables in {P}, from their attachments
     start = attach[None] + (np.minimum(sf.attachment_exclusion_m, L) / L)[..., None] * d_P
-    out["cable_body"] = cable_body_distances(attach[None] + d_P, start, box.center_m, box.half_extents_m, body_threshold)
+    far = attach[None] + d_P  # the anchors in {P}
+    if along:
+        out["cable_body"] = coherent_minimum(
+            lambda k, j: segment_box_distances(far[k, j], start[k, j], box.center_m, box.half_extents_m),
+            lambda k0: np.maximum(displacements(far, k0), displacements(start, k0)), K, attach.shape[0])
+    else:
+        out["cable_body"] = cable_body_distances(far, start, box.center_m, box.half_extents_m, body_threshold)
     corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * np.asarray(box.half_extents_m) + np.asarray(box.center_m)
     zc = np.concatenate([np.einsum("kij,mj->kmi", R, corners)[..., 2] + p[:, None, 2], P[..., 2]], axis=1)  # box corners, attachments
     out["floor_z"] = float(anchors[:, 2].min()) if sf.floor_z_m is None else sf.floor_z_m

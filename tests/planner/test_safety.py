@@ -120,3 +120,30 @@ def test_cable_body_pruning_keeps_the_exact_minimum():
     pruned = cable_body_distances(p, q, c, h)
     assert pruned.min() == exact.min() and np.argmin(pruned) == np.argmin(exact)
     assert np.all(pruned >= exact - 1e-12)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_coherent_minimum_is_exact_along_a_motion(seed):
+    """Smooth random motions of nine segments: `coherent_minimum` finds the exact least
+    distance and where it is, and every other entry is a lower bound of its own value."""
+    from planner.safety import coherent_minimum, displacements
+
+    rng = np.random.default_rng(seed)
+    K = 3000
+    t = np.linspace(0, 1, K)[:, None, None]
+    freq = rng.uniform(0.5, 6, (1, 9, 3))
+    a = rng.uniform(-1.5, 1.5, (1, 9, 3)) + 0.6 * np.sin(2 * np.pi * freq * t + rng.uniform(0, 6, (1, 9, 3)))
+    b = rng.uniform(-1.5, 1.5, (1, 9, 3)) + 0.6 * np.cos(2 * np.pi * freq[:, ::-1] * t)
+    c, h = np.array([0.1, 0.0, 0.2]), np.array([0.3, 0.2, 0.25])
+    exact = segment_box_distances(a, b, c, h)
+    got = coherent_minimum(lambda k, j: segment_box_distances(a[k, j], b[k, j], c, h),
+                           lambda k0: np.maximum(displacements(a, k0), displacements(b, k0)), K, 9, stride=25)
+    assert got.min() == exact.min() and np.argmin(got) == np.argmin(exact)
+    assert np.all(got <= exact + 1e-12)
+    assert np.count_nonzero(got == exact) < exact.size  # it did skip work
+    # two segments' distance: both move
+    I, J = np.array([(0, 1), (2, 5), (3, 8)]).T
+    exact2 = segment_distances(a[:, I], b[:, I], a[:, J], b[:, J])
+    got2 = coherent_minimum(lambda k, j: segment_distances(a[k, I[j]], b[k, I[j]], a[k, J[j]], b[k, J[j]]),
+                            lambda k0: (m := np.maximum(displacements(a, k0), displacements(b, k0)))[:, I] + m[:, J], K, 3, stride=25)
+    assert got2.min() == exact2.min() and np.argmin(got2) == np.argmin(exact2) and np.all(got2 <= exact2 + 1e-12)
