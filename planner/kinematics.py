@@ -13,7 +13,7 @@ import numpy as np
 
 from .errors import UnreachableError
 from .rig import Rig
-from .transforms import poses_from_transforms, rotations_from_euler_zyx, transforms_from_poses, transforms_from_rotations
+from .transforms import cross, poses_from_transforms, rotations_from_euler_zyx, transforms_from_poses, transforms_from_rotations
 
 #: Target accuracy of FK on exact lengths: refinement runs when the residual exceeds this [m].
 FK_RESIDUAL_TOL_M = 1e-9
@@ -128,7 +128,7 @@ def sphere_intersections(c1, c2, c3, r1, r2, r3) -> tuple[np.ndarray, np.ndarray
     ey_raw = d13 - i[..., None] * ex
     j = np.linalg.norm(ey_raw, axis=-1)
     ey = ey_raw / j[..., None]
-    ez = np.cross(ex, ey)
+    ez = cross(ex, ey)
     x = (r1**2 - r2**2 + d**2) / (2 * d)
     y = (r1**2 - r3**2 + i**2 + j**2) / (2 * j) - i * x / j
     z2 = r1**2 - x**2 - y**2
@@ -142,9 +142,9 @@ def _frames(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     ẑ normal to the triangle, ŷ = ẑ × x̂ (columns)."""
     x = a - b
     x = x / np.linalg.norm(x, axis=-1, keepdims=True)
-    z = np.cross(x, c - b)
+    z = cross(x, c - b)
     z = z / np.linalg.norm(z, axis=-1, keepdims=True)
-    y = np.cross(z, x)
+    y = cross(z, x)
     return np.stack([x, y, z], axis=-1)
 
 
@@ -192,10 +192,10 @@ def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:
     s_ref = [side(topo.upper_points[0], topo.upper_points[1]), side(topo.upper_points[1], topo.upper_points[2]), side(topo.upper_points[2], topo.upper_points[0])]
     err = (side(U1, U2) - s_ref[0]) ** 2 + (side(U2, U3) - s_ref[1]) ** 2 + (side(U3, U1) - s_ref[2]) ** 2
     # also keep the handedness of the triangle (mirror images preserve side lengths)
-    n_ref = np.cross(topo.upper_points[1] - topo.upper_points[0], topo.upper_points[2] - topo.upper_points[0])
+    n_ref = cross(topo.upper_points[1] - topo.upper_points[0], topo.upper_points[2] - topo.upper_points[0])
     h_ref = np.dot(n_ref, topo.lower_point - topo.upper_points[0])
     P4b = p4[..., :, None, None, None, :]
-    h = np.sum(np.cross(U2 - U1, U3 - U1) * (P4b - U1), axis=-1)
+    h = np.sum(cross(U2 - U1, U3 - U1) * (P4b - U1), axis=-1)
     err = err + np.where(np.sign(h) == np.sign(h_ref), 0.0, 1e6)
     flat = err.reshape(err.shape[:-4] + (16,))
     best = np.argmin(flat, axis=-1)

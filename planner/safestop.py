@@ -174,9 +174,18 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> S
             break
         d, sv, sa, sj = warp_states(T, stop_instants(T))  # the same for every sample
         m = d.size
-        alive = np.arange(todo.size)  # candidates (into todo) that pass every block so far
+        # the first window holds the sample itself, so its own |ℓ'|, |ℓ''|, |ℓ'''| are lower
+        # bounds of that window's maxima: whoever fails the first window with them fails it
+        # anyway, without a gather (the jerk of a short stop, |ℓ'| 16/(3T²), rules out most)
+        a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
+        s1, s2, s3 = np.abs(speeds[todo]), np.abs(accels[todo]), np.abs(jerks[todo])
+        first = ((s1 * sv[0] <= V) & (s2 * sv[0] ** 2 + s1 * a0 <= A)
+                 & (s3 * sv[0] ** 3 + 3 * s2 * sv[0] * a0 + s1 * j0 <= J)).all(axis=1)
+        alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
         # blocks of instants in stop order: a sample that fails early is not gathered further
         for w0 in range(0, m - 1, BLOCK_INSTANTS):
+            if alive.size == 0:
+                break
             w1 = min(w0 + BLOCK_INSTANTS, m - 1)
             kk = todo[alive]
             # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
@@ -204,8 +213,6 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> S
             alive = alive[good]
             if last:
                 jend = j[good, -1]
-            if alive.size == 0:
-                break
         passed = np.zeros(todo.size, dtype=bool)
         passed[alive] = True
         k = todo[passed]

@@ -15,6 +15,8 @@ from typing import Annotated
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from .transforms import cross
+
 G0 = 9.80665
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Entry = Annotated[list[float], Field(min_length=2, max_length=2)]
@@ -104,7 +106,7 @@ def effective_safety(rig: SafetyFile, ride: SafetyOverride | None) -> tuple[Safe
 
 def accelerations_of_points(a, alpha, omega, r):
     """Acceleration of the body points at offsets r (in {B}) from P: a + α × r + ω × (ω × r)."""
-    return a + np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
+    return a + cross(alpha, r) + cross(omega, cross(omega, r))
 
 
 def rider_g_from_samples(R, omega, a, alpha, point, gravity=9.81):
@@ -148,42 +150,64 @@ def envelope_violations(G: np.ndarray, envelope: dict[str, AxisEnvelope], h: flo
 MSDV_RATE_HZ = 50.0
 
 
-def wf_weighting(rate_hz: float):
-    """ISO 2631-1 frequency weighting Wf (motion sickness) as digital second-order sections:
-    band limits 0.08 / 0.63 Hz (2nd-order Butterworth), a-v transition f4 = 0.25 Hz (Q 0.86),
-    upward step f5 = 0.0625 Hz (Q 0.80) / f6 = 0.1 Hz (Q 0.80); bilinear transform."""
-    from scipy import signal
+def wf_weighting(rate_hz: float) -> np.ndarray:
+    """ISO 2631-1 frequency weighting Wf (motion sickness) as digital second-order sections
+    (scipy's sos layout, (4, 6)): band limits 0.08 / 0.63 Hz (2nd-order Butterworth), a-v
+    transition f4 = 0.25 Hz (Q 0.86), upward step f5 = 0.0625 Hz (Q 0.80) / f6 = 0.1 Hz
+    (Q 0.80); each analog section by the bilinear transform s = 2 f_s (z − 1)/(z + 1)."""
+    k = 2.0 * rate_hz
+    rows = []
+    for b, a in _wf_sections():
+        b, a = np.pad(b, (3 - len(b), 0)), np.pad(a, (3 - len(a), 0))
+        B = np.array([b[0] * k * k + b[1] * k + b[2], 2 * (b[2] - b[0] * k * k), b[0] * k * k - b[1] * k + b[2]])
+        A = np.array([a[0] * k * k + a[1] * k + a[2], 2 * (a[2] - a[0] * k * k), a[0] * k * k - a[1] * k + a[2]])
+        rows.append(np.r_[B, A] / A[0])
+    return np.array(rows)
 
-    b, a = wf_analog()
-    z, p, k = signal.tf2zpk(b, a)
-    zd, pd, kd = signal.bilinear_zpk(z, p, k, fs=rate_hz)
-    return signal.zpk2sos(zd, pd, kd)
 
-
-def wf_analog():
-    """Wf as an analog transfer function (b, a) in s [rad/s]."""
+def _wf_sections() -> list[tuple[np.ndarray, np.ndarray]]:
+    """Wf's analog second-order sections (b, a) in s [rad/s], highest power first."""
     w = {k: 2 * np.pi * f for k, f in {"1": 0.08, "2": 0.63, "4": 0.25, "5": 0.0625, "6": 0.1}.items()}
     q1, q4, q5, q6 = 1 / np.sqrt(2), 0.86, 0.80, 0.80
     hp = ([1.0, 0.0, 0.0], [1.0, w["1"] / q1, w["1"] ** 2])
     lp = ([w["2"] ** 2], [1.0, w["2"] / q1, w["2"] ** 2])
     tr = ([w["4"] ** 2], [1.0, w["4"] / q4, w["4"] ** 2])
     st = ([1.0, w["5"] / q5, w["5"] ** 2], [1.0, w["6"] / q6, w["6"] ** 2])
+    return [(np.array(nb), np.array(na)) for nb, na in (hp, lp, tr, st)]
+
+
+def wf_analog():
+    """Wf as an analog transfer function (b, a) in s [rad/s]."""
     b, a = np.array([1.0]), np.array([1.0])
-    for nb, na in (hp, lp, tr, st):
+    for nb, na in _wf_sections():
         b, a = np.polymul(b, nb), np.polymul(a, na)
     return b, a
+
+
+#: Zero padding of the FFT filtering [s]: the weighting's impulse response has decayed by
+#: e⁻³⁰ after this long (slowest pole: 0.0625 Hz at Q 0.8, time constant 4 s).
+FILTER_TAIL_S = 120.0
+
+
+def sos_filter(sos: np.ndarray, x: np.ndarray, rate_hz: float) -> np.ndarray:
+    """The causal filter `sos` applied along axis 0 from rest (zero initial state), as scipy's
+    `sosfilt`, computed as a linear convolution by FFT: the signal is zero-padded by
+    FILTER_TAIL_S, so the wrap-around is below e⁻³⁰ of the response."""
+    n = x.shape[0]
+    N = 1 << int(np.ceil(np.log2(n + int(FILTER_TAIL_S * rate_hz) + 1)))
+    z = np.exp(-2j * np.pi * np.arange(N // 2 + 1) / N)  # z⁻¹ on the FFT grid
+    H = np.prod([(r[0] + r[1] * z + r[2] * z * z) / (r[3] + r[4] * z + r[5] * z * z) for r in sos], axis=0)
+    return np.fft.irfft(np.fft.rfft(x, N, axis=0) * H.reshape(-1, *([1] * (x.ndim - 1))), N, axis=0)[:n]
 
 
 def msdv_from_accelerations(acc: np.ndarray, rate_hz: float) -> np.ndarray:
     """ISO 2631-1 motion-sickness dose value per column, MSDV = (∫ a_w² dt)^½ [m/s^1.5], a_w the
     Wf-weighted acceleration (K, m) [m/s²]."""
-    from scipy import signal
-
     step = max(1, int(round(rate_hz / MSDV_RATE_HZ)))
     n = (acc.shape[0] // step) * step
     x = acc[:n].reshape(-1, step, acc.shape[1]).mean(axis=1) if step > 1 else acc
     fs = rate_hz / step
-    aw = signal.sosfilt(wf_weighting(fs), x - x[:1], axis=0)  # from the resting value (no step)
+    aw = sos_filter(wf_weighting(fs), x - x[:1], fs)  # from the resting value (no step)
     return np.sqrt(np.sum(aw**2, axis=0) / fs)
 
 

@@ -14,12 +14,13 @@ import numpy as np
 
 from .kinematics import unit_vectors_from_transforms
 from .rig import Rig
+from .transforms import cross
 
 
 def structure_matrices_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
     """Eq. (10): (..., 4, 4) → (..., 6, n); column i = [û_i ; (R p_i) × û_i]."""
     u, _, r = unit_vectors_from_transforms(rig, T)
-    return np.concatenate([u, np.cross(r, u, axis=-2)], axis=-2)
+    return np.concatenate([u, cross(r, u, axis=-2)], axis=-2)
 
 
 def wrenches_from_tensions(S: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -54,12 +55,12 @@ def required_wrenches(
     acc = np.broadcast_to(np.asarray(acc, dtype=float), shape)
     alpha = np.broadcast_to(np.asarray(alpha, dtype=float), shape)
     r = R @ rig.cg
-    a_cg = acc + np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
+    a_cg = acc + cross(alpha, r) + cross(omega, cross(omega, r))
     f = rig.mass * a_cg
     if gravity:
         f = f - rig.mass * rig.gravity_vector - np.array([0.0, 0.0, rig.offload_force])
     I_B = np.einsum("...ij,jk,...lk->...il", R, rig.inertia, R)
-    n = np.cross(r, f) + np.einsum("...ij,...j->...i", I_B, alpha) + np.cross(omega, np.einsum("...ij,...j->...i", I_B, omega))
+    n = cross(r, f) + np.einsum("...ij,...j->...i", I_B, alpha) + cross(omega, np.einsum("...ij,...j->...i", I_B, omega))
     w = np.concatenate([f, n], axis=-1)
     return w - np.asarray(external, dtype=float)
 

@@ -110,3 +110,12 @@ def skew(v: np.ndarray) -> np.ndarray:
     S[..., 1, 0], S[..., 1, 2] = v[..., 2], -v[..., 0]
     S[..., 2, 0], S[..., 2, 1] = -v[..., 1], v[..., 0]
     return S
+
+
+def cross(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
+    """Cross products of 3-vectors along `axis` (broadcast like numpy): np.cross computed
+    component-wise, which is several times faster for large batches of small vectors."""
+    a = np.moveaxis(np.asarray(a, dtype=float), axis, 0)
+    b = np.moveaxis(np.asarray(b, dtype=float), axis, 0)
+    out = np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    return np.moveaxis(out, 0, axis)

@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
 
 from planner.errors import UnreachableError
 from planner.kinematics import (
@@ -107,3 +108,12 @@ def test_unreachable_lengths_name_the_residual(extra):
         pose_from_lengths(rig, L)
     assert ei.value.residual_m > 1e-3
     assert "residual" in str(ei.value)
+
+
+@given(arrays(np.float64, (2, 4, 3), elements=st.floats(-1e3, 1e3, allow_nan=False)))
+def test_cross_equals_numpy(v):
+    from planner.transforms import cross
+
+    np.testing.assert_allclose(cross(v[0], v[1]), np.cross(v[0], v[1]), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(cross(v[0].T, v[1].T, axis=0), np.cross(v[0].T, v[1].T, axis=0), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(cross(v[0], v[1][0]), np.cross(v[0], v[1][0]), rtol=1e-12, atol=1e-9)

@@ -57,6 +57,26 @@ def test_wf_digital_filter_matches_the_iso_analog_weighting():
     np.testing.assert_allclose(np.abs(ha[[1, 2, 3]]), [0.695, 1.006, 0.854], atol=2e-3)
 
 
+@pytest.mark.parametrize("fs, seconds", [(50.0, 3.0), (50.0, 180.0), (100.0, 40.0)])
+def test_weighting_and_filter_match_scipy(fs, seconds):
+    """The closed-form bilinear sections and the FFT filter against scipy.signal's
+    bilinear_zpk and sosfilt (the oracle)."""
+    from scipy import signal
+
+    from planner.safety import sos_filter
+
+    b, a = wf_analog()
+    z, p, k = signal.tf2zpk(b, a)
+    ref = signal.zpk2sos(*signal.bilinear_zpk(z, p, k, fs=fs))
+    f = np.geomspace(0.01, 0.45 * fs, 200)
+    np.testing.assert_allclose(np.abs(signal.sosfreqz(wf_weighting(fs), worN=f, fs=fs)[1]),
+                               np.abs(signal.sosfreqz(ref, worN=f, fs=fs)[1]), rtol=1e-9, atol=1e-12)
+    rng = np.random.default_rng(1)
+    x = np.cumsum(rng.normal(size=(int(seconds * fs), 3)), axis=0)
+    y = sos_filter(wf_weighting(fs), x, fs)
+    np.testing.assert_allclose(y, signal.sosfilt(ref, x, axis=0), atol=1e-9 * np.abs(x).max())
+
+
 def test_msdv_of_a_sine_is_its_weighted_rms_times_root_time():
     from scipy import signal
 
