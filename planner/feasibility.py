@@ -67,7 +67,7 @@ def facet_vectors_from_nullspaces(N: np.ndarray) -> tuple[np.ndarray, np.ndarray
     c = det[..., tri] * sign  # (..., C, 4)
     l1 = np.abs(c).sum(axis=-1)
     valid = l1 > RANK_REL_TOL * np.max(l1, axis=-1, keepdims=True)
-    c *= np.where(valid, 1.0 / np.where(valid, l1, 1.0), 0.0)[..., None]
+    c = np.where(valid[..., None], c * (1.0 / np.where(valid, l1, 1.0))[..., None], 0.0)  # rank-deficient: exactly 0
     return c, Ks, valid
 
 

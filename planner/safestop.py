@@ -181,6 +181,8 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> S
         s1, s2, s3 = np.abs(speeds[todo]), np.abs(accels[todo]), np.abs(jerks[todo])
         first = ((s1 * sv[0] <= V) & (s2 * sv[0] ** 2 + s1 * a0 <= A)
                  & (s3 * sv[0] ** 3 + 3 * s2 * sv[0] * a0 + s1 * j0 <= J)).all(axis=1)
+        if np.floor(d[0] * rate + 1e-9) != 0:  # (the first instant past the sample: no screen)
+            first[:] = True
         alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
         # blocks of instants in stop order: a sample that fails early is not gathered further
         for w0 in range(0, m - 1, BLOCK_INSTANTS):

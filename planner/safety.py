@@ -184,8 +184,8 @@ def wf_analog():
     return b, a
 
 
-#: Zero padding of the FFT filtering [s]: the weighting's impulse response has decayed by
-#: e⁻³⁰ after this long (slowest pole: 0.0625 Hz at Q 0.8, time constant 4 s).
+#: Zero padding of the FFT filtering [s]: the weighting's impulse response has decayed far
+#: below e⁻³⁰ after this long (slowest poles: the 0.08 Hz high-pass, time constant ≈ 2.8 s).
 FILTER_TAIL_S = 120.0
 
 
@@ -382,6 +382,7 @@ def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=N
         P = np.einsum("kij,nj->kni", R, attach) + p[:, None, :]
     if d is None:
         d = anchors[None] - P
+    if L is None:
         L = np.linalg.norm(d, axis=-1)
     pairs = cable_pairs(anchors, attach)
     out: dict = {"pairs": pairs}

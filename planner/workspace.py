@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Annotated, Callable
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from .errors import InputError
 from .feasibility import tension_margins_from_particular
@@ -65,6 +65,12 @@ class WorkspaceSpec(BaseModel):
     bounds_m: tuple[tuple[float, float], tuple[float, float], tuple[float, float]] | None = Field(
         default=None, description="[[xmin, xmax], [ymin, ymax], [zmin, zmax]] [m] (default: the anchors' bounding box)")
 
+    @model_validator(mode="after")
+    def _ordered(self) -> WorkspaceSpec:
+        if self.bounds_m is not None and any(lo >= hi for lo, hi in self.bounds_m):
+            raise ValueError("bounds_m: each axis is [min, max] with min < max")
+        return self
+
     def compute(self, rig: Rig, progress: Callable[[str, float], None] | None = None) -> WorkspaceMap:
         return workspace_map(rig, orientation_deg=self.orientation_deg, accel_m_s2=self.accel_m_s2,
                              angular_accel_rad_s2=self.angular_accel_rad_s2, margin_N=self.margin_N, grid=self.grid,
@@ -82,6 +88,8 @@ class WorkspaceMap:
     margin_N: float
     clearance_m: float
     axes: tuple[np.ndarray, np.ndarray, np.ndarray]
+    #: (3, 2) the grid's box [m]: axis i has n_i cells of (hi − lo)/n_i
+    bounds_m: np.ndarray
     #: worst tension margin over the acceleration box [N] (where the pose at rest already misses
     #: `margin_N`, its margin at rest: the box can only lower it)
     tension_margin_N: np.ndarray
@@ -99,8 +107,13 @@ class WorkspaceMap:
         return self.tension_margin_N.shape  # type: ignore[return-value]
 
     @property
+    def steps_m(self) -> np.ndarray:
+        """(3,) cell sizes [m]."""
+        return (self.bounds_m[:, 1] - self.bounds_m[:, 0]) / np.array(self.shape)
+
+    @property
     def cell_m3(self) -> float:
-        return float(np.prod([(a[1] - a[0]) if len(a) > 1 else 0.0 for a in self.axes]))
+        return float(np.prod(self.steps_m))
 
     def failing(self) -> dict[str, np.ndarray]:
         """Boolean (nx, ny, nz) per reason a point is out (a point may fail several)."""
@@ -140,7 +153,7 @@ class WorkspaceMap:
             "margin_N": self.margin_N,
             "clearance_m": self.clearance_m,
             "grid": list(self.shape),
-            "bounds_m": [[float(a[0] - 0.5 * _step(a)), float(a[-1] + 0.5 * _step(a))] for a in self.axes],
+            "bounds_m": self.bounds_m.tolist(),
             "cell_m3": self.cell_m3,
             "volume_m3": self.volume_m3,
             "wrench_feasible_volume_m3": float(self.wrench_feasible.sum()) * self.cell_m3,
@@ -149,7 +162,7 @@ class WorkspaceMap:
             "feasible_fraction": float(feas.sum()) / n,
             "feasible_extent_m": extent,
             "failing_points": {k: int(v.sum()) for k, v in fails.items()},
-            "best_tension_margin_N": float(np.max(self.tension_margin_N)),
+            "best_tension_margin_N": _finite_or_none(np.max(self.tension_margin_N)),
             "seconds": self.seconds,
             "timings_s": dict(self.timings_s),
         }
@@ -168,8 +181,8 @@ class WorkspaceMap:
         return path
 
 
-def _step(a: np.ndarray) -> float:
-    return float(a[1] - a[0]) if len(a) > 1 else 0.0
+def _finite_or_none(v) -> float | None:
+    return float(v) if np.isfinite(v) else None
 
 
 def default_bounds(rig: Rig) -> np.ndarray:
@@ -274,7 +287,7 @@ def workspace_map(
     return WorkspaceMap(
         rig_name=rig.name, orientation_deg=tuple(float(v) for v in ori), accel_m_s2=float(accel_m_s2),
         angular_accel_rad_s2=float(angular_accel_rad_s2), margin_N=float(margin_N), clearance_m=float(sf.clearance_m),
-        axes=axes, tension_margin_N=margin.reshape(n), length_slack_m=slack.reshape(n),
+        axes=axes, bounds_m=b.copy(), tension_margin_N=margin.reshape(n), length_slack_m=slack.reshape(n),
         clearances_m={k: v.reshape(n) for k, v in gaps.items()}, seconds=seconds,
         timings_s={k: round(v, 4) for k, v in timings.items()}, home_m=tuple(float(v) for v in rig.home_pose[:3]),
     )
@@ -316,19 +329,19 @@ def workspace_png(ws: WorkspaceMap, *, through=None, title: str = "") -> bytes:
         sel = [slice(None)] * 3
         sel[k] = idx[k]
         sel = tuple(sel)
-        ext = [ws.axes[i][0], ws.axes[i][-1], ws.axes[j][0], ws.axes[j][-1]]
+        ext = [*ws.bounds_m[i], *ws.bounds_m[j]]
         im = ax.imshow(m[sel].T, origin="lower", extent=ext, aspect="equal", cmap="RdYlGn", norm=norm, interpolation="nearest")
-        if interf[sel].any():
-            ax.contourf(ws.axes[i], ws.axes[j], interf[sel].T.astype(float), levels=[0.5, 1.5], colors="none", hatches=["//"])
-        if feas[sel].any() and not feas[sel].all():
-            ax.contour(ws.axes[i], ws.axes[j], feas[sel].T.astype(float), levels=[0.5], colors="k", linewidths=1.2)
+        if min(ws.shape[i], ws.shape[j]) >= 2:  # contours need a 2×2 slice at least
+            if interf[sel].any():
+                ax.contourf(ws.axes[i], ws.axes[j], interf[sel].T.astype(float), levels=[0.5, 1.5], colors="none", hatches=["//"])
+            if feas[sel].any() and not feas[sel].all():
+                ax.contour(ws.axes[i], ws.axes[j], feas[sel].T.astype(float), levels=[0.5], colors="k", linewidths=1.2)
         ax.set_xlabel(f"{names[i]} [m]")
         ax.set_ylabel(f"{names[j]} [m]")
         ax.set_title(f"{names[k]} = {ws.axes[k][idx[k]]:.2f} m")
     ax = axs[1, 1]
-    dz = _step(ws.axes[2])
-    height = feas.sum(axis=2) * dz
-    im2 = ax.imshow(height.T, origin="lower", extent=[ws.axes[0][0], ws.axes[0][-1], ws.axes[1][0], ws.axes[1][-1]],
+    height = feas.sum(axis=2) * ws.steps_m[2]
+    im2 = ax.imshow(height.T, origin="lower", extent=[*ws.bounds_m[0], *ws.bounds_m[1]],
                     aspect="equal", cmap="viridis", interpolation="nearest")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

@@ -53,11 +53,12 @@ def compile_ride_job(ride_id: str, request: Request, session: SessionDep, who: P
 
 
 @router.post("/v1/rigs/{rig_id}/workspace", status_code=202, response_model=JobOut)
-def workspace_job(rig_id: str, body: Annotated[WorkspaceSpec, Body()], request: Request, session: SessionDep, who: PrincipalDep,
-                  settings: SettingsDep, response: Response):
+def workspace_job(rig_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep, response: Response,
+                  body: Annotated[WorkspaceSpec | None, Body()] = None):
     """Queue a workspace map of a rig (built-in name, or one of your rigs by id or name): the
     wrench-feasible, interference-free positions at one orientation on a grid. The job's
     report is the map's summary (volume, fractions, reasons), its plot a PNG at `plot_url`."""
+    body = body or WorkspaceSpec()  # no body: the defaults (static, level, 50³)
     if body.grid > settings.max_workspace_grid:
         raise Problem(422, "Workspace exceeds service limits", f"grid {body.grid} exceeds the service limit of {settings.max_workspace_grid} per axis",
                       errors=[{"loc": "grid", "msg": f"at most {settings.max_workspace_grid}"}])

@@ -222,3 +222,4 @@ def test_workspace_job(server, tmp_path):
     assert c.post("/v1/rigs/williams2007/workspace", json={"grid": 500}).status_code == 422
     assert c.post("/v1/rigs/williams2007/workspace", json={"grid": 10, "speed": 1}).status_code == 422
     assert c.post("/v1/rigs/nope/workspace", json={"grid": 10}).status_code == 404
+    assert c.post("/v1/rigs/williams2007/workspace", json={"grid": 4, "bounds_m": [[0, 1], [1, 0], [0, 1]]}).status_code == 422

@@ -177,3 +177,23 @@ def test_cli_workspace(tmp_path):
     assert "volume [m³]" in text and "computed in [s]" in text
     bad = vss("workspace", "--grid", "0", "--plot", "-", check=False)
     assert bad.returncode == 2 and "grid" in bad.stderr
+
+
+def test_single_cell_axes_have_their_volume_and_plot(rig, tmp_path):
+    """One cell per axis still has its volume, and a 1×n slice plots (no contour there)."""
+    ws = workspace_map(rig, grid=(1, 3, 3), bounds=[[-0.1, 0.1], [-0.3, 0.3], [0.0, 0.3]])
+    assert ws.cell_m3 == pytest.approx(0.2 * 0.2 * 0.1)
+    assert ws.summary()["bounds_m"] == [[-0.1, 0.1], [-0.3, 0.3], [0.0, 0.3]]
+    assert ws.failing()["floor"].any()  # the low cells: a mixed slice
+    assert plot_workspace(ws, tmp_path / "one.png").stat().st_size > 0
+    one = workspace_map(rig, grid=1, bounds=[[-0.1, 0.1], [-0.1, 0.1], [1.4, 1.6]])
+    assert one.feasible.all() and one.volume_m3 == pytest.approx(0.2 * 0.2 * 0.2)
+
+
+def test_spec_refuses_reversed_bounds():
+    from pydantic import ValidationError
+
+    from planner.workspace import WorkspaceSpec
+
+    with pytest.raises(ValidationError, match="min < max"):
+        WorkspaceSpec(bounds_m=((0, 1), (1, 0), (0, 1)))
