@@ -42,6 +42,8 @@ STOP_INSTANTS = np.array([_E, 1 / 8, 1 / 4 - _E, 1 / 4 + _E, 3 / 8, 1 / 2, 5 / 8
 INSTANTS_PER_S = 60
 #: Windows per block of the stop check: a sample failing in a block skips the rest.
 BLOCK_INSTANTS = 12
+#: Moving samples from which the stops are found in two threads.
+PARALLEL_MIN = 20000
 #: A sample whose fastest cable moves slower than this is at rest [m/s].
 MOVING_M_S = 1e-6
 
@@ -167,60 +169,73 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> S
     W1t, W2t, W3t = (sparse_table(np.abs(np.concatenate([x, x[-1:]])), longest) for x in (speeds, accels, jerks))
     rows = W1t.shape[1]
     W1t, W2t, W3t = (tb.reshape(-1, n) for tb in (W1t, W2t, W3t))
-    todo = moving.copy()
-    time_s[todo], dist[todo], ok[todo] = np.inf, np.inf, False
-    for T in STOP_TIMES_S:
-        if todo.size == 0:
-            break
-        d, sv, sa, sj = warp_states(T, stop_instants(T))  # the same for every sample
-        m = d.size
-        # the first window holds the sample itself, so its own |ℓ'|, |ℓ''|, |ℓ'''| are lower
-        # bounds of that window's maxima: whoever fails the first window with them fails it
-        # anyway, without a gather (the jerk of a short stop, |ℓ'| 16/(3T²), rules out most)
-        a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
-        s1, s2, s3 = np.abs(speeds[todo]), np.abs(accels[todo]), np.abs(jerks[todo])
-        first = ((s1 * sv[0] <= V) & (s2 * sv[0] ** 2 + s1 * a0 <= A)
-                 & (s3 * sv[0] ** 3 + 3 * s2 * sv[0] * a0 + s1 * j0 <= J)).all(axis=1)
-        if np.floor(d[0] * rate + 1e-9) != 0:  # (the first instant past the sample: no screen)
-            first[:] = True
-        alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
-        # blocks of instants in stop order: a sample that fails early is not gathered further
-        for w0 in range(0, m - 1, BLOCK_INSTANTS):
-            if alive.size == 0:
+    time_s[moving], dist[moving], ok[moving] = np.inf, np.inf, False
+
+    def stops(todo: np.ndarray) -> None:
+        """Fill time_s, dist, ok for the samples `todo` (disjoint sets may run concurrently)."""
+        for T in STOP_TIMES_S:
+            if todo.size == 0:
                 break
-            w1 = min(w0 + BLOCK_INSTANTS, m - 1)
-            kk = todo[alive]
-            # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
-            j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + 1e-9).astype(int), 0, K - 1), axis=1)
-            ia, ib = window_rows(j[:, :-1], j[:, 1:] + 1, rows)  # windows [j_m, j_{m+1} + 1], inclusive
-            v_l = sv[None, w0:w1, None]  # σ̇ decreases: its window maximum is at the left instant
-            a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :, None]  # σ̈ piecewise linear
-            j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[None, :, None]  # σ⃛ constant in between
-            W1 = range_max_at(W1t, ia, ib)
-            good = np.all(W1 * v_l <= V, axis=(1, 2))
-            g = np.flatnonzero(good)
-            W1, W2 = W1[g], range_max_at(W2t, ia[g], ib[g])
-            g2 = np.all(W2 * v_l**2 + W1 * a_m <= A, axis=(1, 2))
-            g, W1, W2 = g[g2], W1[g2], W2[g2]
-            W3 = range_max_at(W3t, ia[g], ib[g])
-            g = g[np.all(W3 * v_l**3 + 3 * W2 * v_l * a_m + W1 * j_m <= J, axis=(1, 2))]
-            # tensions at the instants w0..w1−1 (and the last one with the last block): the
-            # nominal sample at or before each σ
-            last = w1 == m - 1
-            inst = slice(w0, w1 + 1) if last else slice(w0, w1)
-            coef = np.stack([1.0 - sv[inst] ** 2, sv[inst] ** 2, sa[inst]], axis=-1)  # (instants, 3)
-            ten = np.einsum("kiqn,iq->kin", np.take(TEN, j[g] if last else j[g, :-1], axis=0), coef)
-            good = np.zeros(alive.size, dtype=bool)
-            good[g] = np.all((ten >= lo) & (ten <= hi), axis=(1, 2))
-            alive = alive[good]
-            if last:
-                jend = j[good, -1]
-        passed = np.zeros(todo.size, dtype=bool)
-        passed[alive] = True
-        k = todo[passed]
-        time_s[k] = T
-        if alive.size:
-            dist[k] = arc[jend] - arc[k]
-        ok[k] = True
-        todo = todo[~passed]
+            d, sv, sa, sj = warp_states(T, stop_instants(T))  # the same for every sample
+            m = d.size
+            # the first window holds the sample itself, so its own |ℓ'|, |ℓ''|, |ℓ'''| are lower
+            # bounds of that window's maxima: whoever fails the first window with them fails it
+            # anyway, without a gather (the jerk of a short stop, |ℓ'| 16/(3T²), rules out most)
+            a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
+            s1, s2, s3 = np.abs(speeds[todo]), np.abs(accels[todo]), np.abs(jerks[todo])
+            first = ((s1 * sv[0] <= V) & (s2 * sv[0] ** 2 + s1 * a0 <= A)
+                     & (s3 * sv[0] ** 3 + 3 * s2 * sv[0] * a0 + s1 * j0 <= J)).all(axis=1)
+            if np.floor(d[0] * rate + 1e-9) != 0:  # (the first instant past the sample: no screen)
+                first[:] = True
+            alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
+            # blocks of instants in stop order: a sample that fails early is not gathered further
+            for w0 in range(0, m - 1, BLOCK_INSTANTS):
+                if alive.size == 0:
+                    break
+                w1 = min(w0 + BLOCK_INSTANTS, m - 1)
+                kk = todo[alive]
+                # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
+                j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + 1e-9).astype(int), 0, K - 1), axis=1)
+                ia, ib = window_rows(j[:, :-1], j[:, 1:] + 1, rows)  # windows [j_m, j_{m+1} + 1], inclusive
+                v_l = sv[None, w0:w1, None]  # σ̇ decreases: its window maximum is at the left instant
+                a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :, None]  # σ̈ piecewise linear
+                j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[None, :, None]  # σ⃛ constant in between
+                W1 = range_max_at(W1t, ia, ib)
+                good = np.all(W1 * v_l <= V, axis=(1, 2))
+                g = np.flatnonzero(good)
+                W1, W2 = W1[g], range_max_at(W2t, ia[g], ib[g])
+                g2 = np.all(W2 * v_l**2 + W1 * a_m <= A, axis=(1, 2))
+                g, W1, W2 = g[g2], W1[g2], W2[g2]
+                W3 = range_max_at(W3t, ia[g], ib[g])
+                g = g[np.all(W3 * v_l**3 + 3 * W2 * v_l * a_m + W1 * j_m <= J, axis=(1, 2))]
+                # tensions at the instants w0..w1−1 (and the last one with the last block): the
+                # nominal sample at or before each σ
+                last = w1 == m - 1
+                inst = slice(w0, w1 + 1) if last else slice(w0, w1)
+                coef = np.stack([1.0 - sv[inst] ** 2, sv[inst] ** 2, sa[inst]], axis=-1)  # (instants, 3)
+                ten = np.einsum("kiqn,iq->kin", np.take(TEN, j[g] if last else j[g, :-1], axis=0), coef)
+                good = np.zeros(alive.size, dtype=bool)
+                good[g] = np.all((ten >= lo) & (ten <= hi), axis=(1, 2))
+                alive = alive[good]
+                if last:
+                    jend = j[good, -1]
+            passed = np.zeros(todo.size, dtype=bool)
+            passed[alive] = True
+            k = todo[passed]
+            time_s[k] = T
+            if alive.size:
+                dist[k] = arc[jend] - arc[k]
+            ok[k] = True
+            todo = todo[~passed]
+
+    # two halves in two threads: numpy releases the GIL in the gathers and the arithmetic
+    halves = [moving[0::2], moving[1::2]] if moving.size >= PARALLEL_MIN else [moving]  # interleaved: balanced
+    if len(halves) == 1:
+        stops(moving)
+    else:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(len(halves)) as pool:
+            for f in [pool.submit(stops, h) for h in halves]:
+                f.result()
     return SafeStops(time_s, dist, ok)
