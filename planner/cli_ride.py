@@ -95,7 +95,7 @@ def cmd_plot(args) -> int:
         from .rig import rig_from_document
 
         track, info = read_track_mcap(src)
-        rig = rig_from_document(info["rig_doc"])
+        rig = rig_from_document(info["rig_doc"], home_interference=False)
         title = src.stem
     else:
         from .pipeline import compile_ride

@@ -192,7 +192,8 @@ class Rig:
         """Same rig, other safety settings (a ride's tightening, see `planner.safety`)."""
         data = self.file.model_dump()
         data["safety"] = safety.model_dump()
-        return rig_from_file(RigFile.model_validate(data))
+        # the track is checked against the tightened clearance; the rig's home is not the ride's
+        return rig_from_file(RigFile.model_validate(data), home_interference=False)
 
     def to_json_dict(self) -> dict[str, Any]:
         """The rig as a rig-file document (the keys of the rig file)."""
@@ -205,8 +206,9 @@ def _readonly(a: Any) -> np.ndarray:
     return arr
 
 
-def rig_from_file(rf: RigFile) -> Rig:
-    """Build the numeric model from a validated rig file; checks that need kinematics live here."""
+def rig_from_file(rf: RigFile, *, home_interference: bool = True) -> Rig:
+    """Build the numeric model from a validated rig file; checks that need kinematics live here
+    (`home_interference`: also refuse cables that cross or cut the cockpit at the home pose)."""
     lim = Limits(**rf.limits.model_dump())
     home = np.array(rf.home_pose, dtype=float)
     home[3:] = np.deg2rad(home[3:])
@@ -224,11 +226,11 @@ def rig_from_file(rf: RigFile) -> Rig:
         cable_names=tuple(c.name or f"cable_{i + 1}" for i, c in enumerate(rf.cables)),
         file=rf,
     )
-    _check_home(rig)
+    _check_home(rig, interference=home_interference)
     return rig
 
 
-def _check_home(rig: Rig) -> None:
+def _check_home(rig: Rig, *, interference: bool = True) -> None:
     from .kinematics import lengths_from_transforms
     from .statics import structure_matrices_from_transforms
     from .transforms import transforms_from_poses
@@ -255,6 +257,21 @@ def _check_home(rig: Rig) -> None:
             f"[{lim.tension_min_N}, {lim.tension_max_N}] N (tension margin {margin:.1f} N)",
             location="home_pose",
         )
+    if not interference:
+        return
+    # interference at home: cables that cross or cut the cockpit there can never be verified
+    from .safety import interference_distances
+
+    sf = rig.file.safety
+    gap = interference_distances(sf, rig.anchors, rig.attachments, T[None, :3, :3], T[None, :3, 3], body_threshold=sf.clearance_m)
+    if gap["pairs"] and gap["cable_cable"].min() < sf.clearance_m:
+        i, j = gap["pairs"][int(np.argmin(gap["cable_cable"][0]))]
+        raise InputError(f"cables {i + 1} and {j + 1} are {gap['cable_cable'].min():.4f} m apart at the home pose "
+                         f"(clearance {sf.clearance_m} m): they cross or touch", location="cables")
+    if gap["cable_body"].min() < sf.clearance_m:
+        c = int(np.argmin(gap["cable_body"][0]))
+        raise InputError(f"cable {c + 1} passes {gap['cable_body'].min():.4f} m from the cockpit box at the home pose "
+                         f"(clearance {sf.clearance_m} m)", location="safety.body_box")
 
 
 def distinct_point_indices(points: np.ndarray, tol: float = POINT_TOL_M) -> list[int]:
@@ -304,7 +321,10 @@ def parse_document(text: str, *, source: str = "document") -> Any:
         raise InputError(f"{source} is not valid YAML/JSON: {exc}") from None
 
 
-def rig_from_document(doc: str | dict, *, source: str = "rig") -> Rig:
+def rig_from_document(doc: str | dict, *, source: str = "rig", home_interference: bool = True) -> Rig:
+    """A rig from a document (YAML/JSON text or a mapping). `home_interference=False` for the
+    rig a track carries: it may hold a ride's tightened clearance, and the track is judged by
+    its own samples."""
     data = parse_document(doc, source=source) if isinstance(doc, str) else doc
     if not isinstance(data, dict):
         raise InputError(f"{source} must be a mapping with the keys of a rig file")
@@ -312,7 +332,7 @@ def rig_from_document(doc: str | dict, *, source: str = "rig") -> Rig:
         rf = RigFile.model_validate(data)
     except ValidationError as exc:
         raise format_pydantic_errors(exc) from None
-    return rig_from_file(rf)
+    return rig_from_file(rf, home_interference=home_interference)
 
 
 def rig_json_schema() -> dict[str, Any]:

@@ -115,7 +115,7 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
     from .kinematics import transforms_from_lengths
     from .rig import rig_from_document
 
-    rig = rig_from_document(rig_doc)
+    rig = rig_from_document(rig_doc, home_interference=False)
     T_fk, _ = transforms_from_lengths(rig, L)
     P_fk = np.swapaxes(T_fk[:, :3, :3] @ attach.T, -1, -2) + T_fk[:, None, :3, 3]
     e = np.linalg.norm(P_fk - P, axis=-1).max(axis=-1)

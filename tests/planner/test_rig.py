@@ -80,3 +80,23 @@ def test_limit_overrides_validated(rig):
     assert lim.cable_speed_max_m_s == 1.0 and lim.tension_min_N == rig.limits.tension_min_N
     with pytest.raises(InputError, match="tension_min_N"):
         rig.limits.with_overrides({"tension_min_N": 0.0})
+
+
+def test_rig_whose_cables_cross_at_home_is_refused():
+    """Crossed ceiling cables (the paper rig's six attachments reassigned) meet at the home
+    pose, so no track could ever pass the clearance check: the rig file is refused, naming them."""
+    import copy
+
+    doc = copy.deepcopy(load_rig("williams2007").to_json_dict())
+    pts = [list(p) for p in dict.fromkeys(tuple(c["attachment_m"]) for c in doc["cables"][:6])]
+    for i, a in enumerate((0, 1, 0, 2, 1, 2)):
+        doc["cables"][i]["attachment_m"] = pts[a]
+    doc["name"] = "crossed"
+    with pytest.raises(InputError, match="cables 3 and 5 .* at the home pose .* cross or touch") as e:
+        load_rig(doc)
+    assert e.value.location == "cables"
+    doc["safety"] = {"body_box": {"center_m": [0, 0, 0.2], "half_extents_m": [0.6, 0.6, 0.2]}}
+    doc["cables"] = load_rig("williams2007").to_json_dict()["cables"]
+    with pytest.raises(InputError, match="from the cockpit box at the home pose") as e:
+        load_rig(doc)
+    assert e.value.location == "safety.body_box"
