@@ -159,10 +159,25 @@ def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
         return "failed"
 
 
+#: How often a worker process checks that its runner is still there [s].
+PARENT_POLL_S = 1.0
+
+
 def _init_worker() -> None:
+    """In each worker process: ignore ^C (the runner stops the pool) and exit when the runner
+    is gone (killed, or exited without reaping its pool): an orphan would hold its memory for
+    ever, and its job is requeued by the next runner anyway."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    parent = os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_POLL_S)
+        os._exit(0)
+
+    threading.Thread(target=watch, name="vss-parent-watch", daemon=True).start()
 
 
 # -------------------------------------------------------------------------- the dispatcher

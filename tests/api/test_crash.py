@@ -76,3 +76,49 @@ def test_kill_9_server_and_worker_with_100_queued(tmp_path, backend):
         if p.is_file():
             assert not p.name.startswith("."), f"leftover temp file {p}"
             assert hashlib.sha256(p.read_bytes()).hexdigest() == p.stem, f"partial artifact {p}"
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for stat in os.listdir("/proc"):
+        if stat.isdigit():
+            try:
+                fields = open(f"/proc/{stat}/stat").read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                out.append(int(stat))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+@pytest.mark.parametrize("how", ["term", "kill_server_only"])
+def test_worker_processes_do_not_outlive_the_service(tmp_path, how):
+    """Stopped or killed alone, the service leaves no compile processes behind."""
+    srv, cleanup = make_server(tmp_path, "sqlite", VSS_WORKERS=2)
+    try:
+        srv.start()
+        c = srv.client()
+        rid = c.post("/v1/rides", json=dict(TINY, name="one")).json()["id"]
+        assert wait_job(c, c.post(f"/v1/rides/{rid}/compile").json()["id"])["state"] == "succeeded"
+        workers = [p for p in _children(srv.proc.pid) if "multiprocessing" in open(f"/proc/{p}/cmdline").read()]
+        assert workers, "the compile ran in a worker process"
+        if how == "term":
+            srv.stop()
+        else:
+            srv.proc.kill()  # SIGKILL to the server process only, not its group
+            srv.proc.wait()
+        deadline = time.time() + 15
+        while time.time() < deadline and any(_alive(p) for p in workers):
+            time.sleep(0.2)
+        assert not [p for p in workers if _alive(p)]
+    finally:
+        srv.stop()
+        cleanup()
