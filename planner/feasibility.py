@@ -59,7 +59,7 @@ def facet_vectors_from_nullspaces(N: np.ndarray) -> tuple[np.ndarray, np.ndarray
     scaled so that Σ|c| = 1.
     """
     triples, Ks, (tri, sign) = _facet_tables(N.shape[-2])
-    x, y, z = N[..., 0], N[..., 1], N[..., 2]  # (..., n) each: component-wise is ~10× np.cross here
+    x, y, z = (np.ascontiguousarray(N[..., i]) for i in range(3))  # (..., n) each: component-wise is ~10× np.cross here
     i, j, k = triples.T
     det = (x[..., i] * (y[..., j] * z[..., k] - z[..., j] * y[..., k])
            + y[..., i] * (z[..., j] * x[..., k] - x[..., j] * z[..., k])
