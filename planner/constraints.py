@@ -19,13 +19,7 @@ from .feasibility import facets_from_structure_matrices
 from .path import PathSample, PosePath
 from .rig import Rig
 from .statics import required_wrenches, structure_matrices_from_transforms
-
-
-def _cross_cols(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Cross products with the vector components on axis 1: (N, 3, m) × (N, 3, m) → (N, 3, m)."""
-    return np.stack(
-        [a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1
-    )
+from .transforms import cross
 
 
 def cable_derivatives_from_path(rig: Rig, ps: PathSample) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -39,9 +33,9 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample) -> tuple[np.ndarray, n
     L = np.sqrt(np.sum(d * d, axis=1))
     u = d / L[:, None, :]
     w = ps.w[:, :, None]
-    wxr = _cross_cols(np.broadcast_to(w, r.shape), r)
+    wxr = cross(w, r, axis=1)
     P1 = ps.dp[:, :, None] + wxr
-    P2 = ps.ddp[:, :, None] + _cross_cols(np.broadcast_to(ps.dw[:, :, None], r.shape), r) + _cross_cols(np.broadcast_to(w, r.shape), wxr)
+    P2 = ps.ddp[:, :, None] + cross(ps.dw[:, :, None], r, axis=1) + cross(w, wxr, axis=1)
     uP1 = np.sum(u * P1, axis=1)
     L1 = -uP1
     L2 = -np.sum(u * P2, axis=1) + (np.sum(P1 * P1, axis=1) - uP1**2) / L
@@ -66,14 +60,26 @@ def cable_jerk_terms_from_path(rig: Rig, path: PosePath, s: np.ndarray, *, with_
     return (L, L1, L2, L3, ps) if with_sample else (L, L1, L2, L3)
 
 
-def cable_rates_at_times(rig: Rig, path: PosePath, scaling, t: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Lengths and exact cable speed, acceleration and jerk (K, n) of a timed path at times t:
-    L, L' ṡ, L' s̈ + L'' ṡ², L' s⃛ + 3 L'' ṡ s̈ + L''' ṡ³ (the chain rule through s(t))."""
+def time_derivatives(f1: np.ndarray, f2: np.ndarray, sd: np.ndarray, sdd: np.ndarray,
+                     f3: np.ndarray | None = None, sddd: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """The chain rule through s(t): from the s-derivatives f', f'' (and f''') of a quantity
+    (K, ...) and ṡ, s̈ (and s⃛) (K,) its time derivatives f' ṡ, f' s̈ + f'' ṡ² (and
+    f' s⃛ + 3 f'' ṡ s̈ + f''' ṡ³)."""
+    shape = (-1,) + (1,) * (f1.ndim - 1)
+    sd, sdd = sd.reshape(shape), sdd.reshape(shape)
+    out = (f1 * sd, f1 * sdd + f2 * sd**2)
+    if f3 is None:
+        return out
+    return out + (f1 * sddd.reshape(shape) + 3 * f2 * sd * sdd + f3 * sd**3,)
+
+
+def cable_rates_at_times(rig: Rig, path: PosePath, scaling, t: np.ndarray, *, with_sample: bool = False) -> tuple:
+    """Lengths and exact cable speed, acceleration and jerk (K, n) of a timed path at times t
+    (`time_derivatives` of L(s(t))); with `with_sample` also the `PathSample` at s(t) and ṡ, s̈."""
     s, sd, sdd = scaling.at_time(t)
-    sddd = scaling.jerk_at(t)
-    L, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
-    sd, sdd, sddd = sd[:, None], sdd[:, None], sddd[:, None]
-    return L, L1 * sd, L1 * sdd + L2 * sd**2, L1 * sddd + 3 * L2 * sd * sdd + L3 * sd**3
+    L, L1, L2, L3, ps = cable_jerk_terms_from_path(rig, path, s, with_sample=True)
+    rates = (L, *time_derivatives(L1, L2, sd, sdd, L3, scaling.jerk_at(t)))
+    return rates + (ps, sd, sdd) if with_sample else rates
 
 
 def wrench_coefficients_from_path(rig: Rig, ps: PathSample, external: np.ndarray | float = 0.0):

@@ -85,7 +85,7 @@ def _loc(parts: tuple) -> str:
             out += f"[{p}]"
             prev_index = True
             continue
-        if not (p in _UNION_TAGS and prev_index):
+        if not (p in _UNION_TAGS and prev_index) and str(p).isidentifier():  # not a union member's type tag
             out += f".{p}" if out else str(p)
         prev_index = False
     return out

@@ -22,7 +22,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import __version__
-from .constraints import cable_derivatives_from_path, cable_rates_at_times, wrench_coefficients_from_path
+from .constraints import cable_derivatives_from_path, cable_jerk_terms_from_path, cable_rates_at_times, time_derivatives, wrench_coefficients_from_path
 from .errors import InfeasibleError, InputError, VerificationError
 from .feasibility import tension_margins_from_wrenches
 from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
@@ -480,7 +480,7 @@ def timed_violations(rig: Rig, limits: Limits, opts, path: PosePath, timing, seg
     and jerk (the path's s-derivatives with the timing's), and the tension margin with full
     dynamics at `tension_times` (default: every other instant). Lengths out of range raise."""
     t = np.linspace(0.0, timing.duration, int(np.ceil(timing.duration * CHECK_RATE_HZ)) + 1)
-    L, vel, acc, jerk = cable_rates_at_times(rig, path, timing, t)
+    L, vel, acc, jerk, ps_t, sd_t, sdd_t = cable_rates_at_times(rig, path, timing, t, with_sample=True)
     _length_range(limits, L, seg_index, run, where=lambda k: {"time_s": float(t_start + t[k])})
     problems = []
     for name, val, lim in (
@@ -491,9 +491,12 @@ def timed_violations(rig: Rig, limits: Limits, opts, path: PosePath, timing, seg
         k, c = np.unravel_index(np.argmax(val), val.shape)
         if val[k, c] > lim:
             problems.append(dict(constraint=name, cable=int(c) + 1, value=float(val[k, c]), limit=lim, time_s=float(t_start + t[k])))
-    tt = t[::2] if tension_times is None else np.asarray(tension_times, dtype=float)
-    s, sd, sdd = timing.at_time(tt)
-    ps = path.evaluate(s)
+    if tension_times is None:  # every other instant of the rate check: its path sample
+        tt, ps, sd, sdd = t[::2], ps_t.take(slice(None, None, 2)), sd_t[::2], sdd_t[::2]
+    else:
+        tt = np.asarray(tension_times, dtype=float)
+        s, sd, sdd = timing.at_time(tt)
+        ps = path.evaluate(s)
     S = structure_matrices_from_transforms(rig, ps.T)
     A, B, C = wrench_coefficients_from_path(rig, ps)
     m = tension_margins_from_wrenches(S, A * sdd[:, None] + B * (sd**2)[:, None] + C, limits.tension_min_N, limits.tension_max_N)
@@ -540,12 +543,24 @@ STRETCH_TOL = 0.005
 
 
 def _stretch(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float) -> float | None:
-    """The smallest factor k ≤ MAX_STRETCH (to STRETCH_TOL) with which s = t / k meets every limit."""
+    """The smallest factor k ≤ MAX_STRETCH (to STRETCH_TOL) with which s = t / k meets every limit.
+
+    Under s = t/k the cable speed, acceleration and jerk are exactly L'/k, L''/k², L'''/k³, so
+    the kinematic limits give k in closed form; only the tension margin (the wrench is
+    B/k² + C) needs the search, from there."""
 
     def ok(k: float) -> bool:
         return not timed_violations(rig, limits, opts, path, TimeScaling.stretched(path.s_end, k), seg_index, run, t_start)
 
-    lo, hi = 1.0, 1.25
+    s = np.linspace(0.0, path.s_end, int(np.ceil(path.s_end * CHECK_RATE_HZ)) + 1)
+    _, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
+    k = max(1.0, float(np.abs(L1).max()) / limits.cable_speed_max_m_s, float(np.sqrt(np.abs(L2).max() / limits.cable_accel_max_m_s2)),
+            float(np.cbrt(np.abs(L3).max() / limits.cable_jerk_max_m_s3)))
+    if k > MAX_STRETCH:
+        return None
+    if k > 1.0 and ok(k):
+        return k
+    lo, hi = k, min(k * 1.25, MAX_STRETCH)
     while not ok(hi):
         if hi >= MAX_STRETCH:
             return None
@@ -594,14 +609,11 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float) -> Track:
         ps = seg.path.evaluate(s)
         L, L1, L2 = cable_derivatives_from_path(rig, ps)
         out["p"][sel] = ps.p
-        out["v"][sel] = ps.dp * sd[:, None]
-        out["a"][sel] = ps.dp * sdd[:, None] + ps.ddp * (sd**2)[:, None]
-        out["omega"][sel] = ps.w * sd[:, None]
-        out["alpha"][sel] = ps.w * sdd[:, None] + ps.dw * (sd**2)[:, None]
+        out["v"][sel], out["a"][sel] = time_derivatives(ps.dp, ps.ddp, sd, sdd)
+        out["omega"][sel], out["alpha"][sel] = time_derivatives(ps.w, ps.dw, sd, sdd)
         q[sel] = quaternions_from_rotations(ps.R)
         Lk[sel] = L
-        Ld[sel] = L1 * sd[:, None]
-        Ldd[sel] = L1 * sdd[:, None] + L2 * (sd**2)[:, None]
+        Ld[sel], Ldd[sel] = time_derivatives(L1, L2, sd, sdd)
     # the final tick(s) past the end: at rest at the final pose
     past = t > total + 1e-12
     for name in ("v", "a", "omega", "alpha"):

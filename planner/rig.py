@@ -10,7 +10,7 @@ Units: metres, kilograms, newtons, seconds; angles in the home pose in degrees (
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cache
 from importlib import resources
 from pathlib import Path
@@ -189,11 +189,10 @@ class Rig:
         return rig_from_file(RigFile.model_validate(data))
 
     def with_safety(self, safety: SafetyFile) -> Rig:
-        """Same rig, other safety settings (a ride's tightening, see `planner.safety`)."""
-        data = self.file.model_dump()
-        data["safety"] = safety.model_dump()
-        # the track is checked against the tightened clearance; the rig's home is not the ride's
-        return rig_from_file(RigFile.model_validate(data), home_interference=False)
+        """Same rig, other (already validated) safety settings: a ride's tightening, see
+        `planner.safety`. Nothing numeric depends on them, and the track is checked against
+        them, not the rig's home pose."""
+        return replace(self, file=self.file.model_copy(update={"safety": safety}))
 
     def to_json_dict(self) -> dict[str, Any]:
         """The rig as a rig-file document (the keys of the rig file)."""

@@ -106,15 +106,10 @@ def sparse_table(x: np.ndarray, longest: int) -> np.ndarray:
     return np.stack(out)
 
 
-def range_max(table: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """max(x[lo : hi + 1]) for index arrays lo ≤ hi from `sparse_table(x, longest)`, windows of
-    at most `longest` rows: two overlapping power-of-two blocks."""
-    return range_max_at(table.reshape(-1, *table.shape[2:]), *window_rows(lo, hi, table.shape[1]))
-
-
 def window_rows(lo: np.ndarray, hi: np.ndarray, rows: int) -> tuple[np.ndarray, np.ndarray]:
-    """The two rows of a flattened sparse table ((levels · rows), ...) whose maximum is the
-    maximum over [lo, hi] (computed once, used for every table of the same length)."""
+    """The two rows of a flattened `sparse_table(x, longest)` ((levels · rows), ...) whose
+    maximum is max(x[lo : hi + 1]) for index arrays lo ≤ hi, windows of at most `longest` rows
+    (two overlapping power-of-two blocks; computed once, used for every table of that length)."""
     lev = np.floor(np.log2(hi - lo + 1)).astype(np.intp)
     return lev * rows + lo, lev * rows + hi - (1 << lev) + 1
 

@@ -252,9 +252,9 @@ def segment_box_distances(p: np.ndarray, q: np.ndarray, center, half) -> np.ndar
     lo, hi = c - h, c + h
     e = q - p
     with np.errstate(divide="ignore", invalid="ignore"):
-        cross = np.concatenate([(lo - p) / e, (hi - p) / e], axis=-1)
-    cross = np.clip(np.where(np.isfinite(cross), cross, 0.0), 0.0, 1.0)
-    ts = np.sort(np.concatenate([np.zeros(p.shape[:-1] + (1,)), np.ones(p.shape[:-1] + (1,)), cross], axis=-1), axis=-1)
+        tc = np.concatenate([(lo - p) / e, (hi - p) / e], axis=-1)  # where the face planes are crossed
+    tc = np.clip(np.where(np.isfinite(tc), tc, 0.0), 0.0, 1.0)
+    ts = np.sort(np.concatenate([np.zeros(p.shape[:-1] + (1,)), np.ones(p.shape[:-1] + (1,)), tc], axis=-1), axis=-1)
     a, b = ts[..., :-1], ts[..., 1:]
     xm = p[..., None, :] + (0.5 * (a + b))[..., None] * e[..., None, :]  # piece midpoints (..., 7, 3)
     bound = np.where(xm > hi, hi, np.where(xm < lo, lo, np.nan))  # the faces the piece is outside of
@@ -369,6 +369,12 @@ def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anc
     return out
 
 
+def floor_and_ceiling(sf: SafetyFile, anchors: np.ndarray) -> tuple[float, float]:
+    """Floor and ceiling heights in {B} [m]: as set, else the lowest and highest anchor."""
+    return (float(anchors[:, 2].min()) if sf.floor_z_m is None else sf.floor_z_m,
+            float(anchors[:, 2].max()) if sf.ceiling_z_m is None else sf.ceiling_z_m)
+
+
 def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=None, L=None, body_threshold: float | None = None) -> dict:
     """Clearances of K poses (R (K, 3, 3), p (K, 3) of P in {B}) [m]:
     "cable_cable" (K, pairs) between the `cable_pairs`, "cable_body" (K, n) from each cable
@@ -410,8 +416,7 @@ def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=N
         out["cable_body"] = cable_body_distances(far, start, box.center_m, box.half_extents_m, body_threshold)
     corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * np.asarray(box.half_extents_m) + np.asarray(box.center_m)
     zc = np.concatenate([np.einsum("kij,mj->kmi", R, corners)[..., 2] + p[:, None, 2], P[..., 2]], axis=1)  # box corners, attachments
-    out["floor_z"] = float(anchors[:, 2].min()) if sf.floor_z_m is None else sf.floor_z_m
-    out["ceiling_z"] = float(anchors[:, 2].max()) if sf.ceiling_z_m is None else sf.ceiling_z_m
+    out["floor_z"], out["ceiling_z"] = floor_and_ceiling(sf, anchors)
     out["floor"] = zc.min(axis=1) - out["floor_z"]
     out["ceiling"] = out["ceiling_z"] - zc.max(axis=1)
     return out

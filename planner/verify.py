@@ -211,9 +211,9 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
     chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
 
     # rider envelope, motion-sickness dose, interference (planner.safety)
-    from .safety import SafetyFile, safety_checks
+    from .safety import safety_checks
 
-    safety = safety_checks(chk, SafetyFile.model_validate(rig_doc.get("safety") or {}), h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,
+    safety = safety_checks(chk, rig.file.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,
                            a=a, alpha=al, anchors=anchors, attach=attach, gravity=g)
 
     # a safe stop from every sample (planner.safestop: from the samples and the rig alone)

@@ -27,13 +27,13 @@ from pathlib import Path
 from typing import Annotated, Callable
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
-from .errors import InputError
+from .errors import format_pydantic_errors
 from .feasibility import tension_margins_from_particular
 from .kinematics import lengths_from_transforms
 from .rig import Rig
-from .safety import interference_distances
+from .safety import floor_and_ceiling, interference_distances
 from .statics import (
     nullspace_bases_from_structure_matrices,
     required_wrenches,
@@ -50,6 +50,7 @@ REASONS = ("tension", "length", "cable_cable", "cable_body", "floor", "ceiling")
 
 
 Angle = Annotated[float, Field(ge=-180.0, le=180.0)]
+Points = Annotated[int, Field(ge=1, le=GRID_MAX)]
 
 
 class WorkspaceSpec(BaseModel):
@@ -61,20 +62,24 @@ class WorkspaceSpec(BaseModel):
     accel_m_s2: float = Field(default=0.0, ge=0, le=100, description="every point supports every |a_x|, |a_y|, |a_z| ≤ this [m/s²]")
     angular_accel_rad_s2: float = Field(default=0.0, ge=0, le=100, description="… and every |α_i| ≤ this [rad/s²]")
     margin_N: float = Field(default=0.0, ge=0, le=1e5, description="required tension margin [N]")
-    grid: int = Field(default=50, ge=1, le=GRID_MAX, description="points per axis")
+    grid: Points | tuple[Points, Points, Points] = Field(default=50, description="points per axis (or per x, y, z axis)")
     bounds_m: tuple[tuple[float, float], tuple[float, float], tuple[float, float]] | None = Field(
         default=None, description="[[xmin, xmax], [ymin, ymax], [zmin, zmax]] [m] (default: the anchors' bounding box)")
 
-    @model_validator(mode="after")
-    def _ordered(self) -> WorkspaceSpec:
-        if self.bounds_m is not None and any(lo >= hi for lo, hi in self.bounds_m):
-            raise ValueError("bounds_m: each axis is [min, max] with min < max")
-        return self
+    @field_validator("bounds_m")
+    @classmethod
+    def _ordered(cls, v):
+        if v is not None and any(lo >= hi for lo, hi in v):
+            raise ValueError("each axis is [min, max] with min < max")
+        return v
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        return (self.grid,) * 3 if isinstance(self.grid, int) else tuple(self.grid)  # type: ignore[return-value]
 
     def compute(self, rig: Rig, progress: Callable[[str, float], None] | None = None) -> WorkspaceMap:
-        return workspace_map(rig, orientation_deg=self.orientation_deg, accel_m_s2=self.accel_m_s2,
-                             angular_accel_rad_s2=self.angular_accel_rad_s2, margin_N=self.margin_N, grid=self.grid,
-                             bounds=self.bounds_m, progress=progress)
+        """The map (see `workspace_map`)."""
+        return _workspace_map(rig, self, progress)
 
 
 @dataclass(frozen=True)
@@ -187,19 +192,14 @@ def _finite_or_none(v) -> float | None:
 
 def default_bounds(rig: Rig) -> np.ndarray:
     """(3, 2): the anchors' bounding box (floor to ceiling in z) [m]."""
-    sf = rig.file.safety
     lo, hi = rig.anchors.min(axis=0), rig.anchors.max(axis=0)
-    if sf.floor_z_m is not None:
-        lo[2] = sf.floor_z_m
-    if sf.ceiling_z_m is not None:
-        hi[2] = sf.ceiling_z_m
+    lo[2], hi[2] = floor_and_ceiling(rig.file.safety, rig.anchors)
     return np.stack([lo, hi], axis=1)
 
 
-def grid_axes(bounds: np.ndarray, grid: int | tuple[int, int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Cell centres along x, y, z: n per axis over [lo, hi]."""
-    n = (grid,) * 3 if isinstance(grid, int) else tuple(grid)
-    return tuple(lo + (np.arange(k) + 0.5) * (hi - lo) / k for (lo, hi), k in zip(bounds, n))  # type: ignore[return-value]
+def grid_axes(bounds: np.ndarray, shape: tuple[int, int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Cell centres along x, y, z: shape[i] per axis over bounds[i] = [lo, hi]."""
+    return tuple(lo + (np.arange(k) + 0.5) * (hi - lo) / k for (lo, hi), k in zip(bounds, shape))  # type: ignore[return-value]
 
 
 def acceleration_jacobians(rig: Rig, T: np.ndarray) -> np.ndarray:
@@ -224,22 +224,26 @@ def workspace_map(
     """The workspace of `rig` at one orientation (Z-Y-X Euler angles [deg]) on a grid.
 
     accel_m_s2, angular_accel_rad_s2: half-widths of the acceleration box every point must
-    support at rest [m/s², rad/s²]; margin_N: required tension margin [N]; bounds (3, 2) [m]
-    (default `default_bounds`). `progress(stage, fraction)` is called per block.
+    support at rest [m/s², rad/s²]; margin_N: required tension margin [N]; grid: points per
+    axis, or a 3-tuple; bounds (3, 2) [m] (default `default_bounds`). Validated as a
+    `WorkspaceSpec` (an `InputError` names the field). `progress(stage, fraction)` is called
+    per block.
     """
-    ori = np.asarray(orientation_deg, dtype=float)
-    n = (grid,) * 3 if isinstance(grid, (int, np.integer)) else tuple(int(g) for g in grid)
-    if ori.shape != (3,) or not np.all(np.isfinite(ori)) or np.any(np.abs(ori) > 180):
-        raise InputError("orientation is three angles alpha beta gamma in [−180°, 180°]", location="orientation")
-    if len(n) != 3 or any(not (1 <= k <= GRID_MAX) for k in n):
-        raise InputError(f"grid is 1…{GRID_MAX} points per axis", location="grid")
-    if not (np.isfinite(accel_m_s2) and accel_m_s2 >= 0 and np.isfinite(angular_accel_rad_s2) and angular_accel_rad_s2 >= 0):
-        raise InputError("acceleration bounds are finite and ≥ 0", location="accel")
-    if not (np.isfinite(margin_N) and margin_N >= 0):
-        raise InputError("the tension margin is finite and ≥ 0 N", location="margin")
-    b = default_bounds(rig) if bounds is None else np.asarray(bounds, dtype=float).reshape(3, 2)
-    if not (np.all(np.isfinite(b)) and np.all(b[:, 1] > b[:, 0])):
-        raise InputError("bounds are xmin xmax ymin ymax zmin zmax with min < max", location="bounds")
+    try:
+        spec = WorkspaceSpec(orientation_deg=tuple(np.asarray(orientation_deg, dtype=float).tolist()), accel_m_s2=accel_m_s2,
+                             angular_accel_rad_s2=angular_accel_rad_s2, margin_N=margin_N,
+                             grid=grid if isinstance(grid, int) else tuple(int(g) for g in grid),
+                             bounds_m=None if bounds is None else np.asarray(bounds, dtype=float).reshape(3, 2).tolist())
+    except ValidationError as exc:
+        raise format_pydantic_errors(exc) from None
+    return _workspace_map(rig, spec, progress)
+
+
+def _workspace_map(rig: Rig, spec: WorkspaceSpec, progress) -> WorkspaceMap:
+    ori = np.asarray(spec.orientation_deg, dtype=float)
+    accel_m_s2, angular_accel_rad_s2, margin_N = spec.accel_m_s2, spec.angular_accel_rad_s2, spec.margin_N
+    n = spec.shape
+    b = default_bounds(rig) if spec.bounds_m is None else np.asarray(spec.bounds_m, dtype=float)
     axes = grid_axes(b, n)
     pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     lim, sf = rig.limits, rig.file.safety

@@ -59,7 +59,7 @@ def workspace_job(rig_id: str, request: Request, session: SessionDep, who: Princ
     wrench-feasible, interference-free positions at one orientation on a grid. The job's
     report is the map's summary (volume, fractions, reasons), its plot a PNG at `plot_url`."""
     body = body or WorkspaceSpec()  # no body: the defaults (static, level, 50³)
-    if body.grid > settings.max_workspace_grid:
+    if max(body.shape) > settings.max_workspace_grid:
         raise Problem(422, "Workspace exceeds service limits", f"grid {body.grid} exceeds the service limit of {settings.max_workspace_grid} per axis",
                       errors=[{"loc": "grid", "msg": f"at most {settings.max_workspace_grid}"}])
     try:
