@@ -305,8 +305,10 @@ class _ThirdOrderLP:
         if self._casadi is None:
             A = ca.DM(self.A)
             self._A_dm = A
+            # HiGHS's presolve costs more than it saves on these small LPs (measured: the same
+            # optima, a fifth less time)
             self._casadi = ca.conic("third_order_lp", "highs", {"a": A.sparsity(), "h": ca.Sparsity(self.A.shape[1], self.A.shape[1])},
-                                    {"error_on_fail": False, "highs": {"output_flag": False}})
+                                    {"error_on_fail": False, "highs": {"output_flag": False, "presolve": "off"}})
         r = self._casadi(g=g, a=self._A_dm, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
         if not self._casadi.stats().get("success", False):
             return None

@@ -17,6 +17,7 @@ the AND of the enforced checks (all of them today; the key stays for readers of 
 
 from __future__ import annotations
 
+from concurrent.futures import Future
 from typing import Any
 
 import numpy as np
@@ -35,6 +36,8 @@ CONSISTENCY_REL = 1e-4
 ACCEL_CONSISTENCY_REL = 1e-3
 #: Sample times must match k / rate within this [s].
 TIME_TOL_S = 1e-9
+#: From this many samples, FK and the safety checks run in threads beside the other checks.
+PARALLEL_MIN_SAMPLES = 20000
 
 
 def _rot(q: np.ndarray) -> np.ndarray:
@@ -67,6 +70,19 @@ class _Checks:
              "margin": None if margin is None else float(margin), "unit": unit, "time_s": time_s, "cable": cable,
              "message": msg if (ok or not enforced) else "FAILED " + msg}
         )
+
+
+def _fk_checks(rig, t: np.ndarray, L: np.ndarray, attach: np.ndarray, P: np.ndarray) -> _Checks:
+    """FK of the sampled lengths (the planner's) must reproduce the platform points P."""
+    from .kinematics import transforms_from_lengths
+
+    chk = _Checks(t)
+    T_fk, _ = transforms_from_lengths(rig, L)
+    P_fk = np.swapaxes(T_fk[:, :3, :3] @ attach.T, -1, -2) + T_fk[:, None, :3, 3]
+    e = np.linalg.norm(P_fk - P, axis=-1).max(axis=-1)
+    k = int(np.argmax(e))
+    chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
+    return chk
 
 
 def _argmax2(a: np.ndarray) -> tuple[int, int | None]:
@@ -112,15 +128,29 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
     e = np.abs(L_ik - L)
     k, c = _argmax2(e)
     chk.add("ik_lengths", e[k, c - 1], IK_TOL_M, "m", k=k, cable=c, what="lengths match the pose (IK)")
-    from .kinematics import transforms_from_lengths
     from .rig import rig_from_document
 
     rig = rig_from_document(rig_doc, home_interference=False)
-    T_fk, _ = transforms_from_lengths(rig, L)
-    P_fk = np.swapaxes(T_fk[:, :3, :3] @ attach.T, -1, -2) + T_fk[:, None, :3, 3]
-    e = np.linalg.norm(P_fk - P, axis=-1).max(axis=-1)
-    k = int(np.argmax(e))
-    chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
+    # the three costliest parts (FK, the safety checks, the safe stops) run beside the plain
+    # checks, each adding to its own list; the lists join in this fixed order
+    from concurrent.futures import ThreadPoolExecutor
+
+    pool = ThreadPoolExecutor(2) if K >= PARALLEL_MIN_SAMPLES else None
+
+    def run(fn, *args, **kw):
+        if pool is None:
+            done: Future = Future()
+            done.set_result(fn(*args, **kw))
+            return done
+        return pool.submit(fn, *args, **kw)
+
+    at_fk = len(chk.items)
+    fk = run(_fk_checks, rig, t, L, attach, P)
+    from .safety import safety_checks
+
+    safety_chk = _Checks(t)
+    safety = run(safety_checks, safety_chk, rig.file.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,
+                 a=a, alpha=al, anchors=anchors, attach=attach, gravity=g)
 
     # length range
     lo = L.min(axis=0)
@@ -210,16 +240,16 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
     k = int(np.argmax(rel_e))
     chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
 
-    # rider envelope, motion-sickness dose, interference (planner.safety)
-    from .safety import safety_checks
-
-    safety = safety_checks(chk, rig.file.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,
-                           a=a, alpha=al, anchors=anchors, attach=attach, gravity=g)
-
     # a safe stop from every sample (planner.safestop: from the samples and the rig alone)
     from .safestop import safe_stops_from_track
 
     stops = safe_stops_from_track(rig, limits, track)
+    if pool is not None:
+        pool.shutdown()
+    chk.items[at_fk:at_fk] = fk.result().items
+    # rider envelope, motion-sickness dose, interference (planner.safety)
+    safety_report = safety.result()
+    chk.items.extend(safety_chk.items)
     worst = stops.worst(t)
     k = worst["first_failure_index"] if worst["failed_samples"] else worst["at_index"]
     chk.add("safe_stop", worst["failed_samples"], 0, "samples", k=k,
@@ -227,7 +257,7 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
                  f"t = {worst['at_time_s']:.3f} s, farthest {worst['max_stop_distance_m']:.3f} m)")
 
     ok = all(c["ok"] for c in chk.items if c["enforced"])
-    return {"ok": bool(ok), "samples": int(K), "duration_s": float(t[-1]), "checks": chk.items, "safe_stop": worst, "safety": safety}
+    return {"ok": bool(ok), "samples": int(K), "duration_s": float(t[-1]), "checks": chk.items, "safe_stop": worst, "safety": safety_report}
 
 
 def summary(report: dict[str, Any]) -> dict[str, Any]:

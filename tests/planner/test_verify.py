@@ -66,3 +66,23 @@ def test_limits_are_checked_against_the_samples(good):
     assert "FAILED" in failed["message"] and "cable" in failed["message"]
     rep, bad = _failed(track, rig_doc, limits | {"length_max_m": 2.0})
     assert "length_max" in bad
+
+
+def test_threaded_verification_gives_the_same_report(good, monkeypatch):
+    """FK and the safety checks run in threads on long tracks: the report must not change,
+    check order included, whether they pass or fail."""
+    import json
+
+    import planner.verify as V
+
+    track, rig_doc, limits = good
+    broken = _tamper(track, "lengths", lambda a: a.__setitem__((700, 0), a[700, 0] + 1e-5))
+    for tr in (track, broken):
+        reports = []
+        for threshold in (0, 10**9):
+            monkeypatch.setattr(V, "PARALLEL_MIN_SAMPLES", threshold)
+            reports.append(json.dumps(verify_track(tr, rig_doc, limits), sort_keys=True))
+        assert reports[0] == reports[1]
+    names = [c["name"] for c in json.loads(reports[0])["checks"]]
+    assert names.index("fk_pose") == names.index("ik_lengths") + 1
+    assert names.index("safe_stop") == len(names) - 1 and "cable_body_clearance" in names
