@@ -44,7 +44,7 @@ def cmd_compile(args) -> int:
     report_path = Path(args.report) if args.report else None
     try:
         with _progress(not args.quiet) as cb:
-            compiled = compile_ride(ride, progress=cb)
+            compiled = compile_ride(ride, progress=cb, threads=args.threads)
             cb("export", 0.0)
             out = export_compiled(compiled, args.output)
     except VssError as exc:
@@ -121,6 +121,8 @@ def register(sub) -> None:
     p.add_argument("--report", help="write the verification (or infeasibility) report as JSON here")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     p.add_argument("--json", action="store_true", help="summary as JSON on stdout")
+    p.add_argument("--threads", type=int, default=None, metavar="N",
+                   help="threads to plan and verify with (default $VSS_THREADS, else 2; the track is the same for any N)")
     p.set_defaults(func=cmd_compile)
 
     p = sub.add_parser("verify", help="re-verify an MCAP track from its own contents")

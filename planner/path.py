@@ -24,6 +24,11 @@ from .transforms import quaternions_from_rotations, rotations_from_euler_zyx, ro
 ROTATION_LENGTH_M_PER_RAD = 0.5
 
 
+def _bytes(x) -> tuple:
+    a = np.ascontiguousarray(x, dtype=float)
+    return a.shape, a.tobytes()
+
+
 @dataclass(frozen=True)
 class PathSample:
     s: np.ndarray
@@ -111,6 +116,8 @@ class SplinePath(PosePath):
         self.knots = knots
         self.s_end = float(knots[-1])
         self.ends = ends
+        #: what the path is built from (equal keys, equal paths)
+        self.key = ("spline", ends, *(_bytes(x) for x in (knots, positions, rotations)))
 
     def evaluate(self, s: np.ndarray) -> PathSample:
         s = np.clip(np.asarray(s, dtype=float), 0.0, self.s_end)
@@ -176,6 +183,8 @@ class SinePath(PosePath):
         self.duration = float(duration)
         self.ramp = float(ramp)
         self.s_end = self.duration
+        #: what the path is built from (equal keys, equal paths)
+        self.key = ("sine", self.duration, self.ramp, *(_bytes(x) for x in (self.start, self.A, self.om, self.ph)))
 
     def coordinates(self, s: np.ndarray):
         tau = np.clip(np.asarray(s, dtype=float), 0.0, self.duration)[..., None]

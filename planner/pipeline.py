@@ -25,6 +25,9 @@ from . import __version__
 from .constraints import cable_derivatives_from_path, cable_jerk_terms_from_path, cable_rates_at_times, time_derivatives, wrench_coefficients_from_path
 from .errors import InfeasibleError, InputError, VerificationError
 from .feasibility import tension_margins_from_wrenches
+from .parallel import resolve as resolve_threads
+from . import parallel
+from .parallel import sample_chunks, thread_map
 from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from .rig import Limits, Rig, load_rig
 from .ride import Keyframe, RideFile, SineMotion
@@ -131,8 +134,12 @@ def compile_ride(
     rig: Rig | None = None,
     progress: Progress | None = None,
     verify: bool = True,
+    threads: int | None = None,
 ) -> CompiledRide:
-    """Ride → verified track. Raises `InputError`, `InfeasibleError` or `VerificationError`."""
+    """Ride → verified track. Raises `InputError`, `InfeasibleError` or `VerificationError`.
+
+    `threads` (default: `planner.parallel.default_threads()`) plan the segments side by side
+    and share the sampling, tensions and verification; the result is the same for any number."""
     import time
 
     progress = progress or _noop
@@ -162,15 +169,16 @@ def compile_ride(
     if 2 * opts.tension_margin_N >= limits.tension_max_N - limits.tension_min_N:
         raise InputError("the tension margin leaves no tension range", location="planning.tension_margin_N")
     progress("segments", 0.0)
-    segments = build_segments(ride, rig, limits, progress=progress)
+    threads = resolve_threads(threads)
+    segments = build_segments(ride, rig, limits, progress=progress, threads=threads)
     clock["segments_and_timing"] = time.perf_counter() - t0
     t1 = time.perf_counter()
     progress("sampling", 0.0)
-    track = sample_segments(rig, segments, ride.output_rate_hz)
+    track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads)
     clock["sampling"] = time.perf_counter() - t1
     t2 = time.perf_counter()
     progress("tensions", 0.0)
-    track = distribute_tensions(rig, limits, track, segments, margin=opts.tension_margin_N, t_ref=t_ref)
+    track = distribute_tensions(rig, limits, track, segments, margin=opts.tension_margin_N, t_ref=t_ref, threads=threads)
     clock["tensions"] = time.perf_counter() - t2
     report: dict[str, Any] = {"ok": True, "checks": []}
     if verify:
@@ -178,7 +186,7 @@ def compile_ride(
 
         t3 = time.perf_counter()
         progress("verification", 0.0)
-        report = verify_track(track, rig.to_json_dict(), limits.to_dict())
+        report = verify_track(track, rig.to_json_dict(), limits.to_dict(), threads=threads)
         clock["verification"] = time.perf_counter() - t3
         if not report["ok"]:
             bad = [c for c in report["checks"] if not c["ok"]]
@@ -209,7 +217,93 @@ def _is_stop(items, i: int) -> bool:
     return last or it.hold > 0 or it.stop or nxt_rest or it.interpolation == "ptp"
 
 
-def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop) -> list[Segment]:
+def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop, threads: int = 1) -> list[Segment]:
+    """The ride's segments with their timings (see the module docstring).
+
+    With `threads` > 1 the costly steps (planned moves, checks of authored segments, PTP moves)
+    run ahead in that many threads (`_Ahead`); the segments are the same as with one."""
+    if threads <= 1:
+        return _build_segments(ride, rig, limits, progress, _in_place)
+    from concurrent.futures import ThreadPoolExecutor
+
+    from .timing import load_lp_solver
+
+    load_lp_solver()  # (loading a CasADi plugin from two threads at once is not known to be safe)
+    with ThreadPoolExecutor(threads, thread_name_prefix="vss-plan") as pool:
+        ahead = _Ahead(pool)
+        try:
+            _build_segments(ride, rig, limits, _noop, ahead)
+        except Exception:  # noqa: BLE001  the real pass meets it again, in its place
+            pass
+        ahead.dry = False
+        try:
+            return _build_segments(ride, rig, limits, progress, ahead)
+        finally:
+            ahead.cancel()
+
+
+_WAIT = object()
+
+
+def _in_place(fn, *args, guess=_WAIT):
+    """Run a costly step where it is needed (the serial build)."""
+    return fn(*args)
+
+
+def _arg_key(x) -> Any:
+    """A hashable stand-in for an argument of a costly step: its value (paths by the inputs
+    they are built from, arrays by their bytes); the rig, limits and options by identity, as
+    both passes share them."""
+    if isinstance(x, (SplinePath, SinePath)):
+        return x.key
+    if isinstance(x, np.ndarray):
+        return (x.dtype.str, x.shape, x.tobytes())
+    if isinstance(x, (list, tuple)):
+        return tuple(_arg_key(v) for v in x)
+    if x is None or isinstance(x, (bool, int, float, str)):
+        return x
+    return ("id", id(x))
+
+
+class _Ahead:
+    """Runs build_segments' costly steps ahead of it in a thread pool.
+
+    Every such step is a pure function of its arguments. A first, dry pass over the ride
+    submits each one it meets and, where the build only needs its result to go on, continues
+    with a guess (a move of no duration, an authored segment played as written); steps whose
+    result decides what comes next (PTP moves) are waited for. The real pass then takes each
+    result (or exception) from the future submitted with exactly the same arguments, so the
+    segments are those of the serial build. Where a guess was wrong, later arguments differ:
+    the first step without a future cancels the rest and the build goes on serially."""
+
+    def __init__(self, pool):
+        self.pool = pool
+        self.futures: dict = {}
+        self.dry = True
+        self.taken = self.computed = 0  # real-pass steps from a future, and in place
+
+    def __call__(self, fn, *args, guess=_WAIT):
+        key = (fn.__name__, _arg_key(args))
+        if self.dry:
+            fut = self.futures.get(key)
+            if fut is None:
+                fut = self.futures[key] = self.pool.submit(fn, *args)
+            return fut.result() if guess is _WAIT else guess
+        fut = self.futures.pop(key, None)
+        if fut is None:
+            self.cancel()
+            self.computed += 1
+            return fn(*args)
+        self.taken += 1
+        return fut.result()
+
+    def cancel(self) -> None:
+        for fut in self.futures.values():
+            fut.cancel()
+        self.futures.clear()
+
+
+def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress, call) -> list[Segment]:
     items = ride.keyframes
     opts = ride.planning
     segs: list[Segment] = []
@@ -220,16 +314,16 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
 
     delay = 0.0  # how much later than authored the ride runs after stretched segments
 
-    def add(kind, idx, path, timing, authored, opt=None, stretch=1.0, stats=None):
+    def add(kind, idx, path, timing, authored, opt=None, stretch=1.0, stats=None, until=None):
         nonlocal t_now, delay
         seg = Segment(len(segs), kind, tuple(idx), path, timing, t_now, authored, opt, stretch, stats)
         segs.append(seg)
-        t_now = seg.end
+        t_now = seg.end if until is None else until  # a wait ends exactly at its time
         delay += seg.duration - path.s_end if stretch != 1.0 else 0.0
 
     if ride.transitions.from_home:
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
-        path = _ptp(rig, limits, opts, hp, hr, pos, rot, len(segs), [0], t_now, None, what="the transition from home")
+        path = call(_ptp, rig, limits, opts, hp, hr, pos, rot, len(segs), [0], t_now, None, "the transition from home")
         add("ptp", [0], path, TimeScaling.identity(path.s_end), False, path.s_end)
     if first.hold > 0:
         add("hold", [0], StationaryPath(pos, rot, first.hold), TimeScaling.identity(first.hold), True)
@@ -244,7 +338,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
             amp[3:] = np.deg2rad(amp[3:])
             path = SinePath(start, amp, np.array(it.omega_rad_s), np.deg2rad(np.array(it.phase_deg)), it.duration, it.ramp)
             seg_index = len(segs)
-            k = _check_authored(rig, limits, opts, path, seg_index, [i], t_now, "motion")
+            k = call(_check_authored, rig, limits, opts, path, seg_index, [i], t_now, "motion", guess=1.0)
             add("motion", [i], path, _authored_timing(path, k), True, stretch=k)
             run = [i]  # the pose after the motion is its start pose
             continue
@@ -256,7 +350,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
             p_from = start.p[0] if start is not None else _pose(items[0])[0]
             r_from = start.R[0] if start is not None else _pose(items[0])[1]
             requested = None if it.t is None else it.t + delay - t_now
-            path = _ptp(rig, limits, opts, p_from, r_from, pos_i, rot_i, len(segs), run, t_now, requested, what=f"the PTP move into keyframes[{i}]")
+            path = call(_ptp, rig, limits, opts, p_from, r_from, pos_i, rot_i, len(segs), run, t_now, requested, f"the PTP move into keyframes[{i}]")
             add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else path.s_end)
             pos, rot = pos_i, rot_i
             if it.hold > 0:
@@ -264,12 +358,12 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
             run = [i]
             continue
         if _is_stop(items, i):
-            _move(ride, rig, limits, run, segs, add, lambda: t_now, delay)
+            _move(ride, rig, limits, run, segs, add, lambda: t_now, delay, call)
             pos, rot = pos_i, rot_i
             # arrival at a timed stop keyframe earlier than its time: wait
             due = None if it.t is None else it.t + delay
             if due is not None and due > t_now + TIME_EPS_S:
-                add("hold", [i], StationaryPath(pos, rot, due - t_now), TimeScaling.identity(due - t_now), True)
+                add("hold", [i], StationaryPath(pos, rot, due - t_now), TimeScaling.identity(due - t_now), True, until=due)
             elif due is not None and due < t_now - TIME_EPS_S:
                 last = segs[-1]
                 raise InfeasibleError(
@@ -287,12 +381,12 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
         if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > 1e-9:
-            path = _ptp(rig, limits, opts, p_from, r_from, hp, hr, len(segs), [n_items - 1], t_now, None, what="the transition to home")
+            path = call(_ptp, rig, limits, opts, p_from, r_from, hp, hr, len(segs), [n_items - 1], t_now, None, "the transition to home")
             add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, path.s_end)
     return segs
 
 
-def _ptp(rig, limits, opts, p0, R0, p1, R1, seg_index, run, t_start, requested, *, what):
+def _ptp(rig, limits, opts, p0, R0, p1, R1, seg_index, run, t_start, requested, what):
     """A verified Ruckig PTP move, or an InfeasibleError naming why."""
     from .ptp import plan_ptp
 
@@ -321,7 +415,7 @@ def _authored_timing(path: PosePath, factor: float) -> TimeScaling:
     return TimeScaling.identity(path.s_end) if factor == 1.0 else TimeScaling.stretched(path.s_end, factor)
 
 
-def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, now, delay: float) -> None:
+def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, now, delay: float, call=_in_place) -> None:
     items = ride.keyframes
     opts = ride.planning
     if len(run) < 2:
@@ -353,7 +447,7 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
                                value=float(items[run[1]].t), limit=t_start, time_s=t_start),
             )
         path = SplinePath(np.concatenate([[0.0], times]), P, R, ends="rest")
-        k = _check_authored(rig, limits, opts, path, seg_index, run, t_start, "move")
+        k = call(_check_authored, rig, limits, opts, path, seg_index, run, t_start, "move", guess=1.0)
         add("move", run, path, _authored_timing(path, k), True, stretch=k)
         return
     if any(timed[:-1]):
@@ -365,9 +459,18 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
             location=f"keyframes[{without[0]}].t",
         )
     path = SplinePath(knots, P, R, ends="free")
-    _check_path_only(rig, limits, opts, path, seg_index, run)
-    ts, opt, stats = _plan_move(rig, limits, opts, path, seg_index, run, t_start)
+    ts, opt, stats = call(_planned_move, rig, limits, opts, path, seg_index, run, t_start, guess=_NO_PLAN)
     add("move", run, path, ts, False, opt.duration, stats=stats)
+
+
+#: What the dry pass of `_Ahead` assumes of a planned move: it takes no time.
+_NO_PLAN = (TimeScaling.identity(0.0), TimeScaling.identity(0.0), None)
+
+
+def _planned_move(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float):
+    """A planned move: the checks no timing can fix, then `_plan_move`."""
+    _check_path_only(rig, limits, opts, path, seg_index, run)
+    return _plan_move(rig, limits, opts, path, seg_index, run, t_start)
 
 
 #: Fractions of the limits a planned move is retried at when its check fails (speed and
@@ -588,8 +691,9 @@ def minimum_duration(rig: Rig, limits: Limits, opts, path: PosePath) -> float | 
 # -------------------------------------------------------------------------------- sampling
 
 
-def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float) -> Track:
-    """Sample the ride at `rate_hz` from t = 0; the end is padded at rest to the next tick."""
+def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, threads: int = 1) -> Track:
+    """Sample the ride at `rate_hz` from t = 0; the end is padded at rest to the next tick
+    (the segments in `threads` threads)."""
     total = segments[-1].end if segments else 0.0
     K = int(np.ceil(total * rate_hz - 1e-9)) + 1
     t = np.arange(K) / rate_hz
@@ -601,10 +705,12 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float) -> Track:
     Lk = np.zeros((K, n))
     Ld = np.zeros((K, n))
     Ldd = np.zeros((K, n))
-    for seg in segments:
-        sel = np.flatnonzero(idx == seg.index)
+    bounds = np.searchsorted(idx, np.arange(len(segments) + 1))  # idx is sorted
+
+    def one(seg: Segment) -> None:  # fills the segment's own rows
+        sel = np.arange(bounds[seg.index], bounds[seg.index + 1])
         if sel.size == 0:
-            continue
+            return
         s, sd, sdd = seg.timing.at_time(t[sel] - seg.start)
         ps = seg.path.evaluate(s)
         L, L1, L2 = cable_derivatives_from_path(rig, ps)
@@ -614,6 +720,8 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float) -> Track:
         q[sel] = quaternions_from_rotations(ps.R)
         Lk[sel] = L
         Ld[sel], Ldd[sel] = time_derivatives(L1, L2, sd, sdd)
+
+    thread_map(one, segments, threads if K >= parallel.PARALLEL_MIN_SAMPLES else 1)
     # the final tick(s) past the end: at rest at the final pose
     past = t > total + 1e-12
     for name in ("v", "a", "omega", "alpha"):
@@ -631,27 +739,34 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float) -> Track:
                  lengths=Lk, speeds=Ld, accels=Ldd, jerks=jerk, tensions=np.zeros((K, n)), segment=idx)
 
 
-def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, margin: float, t_ref: float) -> Track:
+def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, margin: float, t_ref: float, threads: int = 1) -> Track:
     """Tensions from the bounded QP (continuous in time) within the margined bounds; samples
-    where the timing grid left no margin fall back to the plain bounds."""
+    where the timing grid left no margin fall back to the plain bounds (in `threads` threads:
+    each sample is its own problem)."""
     from .transforms import rotations_from_quaternions, transforms_from_rotations
 
-    T = transforms_from_rotations(rotations_from_quaternions(track.q), track.p)
-    S = structure_matrices_from_transforms(rig, T)
-    w = required_wrenches(rig, T, omega=track.omega, acc=track.a, alpha=track.alpha)
     lo, hi = limits.tension_min_N + margin, limits.tension_max_N - margin
-    t, ok = tensions_bounded(S, w, lo, hi, np.clip(t_ref, lo, hi))
+    ref = np.clip(t_ref, lo, hi)
+
+    def chunk(sl: slice) -> tuple[np.ndarray, np.ndarray]:
+        T = transforms_from_rotations(rotations_from_quaternions(track.q[sl]), track.p[sl])
+        S = structure_matrices_from_transforms(rig, T)
+        w = required_wrenches(rig, T, omega=track.omega[sl], acc=track.a[sl], alpha=track.alpha[sl])
+        t, ok = tensions_bounded(S, w, lo, hi, ref)
+        if not ok.all():
+            bad = ~ok
+            t[bad], ok[bad] = tensions_bounded(S[bad], w[bad], limits.tension_min_N, limits.tension_max_N, ref)
+        return t, ok
+
+    parts = thread_map(chunk, sample_chunks(track.n_samples, threads), threads)
+    t, ok = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
     if not ok.all():
-        bad = ~ok
-        t2, ok2 = tensions_bounded(S[bad], w[bad], limits.tension_min_N, limits.tension_max_N, np.clip(t_ref, lo, hi))
-        t[bad] = t2
-        if not ok2.all():
-            k = int(np.flatnonzero(bad)[np.flatnonzero(~ok2)[0]])
-            seg = segments[int(track.segment[k])]
-            raise InfeasibleError(
-                f"segment {seg.index}: no tensions within [{limits.tension_min_N}, {limits.tension_max_N}] N hold the "
-                f"platform on its trajectory at t = {track.t[k]:.4f} s",
-                report=_report("tension infeasible", segment=seg.index, keyframe=seg.items[0], constraint="tension bounds",
-                               value=None, limit=[limits.tension_min_N, limits.tension_max_N], time_s=float(track.t[k])),
-            )
+        k = int(np.flatnonzero(~ok)[0])
+        seg = segments[int(track.segment[k])]
+        raise InfeasibleError(
+            f"segment {seg.index}: no tensions within [{limits.tension_min_N}, {limits.tension_max_N}] N hold the "
+            f"platform on its trajectory at t = {track.t[k]:.4f} s",
+            report=_report("tension infeasible", segment=seg.index, keyframe=seg.items[0], constraint="tension bounds",
+                           value=None, limit=[limits.tension_min_N, limits.tension_max_N], time_s=float(track.t[k])),
+        )
     return track.replace(tensions=t)

@@ -42,8 +42,6 @@ STOP_INSTANTS = np.array([_E, 1 / 8, 1 / 4 - _E, 1 / 4 + _E, 3 / 8, 1 / 2, 5 / 8
 INSTANTS_PER_S = 60
 #: Windows per block of the stop check: a sample failing in a block skips the rest.
 BLOCK_INSTANTS = 12
-#: Moving samples from which the stops are found in two threads.
-PARALLEL_MIN = 20000
 #: A sample whose fastest cable moves slower than this is at rest [m/s].
 MOVING_M_S = 1e-6
 
@@ -118,9 +116,11 @@ def range_max_at(flat: np.ndarray, ia: np.ndarray, ib: np.ndarray) -> np.ndarray
     return np.maximum(np.take(flat, ia, axis=0), np.take(flat, ib, axis=0))
 
 
-def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> SafeStops:
+def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0, threads: int = 1) -> SafeStops:
     """The safe stop of every sample (see the module docstring). `limits` as a dict; the track's
-    time base must be uniform (verification checks it first)."""
+    time base must be uniform (verification checks it first). From
+    `planner.parallel.PARALLEL_MIN_SAMPLES` moving samples, in `threads` threads."""
+    from .parallel import PARALLEL_MIN_SAMPLES, thread_map
     from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded, tensions_particular
     from .transforms import rotations_from_quaternions, transforms_from_rotations
 
@@ -223,14 +223,7 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0) -> S
             ok[k] = True
             todo = todo[~passed]
 
-    # two halves in two threads: numpy releases the GIL in the gathers and the arithmetic
-    halves = [moving[0::2], moving[1::2]] if moving.size >= PARALLEL_MIN else [moving]  # interleaved: balanced
-    if len(halves) == 1:
-        stops(moving)
-    else:
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(len(halves)) as pool:
-            for f in [pool.submit(stops, h) for h in halves]:
-                f.result()
+    # interleaved shares (balanced) in threads: numpy releases the GIL in the gathers and the arithmetic
+    n_parts = threads if moving.size >= PARALLEL_MIN_SAMPLES else 1
+    thread_map(stops, [moving[i::n_parts] for i in range(n_parts)], n_parts)
     return SafeStops(time_s, dist, ok)

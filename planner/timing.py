@@ -4,6 +4,8 @@ calculation from sampling). TOPP-RA computes the time-optimal one from canonical
 
 from __future__ import annotations
 
+import functools
+
 import logging
 from dataclasses import dataclass
 
@@ -313,6 +315,14 @@ class _ThirdOrderLP:
         if not self._casadi.stats().get("success", False):
             return None
         return np.asarray(r["x"]).ravel()
+
+
+@functools.cache
+def load_lp_solver() -> None:
+    """Load CasADi's HiGHS plugin now (its first use would); once per process."""
+    import casadi as ca
+
+    ca.conic("load_highs", "highs", {"a": ca.Sparsity.dense(1, 1), "h": ca.Sparsity(1, 1)})
 
 
 def _solve_lp_scipy(A, g, lba, uba, lbx, ubx, m_eq):

@@ -36,8 +36,6 @@ CONSISTENCY_REL = 1e-4
 ACCEL_CONSISTENCY_REL = 1e-3
 #: Sample times must match k / rate within this [s].
 TIME_TOL_S = 1e-9
-#: From this many samples, FK and the safety checks run in threads beside the other checks.
-PARALLEL_MIN_SAMPLES = 20000
 
 
 def _rot(q: np.ndarray) -> np.ndarray:
@@ -92,8 +90,13 @@ def _argmax2(a: np.ndarray) -> tuple[int, int | None]:
     return int(k), int(c) + 1
 
 
-def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
-    """Verify `track` (a `planner.track.Track` or anything with the same arrays)."""
+def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = None) -> dict[str, Any]:
+    """Verify `track` (a `planner.track.Track` or anything with the same arrays). From
+    `planner.parallel.PARALLEL_MIN_SAMPLES` samples, FK, the safety checks and the safe stops
+    share `threads` threads (default two) with the other checks; the report is the same."""
+    from . import parallel
+
+    threads = parallel.resolve(threads)
     t = np.asarray(track.t, dtype=float)
     K = t.size
     chk = _Checks(t)
@@ -135,7 +138,7 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
     # checks, each adding to its own list; the lists join in this fixed order
     from concurrent.futures import ThreadPoolExecutor
 
-    pool = ThreadPoolExecutor(2) if K >= PARALLEL_MIN_SAMPLES else None
+    pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-verify") if threads > 1 and K >= parallel.PARALLEL_MIN_SAMPLES else None
 
     def run(fn, *args, **kw):
         if pool is None:
@@ -243,7 +246,7 @@ def verify_track(track, rig_doc: dict, limits: dict) -> dict[str, Any]:
     # a safe stop from every sample (planner.safestop: from the samples and the rig alone)
     from .safestop import safe_stops_from_track
 
-    stops = safe_stops_from_track(rig, limits, track)
+    stops = safe_stops_from_track(rig, limits, track, threads=threads)
     if pool is not None:
         pool.shutdown()
     chk.items[at_fk:at_fk] = fk.result().items

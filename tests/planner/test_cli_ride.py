@@ -56,3 +56,12 @@ def test_tampered_file_fails_verify(tmp_path):
     bad.write_bytes(bytes(data))
     p = vss("verify", str(bad))
     assert p.returncode in (2, 3) and "Traceback" not in p.stderr
+
+
+def test_threads_option_gives_the_same_file(tmp_path):
+    ride = str(ROOT / "rides" / "car_braking.yaml")
+    files = [tmp_path / f"{n}.mcap" for n in (1, 2)]
+    for n, f in zip((1, 2), files):
+        p = vss("compile", ride, "-o", str(f), "--quiet", "--threads", str(n))
+        assert p.returncode == 0, p.stderr
+    assert files[0].read_bytes() == files[1].read_bytes()

@@ -173,3 +173,76 @@ def test_stretch_slows_only_the_infeasible_segment_and_reports_it():
 
     assert timed_violations(c.rig, c.limits, c.ride.planning, first.path, TimeScaling.stretched(first.path.s_end, first.stretch / 1.01),
                             0, [0, 1], 0.0)
+
+
+def _threaded_and_serial(doc, monkeypatch):
+    """compile_ride of `doc` with one thread and with two (every per-sample step split too):
+    the compiled rides, or the errors."""
+    import planner.parallel
+
+    monkeypatch.setattr(planner.parallel, "PARALLEL_MIN_SAMPLES", 0)
+    out = []
+    for n in (1, 2):
+        try:
+            out.append(compile_ride(ride_from_document(doc), threads=n))
+        except (InfeasibleError, InputError) as exc:
+            out.append(exc)
+    return out
+
+
+def test_threads_change_nothing(monkeypatch, tmp_path):
+    """The planning threads run the costly steps ahead (guessing what a planned move or an
+    authored check returns); the track must be byte for byte the serial one, also where the
+    guesses are wrong: an untimed planned move, then an authored run (its start depends on the
+    move's real duration), a stretched segment and a PTP move."""
+    from planner.export import export_compiled
+
+    doc = ride_doc(
+        keyframes=[
+            {"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 5, 3, 0]}, {"pose": [0.1, -0.1, 1.5, 0, 2, 4], "stop": True},
+            {"pose": [0.0, 0.1, 1.6, 0, 0, 0], "t": 4.0}, {"pose": [0.2, 0.0, 1.5, 3, 0, 0], "t": 6.0, "stop": True},
+            FAST[0] | {"t": 7.0, "stop": True}, FAST[1] | {"t": 7.6, "stop": True},
+            {"pose": [0.1, 0.1, 1.55, 0, 0, 5], "interpolation": "ptp"}, {"pose": [0.0, 0.0, 1.6, 0, 0, 0], "t": 12.0, "stop": True},
+        ],
+        planning={"stretch_infeasible": True},
+    )
+    one, two = _threaded_and_serial(doc, monkeypatch)
+    assert [s.describe() for s in one.segments] == [s.describe() for s in two.segments]
+    assert any(s.stretch > 1 for s in one.segments) and any(s.kind == "ptp" for s in one.segments)
+    files = [export_compiled(c, tmp_path / f"{n}.mcap").read_bytes() for n, c in (("one", one), ("two", two))]
+    assert files[0] == files[1]
+
+
+@pytest.mark.parametrize("keyframes", [
+    [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0], "stop": True}, {"pose": [0.4, 0.1, 1.7, 10, 5, 0], "t": 0.3}],
+    [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 0.05, "stop": True}],
+    [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0], "stop": True}, FAST[0] | {"t": 5.0}, FAST[1] | {"t": 5.6}],
+])
+def test_threads_raise_the_serial_error(monkeypatch, keyframes):
+    one, two = _threaded_and_serial(ride_doc(keyframes=keyframes), monkeypatch)
+    assert isinstance(one, InfeasibleError) and type(two) is type(one)
+    assert str(one) == str(two) and one.report == two.report
+
+
+def test_planning_ahead_takes_every_step_from_its_thread(monkeypatch):
+    """Planned moves closed by an arrival time, then authored runs: the dry pass foresees every
+    costly step, so the real pass computes none of them itself."""
+    import planner.pipeline as pl
+
+    made = []
+
+    class Counted(pl._Ahead):
+        def __init__(self, pool):
+            super().__init__(pool)
+            made.append(self)
+
+    monkeypatch.setattr(pl, "_Ahead", Counted)
+    doc = ride_doc(keyframes=[
+        {"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 5, 3, 0]}, {"pose": [0.1, -0.1, 1.5, 0, 2, 4], "t": 3.0, "stop": True},
+        {"pose": [0.0, 0.1, 1.6, 0, 0, 0], "t": 5.0}, {"pose": [0.2, 0.0, 1.5, 3, 0, 0], "t": 7.0, "stop": True},
+        {"pose": [0.0, 0.0, 1.6, 0, 0, 0], "t": 10.0, "stop": True},
+    ])
+    c = compile_ride(ride_from_document(doc), threads=2)
+    assert [(s.kind, s.authored) for s in c.segments] == [("move", False), ("hold", True), ("move", True), ("move", True)]
+    (ahead,) = made
+    assert (ahead.taken, ahead.computed) == (3, 0)

@@ -73,15 +73,13 @@ def test_threaded_verification_gives_the_same_report(good, monkeypatch):
     check order included, whether they pass or fail."""
     import json
 
-    import planner.verify as V
+    import planner.parallel
 
+    monkeypatch.setattr(planner.parallel, "PARALLEL_MIN_SAMPLES", 0)
     track, rig_doc, limits = good
     broken = _tamper(track, "lengths", lambda a: a.__setitem__((700, 0), a[700, 0] + 1e-5))
     for tr in (track, broken):
-        reports = []
-        for threshold in (0, 10**9):
-            monkeypatch.setattr(V, "PARALLEL_MIN_SAMPLES", threshold)
-            reports.append(json.dumps(verify_track(tr, rig_doc, limits), sort_keys=True))
+        reports = [json.dumps(verify_track(tr, rig_doc, limits, threads=n), sort_keys=True) for n in (1, 2)]
         assert reports[0] == reports[1]
     names = [c["name"] for c in json.loads(reports[0])["checks"]]
     assert names.index("fk_pose") == names.index("ik_lengths") + 1
