@@ -114,47 +114,47 @@ def _detect_topology(rig: Rig) -> Topology | None:
     )
 
 
-def sphere_intersections(c1, c2, c3, r1, r2, r3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Both intersections of three spheres, batched: centres (..., 3), radii (...).
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
-    Returns (x_plus, x_minus, deficit) where deficit ≥ 0 is how far (in m², clipped) the
-    spheres miss each other: 0 for a real intersection.
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+def sphere_intersections(c1, c2, c3, r1, r2, r3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Both intersections of three spheres, batched, components first: centres (3, ...),
+    radii (...) (broadcast together; constant centres cost nothing per item).
+
+    Returns (x_plus, x_minus) (3, ...) and deficit (...) ≥ 0: how far (in m², clipped) the
+    spheres miss each other, 0 for a real intersection.
     """
     d12 = c2 - c1
-    d = np.linalg.norm(d12, axis=-1)
-    ex = d12 / d[..., None]
+    d = np.sqrt(_dot(d12, d12))
+    ex = d12 / d
     d13 = c3 - c1
-    i = np.sum(ex * d13, axis=-1)
-    ey_raw = d13 - i[..., None] * ex
-    j = np.linalg.norm(ey_raw, axis=-1)
-    ey = ey_raw / j[..., None]
-    ez = cross(ex, ey)
+    i = _dot(ex, d13)
+    ey = d13 - i * ex
+    j = np.sqrt(_dot(ey, ey))
+    ey = ey / j
+    ez = _cross(ex, ey)
     x = (r1**2 - r2**2 + d**2) / (2 * d)
     y = (r1**2 - r3**2 + i**2 + j**2) / (2 * j) - i * x / j
     z2 = r1**2 - x**2 - y**2
     z = np.sqrt(np.clip(z2, 0.0, None))
-    base = c1 + x[..., None] * ex + y[..., None] * ey
-    return base + z[..., None] * ez, base - z[..., None] * ez, np.clip(-z2, 0.0, None)
+    base = c1 + x * ex + y * ey
+    return base + z * ez, base - z * ez, np.clip(-z2, 0.0, None)
 
 
 def _frames(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
-    """Orthonormal frame (..., 3, 3) of a triangle, eq. (3) generalised: x̂ along a − b,
-    ẑ normal to the triangle, ŷ = ẑ × x̂ (columns)."""
+    """Orthonormal frame (..., 3, 3) of a triangle given components first (3, ...), eq. (3)
+    generalised: x̂ along a − b, ẑ normal to the triangle, ŷ = ẑ × x̂ (columns)."""
     x = a - b
-    x = x / np.linalg.norm(x, axis=-1, keepdims=True)
-    z = cross(x, c - b)
-    z = z / np.linalg.norm(z, axis=-1, keepdims=True)
-    y = cross(z, x)
-    return np.stack([x, y, z], axis=-1)
-
-
-def _transforms_from_points(topo: Topology, P1, P2, P3, P4) -> np.ndarray:
-    """R from the upper triangle (eq. 3), p from the loop closure at P4 (eq. 4), T (eq. 5)."""
-    U = topo.upper_points
-    F_body = _frames(U[0], U[1], U[2])
-    F_base = _frames(P1, P2, P3)
-    R = F_base @ F_body.T
-    return transforms_from_rotations(R, P4 - R @ topo.lower_point)
+    x = x / np.sqrt(_dot(x, x))
+    z = _cross(x, c - b)
+    z = z / np.sqrt(_dot(z, z))
+    y = _cross(z, x)
+    return np.moveaxis(np.stack([x, y, z], axis=1), (0, 1), (-2, -1))
 
 
 def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:
@@ -162,51 +162,47 @@ def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:
 
     (..., 9) lengths → (..., 4, 4). Of the 16 combinations, keeps the one whose upper triangle
     best preserves the platform's side lengths (which the sphere steps do not use) and its
-    handedness, then builds R from the upper triangle and p from P4. Check the residual.
+    handedness, then builds R from the upper triangle (eq. 3) and p from the loop closure at
+    P4 (eq. 4), T (eq. 5). Check the residual. Points are components first (3, ...) inside.
     """
     topo = paper_topology(rig)
     if topo is None:
         raise ValueError(f"rig {rig.name!r} is not of the paper's topology; use transforms_from_lengths")
-    L = np.asarray(L, dtype=float)
-    B = rig.anchors
+    L = np.moveaxis(np.asarray(L, dtype=float), -1, 0)  # (n, ...)
+    batch = L.shape[1:]
+    B = rig.anchors.T.reshape((3, rig.n_cables) + (1,) * len(batch))  # (3, n, 1…)
     lo = topo.lower
-    p4a, p4b, _ = sphere_intersections(B[lo[0]], B[lo[1]], B[lo[2]], L[..., lo[0]], L[..., lo[1]], L[..., lo[2]])
-    p4 = np.stack([p4a, p4b], axis=-2)  # (..., 2, 3)
+    # P4 (3, ..., 2[i4]); the upper points U_k (3, ..., 2[i4], 2[i_k])
+    p4 = np.stack(sphere_intersections(B[:, lo[0]], B[:, lo[1]], B[:, lo[2]], *(L[c] for c in lo))[:2], axis=-1)
     lp = np.linalg.norm(topo.upper_points - topo.lower_point, axis=-1)  # (3,)
-    ups = []
-    for k, (ca, cb) in enumerate(topo.upper):
-        pa, pb, _ = sphere_intersections(
-            p4,
-            B[ca],
-            B[cb],
-            np.broadcast_to(lp[k], p4.shape[:-1]),
-            L[..., None, ca],
-            L[..., None, cb],
-        )
-        ups.append(np.stack([pa, pb], axis=-2))  # (..., 2[p4], 2[pk], 3)
-    # all 16 combos: index (i4, i1, i2, i3)
-    U1 = ups[0][..., :, :, None, None, :]
-    U2 = ups[1][..., :, None, :, None, :]
-    U3 = ups[2][..., :, None, None, :, :]
-    side = lambda a, b: np.linalg.norm(a - b, axis=-1)  # noqa: E731
-    s_ref = [side(topo.upper_points[0], topo.upper_points[1]), side(topo.upper_points[1], topo.upper_points[2]), side(topo.upper_points[2], topo.upper_points[0])]
-    err = (side(U1, U2) - s_ref[0]) ** 2 + (side(U2, U3) - s_ref[1]) ** 2 + (side(U3, U1) - s_ref[2]) ** 2
-    # also keep the handedness of the triangle (mirror images preserve side lengths)
-    n_ref = cross(topo.upper_points[1] - topo.upper_points[0], topo.upper_points[2] - topo.upper_points[0])
-    h_ref = np.dot(n_ref, topo.lower_point - topo.upper_points[0])
-    P4b = p4[..., :, None, None, None, :]
-    h = np.sum(cross(U2 - U1, U3 - U1) * (P4b - U1), axis=-1)
+    U = [np.stack(sphere_intersections(p4, B[:, ca][..., None], B[:, cb][..., None], lp[k], L[ca][..., None], L[cb][..., None])[:2], axis=-1)
+         for k, (ca, cb) in enumerate(topo.upper)]
+    up = topo.upper_points
+    # side errors of the three sides, each over its two points' branches: (..., i4, ia, ib)
+    def side_err(a, b, ref):
+        diff = a[..., :, None] - b[..., None, :]
+        return (np.sqrt(_dot(diff, diff)) - ref) ** 2
+
+    e12 = side_err(U[0], U[1], np.linalg.norm(up[0] - up[1]))  # (..., i4, i1, i2)
+    e23 = side_err(U[1], U[2], np.linalg.norm(up[1] - up[2]))  # (..., i4, i2, i3)
+    e31 = side_err(U[2], U[0], np.linalg.norm(up[2] - up[0]))  # (..., i4, i3, i1)
+    err = e12[..., :, :, :, None] + e23[..., :, None, :, :] + np.swapaxes(e31, -1, -2)[..., :, :, None, :]  # (..., i4, i1, i2, i3)
+    # also keep the handedness of the triangle (mirror images preserve side lengths):
+    # sign of (U2 − U1) × (U3 − U1) · (P4 − U1) = −det[U1 − P4, U2 − P4, U3 − P4]
+    n_ref = cross(up[1] - up[0], up[2] - up[0])
+    h_ref = np.dot(n_ref, topo.lower_point - up[0])
+    a, b, c = (u - p4[..., None] for u in U)  # (3, ..., i4, ik)
+    bxc = _cross(b[..., :, None], c[..., None, :])  # (3, ..., i4, i2, i3)
+    h = -_dot(a[..., :, None, None], bxc[..., None, :, :])  # (..., i4, i1, i2, i3)
     err = err + np.where(np.sign(h) == np.sign(h_ref), 0.0, 1e6)
-    flat = err.reshape(err.shape[:-4] + (16,))
-    best = np.argmin(flat, axis=-1)
+    best = np.argmin(err.reshape(batch + (16,)), axis=-1)
     i4, i1, i2, i3 = np.unravel_index(best, (2, 2, 2, 2))
-    batch = L.shape[:-1]
     ix = np.indices(batch)
-    P4 = p4[(*ix, i4)]
-    P1 = ups[0][(*ix, i4, i1)]
-    P2 = ups[1][(*ix, i4, i2)]
-    P3 = ups[2][(*ix, i4, i3)]
-    return _transforms_from_points(topo, P1, P2, P3, P4)
+    P4 = p4[(slice(None), *ix, i4)]
+    P1, P2, P3 = (u[(slice(None), *ix, i4, ik)] for u, ik in zip(U, (i1, i2, i3)))
+    F_body = _frames(*(up[k][:, None] for k in range(3)))[0]
+    R = _frames(P1, P2, P3) @ F_body.T
+    return transforms_from_rotations(R, np.moveaxis(P4, 0, -1) - R @ topo.lower_point)
 
 
 def transforms_from_lengths_numerical(
