@@ -1,12 +1,13 @@
 """End-to-end compile of a generated 180 s ride with 60 keyframes at 1 kHz.
 
-    python benchmarks/bench_compile.py [--rate 1000] [--out /tmp/bench_180s.mcap]
+    python benchmarks/bench_compile.py [--rate 1000] [--out /tmp/bench_180s.mcap] [--threads N] [--serial]
 
 Prints per-stage and end-to-end times, peak memory (max RSS) and the MCAP size, and for the
 planned runs the jerk-limited durations relative to TOPP-RA's optimum. The ride alternates
 authored runs (keyframe times given) and planned runs (TOPP-RA, then jerk-limited) closed by a
 timed stop, so both timing paths are exercised; seeded, so every run plans the same ride.
-Target: the jerk-limited compile of this ride in at most 5 s (issue 4).
+Target: the jerk-limited compile of this ride in at most 5 s (issue 4). `--serial` also
+compiles it in one thread and prints the speed-up and whether the two tracks are identical.
 """
 
 from __future__ import annotations
@@ -51,6 +52,8 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rate", type=float, default=1000.0)
     ap.add_argument("--out", default="/tmp/bench_180s.mcap")
+    ap.add_argument("--threads", type=int, default=None, help="compile threads (default: the planner's, 2)")
+    ap.add_argument("--serial", action="store_true", help="also compile in one thread and compare")
     args = ap.parse_args()
 
     t_import = time.perf_counter()
@@ -63,7 +66,7 @@ def main() -> None:
     t0 = time.perf_counter()
     ride = ride_from_document(make_ride(args.rate))
     t1 = time.perf_counter()
-    compiled = compile_ride(ride)
+    compiled = compile_ride(ride, threads=args.threads)
     t2 = time.perf_counter()
     path = export_compiled(compiled, args.out)
     t3 = time.perf_counter()
@@ -73,7 +76,9 @@ def main() -> None:
     print(f"ride: {kf} keyframes, {len(segs)} segments ({sum(s.kind == 'move' and not s.authored for s in segs)} jerk-limited, "
           f"{sum(s.kind == 'move' and s.authored for s in segs)} authored, {sum(s.kind == 'hold' for s in segs)} holds), "
           f"{compiled.duration:.3f} s, {compiled.track.n_samples} samples at {args.rate:g} Hz")
-    print(f"{'stage':28s} {'seconds':>9s}")
+    from planner.parallel import resolve
+
+    print(f"{'stage':28s} {'seconds':>9s}   ({resolve(args.threads)} threads)")
     print(f"{'imports':28s} {t0 - t_import:9.3f}")
     print(f"{'parse':28s} {t1 - t0:9.3f}")
     for k, v in compiled.timings_s.items():
@@ -95,6 +100,16 @@ def main() -> None:
     jerk = next(c for c in compiled.verification["checks"] if c["name"] == "cable_jerk")
     print(f"max cable jerk {jerk['worst']:.2f} m/s³ (limit {jerk['limit']:g}); safe stops: {compiled.verification['safe_stop']}")
     total = t2 - t1
+    if args.serial:
+        import numpy as np
+
+        s0 = time.perf_counter()
+        serial = compile_ride(ride, threads=1)
+        s1 = time.perf_counter()
+        same = all(np.array_equal(getattr(serial.track, f), getattr(compiled.track, f))
+                   for f in ("p", "q", "v", "omega", "a", "alpha", "lengths", "speeds", "accels", "tensions"))
+        print(f"one thread: compile {s1 - s0:.3f} s ({', '.join(f'{k} {v:.2f}' for k, v in serial.timings_s.items() if k != 'compile_total')}); "
+              f"speed-up {(s1 - s0) / total:.2f}×; identical track: {same}")
     print(f"compile {total:.2f} s vs target 5 s: {'met' if total <= 5.0 else 'MISSED'} ({total / 5.0:.2f}× the target)")
 
 

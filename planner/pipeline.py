@@ -21,12 +21,11 @@ from typing import Any, Callable
 
 import numpy as np
 
-from . import __version__
+from . import __version__, parallel
 from .constraints import cable_derivatives_from_path, cable_jerk_terms_from_path, cable_rates_at_times, time_derivatives, wrench_coefficients_from_path
 from .errors import InfeasibleError, InputError, VerificationError
 from .feasibility import tension_margins_from_wrenches
 from .parallel import resolve as resolve_threads
-from . import parallel
 from .parallel import sample_chunks, thread_map
 from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from .rig import Limits, Rig, load_rig

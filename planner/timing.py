@@ -5,7 +5,6 @@ calculation from sampling). TOPP-RA computes the time-optimal one from canonical
 from __future__ import annotations
 
 import functools
-
 import logging
 from dataclasses import dataclass
 

@@ -134,8 +134,9 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     from .rig import rig_from_document
 
     rig = rig_from_document(rig_doc, home_interference=False)
-    # the three costliest parts (FK, the safety checks, the safe stops) run beside the plain
-    # checks, each adding to its own list; the lists join in this fixed order
+    # FK and the safety checks (two of the three costliest parts) run in threads beside the plain
+    # checks, each adding to its own list (joined below in the serial order); the safe stops,
+    # the third, then share the threads themselves
     from concurrent.futures import ThreadPoolExecutor
 
     pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-verify") if threads > 1 and K >= parallel.PARALLEL_MIN_SAMPLES else None
