@@ -22,11 +22,14 @@ from .statics import required_wrenches, structure_matrices_from_transforms
 from .transforms import cross
 
 
-def cable_derivatives_from_path(rig: Rig, ps: PathSample) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(L, dL/ds, d²L/ds²), each (N, n), from a path sample.
+def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False) -> tuple[np.ndarray, ...]:
+    """(L, dL/ds, d²L/ds²), each (N, n), from a path sample; with `third` also d³L/ds³ (the
+    sample must carry dddp and ddw).
 
-    P_i' = p' + w × r_i, P_i'' = p'' + w' × r_i + w × (w × r_i), r_i = R a_i;
-    L' = −û·P', L'' = −û·P'' + (|P'|² − (û·P')²)/L.
+    P_i′ = p′ + w × r_i, P_i″ = p″ + w′ × r_i + w × (w × r_i), r_i = R a_i,
+    P_i‴ = p‴ + w″ × r_i + 2 w′ × (w × r_i) + w × (P_i″ − p″);
+    L′ = −û·P′, L″ = −û·P″ + |P′⊥|²/L with P′⊥ = P′ − (û·P′) û,
+    L‴ = −û·P‴ + 3 P′⊥·P″/L + 3 (û·P′) |P′⊥|²/L².
     """
     r = ps.R @ rig.attachments.T  # (N, 3, n): vectors along axis 1
     d = rig.anchors.T - (r + ps.p[:, :, None])
@@ -35,28 +38,40 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample) -> tuple[np.ndarray, n
     w = ps.w[:, :, None]
     wxr = cross(w, r, axis=1)
     P1 = ps.dp[:, :, None] + wxr
-    P2 = ps.ddp[:, :, None] + cross(ps.dw[:, :, None], r, axis=1) + cross(w, wxr, axis=1)
+    r2 = cross(ps.dw[:, :, None], r, axis=1) + cross(w, wxr, axis=1)  # r_i″
+    P2 = ps.ddp[:, :, None] + r2
     uP1 = np.sum(u * P1, axis=1)
     L1 = -uP1
-    L2 = -np.sum(u * P2, axis=1) + (np.sum(P1 * P1, axis=1) - uP1**2) / L
-    return L, L1, L2
+    perp2 = np.sum(P1 * P1, axis=1) - uP1**2  # |P′⊥|²
+    uP2 = np.sum(u * P2, axis=1)
+    L2 = -uP2 + perp2 / L
+    if not third:
+        return L, L1, L2
+    P3 = ps.dddp[:, :, None] + cross(ps.ddw[:, :, None], r, axis=1) + 2 * cross(ps.dw[:, :, None], wxr, axis=1) + cross(w, r2, axis=1)
+    L3 = -np.sum(u * P3, axis=1) + 3 * (np.sum(P1 * P2, axis=1) - uP1 * uP2) / L + 3 * uP1 * perp2 / L**2
+    return L, L1, L2, L3
 
 
-#: Relative step of the s-difference that gives L''' (of the path length; L'' is exact).
+#: Relative step of the s-difference that gives L‴ on paths without third derivatives (of the
+#: path length; L″ is exact).
 FD_STEP = 1e-5
 
 
 def cable_jerk_terms_from_path(rig: Rig, path: PosePath, s: np.ndarray, *, with_sample: bool = False) -> tuple:
-    """(L, L', L'', L''') at path positions s, each (N, n), and with `with_sample` also the
-    `PathSample` at s. L''' is the central difference of the exact L'' (one-sided within
-    FD_STEP of the ends); the paths are C⁴ where it matters."""
+    """(L, L′, L″, L‴) at path positions s, each (N, n), and with `with_sample` also the
+    `PathSample` at s. L‴ is exact where the path has third derivatives in closed form (splines,
+    canned motions, holds); otherwise (Ruckig moves) the central difference of the exact L″
+    (one-sided within FD_STEP of the ends)."""
     s = np.asarray(s, dtype=float)
-    h = FD_STEP * max(path.s_end, 1.0)
-    sp, sm = np.minimum(s + h, path.s_end), np.maximum(s - h, 0.0)
-    ps = path.evaluate(s)
-    L, L1, L2 = cable_derivatives_from_path(rig, ps)
-    _, _, L2pm = cable_derivatives_from_path(rig, path.evaluate(np.concatenate([sp, sm])))
-    L3 = (L2pm[: s.size] - L2pm[s.size :]) / np.maximum(sp - sm, 1e-300)[:, None]
+    ps = path.evaluate(s, third=True)
+    if ps.dddp is not None and ps.ddw is not None:
+        L, L1, L2, L3 = cable_derivatives_from_path(rig, ps, third=True)
+    else:
+        h = FD_STEP * max(path.s_end, 1.0)
+        sp, sm = np.minimum(s + h, path.s_end), np.maximum(s - h, 0.0)
+        L, L1, L2 = cable_derivatives_from_path(rig, ps)
+        _, _, L2pm = cable_derivatives_from_path(rig, path.evaluate(np.concatenate([sp, sm])))
+        L3 = (L2pm[: s.size] - L2pm[s.size :]) / np.maximum(sp - sm, 1e-300)[:, None]
     return (L, L1, L2, L3, ps) if with_sample else (L, L1, L2, L3)
 
 

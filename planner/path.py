@@ -7,6 +7,9 @@ parameter s, batched over s (shape (N,)):
     R (N, 3, 3)                 orientation of {P} in {B}
     w, dw (N, 3)                angular "velocity" per unit ṡ and its s-derivative, in {B}
 
+and `evaluate(s, third=True)` adds dddp and ddw, the next derivatives, where the path has them
+in closed form (None otherwise: Ruckig moves).
+
 so along a timing s(t): v = dp ṡ, a = dp s̈ + ddp ṡ², ω = w ṡ, α = w s̈ + dw ṡ².
 Orientation lives on SO(3): keyframe runs interpolate unit quaternions (sign-aligned, splined
 component-wise, renormalised: a smooth curve on S³), never Euler angles.
@@ -38,6 +41,8 @@ class PathSample:
     R: np.ndarray
     w: np.ndarray
     dw: np.ndarray
+    dddp: np.ndarray | None = None  # third derivatives, with evaluate(s, third=True) where closed form
+    ddw: np.ndarray | None = None
 
     @property
     def T(self) -> np.ndarray:
@@ -47,7 +52,7 @@ class PathSample:
 
     def take(self, idx) -> PathSample:
         """The samples at `idx` (an index array or slice)."""
-        return PathSample(*(getattr(self, f)[idx] for f in ("s", "p", "dp", "ddp", "R", "w", "dw")))
+        return PathSample(*(None if (x := getattr(self, f)) is None else x[idx] for f in ("s", "p", "dp", "ddp", "R", "w", "dw", "dddp", "ddw")))
 
 
 class PosePath:
@@ -55,7 +60,7 @@ class PosePath:
 
     s_end: float
 
-    def evaluate(self, s: np.ndarray) -> PathSample:  # pragma: no cover - interface
+    def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:  # pragma: no cover - interface
         raise NotImplementedError
 
 
@@ -72,6 +77,10 @@ def _qmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         ],
         axis=-1,
     )
+
+
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.sum(a * b, axis=-1, keepdims=True)
 
 
 def _qconj(q: np.ndarray) -> np.ndarray:
@@ -111,29 +120,38 @@ class SplinePath(PosePath):
 
         self._pos = fit(np.asarray(positions, dtype=float))
         self._quat = fit(q)
-        self._dpos = [self._pos.derivative(k) for k in (1, 2)]
-        self._dquat = [self._quat.derivative(k) for k in (1, 2)]
+        self._dpos = [self._pos.derivative(k) for k in (1, 2, 3)]
+        self._dquat = [self._quat.derivative(k) for k in (1, 2, 3)]
         self.knots = knots
         self.s_end = float(knots[-1])
         self.ends = ends
         #: what the path is built from (equal keys, equal paths)
         self.key = ("spline", ends, *(_bytes(x) for x in (knots, positions, rotations)))
 
-    def evaluate(self, s: np.ndarray) -> PathSample:
+    def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:
         s = np.clip(np.asarray(s, dtype=float), 0.0, self.s_end)
         qt = self._quat(s)
-        qt1, qt2 = (d(s) for d in self._dquat)
+        qt1, qt2 = (d(s) for d in self._dquat[:2])
+        # q = q̃/n, n = |q̃|, differentiated using q·q = 1, q·q′ = 0, q·q″ = −|q′|², q·q‴ = −3 q′·q″
         n = np.linalg.norm(qt, axis=-1, keepdims=True)
         q = qt / n
-        n1 = np.sum(q * qt1, axis=-1, keepdims=True)
+        n1 = _dot(q, qt1)
         q1 = (qt1 - n1 * q) / n
-        n2 = np.sum(q * qt2, axis=-1, keepdims=True) + n * np.sum(q1 * q1, axis=-1, keepdims=True)
+        n2 = _dot(q, qt2) + n * _dot(q1, q1)
         q2 = (qt2 - n2 * q - 2 * n1 * q1) / n
         qc = _qconj(q)
         w = 2 * _qmul(q1, qc)[..., :3]
         dw = 2 * _qmul(q2, qc)[..., :3]  # q1 ⊗ q1* is real
+        dddp = ddw = None
+        if third:
+            qt3 = self._dquat[2](s)
+            n3 = _dot(q, qt3) + 3 * n1 * _dot(q1, q1) + 3 * n * _dot(q1, q2)
+            q3 = (qt3 - n3 * q - 3 * n2 * q1 - 3 * n1 * q2) / n
+            ddw = 2 * (_qmul(q3, qc) + _qmul(q2, _qconj(q1)))[..., :3]  # q2 ⊗ q1* + q1 ⊗ q2* is real
+            dddp = self._dpos[2](s)
         return PathSample(
-            s=s, p=self._pos(s), dp=self._dpos[0](s), ddp=self._dpos[1](s), R=rotations_from_quaternions(q), w=w, dw=dw
+            s=s, p=self._pos(s), dp=self._dpos[0](s), ddp=self._dpos[1](s), R=rotations_from_quaternions(q), w=w, dw=dw,
+            dddp=dddp, ddw=ddw,
         )
 
 
@@ -145,8 +163,8 @@ def chord_knots(positions: np.ndarray, rotations: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(dp + ROTATION_LENGTH_M_PER_RAD * ang)])
 
 
-def _envelope(tau: np.ndarray, duration: float, ramp: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """C³ envelope and its first two derivatives: 0 → 1 over [0, ramp], 1 → 0 over the last ramp.
+def _envelope(tau: np.ndarray, duration: float, ramp: float) -> tuple[np.ndarray, ...]:
+    """C³ envelope and its first three derivatives: 0 → 1 over [0, ramp], 1 → 0 over the last ramp.
 
     Septic smoothstep 35x⁴ − 84x⁵ + 70x⁶ − 20x⁷ (zero 1st–3rd derivatives at both ends).
     """
@@ -156,15 +174,13 @@ def _envelope(tau: np.ndarray, duration: float, ramp: float) -> tuple[np.ndarray
         e = x**4 * (35 - 84 * x + 70 * x**2 - 20 * x**3)
         e1 = 140 * x**3 * (1 - x) ** 3
         e2 = 420 * x**2 * (1 - x) ** 2 * (1 - 2 * x)
-        return e, e1, e2
+        e3 = 840 * x * (1 - x) * (1 - 5 * x + 5 * x**2)
+        return e, e1, e2, e3
 
-    a, a1, a2 = step(tau / ramp)
-    b, b1, b2 = step((duration - tau) / ramp)
+    a = step(tau / ramp)
+    b = step((duration - tau) / ramp)
     inner = (tau > ramp) & (tau < duration - ramp)
-    e = np.where(tau <= ramp, a, np.where(inner, 1.0, b))
-    e1 = np.where(tau <= ramp, a1 / ramp, np.where(inner, 0.0, -b1 / ramp))
-    e2 = np.where(tau <= ramp, a2 / ramp**2, np.where(inner, 0.0, b2 / ramp**2))
-    return e, e1, e2
+    return tuple(np.where(tau <= ramp, a[k] / ramp**k, np.where(inner, float(k == 0), (-1) ** k * b[k] / ramp**k)) for k in range(4))
 
 
 class SinePath(PosePath):
@@ -187,19 +203,22 @@ class SinePath(PosePath):
         self.key = ("sine", self.duration, self.ramp, *(_bytes(x) for x in (self.start, self.A, self.om, self.ph)))
 
     def coordinates(self, s: np.ndarray):
+        """(τ, θ, θ′, θ″, θ‴) at s: the pose coordinates and their derivatives."""
         tau = np.clip(np.asarray(s, dtype=float), 0.0, self.duration)[..., None]
-        e, e1, e2 = (x[..., None] for x in _envelope(tau[..., 0], self.duration, self.ramp))
+        e, e1, e2, e3 = (x[..., None] for x in _envelope(tau[..., 0], self.duration, self.ramp))
         arg = self.om * tau + self.ph
         f = self.A * (np.sin(arg) - np.sin(self.ph))
         f1 = self.A * self.om * np.cos(arg)
         f2 = -self.A * self.om**2 * np.sin(arg)
+        f3 = -(self.om**2) * f1
         th = self.start + e * f
         th1 = e1 * f + e * f1
         th2 = e2 * f + 2 * e1 * f1 + e * f2
-        return tau[..., 0], th, th1, th2
+        th3 = e3 * f + 3 * e2 * f1 + 3 * e1 * f2 + e * f3
+        return tau[..., 0], th, th1, th2, th3
 
-    def evaluate(self, s: np.ndarray) -> PathSample:
-        tau, th, th1, th2 = self.coordinates(s)
+    def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:
+        tau, th, th1, th2, th3 = self.coordinates(s)
         al, be = th[..., 3], th[..., 4]
         ca, sa, cb, sb = np.cos(al), np.sin(al), np.cos(be), np.sin(be)
         z = np.zeros_like(al)
@@ -212,14 +231,22 @@ class SinePath(PosePath):
         d = th1[..., 3:]
         dd = th2[..., 3:]
         w = d[..., :1] * e1 + d[..., 1:2] * e2 + d[..., 2:3] * e3
-        dw = (
-            dd[..., :1] * e1
-            + dd[..., 1:2] * e2
-            + dd[..., 2:3] * e3
-            + d[..., 1:2] * d[..., :1] * de2_da
-            + d[..., 2:3] * (d[..., :1] * de3_da + d[..., 1:2] * de3_db)
-        )
-        return PathSample(s=tau, p=th[..., :3], dp=th1[..., :3], ddp=th2[..., :3], R=rotations_from_euler_zyx(th[..., 3:]), w=w, dw=dw)
+        a0, a1, a2 = d[..., :1], d[..., 1:2], d[..., 2:3]  # α′, β′, γ′
+        b0, b1, b2 = dd[..., :1], dd[..., 1:2], dd[..., 2:3]
+        de3 = a0 * de3_da + a1 * de3_db  # (e3)′
+        dw = b0 * e1 + b1 * e2 + b2 * e3 + a1 * a0 * de2_da + a2 * de3
+        ddw = None
+        if third:
+            c0, c1, c2 = (th3[..., 3 + k : 4 + k] for k in range(3))
+            de2_aa = np.stack([sa, -ca, z], axis=-1)
+            de3_aa = np.stack([-ca * cb, -sa * cb, z], axis=-1)
+            de3_ab = np.stack([sa * sb, -ca * sb, z], axis=-1)
+            de3_bb = np.stack([-ca * cb, -sa * cb, sb], axis=-1)
+            dde3 = b0 * de3_da + b1 * de3_db + a0 * (a0 * de3_aa + a1 * de3_ab) + a1 * (a0 * de3_ab + a1 * de3_bb)  # (e3)″
+            ddw = (c0 * e1 + c1 * e2 + c2 * e3 + (2 * b1 * a0 + a1 * b0) * de2_da + a1 * a0 * a0 * de2_aa
+                   + 2 * b2 * de3 + a2 * dde3)
+        return PathSample(s=tau, p=th[..., :3], dp=th1[..., :3], ddp=th2[..., :3], R=rotations_from_euler_zyx(th[..., 3:]), w=w, dw=dw,
+                          dddp=th3[..., :3] if third else None, ddw=ddw)
 
 
 class StationaryPath(PosePath):
@@ -230,11 +257,12 @@ class StationaryPath(PosePath):
         self.rotation = np.asarray(rotation, dtype=float)
         self.s_end = float(duration)
 
-    def evaluate(self, s: np.ndarray) -> PathSample:
+    def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:
         s = np.asarray(s, dtype=float)
         n = s.shape
         z = np.zeros(n + (3,))
         return PathSample(
             s=s, p=np.broadcast_to(self.position, n + (3,)).copy(), dp=z, ddp=z.copy(),
             R=np.broadcast_to(self.rotation, n + (3, 3)).copy(), w=z.copy(), dw=z.copy(),
+            dddp=z.copy() if third else None, ddw=z.copy() if third else None,
         )

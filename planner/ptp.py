@@ -60,7 +60,8 @@ class PtpPath(PosePath):
             raise ValueError(f"Ruckig could not plan the move: {res}")
         self.s_end = float(self.traj.duration)
 
-    def evaluate(self, s: np.ndarray) -> PathSample:
+    def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:
+        """(no third derivatives: Ruckig's jerk is piecewise constant; callers difference ddp)"""
         s = np.clip(np.asarray(s, dtype=float), 0.0, self.s_end)
         out = np.array([np.concatenate(self.traj.at_time(float(t))) for t in s.ravel()]).reshape(s.shape + (12,))
         pos, vel, acc = out[..., 0:4], out[..., 4:8], out[..., 8:12]

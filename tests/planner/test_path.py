@@ -8,12 +8,21 @@ from tests.strategies import poses_deg
 
 
 def _fd_check(path, s, h=1e-6, tol=1e-6):
-    a, b, c = path.evaluate(s), path.evaluate(s + h), path.evaluate(s - h)
+    """Every derivative a path returns, the third ones included, against central differences
+    of the one below it; and the first and second the same with or without the third."""
+    a, b, c = path.evaluate(s, third=True), path.evaluate(s + h), path.evaluate(s - h)
     np.testing.assert_allclose((b.p - c.p) / (2 * h), a.dp, atol=tol)
     np.testing.assert_allclose((b.dp - c.dp) / (2 * h), a.ddp, atol=tol)
     W = (b.R - c.R) / (2 * h) @ np.swapaxes(a.R, -1, -2)  # Ṙ Rᵀ = [w]×
     np.testing.assert_allclose(np.stack([W[..., 2, 1], W[..., 0, 2], W[..., 1, 0]], -1), a.w, atol=tol)
     np.testing.assert_allclose((b.w - c.w) / (2 * h), a.dw, atol=tol)
+    scale = 1.0 + max(np.abs(a.dddp).max(), np.abs(a.ddw).max())
+    np.testing.assert_allclose((b.ddp - c.ddp) / (2 * h), a.dddp, atol=tol * scale)
+    np.testing.assert_allclose((b.dw - c.dw) / (2 * h), a.ddw, atol=tol * scale)
+    plain = path.evaluate(s)
+    assert plain.dddp is None and plain.ddw is None
+    for f in ("p", "dp", "ddp", "R", "w", "dw"):
+        np.testing.assert_array_equal(getattr(plain, f), getattr(a, f))
 
 
 def _spline(poses_deg_list, ends):

@@ -1,0 +1,35 @@
+"""Cable derivatives along a path (planner/constraints.py)."""
+
+import numpy as np
+import pytest
+
+from planner.constraints import cable_derivatives_from_path, cable_jerk_terms_from_path
+from planner.path import SinePath, SplinePath, StationaryPath
+from planner.ptp import PtpPath
+from planner.transforms import rotations_from_euler_zyx
+
+P = np.array([[0, 0, 1.5], [0.2, 0.1, 1.6], [0.1, -0.1, 1.5], [-0.1, 0.05, 1.7]])
+R = rotations_from_euler_zyx(np.deg2rad(np.array([[0, 0, 0], [10, 5, -3], [-5, 8, 4], [3, -6, 10]])))
+PATHS = {
+    "spline_free": lambda: SplinePath(np.array([0, 0.4, 0.9, 1.2]), P, R, ends="free"),
+    "spline_rest": lambda: SplinePath(np.array([0, 1.0, 2.0, 3.5]), P, R, ends="rest"),
+    "sine": lambda: SinePath(np.array([0, 0, 1.5, 0.05, -0.03, 0.02]), np.array([0.1, 0.05, 0.08, 0.1, 0.08, 0.12]),
+                             np.array([1.3, 2.1, 0.7, 1.7, 2.9, 1.1]), np.array([0.3, 1.0, -0.4, 0.2, 0.9, -1.2]), 6.0, 1.0),
+    "hold": lambda: StationaryPath(P[1], R[1], 2.0),
+    "ptp": lambda: PtpPath(P[0], R[0], P[1], R[1], v=(1, 1), a=(3, 3), j=(20, 20)),
+}
+
+
+@pytest.mark.parametrize("name", PATHS)
+def test_cable_jerk_terms_match_differences_of_the_exact_second_derivative(rig, name):
+    """L‴ in closed form (splines, canned motions, holds) or by differences (Ruckig moves) is the
+    derivative of L″, ramps and path ends included; L, L′, L″ are those of the plain sample."""
+    path = PATHS[name]()
+    s = np.linspace(0.0, path.s_end, 301)[1:-1]
+    L, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
+    h = 1e-6
+    L2p, L2m = (cable_derivatives_from_path(rig, path.evaluate(s + d))[2] for d in (h, -h))
+    np.testing.assert_allclose(L3, (L2p - L2m) / (2 * h), atol=1e-5 * (1 + np.abs(L3).max()))
+    for a, b in zip((L, L1, L2), cable_derivatives_from_path(rig, path.evaluate(s))):
+        np.testing.assert_array_equal(a, b)
+    assert (path.evaluate(s, third=True).dddp is None) == (name == "ptp")
