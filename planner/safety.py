@@ -385,7 +385,7 @@ def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=N
     distances are exact and the cable–body ones wherever they can be ≤ the threshold.
     P (K, n, 3) attachment points in {B}, d = anchors − P and L = |d| are computed unless given."""
     if P is None:
-        P = np.einsum("kij,nj->kni", R, attach) + p[:, None, :]
+        P = attach @ np.swapaxes(R, -1, -2) + p[:, None, :]
     if d is None:
         d = anchors[None] - P
     if L is None:
@@ -405,7 +405,7 @@ def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=N
             B = np.broadcast_to(anchors, P.shape)
             out["cable_cable"] = segment_distances(B[:, I], P[:, I], B[:, J], P[:, J])
     box = sf.body_box
-    d_P = np.einsum("kji,knj->kni", R, d)  # the cables in {P}, from their attachments
+    d_P = d @ R  # the cables in {P}, from their attachments (Rᵀ d per cable)
     start = attach[None] + (np.minimum(sf.attachment_exclusion_m, L) / L)[..., None] * d_P
     far = attach[None] + d_P  # the anchors in {P}
     if along:
@@ -415,7 +415,7 @@ def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=N
     else:
         out["cable_body"] = cable_body_distances(far, start, box.center_m, box.half_extents_m, body_threshold)
     corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * np.asarray(box.half_extents_m) + np.asarray(box.center_m)
-    zc = np.concatenate([np.einsum("kij,mj->kmi", R, corners)[..., 2] + p[:, None, 2], P[..., 2]], axis=1)  # box corners, attachments
+    zc = np.concatenate([corners @ R[:, 2, :, None] + p[:, None, 2:3], P[..., 2:3]], axis=1)[..., 0]  # box corners, attachments
     out["floor_z"], out["ceiling_z"] = floor_and_ceiling(sf, anchors)
     out["floor"] = zc.min(axis=1) - out["floor_z"]
     out["ceiling"] = out["ceiling_z"] - zc.max(axis=1)
