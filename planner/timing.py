@@ -147,6 +147,10 @@ class ThirdOrderProblem:
     m_max: float | np.ndarray  # scalar or one bound per interval (N,)
 
 
+#: m!/(m−k)!: the factor of c_m τ^(m−k) in the k-th derivative of Σ c_m τ^m.
+_FALLING = np.array([[float(np.prod(np.arange(m - k + 1, m + 1))) if m >= k else 0.0 for k in range(6)] for m in range(6)])
+
+
 @dataclass(frozen=True, eq=False)
 class SmoothTimeScaling:
     """A C² time scaling: quintic Hermite pieces through (s_i, ṡ_i, s̈_i) at knot times t_i, so
@@ -163,14 +167,40 @@ class SmoothTimeScaling:
         return float(self.t[-1])
 
     @property
-    def _poly(self):
-        poly = self.__dict__.get("_bpoly")
-        if poly is None:
-            from scipy.interpolate import BPoly
+    def _coefficients(self) -> np.ndarray:
+        """(N, 6) monomial coefficients of each piece in its local time τ = t − t_i: the quintic
+        with s, ṡ, s̈ of both knots (closed form; scipy's BPoly.from_derivatives, the same
+        polynomial, loops over the pieces in Python)."""
+        c = self.__dict__.get("_coef")
+        if c is None:
+            h = np.diff(self.t)
+            s0, v0, a0 = self.s[:-1], self.sd[:-1], self.sdd[:-1]
+            d = self.s[1:] - s0 - v0 * h - a0 * h**2 / 2
+            v = (self.sd[1:] - v0 - a0 * h) * h
+            a = (self.sdd[1:] - a0) * h**2
+            with np.errstate(divide="ignore", invalid="ignore"):
+                hh = np.where(h > 0, h, np.inf)
+                c3 = (20 * d - 8 * v + a) / (2 * hh**3)
+                c4 = (-30 * d + 14 * v - 2 * a) / (2 * hh**4)
+                c5 = (12 * d - 6 * v + a) / (2 * hh**5)
+            c = np.stack([s0, v0, a0 / 2, c3, c4, c5], axis=1)
+            object.__setattr__(self, "_coef", c)
+        return c
 
-            poly = BPoly.from_derivatives(self.t, np.stack([self.s, self.sd, self.sdd], axis=1))
-            object.__setattr__(self, "_bpoly", poly)
-        return poly
+    def _eval(self, t: np.ndarray, orders: tuple[int, ...]) -> list[np.ndarray]:
+        """The given derivatives (0: s) at times t ∈ [0, duration], by Horner per piece."""
+        c = self._coefficients
+        i = np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, c.shape[0] - 1)
+        tau = t - self.t[i]
+        ci = c[i]  # (..., 6)
+        out = []
+        for k in orders:
+            # d^k/dτ^k Σ c_m τ^m = Σ_{m≥k} c_m m!/(m−k)! τ^(m−k)
+            acc = np.zeros_like(tau)
+            for m in range(5, k - 1, -1):
+                acc = acc * tau + ci[..., m] * (_FALLING[m, k])
+            out.append(acc)
+        return out
 
     @classmethod
     def from_nodes(cls, s: np.ndarray, x: np.ndarray, u: np.ndarray) -> SmoothTimeScaling:
@@ -189,12 +219,12 @@ class SmoothTimeScaling:
 
     def at_time(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         t = np.clip(np.asarray(t, dtype=float), 0.0, self.duration)
-        p = self._poly
-        return np.clip(p(t), self.s[0], self.s[-1]), p(t, 1), p(t, 2)
+        s, sd, sdd = self._eval(t, (0, 1, 2))
+        return np.clip(s, self.s[0], self.s[-1]), sd, sdd
 
     def jerk_at(self, t: np.ndarray) -> np.ndarray:
         """s⃛ at times t."""
-        return self._poly(np.clip(np.asarray(t, dtype=float), 0.0, self.duration), 3)
+        return self._eval(np.clip(np.asarray(t, dtype=float), 0.0, self.duration), (3,))[0]
 
 
 class _ThirdOrderLP:

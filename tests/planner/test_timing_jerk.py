@@ -29,6 +29,26 @@ def test_constant_jerk_from_rest_is_reproduced_exactly():
     np.testing.assert_allclose(sc.at_time(t)[0], j * t**3 / 6, atol=1e-12)
 
 
+def test_smooth_scaling_is_the_quintic_hermite_through_its_knots():
+    """Each piece meets s, ṡ, s̈ of both its knots (C² joins), and its derivatives are those of
+    scipy's Bernstein form of the same interpolant (an independent construction)."""
+    from scipy.interpolate import BPoly
+
+    rng = np.random.default_rng(5)
+    s = np.concatenate([[0.0], np.cumsum(rng.uniform(0.01, 0.05, 60))])
+    x, u = rng.uniform(0.01, 1.0, s.size), rng.normal(size=s.size)
+    x[[0, -1]] = u[[0, -1]] = 0.0
+    sc = SmoothTimeScaling.from_nodes(s, x, u)
+    for side, tol in ((-1e-13, 1e-7), (0.0, 1e-9)):  # knot times from the left piece and from the right one
+        got = sc.at_time(sc.t + side * sc.duration)
+        for g, want in zip(got, (s, np.sqrt(x), u)):
+            np.testing.assert_allclose(g, want, atol=tol)
+    ref = BPoly.from_derivatives(sc.t, np.stack([s, np.sqrt(x), u], axis=1))
+    t = np.linspace(0.0, sc.duration, 3001)
+    for k, g in enumerate((*sc.at_time(t), sc.jerk_at(t))):
+        np.testing.assert_allclose(g, ref(t, k), atol=1e-9 * (1 + np.abs(ref(t, k)).max()))
+
+
 def test_jerk_limited_is_slower_than_toppra_but_meets_every_cable_limit(timed):
     opt, jl, _ = timed
     assert opt.duration < jl.duration < 1.8 * opt.duration
