@@ -220,7 +220,8 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     """The ride's segments with their timings (see the module docstring).
 
     With `threads` > 1 the costly steps (planned moves, checks of authored segments, PTP moves)
-    run ahead in that many threads (`_Ahead`); the segments are the same as with one."""
+    run ahead in that many threads (`_Ahead`); the segments, and any error, are the same as
+    with one."""
     if threads <= 1:
         return _build_segments(ride, rig, limits, progress, _in_place)
     from concurrent.futures import ThreadPoolExecutor
@@ -228,25 +229,25 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     from .timing import load_lp_solver
 
     load_lp_solver()  # (loading a CasADi plugin from two threads at once is not known to be safe)
-    with ThreadPoolExecutor(threads, thread_name_prefix="vss-plan") as pool:
+    pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
+    try:
         ahead = _Ahead(pool)
         try:
             _build_segments(ride, rig, limits, _noop, ahead)
-        except Exception:  # noqa: BLE001  the real pass meets it again, in its place
+        except Exception:  # noqa: BLE001  (and _StopDry) the real pass meets it again, in its place
             pass
         ahead.dry = False
-        try:
-            return _build_segments(ride, rig, limits, progress, ahead)
-        finally:
-            ahead.cancel()
+        return _build_segments(ride, rig, limits, progress, ahead)
+    finally:  # also on Ctrl-C: drop the queued steps, wait only for the running ones
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 _WAIT = object()
 
 
-def _in_place(fn, *args, guess=_WAIT):
-    """Run a costly step where it is needed (the serial build)."""
-    return fn(*args)
+def _in_place(fn, args: tuple, where: tuple, guess=_WAIT):
+    """Run a costly step where it is needed (the serial build): fn(*args, *where)."""
+    return fn(*args, *where)
 
 
 def _arg_key(x) -> Any:
@@ -264,42 +265,55 @@ def _arg_key(x) -> Any:
     return ("id", id(x))
 
 
+class _StopDry(Exception):
+    """The dry pass cannot go on without a result it may not guess."""
+
+
 class _Ahead:
     """Runs build_segments' costly steps ahead of it in a thread pool.
 
-    Every such step is a pure function of its arguments. A first, dry pass over the ride
-    submits each one it meets and, where the build only needs its result to go on, continues
-    with a guess (a move of no duration, an authored segment played as written); steps whose
-    result decides what comes next (PTP moves) are waited for. The real pass then takes each
-    result (or exception) from the future submitted with exactly the same arguments, so the
-    segments are those of the serial build. Where a guess was wrong, later arguments differ:
-    the first step without a future cancels the rest and the build goes on serially."""
+    Each step is fn(*args, *where): `where` (segment index, keyframes, start time, wording) only
+    names the place in reports and messages, so a successful result depends on `args` alone.
+    A first, dry pass over the ride submits each step it meets, keyed by its args, and goes on
+    with a guess (a move of no duration, an authored segment played as written). A step without
+    a guess (a PTP move, whose end decides what follows) is waited for while nothing has been
+    guessed yet, and ends the dry pass after that. The real pass takes each result from the
+    future with the same args; a step that failed there is run again in place, so its error
+    names this pass's place. Where a guess was wrong, later args differ: the first step
+    without a future cancels the queued ones and is computed in place, as are all after it
+    that find none. Either way the segments and errors are those of the serial build."""
 
     def __init__(self, pool):
         self.pool = pool
         self.futures: dict = {}
         self.dry = True
+        self.guessed = False
         self.taken = self.computed = 0  # real-pass steps from a future, and in place
 
-    def __call__(self, fn, *args, guess=_WAIT):
+    def __call__(self, fn, args: tuple, where: tuple, guess=_WAIT):
         key = (fn.__name__, _arg_key(args))
+        fut = self.futures.get(key)
         if self.dry:
-            fut = self.futures.get(key)
+            if guess is _WAIT and self.guessed:
+                raise _StopDry
             if fut is None:
-                fut = self.futures[key] = self.pool.submit(fn, *args)
-            return fut.result() if guess is _WAIT else guess
-        fut = self.futures.pop(key, None)
-        if fut is None:
+                fut = self.futures[key] = self.pool.submit(fn, *args, *where)
+            if guess is _WAIT:
+                return fut.result()
+            self.guessed = True
+            return guess
+        if fut is None or fut.cancelled():
             self.cancel()
             self.computed += 1
-            return fn(*args)
+            return fn(*args, *where)
+        if fut.exception() is not None:
+            return fn(*args, *where)  # the same error, named from here
         self.taken += 1
         return fut.result()
 
     def cancel(self) -> None:
         for fut in self.futures.values():
             fut.cancel()
-        self.futures.clear()
 
 
 def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress, call) -> list[Segment]:
@@ -322,7 +336,7 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
 
     if ride.transitions.from_home:
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
-        path = call(_ptp, rig, limits, opts, hp, hr, pos, rot, len(segs), [0], t_now, None, "the transition from home")
+        path = call(_ptp, (rig, limits, opts, hp, hr, pos, rot, None), (len(segs), [0], t_now, "the transition from home"))
         add("ptp", [0], path, TimeScaling.identity(path.s_end), False, path.s_end)
     if first.hold > 0:
         add("hold", [0], StationaryPath(pos, rot, first.hold), TimeScaling.identity(first.hold), True)
@@ -337,7 +351,7 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
             amp[3:] = np.deg2rad(amp[3:])
             path = SinePath(start, amp, np.array(it.omega_rad_s), np.deg2rad(np.array(it.phase_deg)), it.duration, it.ramp)
             seg_index = len(segs)
-            k = call(_check_authored, rig, limits, opts, path, seg_index, [i], t_now, "motion", guess=1.0)
+            k = call(_check_authored, (rig, limits, opts, path), (seg_index, [i], t_now, "motion"), guess=1.0)
             add("motion", [i], path, _authored_timing(path, k), True, stretch=k)
             run = [i]  # the pose after the motion is its start pose
             continue
@@ -349,7 +363,7 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
             p_from = start.p[0] if start is not None else _pose(items[0])[0]
             r_from = start.R[0] if start is not None else _pose(items[0])[1]
             requested = None if it.t is None else it.t + delay - t_now
-            path = call(_ptp, rig, limits, opts, p_from, r_from, pos_i, rot_i, len(segs), run, t_now, requested, f"the PTP move into keyframes[{i}]")
+            path = call(_ptp, (rig, limits, opts, p_from, r_from, pos_i, rot_i, requested), (len(segs), run, t_now, f"the PTP move into keyframes[{i}]"))
             add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else path.s_end)
             pos, rot = pos_i, rot_i
             if it.hold > 0:
@@ -380,12 +394,12 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
         p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
         if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > 1e-9:
-            path = call(_ptp, rig, limits, opts, p_from, r_from, hp, hr, len(segs), [n_items - 1], t_now, None, "the transition to home")
+            path = call(_ptp, (rig, limits, opts, p_from, r_from, hp, hr, None), (len(segs), [n_items - 1], t_now, "the transition to home"))
             add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, path.s_end)
     return segs
 
 
-def _ptp(rig, limits, opts, p0, R0, p1, R1, seg_index, run, t_start, requested, what):
+def _ptp(rig, limits, opts, p0, R0, p1, R1, requested, seg_index, run, t_start, what):
     """A verified Ruckig PTP move, or an InfeasibleError naming why."""
     from .ptp import plan_ptp
 
@@ -446,7 +460,7 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
                                value=float(items[run[1]].t), limit=t_start, time_s=t_start),
             )
         path = SplinePath(np.concatenate([[0.0], times]), P, R, ends="rest")
-        k = call(_check_authored, rig, limits, opts, path, seg_index, run, t_start, "move", guess=1.0)
+        k = call(_check_authored, (rig, limits, opts, path), (seg_index, run, t_start, "move"), guess=1.0)
         add("move", run, path, _authored_timing(path, k), True, stretch=k)
         return
     if any(timed[:-1]):
@@ -458,7 +472,7 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
             location=f"keyframes[{without[0]}].t",
         )
     path = SplinePath(knots, P, R, ends="free")
-    ts, opt, stats = call(_planned_move, rig, limits, opts, path, seg_index, run, t_start, guess=_NO_PLAN)
+    ts, opt, stats = call(_planned_move, (rig, limits, opts, path), (seg_index, run, t_start), guess=_NO_PLAN)
     add("move", run, path, ts, False, opt.duration, stats=stats)
 
 

@@ -4,8 +4,10 @@ calculation from sampling). TOPP-RA computes the time-optimal one from canonical
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import logging
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -333,17 +335,29 @@ class _ThirdOrderLP:
     def _solve_casadi(self, g, lba, uba, lbx, ubx):
         import casadi as ca
 
-        if self._casadi is None:
-            A = ca.DM(self.A)
-            self._A_dm = A
-            # HiGHS's presolve costs more than it saves on these small LPs (measured: the same
-            # optima, a fifth less time)
-            self._casadi = ca.conic("third_order_lp", "highs", {"a": A.sparsity(), "h": ca.Sparsity(self.A.shape[1], self.A.shape[1])},
-                                    {"error_on_fail": False, "highs": {"output_flag": False, "presolve": "off"}})
-        r = self._casadi(g=g, a=self._A_dm, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
-        if not self._casadi.stats().get("success", False):
-            return None
-        return np.asarray(r["x"]).ravel()
+        with _casadi_guard():
+            if self._casadi is None:
+                A = ca.DM(self.A)
+                self._A_dm = A
+                # HiGHS's presolve costs more than it saves on these small LPs (measured: the same
+                # optima, a fifth less time)
+                self._casadi = ca.conic("third_order_lp", "highs", {"a": A.sparsity(), "h": ca.Sparsity(self.A.shape[1], self.A.shape[1])},
+                                        {"error_on_fail": False, "highs": {"output_flag": False, "presolve": "off"}})
+            r = self._casadi(g=g, a=self._A_dm, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
+            if not self._casadi.stats().get("success", False):
+                return None
+            return np.asarray(r["x"]).ravel()
+
+
+@functools.cache
+def _casadi_guard():
+    """What CasADi calls run under: nothing where its build makes symbolics thread-safe (the
+    wheels of 3.8.2 are built with CASADI_WITH_THREADSAFE_SYMBOLICS), else one lock for all threads."""
+    import casadi as ca
+
+    if "CASADI_WITH_THREADSAFE_SYMBOLICS" in ca.CasadiMeta.compiler_flags():
+        return contextlib.nullcontext()
+    return threading.Lock()
 
 
 @functools.cache

@@ -17,7 +17,6 @@ the AND of the enforced checks (all of them today; the key stays for readers of 
 
 from __future__ import annotations
 
-from concurrent.futures import Future
 from typing import Any
 
 import numpy as np
@@ -135,125 +134,120 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
 
     rig = rig_from_document(rig_doc, home_interference=False)
     # FK and the safety checks (two of the three costliest parts) run in threads beside the plain
-    # checks, each adding to its own list (joined below in the serial order); the safe stops,
-    # the third, then share the threads themselves
-    from concurrent.futures import ThreadPoolExecutor
-
-    pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-verify") if threads > 1 and K >= parallel.PARALLEL_MIN_SAMPLES else None
-
-    def run(fn, *args, **kw):
-        if pool is None:
-            done: Future = Future()
-            done.set_result(fn(*args, **kw))
-            return done
-        return pool.submit(fn, *args, **kw)
-
-    at_fk = len(chk.items)
-    fk = run(_fk_checks, rig, t, L, attach, P)
+    # checks, each into its own list, joined in the serial order; errors, too, surface in that
+    # order. The safe stops, the third, then share the threads themselves.
+    from .parallel import Beside
     from .safety import safety_checks
 
+    def plain_checks() -> None:
+        # length range
+        lo = L.min(axis=0)
+        c = int(np.argmin(lo))
+        chk.add("length_min", lo[c], limits["length_min_m"], "m", kind="min", k=int(np.argmin(L[:, c])), cable=c + 1, what="shortest cable")
+        hi = L.max(axis=0)
+        c = int(np.argmax(hi))
+        chk.add("length_max", hi[c], limits["length_max_m"], "m", k=int(np.argmax(L[:, c])), cable=c + 1, what="longest cable")
+
+        # cable speed, acceleration, jerk from the samples
+        vel = np.gradient(L, h, axis=0, edge_order=2)
+        k, c = _argmax2(np.abs(vel))
+        chk.add("cable_speed", abs(vel[k, c - 1]), limits["cable_speed_max_m_s"], "m/s", k=k, cable=c, what="cable speed (finite differences)")
+        acc = np.zeros_like(L)
+        acc[1:-1] = (L[2:] - 2 * L[1:-1] + L[:-2]) / h**2
+        k, c = _argmax2(np.abs(acc))
+        chk.add("cable_accel", abs(acc[k, c - 1]), limits["cable_accel_max_m_s2"], "m/s²", k=k, cable=c, what="cable acceleration (finite differences)")
+        jerk = np.zeros_like(L)
+        jerk[2:-1] = (L[3:] - 3 * L[2:-1] + 3 * L[1:-2] - L[:-3]) / h**3
+        k, c = _argmax2(np.abs(jerk))
+        chk.add("cable_jerk", abs(jerk[k, c - 1]), limits["cable_jerk_max_m_s3"], "m/s³", k=k, cable=c, what="cable jerk (finite differences)")
+        e = np.abs(vel - Ld)[1:-1]
+        k, c = _argmax2(e)
+        chk.add("speed_consistency", e[k, c - 1], h * limits["cable_accel_max_m_s2"], "m/s", k=k + 1, cable=c, what="sampled speeds match the lengths")
+
+        # pose derivatives match the pose samples. A central difference (x[i+1] − x[i−1]) / 2h is the
+        # mean of dx over [t−h, t+h]; it can differ from dx[i] by as much as dx varies near t_i.
+        # Accelerations change within a sample period, so the allowance is the largest change of dx
+        # within ±2 samples (plus, for the velocities, h times that of the accelerations) and
+        # CONSISTENCY_REL of the largest value. A wrong or missing term shows up far above that.
+        from scipy.spatial.transform import Rotation
+
+        def spread(x: np.ndarray) -> np.ndarray:
+            """Largest difference among the neighbours x[i±1], x[i±2] (x[i] itself excluded, so a
+            corrupted sample cannot excuse itself), interior samples i = 1..K−2."""
+            xp = np.concatenate([x[:1], x[:1], x, x[-1:], x[-1:]])
+            n = x.shape[0]
+            nb = [xp[2 + o : n + 2 + o] for o in (-2, -1, 1, 2)]
+            out = np.zeros(n)
+            for i in range(4):
+                for j in range(i + 1, 4):
+                    out = np.maximum(out, np.linalg.norm(nb[i] - nb[j], axis=-1))
+            return out[1:-1]
+
+        rel = Rotation.from_quat(q[2:]) * Rotation.from_quat(q[:-2]).inv()
+        fd_q = rel.as_rotvec() / (2 * h)
+        for name, fd, dx, ddx, rel_tol, unit, what in (
+            ("velocity_consistency", (p[2:] - p[:-2]) / (2 * h), v, a, CONSISTENCY_REL, "m/s", "velocity matches the positions"),
+            ("angular_velocity_consistency", fd_q, om, al, CONSISTENCY_REL, "rad/s", "angular velocity matches the orientations"),
+            ("acceleration_consistency", (v[2:] - v[:-2]) / (2 * h), a, None, ACCEL_CONSISTENCY_REL, "m/s²", "acceleration matches the velocities"),
+            ("angular_acceleration_consistency", (om[2:] - om[:-2]) / (2 * h), al, None, ACCEL_CONSISTENCY_REL, "rad/s²",
+             "angular acceleration matches the angular velocities"),
+        ):
+            local = spread(dx) + (0.0 if ddx is None else h * spread(ddx))
+            e = np.linalg.norm(fd - dx[1:-1], axis=-1) - local
+            k = int(np.argmax(e))
+            chk.add(name, max(e[k], 0.0), rel_tol * (1 + np.abs(dx).max()), unit, k=k + 1, what=what + " (beyond the local variation)")
+
+        # rest at both ends
+        rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())
+        chk.add("rest_at_ends", rest, REST_TOL, "m/s", k=0 if np.abs(v[0]).max() > np.abs(v[-1]).max() else K - 1, what="first and last sample at rest")
+
+        # tensions
+        k, c = _argmax2(-ten)
+        chk.add("tension_min", ten[k, c - 1], limits["tension_min_N"], "N", kind="min", k=k, cable=c, what="lowest tension")
+        k, c = _argmax2(ten)
+        chk.add("tension_max", ten[k, c - 1], limits["tension_max_N"], "N", k=k, cable=c, what="highest tension")
+        if limits.get("tension_rate_max_N_s"):
+            rate_t = np.abs(np.diff(ten, axis=0)) * rate
+            k, c = _argmax2(rate_t)
+            chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
+
+        # dynamic equilibrium, own Newton–Euler: S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]
+        from .safety import accelerations_of_points
+
+        u = d / L_ik[..., None]
+        S_f = (ten[:, None, :] @ u)[:, 0, :]
+        S_n = (ten[:, None, :] @ np.cross(r, u))[:, 0, :]
+        rc = R @ cg
+        a_cg = accelerations_of_points(a, al, om, rc)
+        f = m * a_cg - m * np.array([0.0, 0.0, -g]) - np.array([0.0, 0.0, F_off])
+        IB = R @ I_cg @ np.swapaxes(R, -1, -2)
+        n_req = np.cross(rc, f) + (IB @ al[..., None])[..., 0] + np.cross(om, (IB @ om[..., None])[..., 0])
+        res = np.sqrt(np.sum((S_f - f) ** 2, axis=-1) + np.sum((S_n - n_req) ** 2, axis=-1))
+        scale = np.sqrt(np.sum(f**2, axis=-1) + np.sum(n_req**2, axis=-1))
+        rel_e = res / np.maximum(scale, 1.0)
+        k = int(np.argmax(rel_e))
+        chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
+
+    at_fk = len(chk.items)
     safety_chk = _Checks(t)
-    safety = run(safety_checks, safety_chk, rig.file.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,
-                 a=a, alpha=al, anchors=anchors, attach=attach, gravity=g)
-
-    # length range
-    lo = L.min(axis=0)
-    c = int(np.argmin(lo))
-    chk.add("length_min", lo[c], limits["length_min_m"], "m", kind="min", k=int(np.argmin(L[:, c])), cable=c + 1, what="shortest cable")
-    hi = L.max(axis=0)
-    c = int(np.argmax(hi))
-    chk.add("length_max", hi[c], limits["length_max_m"], "m", k=int(np.argmax(L[:, c])), cable=c + 1, what="longest cable")
-
-    # cable speed, acceleration, jerk from the samples
-    vel = np.gradient(L, h, axis=0, edge_order=2)
-    k, c = _argmax2(np.abs(vel))
-    chk.add("cable_speed", abs(vel[k, c - 1]), limits["cable_speed_max_m_s"], "m/s", k=k, cable=c, what="cable speed (finite differences)")
-    acc = np.zeros_like(L)
-    acc[1:-1] = (L[2:] - 2 * L[1:-1] + L[:-2]) / h**2
-    k, c = _argmax2(np.abs(acc))
-    chk.add("cable_accel", abs(acc[k, c - 1]), limits["cable_accel_max_m_s2"], "m/s²", k=k, cable=c, what="cable acceleration (finite differences)")
-    jerk = np.zeros_like(L)
-    jerk[2:-1] = (L[3:] - 3 * L[2:-1] + 3 * L[1:-2] - L[:-3]) / h**3
-    k, c = _argmax2(np.abs(jerk))
-    chk.add("cable_jerk", abs(jerk[k, c - 1]), limits["cable_jerk_max_m_s3"], "m/s³", k=k, cable=c, what="cable jerk (finite differences)")
-    e = np.abs(vel - Ld)[1:-1]
-    k, c = _argmax2(e)
-    chk.add("speed_consistency", e[k, c - 1], h * limits["cable_accel_max_m_s2"], "m/s", k=k + 1, cable=c, what="sampled speeds match the lengths")
-
-    # pose derivatives match the pose samples. A central difference (x[i+1] − x[i−1]) / 2h is the
-    # mean of dx over [t−h, t+h]; it can differ from dx[i] by as much as dx varies near t_i.
-    # Accelerations change within a sample period, so the allowance is the largest change of dx
-    # within ±2 samples (plus, for the velocities, h times that of the accelerations) and
-    # CONSISTENCY_REL of the largest value. A wrong or missing term shows up far above that.
-    from scipy.spatial.transform import Rotation
-
-    def spread(x: np.ndarray) -> np.ndarray:
-        """Largest difference among the neighbours x[i±1], x[i±2] (x[i] itself excluded, so a
-        corrupted sample cannot excuse itself), interior samples i = 1..K−2."""
-        xp = np.concatenate([x[:1], x[:1], x, x[-1:], x[-1:]])
-        n = x.shape[0]
-        nb = [xp[2 + o : n + 2 + o] for o in (-2, -1, 1, 2)]
-        out = np.zeros(n)
-        for i in range(4):
-            for j in range(i + 1, 4):
-                out = np.maximum(out, np.linalg.norm(nb[i] - nb[j], axis=-1))
-        return out[1:-1]
-
-    rel = Rotation.from_quat(q[2:]) * Rotation.from_quat(q[:-2]).inv()
-    fd_q = rel.as_rotvec() / (2 * h)
-    for name, fd, dx, ddx, rel_tol, unit, what in (
-        ("velocity_consistency", (p[2:] - p[:-2]) / (2 * h), v, a, CONSISTENCY_REL, "m/s", "velocity matches the positions"),
-        ("angular_velocity_consistency", fd_q, om, al, CONSISTENCY_REL, "rad/s", "angular velocity matches the orientations"),
-        ("acceleration_consistency", (v[2:] - v[:-2]) / (2 * h), a, None, ACCEL_CONSISTENCY_REL, "m/s²", "acceleration matches the velocities"),
-        ("angular_acceleration_consistency", (om[2:] - om[:-2]) / (2 * h), al, None, ACCEL_CONSISTENCY_REL, "rad/s²",
-         "angular acceleration matches the angular velocities"),
-    ):
-        local = spread(dx) + (0.0 if ddx is None else h * spread(ddx))
-        e = np.linalg.norm(fd - dx[1:-1], axis=-1) - local
-        k = int(np.argmax(e))
-        chk.add(name, max(e[k], 0.0), rel_tol * (1 + np.abs(dx).max()), unit, k=k + 1, what=what + " (beyond the local variation)")
-
-    # rest at both ends
-    rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())
-    chk.add("rest_at_ends", rest, REST_TOL, "m/s", k=0 if np.abs(v[0]).max() > np.abs(v[-1]).max() else K - 1, what="first and last sample at rest")
-
-    # tensions
-    k, c = _argmax2(-ten)
-    chk.add("tension_min", ten[k, c - 1], limits["tension_min_N"], "N", kind="min", k=k, cable=c, what="lowest tension")
-    k, c = _argmax2(ten)
-    chk.add("tension_max", ten[k, c - 1], limits["tension_max_N"], "N", k=k, cable=c, what="highest tension")
-    if limits.get("tension_rate_max_N_s"):
-        rate_t = np.abs(np.diff(ten, axis=0)) * rate
-        k, c = _argmax2(rate_t)
-        chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
-
-    # dynamic equilibrium, own Newton–Euler: S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]
-    from .safety import accelerations_of_points
-
-    u = d / L_ik[..., None]
-    S_f = (ten[:, None, :] @ u)[:, 0, :]
-    S_n = (ten[:, None, :] @ np.cross(r, u))[:, 0, :]
-    rc = R @ cg
-    a_cg = accelerations_of_points(a, al, om, rc)
-    f = m * a_cg - m * np.array([0.0, 0.0, -g]) - np.array([0.0, 0.0, F_off])
-    IB = R @ I_cg @ np.swapaxes(R, -1, -2)
-    n_req = np.cross(rc, f) + (IB @ al[..., None])[..., 0] + np.cross(om, (IB @ om[..., None])[..., 0])
-    res = np.sqrt(np.sum((S_f - f) ** 2, axis=-1) + np.sum((S_n - n_req) ** 2, axis=-1))
-    scale = np.sqrt(np.sum(f**2, axis=-1) + np.sum(n_req**2, axis=-1))
-    rel_e = res / np.maximum(scale, 1.0)
-    k = int(np.argmax(rel_e))
-    chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
+    with Beside(threads if K >= parallel.PARALLEL_MIN_SAMPLES else 1) as beside:
+        fk = beside.run(_fk_checks, rig, t, L, attach, P)  # (one thread: here, in its place)
+        safety = beside.run(safety_checks, safety_chk, rig.file.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,
+                            a=a, alpha=al, anchors=anchors, attach=attach, gravity=g, lazy=True)  # (one thread: when asked)
+        try:
+            plain_checks()
+        except Exception:
+            fk.result()  # FK comes first: its error wins
+            raise
+        chk.items[at_fk:at_fk] = fk.result().items
+        # rider envelope, motion-sickness dose, interference (planner.safety)
+        safety_report = safety.result()
+        chk.items.extend(safety_chk.items)
 
     # a safe stop from every sample (planner.safestop: from the samples and the rig alone)
     from .safestop import safe_stops_from_track
 
     stops = safe_stops_from_track(rig, limits, track, threads=threads)
-    if pool is not None:
-        pool.shutdown()
-    chk.items[at_fk:at_fk] = fk.result().items
-    # rider envelope, motion-sickness dose, interference (planner.safety)
-    safety_report = safety.result()
-    chk.items.extend(safety_chk.items)
     worst = stops.worst(t)
     k = worst["first_failure_index"] if worst["failed_samples"] else worst["at_index"]
     chk.add("safe_stop", worst["failed_samples"], 0, "samples", k=k,

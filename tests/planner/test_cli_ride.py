@@ -59,9 +59,24 @@ def test_tampered_file_fails_verify(tmp_path):
 
 
 def test_threads_option_gives_the_same_file(tmp_path):
-    ride = str(ROOT / "rides" / "car_braking.yaml")
+    """Long enough (24 s at 1 kHz) for the per-sample steps to split too; VSS_THREADS is read
+    when --threads is not given, and a bad one is a clear error."""
+    import os
+
+    import yaml
+
+    ride = tmp_path / "long.yaml"
+    ride.write_text(yaml.safe_dump(ride_doc(output_rate_hz=1000, keyframes=[
+        {"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 5, 3, 0], "hold": 12.0},
+        {"pose": [0.0, -0.1, 1.5, 0, 2, 4], "hold": 10.0}])))
     files = [tmp_path / f"{n}.mcap" for n in (1, 2)]
     for n, f in zip((1, 2), files):
-        p = vss("compile", ride, "-o", str(f), "--quiet", "--threads", str(n))
+        p = subprocess.run([sys.executable, "-m", "planner.cli", "compile", str(ride), "-o", str(f), "--quiet"],
+                           capture_output=True, text=True, timeout=300, env={**os.environ, "VSS_THREADS": str(n)})
         assert p.returncode == 0, p.stderr
     assert files[0].read_bytes() == files[1].read_bytes()
+    p = subprocess.run([sys.executable, "-m", "planner.cli", "compile", str(ride), "-o", str(tmp_path / "x.mcap"), "--quiet"],
+                       capture_output=True, text=True, timeout=300, env={**os.environ, "VSS_THREADS": "two"})
+    assert p.returncode == 2 and "VSS_THREADS" in p.stderr and "Traceback" not in p.stderr
+    assert vss("compile", str(ride), "-o", str(tmp_path / "y.mcap"), "--quiet", "--threads", "2").returncode == 0
+    assert (tmp_path / "y.mcap").read_bytes() == files[0].read_bytes()

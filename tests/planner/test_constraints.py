@@ -15,21 +15,37 @@ PATHS = {
     "spline_rest": lambda: SplinePath(np.array([0, 1.0, 2.0, 3.5]), P, R, ends="rest"),
     "sine": lambda: SinePath(np.array([0, 0, 1.5, 0.05, -0.03, 0.02]), np.array([0.1, 0.05, 0.08, 0.1, 0.08, 0.12]),
                              np.array([1.3, 2.1, 0.7, 1.7, 2.9, 1.1]), np.array([0.3, 1.0, -0.4, 0.2, 0.9, -1.2]), 6.0, 1.0),
+    "sine_large": lambda: SinePath(np.array([0, 0, 1.6, 0.0, 0.0, 0.0]), np.array([0.2, 0.15, 0.2, 1.2, 0.5, 0.6]),
+                                   np.array([0.9, 1.4, 0.6, 1.1, 2.3, 1.7]), np.array([0.5, -1.0, 0.4, 0.7, -0.3, 1.2]), 5.0, 0.8),
     "hold": lambda: StationaryPath(P[1], R[1], 2.0),
-    "ptp": lambda: PtpPath(P[0], R[0], P[1], R[1], v=(1, 1), a=(3, 3), j=(20, 20)),
 }
 
 
 @pytest.mark.parametrize("name", PATHS)
-def test_cable_jerk_terms_match_differences_of_the_exact_second_derivative(rig, name):
-    """L‴ in closed form (splines, canned motions, holds) or by differences (Ruckig moves) is the
-    derivative of L″, ramps and path ends included; L, L′, L″ are those of the plain sample."""
+def test_closed_form_cable_jerk_terms_match_differences_of_the_exact_second_derivative(rig, name):
+    """L‴ in closed form (splines, canned motions, holds) is the derivative of L″, ramps and
+    path ends included; L, L′, L″ are those of the plain sample."""
     path = PATHS[name]()
     s = np.linspace(0.0, path.s_end, 301)[1:-1]
+    assert path.evaluate(s, third=True).dddp is not None
     L, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
     h = 1e-6
     L2p, L2m = (cable_derivatives_from_path(rig, path.evaluate(s + d))[2] for d in (h, -h))
     np.testing.assert_allclose(L3, (L2p - L2m) / (2 * h), atol=1e-5 * (1 + np.abs(L3).max()))
     for a, b in zip((L, L1, L2), cable_derivatives_from_path(rig, path.evaluate(s))):
         np.testing.assert_array_equal(a, b)
-    assert (path.evaluate(s, third=True).dddp is None) == (name == "ptp")
+
+
+def test_ruckig_moves_difference_the_exact_second_derivative(rig):
+    """A Ruckig move has no closed-form third derivatives (its jerk is piecewise constant), so
+    L‴ is the central difference of L″; integrated between samples it gives back the change of
+    L″ (away from the jerk switches)."""
+    path = PtpPath(P[0], R[0], P[1], R[1], v=(1, 1), a=(3, 3), j=(20, 20))
+    s = np.linspace(0.0, path.s_end, 301)[1:-1]
+    assert path.evaluate(s, third=True).dddp is None
+    L, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
+    assert np.all(np.isfinite(L3))
+    # between the samples L″ changes by what L‴ says (trapezoid rule, away from jerk switches)
+    dL2 = np.diff(L2, axis=0)
+    est = 0.5 * (L3[1:] + L3[:-1]) * np.diff(s)[:, None]
+    assert np.median(np.abs(dL2 - est)) < 1e-3 * np.abs(dL2).max()

@@ -56,3 +56,14 @@ def test_sine_path_is_the_paper_motion_between_ramps():
     np.testing.assert_allclose(ends.p, [[0, 0, 1.5]] * 2, atol=1e-12)
     np.testing.assert_allclose(ends.dp, 0, atol=1e-12)
     np.testing.assert_allclose(ends.ddp, 0, atol=1e-12)
+
+
+@given(st.lists(st.floats(-1.2, 1.2), min_size=6, max_size=6), st.lists(st.floats(0.3, 3.0), min_size=6, max_size=6),
+       st.lists(st.floats(-np.pi, np.pi), min_size=6, max_size=6))
+def test_sine_path_derivatives_on_every_axis(amp, omega, phase):
+    """All six coordinates moving, angles up to ±1.2 rad (β through large pitch), sampled across
+    the ramps, their joins and the ends."""
+    amp = np.array(amp) * np.array([0.2, 0.2, 0.2, 1.0, 1.0, 1.0])
+    p = SinePath([0, 0, 1.6, 0, 0, 0], amp, omega, phase, 6.0, 1.0)
+    s = np.concatenate([np.linspace(0.01, 5.99, 120), [1.0 - 1e-4, 1.0 + 1e-4, 5.0 - 1e-4, 5.0 + 1e-4]])
+    _fd_check(p, s, tol=1e-5)

@@ -217,6 +217,8 @@ def test_threads_change_nothing(monkeypatch, tmp_path):
     [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0], "stop": True}, {"pose": [0.4, 0.1, 1.7, 10, 5, 0], "t": 0.3}],
     [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 0.05, "stop": True}],
     [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0], "stop": True}, FAST[0] | {"t": 5.0}, FAST[1] | {"t": 5.6}],
+    # raised in the dry pass (a PTP move it waits for), then again in the real one
+    [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0.1, 1.7, 10, 5, 0], "interpolation": "ptp", "t": 0.1}],
 ])
 def test_threads_raise_the_serial_error(monkeypatch, keyframes):
     one, two = _threaded_and_serial(ride_doc(keyframes=keyframes), monkeypatch)
@@ -246,3 +248,29 @@ def test_planning_ahead_takes_every_step_from_its_thread(monkeypatch):
     assert [(s.kind, s.authored) for s in c.segments] == [("move", False), ("hold", True), ("move", True), ("move", True)]
     (ahead,) = made
     assert (ahead.taken, ahead.computed) == (3, 0)
+
+
+@pytest.mark.parametrize("after", ["nothing", "ptp", "to_home"])
+def test_untimed_chains_are_planned_ahead(monkeypatch, after):
+    """Untimed stops one after the other: each start time depends on the moves before it, which
+    the dry pass can only guess; the moves do not (times only name places in errors), so every
+    one comes from its thread. A PTP move or the return home after them is computed in place."""
+    import planner.pipeline as pl
+
+    made = []
+
+    class Counted(pl._Ahead):
+        def __init__(self, pool):
+            super().__init__(pool)
+            made.append(self)
+
+    monkeypatch.setattr(pl, "_Ahead", Counted)
+    pts = [[0.2, 0.1, 1.6, 5, 3, 0], [0.1, -0.1, 1.5, 0, 2, 4], [0.0, 0.1, 1.6, 0, 0, 0], [0.2, 0.0, 1.5, 3, 0, 0]]
+    kfs = [{"pose": [0, 0, 1.5, 0, 0, 0]}] + [{"pose": p, "stop": True} for p in pts]
+    if after == "ptp":
+        kfs.append({"pose": [0.1, 0.1, 1.55, 0, 0, 5], "interpolation": "ptp"})
+    doc = ride_doc(keyframes=kfs, **({"transitions": {"to_home": True}} if after == "to_home" else {}))
+    c = compile_ride(ride_from_document(doc), threads=2, verify=False)
+    assert sum(s.kind == "move" for s in c.segments) == len(pts)
+    (ahead,) = made
+    assert (ahead.taken, ahead.computed) == (len(pts), 0 if after == "nothing" else 1)

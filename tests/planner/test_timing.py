@@ -74,3 +74,18 @@ def test_loosening_a_limit_never_lengthens_the_ride(key, factor):
     looser = value / factor if key == "tension_min_N" else value * factor
     loose = time_optimal(RIG, PATH, lim.with_overrides({key: looser}), tension_margin=MARGIN, limit_fraction=0.99, n_points=200).duration
     assert loose <= base * (1 + 1e-9)
+
+
+def test_casadi_runs_under_one_lock_unless_its_build_is_thread_safe(monkeypatch):
+    import threading
+
+    import casadi
+
+    from planner import timing
+
+    timing._casadi_guard.cache_clear()
+    try:
+        monkeypatch.setattr(casadi.CasadiMeta, "compiler_flags", staticmethod(lambda: "-DWITH_DL"))
+        assert isinstance(timing._casadi_guard(), type(threading.Lock()))
+    finally:
+        timing._casadi_guard.cache_clear()

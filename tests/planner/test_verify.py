@@ -81,6 +81,30 @@ def test_threaded_verification_gives_the_same_report(good, monkeypatch):
     for tr in (track, broken):
         reports = [json.dumps(verify_track(tr, rig_doc, limits, threads=n), sort_keys=True) for n in (1, 2)]
         assert reports[0] == reports[1]
-    names = [c["name"] for c in json.loads(reports[0])["checks"]]
-    assert names.index("fk_pose") == names.index("ik_lengths") + 1
-    assert names.index("safe_stop") == len(names) - 1 and "cable_body_clearance" in names
+    # the order of the serial verifier before the threads came (a car_chicane track has no
+    # tension-rate limit)
+    assert [c["name"] for c in json.loads(reports[0])["checks"]] == [
+        "finite", "time_base", "ik_lengths", "fk_pose", "length_min", "length_max", "cable_speed", "cable_accel", "cable_jerk",
+        "speed_consistency", "velocity_consistency", "angular_velocity_consistency", "acceleration_consistency",
+        "angular_acceleration_consistency", "rest_at_ends", "tension_min", "tension_max", "equilibrium", "rider_gx", "rider_gy",
+        "rider_gz", "rider_onset", "msdv_x", "msdv_y", "msdv_z", "cable_cable_clearance", "cable_body_clearance",
+        "floor_clearance", "ceiling_clearance", "safe_stop"]
+
+
+def test_threaded_verification_raises_in_the_serial_order_and_leaves_no_thread(good, monkeypatch):
+    """A malformed limits document breaks a plain check and the safe stops; the error is the
+    same with one thread and with two, and no verification thread outlives the call."""
+    import threading
+
+    import planner.parallel
+
+    monkeypatch.setattr(planner.parallel, "PARALLEL_MIN_SAMPLES", 0)
+    track, rig_doc, limits = good
+    bad = {k: v for k, v in limits.items() if k != "cable_speed_max_m_s"}
+    errors = []
+    for n in (1, 2):
+        with pytest.raises(KeyError) as e:
+            verify_track(track, rig_doc, bad, threads=n)
+        errors.append(e.value.args)
+    assert errors[0] == errors[1] == ("cable_speed_max_m_s",)
+    assert not [th for th in threading.enumerate() if th.name.startswith("vss-")]
