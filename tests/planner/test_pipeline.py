@@ -226,9 +226,9 @@ def test_threads_raise_the_serial_error(monkeypatch, keyframes):
     assert str(one) == str(two) and one.report == two.report
 
 
-def test_planning_ahead_takes_every_step_from_its_thread(monkeypatch):
-    """Planned moves closed by an arrival time, then authored runs: the dry pass foresees every
-    costly step, so the real pass computes none of them itself."""
+@pytest.fixture
+def planners_ahead(monkeypatch):
+    """The `_Ahead` of every threaded build in the test, to read its counts."""
     import planner.pipeline as pl
 
     made = []
@@ -239,6 +239,12 @@ def test_planning_ahead_takes_every_step_from_its_thread(monkeypatch):
             made.append(self)
 
     monkeypatch.setattr(pl, "_Ahead", Counted)
+    return made
+
+
+def test_planning_ahead_takes_every_step_from_its_thread(planners_ahead):
+    """Planned moves closed by an arrival time, then authored runs: the dry pass foresees every
+    costly step, so the real pass computes none of them itself."""
     doc = ride_doc(keyframes=[
         {"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 5, 3, 0]}, {"pose": [0.1, -0.1, 1.5, 0, 2, 4], "t": 3.0, "stop": True},
         {"pose": [0.0, 0.1, 1.6, 0, 0, 0], "t": 5.0}, {"pose": [0.2, 0.0, 1.5, 3, 0, 0], "t": 7.0, "stop": True},
@@ -246,25 +252,15 @@ def test_planning_ahead_takes_every_step_from_its_thread(monkeypatch):
     ])
     c = compile_ride(ride_from_document(doc), threads=2)
     assert [(s.kind, s.authored) for s in c.segments] == [("move", False), ("hold", True), ("move", True), ("move", True)]
-    (ahead,) = made
+    (ahead,) = planners_ahead
     assert (ahead.taken, ahead.computed) == (3, 0)
 
 
 @pytest.mark.parametrize("after", ["nothing", "ptp", "to_home"])
-def test_untimed_chains_are_planned_ahead(monkeypatch, after):
+def test_untimed_chains_are_planned_ahead(planners_ahead, after):
     """Untimed stops one after the other: each start time depends on the moves before it, which
     the dry pass can only guess; the moves do not (times only name places in errors), so every
     one comes from its thread. A PTP move or the return home after them is computed in place."""
-    import planner.pipeline as pl
-
-    made = []
-
-    class Counted(pl._Ahead):
-        def __init__(self, pool):
-            super().__init__(pool)
-            made.append(self)
-
-    monkeypatch.setattr(pl, "_Ahead", Counted)
     pts = [[0.2, 0.1, 1.6, 5, 3, 0], [0.1, -0.1, 1.5, 0, 2, 4], [0.0, 0.1, 1.6, 0, 0, 0], [0.2, 0.0, 1.5, 3, 0, 0]]
     kfs = [{"pose": [0, 0, 1.5, 0, 0, 0]}] + [{"pose": p, "stop": True} for p in pts]
     if after == "ptp":
@@ -272,5 +268,5 @@ def test_untimed_chains_are_planned_ahead(monkeypatch, after):
     doc = ride_doc(keyframes=kfs, **({"transitions": {"to_home": True}} if after == "to_home" else {}))
     c = compile_ride(ride_from_document(doc), threads=2, verify=False)
     assert sum(s.kind == "move" for s in c.segments) == len(pts)
-    (ahead,) = made
+    (ahead,) = planners_ahead
     assert (ahead.taken, ahead.computed) == (len(pts), 0 if after == "nothing" else 1)
