@@ -304,7 +304,7 @@ def sweep_temp_files(artifact_dir: Path, lease_s: float) -> int:
         try:
             if not p.is_file():
                 continue
-            m = re.search(r"\.(?:mcap|png)\.(.+)-(\d+)\.[^.]+$", p.name)
+            m = re.search(rf"\.(?:{'|'.join(ARTIFACT_EXT.values())})\.(.+)-(\d+)\.[^.]+$", p.name)
             dead_here = m is not None and m.group(1) == host and not _alive(int(m.group(2)))
             if dead_here or p.stat().st_mtime < cutoff:
                 p.unlink()

@@ -7,6 +7,8 @@ from pathlib import Path
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from planner.workspace import GRID_MAX
+
 
 class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="VSS_", extra="ignore", frozen=True)
@@ -22,7 +24,7 @@ class Settings(BaseSettings):
     max_keyframes: int = Field(default=2000, ge=1)
     max_ride_duration_s: float = Field(default=1800.0, gt=0)
     max_output_rate_hz: float = Field(default=2000.0, gt=0)
-    max_workspace_grid: int = Field(default=100, ge=1, le=201, description="largest workspace grid per axis a job may ask for")
+    max_workspace_grid: int = Field(default=100, ge=1, le=GRID_MAX, description="largest workspace grid per axis a job may ask for")
     job_lease_s: float = Field(default=120.0, gt=1, description="a running job silent this long is retried")
     job_max_attempts: int = Field(default=3, ge=1)
     load_sample_rides: bool = Field(default=True, description="create the sample rides for the bootstrap tenant")

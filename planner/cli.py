@@ -100,21 +100,13 @@ def cmd_feasibility(args) -> int:
 
 
 def cmd_workspace(args) -> int:
-    from pydantic import ValidationError
-
     from .cli_ride import _progress
-    from .errors import format_pydantic_errors
-    from .workspace import WorkspaceSpec, plot_workspace
+    from .workspace import plot_workspace, workspace_map
 
-    try:
-        spec = WorkspaceSpec(orientation_deg=args.orientation, accel_m_s2=args.accel, angular_accel_rad_s2=args.angular_accel,
-                             margin_N=args.margin, grid=args.grid,
-                             bounds_m=None if args.bounds is None else [args.bounds[0:2], args.bounds[2:4], args.bounds[4:6]])
-    except ValidationError as exc:
-        raise format_pydantic_errors(exc) from None
     rig = _rig(args)
     with _progress(not args.json, overall=lambda stage, fraction: fraction) as cb:
-        ws = spec.compute(rig, progress=cb)
+        ws = workspace_map(rig, orientation_deg=args.orientation, accel_m_s2=args.accel, angular_accel_rad_s2=args.angular_accel,
+                           margin_N=args.margin, grid=args.grid, bounds=args.bounds, progress=cb)
     out = ws.summary()
     if args.plot != "-":
         out["plot"] = str(plot_workspace(ws, args.plot))

@@ -52,26 +52,11 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False
     return L, L1, L2, L3
 
 
-#: Relative step of the s-difference that gives L‴ on paths without third derivatives (of the
-#: path length; L″ is exact).
-FD_STEP = 1e-5
-
-
 def cable_jerk_terms_from_path(rig: Rig, path: PosePath, s: np.ndarray, *, with_sample: bool = False) -> tuple:
-    """(L, L′, L″, L‴) at path positions s, each (N, n), and with `with_sample` also the
-    `PathSample` at s. L‴ is exact where the path has third derivatives in closed form (splines,
-    canned motions, holds); otherwise (Ruckig moves) the central difference of the exact L″
-    (one-sided within FD_STEP of the ends)."""
-    s = np.asarray(s, dtype=float)
-    ps = path.evaluate(s, third=True)
-    if ps.dddp is not None and ps.ddw is not None:
-        L, L1, L2, L3 = cable_derivatives_from_path(rig, ps, third=True)
-    else:
-        h = FD_STEP * max(path.s_end, 1.0)
-        sp, sm = np.minimum(s + h, path.s_end), np.maximum(s - h, 0.0)
-        L, L1, L2 = cable_derivatives_from_path(rig, ps)
-        _, _, L2pm = cable_derivatives_from_path(rig, path.evaluate(np.concatenate([sp, sm])))
-        L3 = (L2pm[: s.size] - L2pm[s.size :]) / np.maximum(sp - sm, 1e-300)[:, None]
+    """(L, L′, L″, L‴) at path positions s, each (N, n), from the path's third derivatives, and
+    with `with_sample` also the `PathSample` at s."""
+    ps = path.evaluate(np.asarray(s, dtype=float), third=True)
+    L, L1, L2, L3 = cable_derivatives_from_path(rig, ps, third=True)
     return (L, L1, L2, L3, ps) if with_sample else (L, L1, L2, L3)
 
 

@@ -118,16 +118,12 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-
-
-def sphere_intersections(c1, c2, c3, r1, r2, r3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def sphere_intersections(c1, c2, c3, r1, r2, r3) -> np.ndarray:
     """Both intersections of three spheres, batched, components first: centres (3, ...),
     radii (...) (broadcast together; constant centres cost nothing per item).
 
-    Returns (x_plus, x_minus) (3, ...) and deficit (...) ≥ 0: how far (in m², clipped) the
-    spheres miss each other, 0 for a real intersection.
+    Returns (3, ..., 2): the two points, either side of the centres' plane (the same point
+    twice where the spheres only touch or miss each other).
     """
     d12 = c2 - c1
     d = np.sqrt(_dot(d12, d12))
@@ -137,13 +133,13 @@ def sphere_intersections(c1, c2, c3, r1, r2, r3) -> tuple[np.ndarray, np.ndarray
     ey = d13 - i * ex
     j = np.sqrt(_dot(ey, ey))
     ey = ey / j
-    ez = _cross(ex, ey)
+    ez = cross(ex, ey, axis=0)
     x = (r1**2 - r2**2 + d**2) / (2 * d)
     y = (r1**2 - r3**2 + i**2 + j**2) / (2 * j) - i * x / j
     z2 = r1**2 - x**2 - y**2
     z = np.sqrt(np.clip(z2, 0.0, None))
     base = c1 + x * ex + y * ey
-    return base + z * ez, base - z * ez, np.clip(-z2, 0.0, None)
+    return np.stack([base + z * ez, base - z * ez], axis=-1)
 
 
 def _frames(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -151,9 +147,9 @@ def _frames(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     generalised: x̂ along a − b, ẑ normal to the triangle, ŷ = ẑ × x̂ (columns)."""
     x = a - b
     x = x / np.sqrt(_dot(x, x))
-    z = _cross(x, c - b)
+    z = cross(x, c - b, axis=0)
     z = z / np.sqrt(_dot(z, z))
-    y = _cross(z, x)
+    y = cross(z, x, axis=0)
     return np.moveaxis(np.stack([x, y, z], axis=1), (0, 1), (-2, -1))
 
 
@@ -173,9 +169,9 @@ def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:
     B = rig.anchors.T.reshape((3, rig.n_cables) + (1,) * len(batch))  # (3, n, 1…)
     lo = topo.lower
     # P4 (3, ..., 2[i4]); the upper points U_k (3, ..., 2[i4], 2[i_k])
-    p4 = np.stack(sphere_intersections(B[:, lo[0]], B[:, lo[1]], B[:, lo[2]], *(L[c] for c in lo))[:2], axis=-1)
+    p4 = sphere_intersections(B[:, lo[0]], B[:, lo[1]], B[:, lo[2]], *(L[c] for c in lo))
     lp = np.linalg.norm(topo.upper_points - topo.lower_point, axis=-1)  # (3,)
-    U = [np.stack(sphere_intersections(p4, B[:, ca][..., None], B[:, cb][..., None], lp[k], L[ca][..., None], L[cb][..., None])[:2], axis=-1)
+    U = [sphere_intersections(p4, B[:, ca][..., None], B[:, cb][..., None], lp[k], L[ca][..., None], L[cb][..., None])
          for k, (ca, cb) in enumerate(topo.upper)]
     up = topo.upper_points
     # side errors of the three sides, each over its two points' branches: (..., i4, ia, ib)
@@ -192,7 +188,7 @@ def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:
     n_ref = cross(up[1] - up[0], up[2] - up[0])
     h_ref = np.dot(n_ref, topo.lower_point - up[0])
     a, b, c = (u - p4[..., None] for u in U)  # (3, ..., i4, ik)
-    bxc = _cross(b[..., :, None], c[..., None, :])  # (3, ..., i4, i2, i3)
+    bxc = cross(b[..., :, None], c[..., None, :], axis=0)  # (3, ..., i4, i2, i3)
     h = -_dot(a[..., :, None, None], bxc[..., None, :, :])  # (..., i4, i1, i2, i3)
     err = err + np.where(np.sign(h) == np.sign(h_ref), 0.0, 1e6)
     best = np.argmin(err.reshape(batch + (16,)), axis=-1)

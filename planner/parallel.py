@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 from concurrent.futures import ThreadPoolExecutor
-from typing import Callable, Generic, Iterable, TypeVar
+from typing import Callable, Iterable, TypeVar
 
 import numpy as np
 
@@ -39,52 +39,28 @@ def resolve(threads: int | None) -> int:
     return default_threads() if threads is None else max(1, int(threads))
 
 
+def threads_for(K: int, threads: int) -> int:
+    """Threads for a per-sample step over K samples: `threads` from PARALLEL_MIN_SAMPLES, else one."""
+    return threads if K >= PARALLEL_MIN_SAMPLES else 1
+
+
 def thread_map(fn: Callable[[T], R], items: Iterable[T], threads: int) -> list[R]:
-    """[fn(x) for x in items], in `threads` threads (in order; the first exception is raised)."""
+    """[fn(x) for x in items], in `threads` threads: results in order, and of several errors
+    the one of the earliest item is raised (as without threads); items not started by then
+    are dropped, and no thread outlives the call."""
     items = list(items)
     if threads <= 1 or len(items) < 2:
         return [fn(x) for x in items]
-    with ThreadPoolExecutor(min(threads, len(items)), thread_name_prefix="vss") as pool:
+    pool = ThreadPoolExecutor(min(threads, len(items)), thread_name_prefix="vss")
+    try:
         return list(pool.map(fn, items))
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def sample_chunks(K: int, threads: int) -> list[slice]:
     """Contiguous slices covering range(K): one, or `threads` from PARALLEL_MIN_SAMPLES samples."""
-    n = threads if K >= PARALLEL_MIN_SAMPLES else 1
+    n = threads_for(K, threads)
     edges = np.linspace(0, K, max(1, n) + 1).round().astype(int)
     return [slice(int(a), int(b)) for a, b in zip(edges[:-1], edges[1:])]
 
-
-class Beside:
-    """Work beside the caller's own: `run` submits to a pool of `threads` threads; with one
-    thread it runs at once, or with `lazy=True` when its result is first asked for (so errors
-    come in the caller's order). Leaving the block drops what has not started and waits for
-    what has (also on an error)."""
-
-    def __init__(self, threads: int):
-        self.pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-beside") if threads > 1 else None
-
-    def __enter__(self) -> Beside:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        if self.pool is not None:
-            self.pool.shutdown(wait=True, cancel_futures=True)
-
-    def run(self, fn: Callable[..., R], *args, lazy: bool = False, **kw) -> _Result[R]:
-        if self.pool is not None:
-            return _Result(future=self.pool.submit(fn, *args, **kw))
-        call = lambda: fn(*args, **kw)  # noqa: E731
-        return _Result(call=call) if lazy else _Result(value=call())
-
-
-class _Result(Generic[R]):
-    def __init__(self, *, future=None, call=None, value=None):
-        self._future, self._call, self._value = future, call, value
-
-    def result(self) -> R:
-        if self._future is not None:
-            return self._future.result()
-        if self._call is not None:
-            self._value, self._call = self._call(), None
-        return self._value

@@ -7,8 +7,8 @@ parameter s, batched over s (shape (N,)):
     R (N, 3, 3)                 orientation of {P} in {B}
     w, dw (N, 3)                angular "velocity" per unit ṡ and its s-derivative, in {B}
 
-and `evaluate(s, third=True)` adds dddp and ddw, the next derivatives, where the path has them
-in closed form (None otherwise: Ruckig moves).
+and `evaluate(s, third=True)` adds dddp and ddw, the next derivatives (in closed form; a Ruckig
+move, whose jerk is piecewise constant, differences its exact acceleration).
 
 so along a timing s(t): v = dp ṡ, a = dp s̈ + ddp ṡ², ω = w ṡ, α = w s̈ + dw ṡ².
 Orientation lives on SO(3): keyframe runs interpolate unit quaternions (sign-aligned, splined
@@ -27,11 +27,6 @@ from .transforms import quaternions_from_rotations, rotations_from_euler_zyx, ro
 ROTATION_LENGTH_M_PER_RAD = 0.5
 
 
-def _bytes(x) -> tuple:
-    a = np.ascontiguousarray(x, dtype=float)
-    return a.shape, a.tobytes()
-
-
 @dataclass(frozen=True)
 class PathSample:
     s: np.ndarray
@@ -41,7 +36,7 @@ class PathSample:
     R: np.ndarray
     w: np.ndarray
     dw: np.ndarray
-    dddp: np.ndarray | None = None  # third derivatives, with evaluate(s, third=True) where closed form
+    dddp: np.ndarray | None = None  # third derivatives, with evaluate(s, third=True)
     ddw: np.ndarray | None = None
 
     @property
@@ -126,7 +121,7 @@ class SplinePath(PosePath):
         self.s_end = float(knots[-1])
         self.ends = ends
         #: what the path is built from (equal keys, equal paths)
-        self.key = ("spline", ends, *(_bytes(x) for x in (knots, positions, rotations)))
+        self.key = ("spline", ends, knots, np.asarray(positions, dtype=float), np.asarray(rotations, dtype=float))
 
     def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:
         s = np.clip(np.asarray(s, dtype=float), 0.0, self.s_end)
@@ -200,7 +195,7 @@ class SinePath(PosePath):
         self.ramp = float(ramp)
         self.s_end = self.duration
         #: what the path is built from (equal keys, equal paths)
-        self.key = ("sine", self.duration, self.ramp, *(_bytes(x) for x in (self.start, self.A, self.om, self.ph)))
+        self.key = ("sine", self.duration, self.ramp, self.start, self.A, self.om, self.ph)
 
     def coordinates(self, s: np.ndarray):
         """(τ, θ, θ′, θ″, θ‴) at s: the pose coordinates and their derivatives."""

@@ -21,12 +21,12 @@ from typing import Any, Callable
 
 import numpy as np
 
-from . import __version__, parallel
+from . import __version__
 from .constraints import cable_derivatives_from_path, cable_jerk_terms_from_path, cable_rates_at_times, time_derivatives, wrench_coefficients_from_path
 from .errors import InfeasibleError, InputError, VerificationError
 from .feasibility import tension_margins_from_wrenches
 from .parallel import resolve as resolve_threads
-from .parallel import sample_chunks, thread_map
+from .parallel import sample_chunks, thread_map, threads_for
 from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from .rig import Limits, Rig, load_rig
 from .ride import Keyframe, RideFile, SineMotion
@@ -255,7 +255,7 @@ def _arg_key(x) -> Any:
     they are built from, arrays by their bytes); the rig, limits and options by identity, as
     both passes share them."""
     if isinstance(x, (SplinePath, SinePath)):
-        return x.key
+        return _arg_key(x.key)
     if isinstance(x, np.ndarray):
         return (x.dtype.str, x.shape, x.tobytes())
     if isinstance(x, (list, tuple)):
@@ -734,7 +734,7 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
         Lk[sel] = L
         Ld[sel], Ldd[sel] = time_derivatives(L1, L2, sd, sdd)
 
-    thread_map(one, segments, threads if K >= parallel.PARALLEL_MIN_SAMPLES else 1)
+    thread_map(one, segments, threads_for(K, threads))
     # the final tick(s) past the end: at rest at the final pose
     past = t > total + 1e-12
     for name in ("v", "a", "omega", "alpha"):

@@ -30,6 +30,10 @@ def _exp(k: np.ndarray, theta: np.ndarray) -> np.ndarray:
     return np.eye(3) + np.sin(th) * K + (1 - np.cos(th)) * (K @ K)
 
 
+#: Relative step of the difference that gives a Ruckig move's jerk (one-sided at its ends).
+JERK_STEP_S = 1e-5
+
+
 class PtpPath(PosePath):
     """A Ruckig rest-to-rest move, parameterised by its own time (s = t)."""
 
@@ -60,14 +64,22 @@ class PtpPath(PosePath):
             raise ValueError(f"Ruckig could not plan the move: {res}")
         self.s_end = float(self.traj.duration)
 
+    def _states(self, s: np.ndarray) -> np.ndarray:
+        """Ruckig's (position, velocity, acceleration) of [x, y, z, φ] at times s: (..., 3, 4)."""
+        return np.array([self.traj.at_time(float(t)) for t in s.ravel()]).reshape(s.shape + (3, 4))
+
     def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:
-        """(no third derivatives: Ruckig's jerk is piecewise constant; callers difference ddp)"""
         s = np.clip(np.asarray(s, dtype=float), 0.0, self.s_end)
-        out = np.array([np.concatenate(self.traj.at_time(float(t))) for t in s.ravel()]).reshape(s.shape + (12,))
-        pos, vel, acc = out[..., 0:4], out[..., 4:8], out[..., 8:12]
+        pos, vel, acc = np.moveaxis(self._states(s), -2, 0)
         R = self.R0 @ _exp(self.k, pos[..., 3].ravel()).reshape(s.shape + (3, 3))
+        dddp = ddw = None
+        if third:  # Ruckig's jerk is piecewise constant: the central difference of its exact acceleration
+            h = JERK_STEP_S * max(self.s_end, 1.0)
+            sp, sm = np.minimum(s + h, self.s_end), np.maximum(s - h, 0.0)
+            jerk = (self._states(sp)[..., 2, :] - self._states(sm)[..., 2, :]) / np.maximum(sp - sm, 1e-300)[..., None]
+            dddp, ddw = jerk[..., :3], jerk[..., 3:4] * self.k_base
         return PathSample(s=s, p=pos[..., :3], dp=vel[..., :3], ddp=acc[..., :3], R=R,
-                          w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base)
+                          w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base, dddp=dddp, ddw=ddw)
 
 
 def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction: float, requested: float | None = None):

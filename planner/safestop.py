@@ -120,7 +120,7 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0, thre
     """The safe stop of every sample (see the module docstring). `limits` as a dict; the track's
     time base must be uniform (verification checks it first). From
     `planner.parallel.PARALLEL_MIN_SAMPLES` moving samples, in `threads` threads."""
-    from .parallel import PARALLEL_MIN_SAMPLES, thread_map
+    from .parallel import thread_map, threads_for
     from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded, tensions_particular
     from .transforms import rotations_from_quaternions, transforms_from_rotations
 
@@ -224,6 +224,6 @@ def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0, thre
             todo = todo[~passed]
 
     # interleaved shares (balanced) in threads: numpy releases the GIL in the gathers and the arithmetic
-    n_parts = threads if moving.size >= PARALLEL_MIN_SAMPLES else 1
+    n_parts = threads_for(moving.size, threads)
     thread_map(stops, [moving[i::n_parts] for i in range(n_parts)], n_parts)
     return SafeStops(time_s, dist, ok)

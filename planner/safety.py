@@ -15,7 +15,7 @@ from typing import Annotated
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from .transforms import cross
+from .transforms import accelerations_of_points
 
 G0 = 9.80665
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
@@ -102,11 +102,6 @@ def effective_safety(rig: SafetyFile, ride: SafetyOverride | None) -> tuple[Safe
 
 
 # ----------------------------------------------------------------------------- rider
-
-
-def accelerations_of_points(a, alpha, omega, r):
-    """Acceleration of the body points at offsets r (in {B}) from P: a + α × r + ω × (ω × r)."""
-    return a + cross(alpha, r) + cross(omega, cross(omega, r))
 
 
 def rider_g_from_samples(R, omega, a, alpha, point, gravity=9.81):

@@ -14,7 +14,7 @@ import numpy as np
 
 from .kinematics import unit_vectors_from_transforms
 from .rig import Rig
-from .transforms import cross
+from .transforms import accelerations_of_points, cross
 
 
 def structure_matrices_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
@@ -55,7 +55,7 @@ def required_wrenches(
     acc = np.broadcast_to(np.asarray(acc, dtype=float), shape)
     alpha = np.broadcast_to(np.asarray(alpha, dtype=float), shape)
     r = R @ rig.cg
-    a_cg = acc + cross(alpha, r) + cross(omega, cross(omega, r))
+    a_cg = accelerations_of_points(acc, alpha, omega, r)
     f = rig.mass * a_cg
     if gravity:
         f = f - rig.mass * rig.gravity_vector - np.array([0.0, 0.0, rig.offload_force])

@@ -112,6 +112,11 @@ def skew(v: np.ndarray) -> np.ndarray:
     return S
 
 
+def accelerations_of_points(a, alpha, omega, r):
+    """Acceleration of the body points at offsets r (in {B}) from P: a + α × r + ω × (ω × r)."""
+    return a + cross(alpha, r) + cross(omega, cross(omega, r))
+
+
 def cross(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
     """Cross products of 3-vectors along `axis` (broadcast like numpy): np.cross computed
     component-wise, which is several times faster for large batches of small vectors."""

@@ -133,13 +133,14 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     from .rig import rig_from_document
 
     rig = rig_from_document(rig_doc, home_interference=False)
-    # FK and the safety checks (two of the three costliest parts) run in threads beside the plain
-    # checks, each into its own list, joined in the serial order; errors, too, surface in that
-    # order. The safe stops, the third, then share the threads themselves.
-    from .parallel import Beside
+    # FK, the plain checks and the safety checks fill lists of their own, side by side in
+    # threads on long tracks; joined (and of several errors, raised) in the serial order. The
+    # safe stops then share the threads themselves.
+    from .parallel import thread_map, threads_for
     from .safety import safety_checks
 
-    def plain_checks() -> None:
+    def plain_checks() -> _Checks:
+        chk = _Checks(t)
         # length range
         lo = L.min(axis=0)
         c = int(np.argmin(lo))
@@ -212,7 +213,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
             chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
 
         # dynamic equilibrium, own Newton–Euler: S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]
-        from .safety import accelerations_of_points
+        from .transforms import accelerations_of_points
 
         u = d / L_ik[..., None]
         S_f = (ten[:, None, :] @ u)[:, 0, :]
@@ -227,22 +228,17 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
         rel_e = res / np.maximum(scale, 1.0)
         k = int(np.argmax(rel_e))
         chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
+        return chk
 
-    at_fk = len(chk.items)
     safety_chk = _Checks(t)
-    with Beside(threads if K >= parallel.PARALLEL_MIN_SAMPLES else 1) as beside:
-        fk = beside.run(_fk_checks, rig, t, L, attach, P)  # (one thread: here, in its place)
-        safety = beside.run(safety_checks, safety_chk, rig.file.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,
-                            a=a, alpha=al, anchors=anchors, attach=attach, gravity=g, lazy=True)  # (one thread: when asked)
-        try:
-            plain_checks()
-        except Exception:
-            fk.result()  # FK comes first: its error wins
-            raise
-        chk.items[at_fk:at_fk] = fk.result().items
-        # rider envelope, motion-sickness dose, interference (planner.safety)
-        safety_report = safety.result()
-        chk.items.extend(safety_chk.items)
+    parts = (
+        lambda: _fk_checks(rig, t, L, attach, P),
+        plain_checks,
+        lambda: safety_checks(safety_chk, rig.file.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,  # rider, dose, interference
+                              a=a, alpha=al, anchors=anchors, attach=attach, gravity=g),
+    )
+    fk_chk, plain_chk, safety_report = thread_map(lambda part: part(), parts, threads_for(K, threads))
+    chk.items += fk_chk.items + plain_chk.items + safety_chk.items
 
     # a safe stop from every sample (planner.safestop: from the samples and the rig alone)
     from .safestop import safe_stops_from_track

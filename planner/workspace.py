@@ -34,12 +34,8 @@ from .feasibility import tension_margins_from_particular
 from .kinematics import lengths_from_transforms
 from .rig import Rig
 from .safety import floor_and_ceiling, interference_distances
-from .statics import (
-    nullspace_bases_from_structure_matrices,
-    required_wrenches,
-    structure_matrices_from_transforms,
-    tensions_particular,
-)
+from .constraints import pseudo_inverses
+from .statics import nullspace_bases_from_structure_matrices, required_wrenches, structure_matrices_from_transforms
 from .transforms import transforms_from_poses
 
 #: Grid points per block (bounds the facet temporaries to ~100 MB).
@@ -252,8 +248,14 @@ def _workspace_map(rig: Rig, spec: WorkspaceSpec, progress) -> WorkspaceMap:
     K = pts.shape[0]
     margin = np.empty(K)
     slack = np.empty(K)
-    gaps = {k: np.empty(K) for k in ("cable_cable", "cable_body", "floor", "ceiling")}
+    gaps = {k: np.empty(K) for k in REASONS[2:]}  # the clearances
     timings = dict.fromkeys(("poses", "facets", "interference"), 0.0)
+    # the wrench needed at rest, and its change with the acceleration, depend on the pose only
+    # through its orientation, which the whole grid shares
+    T0 = transforms_from_poses(np.concatenate([np.zeros(3), np.radians(ori)]))[None]
+    W = required_wrenches(rig, T0)[0][:, None]  # (6, 1)
+    if spread_on:
+        W = np.concatenate([W, acceleration_jacobians(rig, T0)[0] * half], axis=1)  # (6, 7): and the box's half-axes
     t_start = time.perf_counter()
     for a in range(0, K, BLOCK):
         sl = slice(a, min(K, a + BLOCK))
@@ -266,12 +268,12 @@ def _workspace_map(rig: Rig, spec: WorkspaceSpec, progress) -> WorkspaceMap:
         t1 = time.perf_counter()
         with np.errstate(all="ignore"):
             N = nullspace_bases_from_structure_matrices(S)
-            t_p = tensions_particular(S, required_wrenches(rig, T))
+            Y = pseudo_inverses(S) @ W  # S⁺ W: (b, n, 1 or 7)
+            t_p = Y[..., 0]
             m = tension_margins_from_particular(N, t_p, lim.tension_min_N, lim.tension_max_N)
             live = np.flatnonzero(m >= margin_N)  # the box can only lower the margin: skip the rest
             if spread_on and live.size:
-                M = acceleration_jacobians(rig, T[live]) * half  # (k, 6, 6): the box's half-axes
-                spread = tensions_particular(S[live, None], np.swapaxes(M, -1, -2))  # (k, 6, n)
+                spread = np.swapaxes(Y[live, :, 1:], -1, -2)  # (k, 6, n)
                 m[live] = tension_margins_from_particular(N[live], t_p[live], lim.tension_min_N, lim.tension_max_N, spread)
         margin[sl] = np.where(np.isfinite(m), m, -np.inf)
         t2 = time.perf_counter()

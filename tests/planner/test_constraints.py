@@ -36,16 +36,20 @@ def test_closed_form_cable_jerk_terms_match_differences_of_the_exact_second_deri
         np.testing.assert_array_equal(a, b)
 
 
-def test_ruckig_moves_difference_the_exact_second_derivative(rig):
-    """A Ruckig move has no closed-form third derivatives (its jerk is piecewise constant), so
-    L‴ is the central difference of L″; integrated between samples it gives back the change of
-    L″ (away from the jerk switches)."""
+def test_ruckig_moves_difference_their_exact_acceleration(rig):
+    """A Ruckig move's jerk is piecewise constant: its third derivatives are the difference of
+    Ruckig's exact acceleration, and L‴ from them, integrated between samples, gives back the
+    change of L″ (away from the jerk switches)."""
     path = PtpPath(P[0], R[0], P[1], R[1], v=(1, 1), a=(3, 3), j=(20, 20))
     s = np.linspace(0.0, path.s_end, 301)[1:-1]
-    assert path.evaluate(s, third=True).dddp is None
+    ps = path.evaluate(s, third=True)
+    h = 1e-7
+    a, b = path.evaluate(s + h), path.evaluate(s - h)
+    jerk_ok = np.abs(ps.dddp - (a.ddp - b.ddp) / (2 * h)).max(axis=-1) < 1e-6
+    assert np.mean(jerk_ok) > 0.95 and np.all(np.abs(ps.dddp) <= 20 * np.sqrt(3) + 1e-6)
+    np.testing.assert_allclose(np.cross(ps.ddw, path.k_base), 0.0, atol=1e-9)  # about the move's fixed axis
     L, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, s)
     assert np.all(np.isfinite(L3))
-    # between the samples L″ changes by what L‴ says (trapezoid rule, away from jerk switches)
     dL2 = np.diff(L2, axis=0)
     est = 0.5 * (L3[1:] + L3[:-1]) * np.diff(s)[:, None]
     assert np.median(np.abs(dL2 - est)) < 1e-3 * np.abs(dL2).max()

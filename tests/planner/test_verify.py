@@ -107,4 +107,4 @@ def test_threaded_verification_raises_in_the_serial_order_and_leaves_no_thread(g
             verify_track(track, rig_doc, bad, threads=n)
         errors.append(e.value.args)
     assert errors[0] == errors[1] == ("cable_speed_max_m_s",)
-    assert not [th for th in threading.enumerate() if th.name.startswith("vss-")]
+    assert not [th for th in threading.enumerate() if th.name.startswith("vss")]
