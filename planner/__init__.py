@@ -5,4 +5,4 @@ All computation lives here (no web). Public entry points:
 `planner.pipeline.compile_ride` (ride → verified track).
 """
 
-__version__ = "0.3.0"
+__version__ = "0.4.0"

@@ -19,7 +19,7 @@ from .feasibility import facets_from_structure_matrices
 from .path import PathSample, PosePath
 from .rig import Rig
 from .statics import required_wrenches, structure_matrices_from_transforms
-from .transforms import cross
+from .transforms import cross, dot
 
 
 def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False) -> tuple[np.ndarray, ...]:
@@ -33,22 +33,22 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False
     """
     r = ps.R @ rig.attachments.T  # (N, 3, n): vectors along axis 1
     d = rig.anchors.T - (r + ps.p[:, :, None])
-    L = np.sqrt(np.sum(d * d, axis=1))
+    L = np.sqrt(dot(d, d, axis=1))
     u = d / L[:, None, :]
     w = ps.w[:, :, None]
     wxr = cross(w, r, axis=1)
     P1 = ps.dp[:, :, None] + wxr
     r2 = cross(ps.dw[:, :, None], r, axis=1) + cross(w, wxr, axis=1)  # r_i″
     P2 = ps.ddp[:, :, None] + r2
-    uP1 = np.sum(u * P1, axis=1)
+    uP1 = dot(u, P1, axis=1)
     L1 = -uP1
-    perp2 = np.sum(P1 * P1, axis=1) - uP1**2  # |P′⊥|²
-    uP2 = np.sum(u * P2, axis=1)
+    perp2 = dot(P1, P1, axis=1) - uP1**2  # |P′⊥|²
+    uP2 = dot(u, P2, axis=1)
     L2 = -uP2 + perp2 / L
     if not third:
         return L, L1, L2
     P3 = ps.dddp[:, :, None] + cross(ps.ddw[:, :, None], r, axis=1) + 2 * cross(ps.dw[:, :, None], wxr, axis=1) + cross(w, r2, axis=1)
-    L3 = -np.sum(u * P3, axis=1) + 3 * (np.sum(P1 * P2, axis=1) - uP1 * uP2) / L + 3 * uP1 * perp2 / L**2
+    L3 = -dot(u, P3, axis=1) + 3 * (dot(P1, P2, axis=1) - uP1 * uP2) / L + 3 * uP1 * perp2 / L**2
     return L, L1, L2, L3
 
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from .errors import UnreachableError
 from .rig import Rig
-from .transforms import cross, poses_from_transforms, rotations_from_euler_zyx, transforms_from_poses, transforms_from_rotations
+from .transforms import cross, dot, poses_from_transforms, rotations_from_euler_zyx, transforms_from_poses, transforms_from_rotations
 
 #: Target accuracy of FK on exact lengths: refinement runs when the residual exceeds this [m].
 FK_RESIDUAL_TOL_M = 1e-9
@@ -114,10 +114,6 @@ def _detect_topology(rig: Rig) -> Topology | None:
     )
 
 
-def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
 def sphere_intersections(c1, c2, c3, r1, r2, r3) -> np.ndarray:
     """Both intersections of three spheres, batched, components first: centres (3, ...),
     radii (...) (broadcast together; constant centres cost nothing per item).
@@ -126,12 +122,12 @@ def sphere_intersections(c1, c2, c3, r1, r2, r3) -> np.ndarray:
     twice where the spheres only touch or miss each other).
     """
     d12 = c2 - c1
-    d = np.sqrt(_dot(d12, d12))
+    d = np.sqrt(dot(d12, d12, 0))
     ex = d12 / d
     d13 = c3 - c1
-    i = _dot(ex, d13)
+    i = dot(ex, d13, 0)
     ey = d13 - i * ex
-    j = np.sqrt(_dot(ey, ey))
+    j = np.sqrt(dot(ey, ey, 0))
     ey = ey / j
     ez = cross(ex, ey, axis=0)
     x = (r1**2 - r2**2 + d**2) / (2 * d)
@@ -146,9 +142,9 @@ def _frames(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Orthonormal frame (..., 3, 3) of a triangle given components first (3, ...), eq. (3)
     generalised: x̂ along a − b, ẑ normal to the triangle, ŷ = ẑ × x̂ (columns)."""
     x = a - b
-    x = x / np.sqrt(_dot(x, x))
+    x = x / np.sqrt(dot(x, x, 0))
     z = cross(x, c - b, axis=0)
-    z = z / np.sqrt(_dot(z, z))
+    z = z / np.sqrt(dot(z, z, 0))
     y = cross(z, x, axis=0)
     return np.moveaxis(np.stack([x, y, z], axis=1), (0, 1), (-2, -1))
 
@@ -177,7 +173,7 @@ def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:
     # side errors of the three sides, each over its two points' branches: (..., i4, ia, ib)
     def side_err(a, b, ref):
         diff = a[..., :, None] - b[..., None, :]
-        return (np.sqrt(_dot(diff, diff)) - ref) ** 2
+        return (np.sqrt(dot(diff, diff, 0)) - ref) ** 2
 
     e12 = side_err(U[0], U[1], np.linalg.norm(up[0] - up[1]))  # (..., i4, i1, i2)
     e23 = side_err(U[1], U[2], np.linalg.norm(up[1] - up[2]))  # (..., i4, i2, i3)
@@ -189,7 +185,7 @@ def transforms_from_lengths_closed_form(rig: Rig, L: np.ndarray) -> np.ndarray:
     h_ref = np.dot(n_ref, topo.lower_point - up[0])
     a, b, c = (u - p4[..., None] for u in U)  # (3, ..., i4, ik)
     bxc = cross(b[..., :, None], c[..., None, :], axis=0)  # (3, ..., i4, i2, i3)
-    h = -_dot(a[..., :, None, None], bxc[..., None, :, :])  # (..., i4, i1, i2, i3)
+    h = -dot(a[..., :, None, None], bxc[..., None, :, :], 0)  # (..., i4, i1, i2, i3)
     err = err + np.where(np.sign(h) == np.sign(h_ref), 0.0, 1e6)
     best = np.argmin(err.reshape(batch + (16,)), axis=-1)
     i4, i1, i2, i3 = np.unravel_index(best, (2, 2, 2, 2))

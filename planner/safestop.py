@@ -32,6 +32,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .transforms import norms
+
 #: Stop durations tried, shortest first [s].
 STOP_TIMES_S = (0.05, 0.08, 0.12, 0.18, 0.25, 0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 3.0, 4.0)
 _E = 1e-6
@@ -116,114 +118,200 @@ def range_max_at(flat: np.ndarray, ia: np.ndarray, ib: np.ndarray) -> np.ndarray
     return np.maximum(np.take(flat, ia, axis=0), np.take(flat, ib, axis=0))
 
 
+@dataclass(frozen=True, eq=False)
+class SafeStopPlan:
+    """What every part of a track's safe-stop check shares (computed once, cheap): the nominal
+    ℓ', ℓ'', ℓ''' per sample, the moving samples, the arc length and the limits. `parts` splits
+    the samples into contiguous ranges, `solve` checks one range on its own (with the statics
+    and tables of just that range and the 2 s a stop from it can reach), `join` puts the ranges
+    together: the same result for any split, so the ranges can run in threads beside other work."""
+
+    rig: object
+    track: object
+    rate: float
+    speeds: np.ndarray  # (K + 1, n) |ℓ'|, ℓ'', ℓ''' with one padding row: a window may end one
+    accels: np.ndarray  # sample past the last (the track ends at rest)
+    jerks: np.ndarray
+    moving: np.ndarray  # (M,) indices of the moving samples
+    need: np.ndarray  # (K,) bool: samples a stop can pass (moving ones and up to `reach` after)
+    arc: np.ndarray  # (K,) platform path length [m]
+    reach: int
+    longest: int
+    V: float
+    A: float
+    J: float
+    lo: float
+    hi: float
+
+    @classmethod
+    def from_track(cls, rig, limits: dict, track, *, margin: float = 0.0) -> SafeStopPlan:
+        """`limits` as a dict; the track's time base must be uniform (verification checks it first)."""
+        K = np.asarray(track.t).size
+        rate = float(track.rate_hz)
+        # the nominal first derivative ℓ' and, by differences of the samples, the second and third
+        # (the same for a track read back from a file)
+        speeds = np.asarray(track.speeds, dtype=float)
+        accels = np.gradient(speeds, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
+        jerks = np.gradient(accels, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
+        moving = np.flatnonzero(np.abs(speeds).max(axis=1) > MOVING_M_S)
+        reach = int(np.ceil(max(STOP_TIMES_S) / 2 * rate)) + 1
+        count = np.zeros(K + 1, dtype=np.int64)  # moving samples before each index
+        count[moving + 1] = 1
+        count = np.cumsum(count)
+        need = count[1:] > count[np.maximum(np.arange(1, K + 1) - reach, 0)]  # one moving in the last `reach`
+        arc = np.concatenate([[0.0], np.cumsum(norms(np.diff(np.asarray(track.p), axis=0)))])
+        # the longest window between two checked instants sets the tables' depth
+        longest = 2 + int(np.ceil(rate * max(np.diff(warp_states(T, stop_instants(T))[0]).max() for T in STOP_TIMES_S)))
+        pad = lambda x: np.abs(np.concatenate([x, x[-1:]]))  # noqa: E731
+        return cls(rig=rig, track=track, rate=rate, speeds=pad(speeds), accels=pad(accels), jerks=pad(jerks), moving=moving,
+                   need=need, arc=arc, reach=reach, longest=longest,
+                   V=limits["cable_speed_max_m_s"], A=limits["cable_accel_max_m_s2"], J=limits["cable_jerk_max_m_s3"],
+                   lo=limits["tension_min_N"] + margin, hi=limits["tension_max_N"] - margin)
+
+    @property
+    def n_samples(self) -> int:
+        return self.arc.size
+
+    def parts(self, n: int) -> list[tuple[int, int]]:
+        """Up to n contiguous sample ranges [a, b) covering the track, with equal numbers of
+        moving samples."""
+        K, M = self.n_samples, self.moving.size
+        n = max(1, min(n, M))
+        cuts = [0] + [int(self.moving[(i * M) // n]) for i in range(1, n)] + [K]
+        return [(a, b) for a, b in zip(cuts[:-1], cuts[1:]) if b > a]
+
+    def solve(self, part: tuple[int, int]) -> SafeStops:
+        """The safe stops of the samples [a, b) (see the module docstring)."""
+        a, b = part
+        return _stops_in_range(self, a, b)
+
+    def join(self, parts: list[tuple[int, int]], results: list[SafeStops]) -> SafeStops:
+        K = self.n_samples
+        time_s, dist, ok = np.zeros(K), np.zeros(K), np.ones(K, dtype=bool)
+        for (a, b), r in zip(parts, results):
+            time_s[a:b], dist[a:b], ok[a:b] = r.time_s, r.distance_m, r.ok
+        return SafeStops(time_s, dist, ok)
+
+
 def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0, threads: int = 1) -> SafeStops:
     """The safe stop of every sample (see the module docstring). `limits` as a dict; the track's
     time base must be uniform (verification checks it first). From
     `planner.parallel.PARALLEL_MIN_SAMPLES` moving samples, in `threads` threads."""
     from .parallel import thread_map, threads_for
+
+    plan = SafeStopPlan.from_track(rig, limits, track, margin=margin)
+    parts = plan.parts(threads_for(plan.moving.size, threads))
+    return plan.join(parts, thread_map(plan.solve, parts, threads))
+
+
+def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded, tensions_particular
     from .transforms import rotations_from_quaternions, transforms_from_rotations
 
-    t = np.asarray(track.t, dtype=float)
-    K = t.size
-    rate = float(track.rate_hz)
-    time_s = np.zeros(K)
-    dist = np.zeros(K)
-    ok = np.ones(K, dtype=bool)
-    # the nominal first derivative ℓ' and, by differences of the samples, the second and third
-    # (the same for a track read back from a file)
-    speeds = np.asarray(track.speeds, dtype=float)
-    accels = np.gradient(speeds, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
-    jerks = np.gradient(accels, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
-    moving = np.flatnonzero(np.abs(speeds).max(axis=1) > MOVING_M_S)
-    if moving.size == 0:
+    track, rig, rate, K = plan.track, plan.rig, plan.rate, plan.n_samples
+    V, A, J, lo, hi = plan.V, plan.A, plan.J, plan.lo, plan.hi
+    time_s, dist, ok = np.zeros(b - a), np.zeros(b - a), np.ones(b - a, dtype=bool)
+    todo = plan.moving[(plan.moving >= a) & (plan.moving < b)]
+    if todo.size == 0:
         return SafeStops(time_s, dist, ok)
-    V, A, J = limits["cable_speed_max_m_s"], limits["cable_accel_max_m_s2"], limits["cable_jerk_max_m_s3"]
-    lo, hi = limits["tension_min_N"] + margin, limits["tension_max_N"] - margin
-    # static tensions t_s and S⁺W_v, only where a stop can pass (moving samples and up to 2 s after)
-    reach = int(np.ceil(max(STOP_TIMES_S) / 2 * rate)) + 1
-    need = np.zeros(K, dtype=bool)
-    need[moving] = True
-    idx = np.flatnonzero(np.convolve(need, np.ones(reach), mode="full")[:K] > 0)
+    # the rows a stop from [a, b) can reach: [a, e) and the padding row after them
+    e = min(K, b + plan.reach + 1)
+    rows = e - a + 1
+    # static tensions t_s and S⁺W_v, only where a stop can pass
+    idx = a + np.flatnonzero(plan.need[a:e])
     Tm = transforms_from_rotations(rotations_from_quaternions(np.asarray(track.q)[idx]), np.asarray(track.p)[idx])
     S = structure_matrices_from_transforms(rig, Tm)
-    n = speeds.shape[1]
-    t_s, P_v = np.zeros((K, n)), np.zeros((K, n))
-    static_ok = np.zeros(K, dtype=bool)
-    t_s[idx], static_ok[idx] = tensions_bounded(S, required_wrenches(rig, Tm), lo, hi)
+    n = plan.speeds.shape[1]
+    t_s, P_v = np.zeros((e - a, n)), np.zeros((e - a, n))
+    static_ok = np.zeros(e - a, dtype=bool)
+    t_s[idx - a], static_ok[idx - a] = tensions_bounded(S, required_wrenches(rig, Tm), lo, hi)
     W_v = required_wrenches(rig, Tm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
-    P_v[idx] = tensions_particular(S, W_v)
-    t_n = np.asarray(track.tensions)
+    P_v[idx - a] = tensions_particular(S, W_v)
+    t_s = np.where(static_ok[:, None], t_s, np.nan)
+    t_n = np.asarray(track.tensions)[a:e]
     # one gather per instant: [t_s, t_n, S⁺W_v] per sample; NaN marks samples without a
     # feasible static distribution, so every comparison with them fails
-    TEN = np.stack([np.where(static_ok[:, None], t_s, np.nan), t_n, P_v], axis=1)  # (K, 3, n)
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(np.asarray(track.p), axis=0), axis=1))])
-    # one padding row: a window may end one sample past the last (the track ends at rest);
-    # the longest window between two checked instants sets the tables' depth
-    longest = 2 + int(np.ceil(rate * max(np.diff(warp_states(T, stop_instants(T))[0]).max() for T in STOP_TIMES_S)))
-    W1t, W2t, W3t = (sparse_table(np.abs(np.concatenate([x, x[-1:]])), longest) for x in (speeds, accels, jerks))
-    rows = W1t.shape[1]
-    W1t, W2t, W3t = (tb.reshape(-1, n) for tb in (W1t, W2t, W3t))
-    time_s[moving], dist[moving], ok[moving] = np.inf, np.inf, False
+    TEN = np.stack([t_s, t_n, P_v], axis=1)  # (rows − 1, 3, n)
+    # and their extremes over the cables, for the screen: [min t_s, max t_s, min t_n, max t_n, max |S⁺W_v|]
+    TEN_X = np.stack([t_s.min(axis=1), t_s.max(axis=1), t_n.min(axis=1), t_n.max(axis=1), np.abs(P_v).max(axis=1)], axis=1)
+    ten_eps = 1e-9 * max(1.0, abs(lo), abs(hi))  # far above the rounding of a three-term sum
+    # window-maximum tables of |ℓ'|, |ℓ''|, |ℓ'''| per cable, and of their maxima over the cables
+    local = [x[a : e + 1] for x in (plan.speeds, plan.accels, plan.jerks)]
+    W1t, W2t, W3t = (sparse_table(x, plan.longest).reshape(-1, n) for x in local)
+    X1t, X2t, X3t = (sparse_table(x.max(axis=1), plan.longest).ravel() for x in local)
+    time_s[todo - a], dist[todo - a], ok[todo - a] = np.inf, np.inf, False
+    arc = plan.arc
 
-    def stops(todo: np.ndarray) -> None:
-        """Fill time_s, dist, ok for the samples `todo` (disjoint sets may run concurrently)."""
-        for T in STOP_TIMES_S:
-            if todo.size == 0:
+    for T in STOP_TIMES_S:
+        if todo.size == 0:
+            break
+        d, sv, sa, sj = warp_states(T, stop_instants(T))  # the same for every sample
+        m = d.size
+        # the first window holds the sample itself, so its own |ℓ'|, |ℓ''|, |ℓ'''| are lower
+        # bounds of that window's maxima: whoever fails the first window with them fails it
+        # anyway, without a gather (the jerk of a short stop, |ℓ'| 16/(3T²), rules out most)
+        a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
+        s1, s2, s3 = plan.speeds[todo], plan.accels[todo], plan.jerks[todo]
+        first = ((s1 * sv[0] <= V) & (s2 * sv[0] ** 2 + s1 * a0 <= A)
+                 & (s3 * sv[0] ** 3 + 3 * s2 * sv[0] * a0 + s1 * j0 <= J)).all(axis=1)
+        if np.floor(d[0] * rate + 1e-9) != 0:  # (the first instant past the sample: no screen)
+            first[:] = True
+        alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
+        # blocks of instants in stop order: a sample that fails early is not gathered further
+        for w0 in range(0, m - 1, BLOCK_INSTANTS):
+            if alive.size == 0:
                 break
-            d, sv, sa, sj = warp_states(T, stop_instants(T))  # the same for every sample
-            m = d.size
-            # the first window holds the sample itself, so its own |ℓ'|, |ℓ''|, |ℓ'''| are lower
-            # bounds of that window's maxima: whoever fails the first window with them fails it
-            # anyway, without a gather (the jerk of a short stop, |ℓ'| 16/(3T²), rules out most)
-            a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
-            s1, s2, s3 = np.abs(speeds[todo]), np.abs(accels[todo]), np.abs(jerks[todo])
-            first = ((s1 * sv[0] <= V) & (s2 * sv[0] ** 2 + s1 * a0 <= A)
-                     & (s3 * sv[0] ** 3 + 3 * s2 * sv[0] * a0 + s1 * j0 <= J)).all(axis=1)
-            if np.floor(d[0] * rate + 1e-9) != 0:  # (the first instant past the sample: no screen)
-                first[:] = True
-            alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
-            # blocks of instants in stop order: a sample that fails early is not gathered further
-            for w0 in range(0, m - 1, BLOCK_INSTANTS):
-                if alive.size == 0:
-                    break
-                w1 = min(w0 + BLOCK_INSTANTS, m - 1)
-                kk = todo[alive]
-                # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
-                j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + 1e-9).astype(int), 0, K - 1), axis=1)
-                ia, ib = window_rows(j[:, :-1], j[:, 1:] + 1, rows)  # windows [j_m, j_{m+1} + 1], inclusive
-                v_l = sv[None, w0:w1, None]  # σ̇ decreases: its window maximum is at the left instant
-                a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :, None]  # σ̈ piecewise linear
-                j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[None, :, None]  # σ⃛ constant in between
-                W1 = range_max_at(W1t, ia, ib)
-                good = np.all(W1 * v_l <= V, axis=(1, 2))
-                g = np.flatnonzero(good)
-                W1, W2 = W1[g], range_max_at(W2t, ia[g], ib[g])
-                g2 = np.all(W2 * v_l**2 + W1 * a_m <= A, axis=(1, 2))
+            w1 = min(w0 + BLOCK_INSTANTS, m - 1)
+            kk = todo[alive]
+            # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
+            j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + 1e-9).astype(int), 0, K - 1), axis=1)
+            ia, ib = window_rows(j[:, :-1] - a, j[:, 1:] + 1 - a, rows)  # windows [j_m, j_{m+1} + 1], inclusive
+            v_l = sv[None, w0:w1]  # σ̇ decreases: its window maximum is at the left instant
+            a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :]  # σ̈ piecewise linear
+            j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[None, :]  # σ⃛ constant in between
+            last = w1 == m - 1
+            inst = slice(w0, w1 + 1) if last else slice(w0, w1)
+            ji = (j if last else j[:, :-1]) - a
+            coef = np.stack([1.0 - sv[inst] ** 2, sv[inst] ** 2, sa[inst]], axis=-1)  # (instants, 3)
+            # speed, exactly with the cables' maximum (a product by σ̇ ≥ 0 keeps the order)
+            X1 = range_max_at(X1t, ia, ib)
+            g = np.flatnonzero(np.all(X1 * v_l <= V, axis=1))
+            # screen: acceleration and jerk with the cables' maxima (every term is ≥ 0 and
+            # rounding keeps the order, so passing it passes every cable), and the tensions
+            # bounded by the extremes over the cables (with ten_eps for the summation order)
+            X1 = X1[g]
+            X2 = range_max_at(X2t, ia[g], ib[g])
+            X3 = range_max_at(X3t, ia[g], ib[g])
+            c0, c1, c2 = coef[None, :, 0], coef[None, :, 1], np.abs(coef[None, :, 2])
+            TX = np.take(TEN_X, ji[g], axis=0)  # (g, instants, 5)
+            screened = (np.all(X2 * v_l**2 + X1 * a_m <= A, axis=1)
+                        & np.all(X3 * v_l**3 + 3 * X2 * v_l * a_m + X1 * j_m <= J, axis=1)
+                        & np.all(c0 * TX[..., 0] + c1 * TX[..., 2] - c2 * TX[..., 4] >= lo + ten_eps, axis=1)
+                        & np.all(c0 * TX[..., 1] + c1 * TX[..., 3] + c2 * TX[..., 4] <= hi - ten_eps, axis=1))
+            good = np.zeros(alive.size, dtype=bool)
+            good[g[screened]] = True
+            # the others cable by cable (the check itself)
+            g = g[~screened]
+            if g.size:
+                v3, a3, j3 = v_l[..., None], a_m[..., None], j_m[..., None]
+                W1, W2 = range_max_at(W1t, ia[g], ib[g]), range_max_at(W2t, ia[g], ib[g])
+                g2 = np.all(W2 * v3**2 + W1 * a3 <= A, axis=(1, 2))
                 g, W1, W2 = g[g2], W1[g2], W2[g2]
                 W3 = range_max_at(W3t, ia[g], ib[g])
-                g = g[np.all(W3 * v_l**3 + 3 * W2 * v_l * a_m + W1 * j_m <= J, axis=(1, 2))]
+                g = g[np.all(W3 * v3**3 + 3 * W2 * v3 * a3 + W1 * j3 <= J, axis=(1, 2))]
                 # tensions at the instants w0..w1−1 (and the last one with the last block): the
                 # nominal sample at or before each σ
-                last = w1 == m - 1
-                inst = slice(w0, w1 + 1) if last else slice(w0, w1)
-                coef = np.stack([1.0 - sv[inst] ** 2, sv[inst] ** 2, sa[inst]], axis=-1)  # (instants, 3)
-                ten = np.einsum("kiqn,iq->kin", np.take(TEN, j[g] if last else j[g, :-1], axis=0), coef)
-                good = np.zeros(alive.size, dtype=bool)
-                good[g] = np.all((ten >= lo) & (ten <= hi), axis=(1, 2))
-                alive = alive[good]
-                if last:
-                    jend = j[good, -1]
-            passed = np.zeros(todo.size, dtype=bool)
-            passed[alive] = True
-            k = todo[passed]
-            time_s[k] = T
-            if alive.size:
-                dist[k] = arc[jend] - arc[k]
-            ok[k] = True
-            todo = todo[~passed]
-
-    # interleaved shares (balanced) in threads: numpy releases the GIL in the gathers and the arithmetic
-    n_parts = threads_for(moving.size, threads)
-    thread_map(stops, [moving[i::n_parts] for i in range(n_parts)], n_parts)
+                ten = np.einsum("kiqn,iq->kin", np.take(TEN, ji[g], axis=0), coef)
+                good[g[np.all((ten >= lo) & (ten <= hi), axis=(1, 2))]] = True
+            alive = alive[good]
+            if last:
+                jend = j[good, -1]
+        passed = np.zeros(todo.size, dtype=bool)
+        passed[alive] = True
+        k = todo[passed]
+        time_s[k - a] = T
+        if alive.size:
+            dist[k - a] = arc[jend] - arc[k]
+        ok[k - a] = True
+        todo = todo[~passed]
     return SafeStops(time_s, dist, ok)

@@ -15,7 +15,7 @@ from typing import Annotated
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from .transforms import accelerations_of_points
+from .transforms import accelerations_of_points, dot, norms
 
 G0 = 9.80665
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
@@ -213,11 +213,11 @@ def segment_distances(p1, q1, p2, q2) -> np.ndarray:
     """Closest distances between segments [p1, q1] and [p2, q2], batched (..., 3) → (...)
     (Ericson, Real-Time Collision Detection §5.1.9, with the degenerate cases)."""
     d1, d2, r = q1 - p1, q2 - p2, p1 - p2
-    a = np.sum(d1 * d1, -1)
-    e = np.sum(d2 * d2, -1)
-    f = np.sum(d2 * r, -1)
-    c = np.sum(d1 * r, -1)
-    b = np.sum(d1 * d2, -1)
+    a = dot(d1, d1)
+    e = dot(d2, d2)
+    f = dot(d2, r)
+    c = dot(d1, r)
+    b = dot(d1, d2)
     den = a * e - b * b
     eps = 1e-14
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -228,13 +228,13 @@ def segment_distances(p1, q1, p2, q2) -> np.ndarray:
         # a point for the second segment: t = 0 and the nearest point of the first
         s = np.where(e > eps, s, np.where(a > eps, np.clip(-c / a, 0.0, 1.0), 0.0))
     diff = (p1 + s[..., None] * d1) - (p2 + t[..., None] * d2)
-    return np.linalg.norm(diff, axis=-1)
+    return norms(diff)
 
 
 def point_box_distances(x: np.ndarray, center, half) -> np.ndarray:
     """Distance from points (..., 3) to an axis-aligned box (0 inside)."""
     d = np.maximum(np.abs(x - np.asarray(center)) - np.asarray(half), 0.0)
-    return np.linalg.norm(d, axis=-1)
+    return norms(d)
 
 
 def segment_box_distances(p: np.ndarray, q: np.ndarray, center, half) -> np.ndarray:
@@ -255,8 +255,8 @@ def segment_box_distances(p: np.ndarray, q: np.ndarray, center, half) -> np.ndar
     bound = np.where(xm > hi, hi, np.where(xm < lo, lo, np.nan))  # the faces the piece is outside of
     act = np.isfinite(bound)
     ee = np.where(act, e[..., None, :], 0.0)
-    num = np.sum(ee * np.where(act, bound - p[..., None, :], 0.0), axis=-1)
-    den = np.sum(ee * ee, axis=-1)
+    num = dot(ee, np.where(act, bound - p[..., None, :], 0.0))
+    den = dot(ee, ee)
     with np.errstate(divide="ignore", invalid="ignore"):
         tstar = np.clip(np.where(den > 0, num / den, a), a, b)
     t = np.concatenate([ts, tstar], axis=-1)
@@ -270,8 +270,8 @@ def cable_body_distances(p: np.ndarray, q: np.ndarray, center, half, threshold: 
     argmin are exact; with it, "can be ≤ threshold", so every comparison with it is exact."""
     c, h = np.asarray(center, dtype=float), np.asarray(half, dtype=float)
     e = q - p
-    tc = np.clip(np.sum((c - p) * e, axis=-1) / np.maximum(np.sum(e * e, axis=-1), 1e-300), 0.0, 1.0)
-    upper = np.linalg.norm(p + tc[..., None] * e - c, axis=-1)  # the centre is inside the box
+    tc = np.clip(dot(c - p, e) / np.maximum(dot(e, e), 1e-300), 0.0, 1.0)
+    upper = norms(p + tc[..., None] * e - c)  # the centre is inside the box
     lower = upper - np.linalg.norm(h)
     out = upper.copy()
     near = lower <= (upper.min() if threshold is None else threshold)
@@ -309,7 +309,7 @@ def coherent_minimum(distance, moves, K: int, m: int, stride: int = COHERENCE_ST
 
 def displacements(x: np.ndarray, k0: np.ndarray) -> np.ndarray:
     """|x[k] − x[k0[k]]| over the last axis: (K, ..., 3) → (K, ...)."""
-    return np.linalg.norm(x - x[k0], axis=-1)
+    return norms(x - x[k0])
 
 
 def cable_pairs(anchors: np.ndarray, attachments: np.ndarray, tol: float = 1e-9) -> list[tuple[int, int]]:
@@ -384,7 +384,7 @@ def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=N
     if d is None:
         d = anchors[None] - P
     if L is None:
-        L = np.linalg.norm(d, axis=-1)
+        L = norms(d)
     pairs = cable_pairs(anchors, attach)
     out: dict = {"pairs": pairs}
     # along a track (no threshold) only the least distances matter: `coherent_minimum`

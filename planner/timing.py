@@ -399,9 +399,10 @@ TRUST_GROWTH = 1.0
 #: Sequential-LP iterations at most, and the relative duration change that ends them.
 SLP_MAX_ITER = 6
 SLP_TOL = 2e-3
-#: Cap slack and first δ of a warm start; iterations of a warm-started refinement round.
+#: Cap slack and first δ of a warm start; iterations of a warm-started refinement round (one:
+#: on the benchmark ride a second gained 1e-5 of the duration for a fifth of all LP solves).
 WARM_DELTA = 0.04
-WARM_ITER = 2
+WARM_ITER = 1
 
 
 def third_order_timing(

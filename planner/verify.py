@@ -17,9 +17,12 @@ the AND of the enforced checks (all of them today; the key stays for readers of 
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import numpy as np
+
+from .transforms import dot, norms
 
 #: FK of the lengths must reproduce every platform point within this [m].
 FK_TOL_M = 1e-6
@@ -35,6 +38,8 @@ CONSISTENCY_REL = 1e-4
 ACCEL_CONSISTENCY_REL = 1e-3
 #: Sample times must match k / rate within this [s].
 TIME_TOL_S = 1e-9
+#: Ranges of safe stops per verification thread (a few, so the threads' work evens out).
+STOP_PARTS_PER_THREAD = 2
 
 
 def _rot(q: np.ndarray) -> np.ndarray:
@@ -76,7 +81,7 @@ def _fk_checks(rig, t: np.ndarray, L: np.ndarray, attach: np.ndarray, P: np.ndar
     chk = _Checks(t)
     T_fk, _ = transforms_from_lengths(rig, L)
     P_fk = np.swapaxes(T_fk[:, :3, :3] @ attach.T, -1, -2) + T_fk[:, None, :3, 3]
-    e = np.linalg.norm(P_fk - P, axis=-1).max(axis=-1)
+    e = norms(P_fk - P).max(axis=-1)
     k = int(np.argmax(e))
     chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
     return chk
@@ -126,17 +131,18 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     r = np.swapaxes(R @ attach.T, -1, -2)  # (K, n, 3)
     P = r + p[:, None, :]
     d = anchors[None] - P
-    L_ik = np.sqrt(np.sum(d * d, axis=-1))
+    L_ik = norms(d)
     e = np.abs(L_ik - L)
     k, c = _argmax2(e)
     chk.add("ik_lengths", e[k, c - 1], IK_TOL_M, "m", k=k, cable=c, what="lengths match the pose (IK)")
     from .rig import rig_from_document
 
     rig = rig_from_document(rig_doc, home_interference=False)
-    # FK, the plain checks and the safety checks fill lists of their own, side by side in
-    # threads on long tracks; joined (and of several errors, raised) in the serial order. The
-    # safe stops then share the threads themselves.
+    # FK, the plain checks, the safety checks and the safe stops (planner.safestop: from the
+    # samples and the rig alone, in contiguous ranges) fill lists of their own, side by side in
+    # threads on long tracks; joined (and of several errors, raised) in the serial order.
     from .parallel import thread_map, threads_for
+    from .safestop import SafeStopPlan
     from .safety import safety_checks
 
     def plain_checks() -> _Checks:
@@ -181,7 +187,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
             out = np.zeros(n)
             for i in range(4):
                 for j in range(i + 1, 4):
-                    out = np.maximum(out, np.linalg.norm(nb[i] - nb[j], axis=-1))
+                    out = np.maximum(out, norms(nb[i] - nb[j]))
             return out[1:-1]
 
         rel = Rotation.from_quat(q[2:]) * Rotation.from_quat(q[:-2]).inv()
@@ -194,7 +200,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
              "angular acceleration matches the angular velocities"),
         ):
             local = spread(dx) + (0.0 if ddx is None else h * spread(ddx))
-            e = np.linalg.norm(fd - dx[1:-1], axis=-1) - local
+            e = norms(fd - dx[1:-1]) - local
             k = int(np.argmax(e))
             chk.add(name, max(e[k], 0.0), rel_tol * (1 + np.abs(dx).max()), unit, k=k + 1, what=what + " (beyond the local variation)")
 
@@ -223,27 +229,30 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
         f = m * a_cg - m * np.array([0.0, 0.0, -g]) - np.array([0.0, 0.0, F_off])
         IB = R @ I_cg @ np.swapaxes(R, -1, -2)
         n_req = np.cross(rc, f) + (IB @ al[..., None])[..., 0] + np.cross(om, (IB @ om[..., None])[..., 0])
-        res = np.sqrt(np.sum((S_f - f) ** 2, axis=-1) + np.sum((S_n - n_req) ** 2, axis=-1))
-        scale = np.sqrt(np.sum(f**2, axis=-1) + np.sum(n_req**2, axis=-1))
+        res = np.sqrt(dot(S_f - f, S_f - f) + dot(S_n - n_req, S_n - n_req))
+        scale = np.sqrt(dot(f, f) + dot(n_req, n_req))
         rel_e = res / np.maximum(scale, 1.0)
         k = int(np.argmax(rel_e))
         chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
         return chk
 
     safety_chk = _Checks(t)
+    n_threads = threads_for(K, threads)
+    plan = SafeStopPlan.from_track(rig, limits, track)
+    # the ranges of safe stops last: they are the smallest items, so the threads end together
+    stop_parts = plan.parts(STOP_PARTS_PER_THREAD * n_threads if n_threads > 1 else 1)
     parts = (
-        lambda: _fk_checks(rig, t, L, attach, P),
         plain_checks,
         lambda: safety_checks(safety_chk, rig.file.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,  # rider, dose, interference
                               a=a, alpha=al, anchors=anchors, attach=attach, gravity=g),
+        lambda: _fk_checks(rig, t, L, attach, P),
+        *(functools.partial(plan.solve, part) for part in stop_parts),
     )
-    fk_chk, plain_chk, safety_report = thread_map(lambda part: part(), parts, threads_for(K, threads))
+    plain_chk, safety_report, fk_chk, *stop_results = thread_map(lambda part: part(), parts, n_threads)
     chk.items += fk_chk.items + plain_chk.items + safety_chk.items
 
-    # a safe stop from every sample (planner.safestop: from the samples and the rig alone)
-    from .safestop import safe_stops_from_track
-
-    stops = safe_stops_from_track(rig, limits, track, threads=threads)
+    # a safe stop from every sample
+    stops = plan.join(stop_parts, stop_results)
     worst = stops.worst(t)
     k = worst["first_failure_index"] if worst["failed_samples"] else worst["at_index"]
     chk.add("safe_stop", worst["failed_samples"], 0, "samples", k=k,

@@ -117,3 +117,18 @@ def test_cross_equals_numpy(v):
     np.testing.assert_allclose(cross(v[0], v[1]), np.cross(v[0], v[1]), rtol=1e-12, atol=1e-9)
     np.testing.assert_allclose(cross(v[0].T, v[1].T, axis=0), np.cross(v[0].T, v[1].T, axis=0), rtol=1e-12, atol=1e-9)
     np.testing.assert_allclose(cross(v[0], v[1][0]), np.cross(v[0], v[1][0]), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(cross(v[0][0], v[1][0]), np.cross(v[0][0], v[1][0]), rtol=1e-12, atol=1e-9)  # single vectors
+
+
+@given(arrays(np.float64, (2, 4, 3), elements=st.floats(-1e3, 1e3, allow_nan=False)))
+def test_dot_and_norms_are_numpys_sums_exactly(v):
+    """The component-wise forms add in numpy's order, so they agree to the bit (values)."""
+    from planner.transforms import dot, norms
+
+    np.testing.assert_array_equal(dot(v[0], v[1]), np.sum(v[0] * v[1], axis=-1))
+    np.testing.assert_array_equal(dot(v[0].T, v[1].T, axis=0), np.sum(v[0].T * v[1].T, axis=0))
+    np.testing.assert_array_equal(dot(v[0], v[1][0]), np.sum(v[0] * v[1][0], axis=-1))
+    np.testing.assert_array_equal(norms(v[0]), np.linalg.norm(v[0], axis=-1))
+    w = np.swapaxes(v, 1, 2)  # (2, 3, 4): vectors along axis 1, as the cable arrays hold them
+    np.testing.assert_array_equal(norms(w, axis=1), np.linalg.norm(w, axis=1))
+    np.testing.assert_array_equal(dot(w, w[:1], axis=1), np.sum(w * w[:1], axis=1))
