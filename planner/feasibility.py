@@ -102,14 +102,35 @@ def tension_margins_from_particular(
     return out.reshape(batch)
 
 
-def tension_margins_from_wrenches(S: np.ndarray, w: np.ndarray, t_min: float, t_max: float) -> np.ndarray:
+#: A lower bound must clear the floor by this much to stand for the exact margin [N] (far above
+#: the rounding of either form).
+FLOOR_SLACK_N = 1e-6
+
+
+def tension_margins_from_wrenches(S: np.ndarray, w: np.ndarray, t_min: float, t_max: float, *, floor: float | None = None) -> np.ndarray:
     """Exact tension margin δ* [N] (...): the largest δ with w = S t, t ∈ [t_min+δ, t_max−δ].
 
     S (..., 6, 9), w (..., 6). Negative when w is infeasible (−δ* is how far the box would have
     to grow).
+
+    With `floor`, only margins below it are exact. The tensions nearest the middle of the
+    range, t₀ = t_mid + S⁺(w − S t_mid), hold w, so h − max|t₀ − t_mid| ≤ δ*; where that lower bound
+    clears `floor` it is returned instead (the facets are computed only for the rest). So
+    every comparison with `floor`, the minimum when it is below `floor` and its first index are
+    those of the exact margins — what a check against a required margin needs, for a tenth of
+    the work where the tensions are far from their bounds.
     """
     S = np.asarray(S, dtype=float)
-    return tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), tensions_particular(S, w), t_min, t_max)
+    w = np.asarray(w, dtype=float)
+    if floor is None:
+        return tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), tensions_particular(S, w), t_min, t_max)
+    mid, half = 0.5 * (t_min + t_max), 0.5 * (t_max - t_min)
+    Sb = np.broadcast_to(S, w.shape[:-1] + S.shape[-2:])
+    out = half - np.abs(tensions_particular(Sb, w - mid * Sb.sum(axis=-1))).max(axis=-1)
+    low = out < floor + FLOOR_SLACK_N
+    if low.any():
+        out[low] = tension_margins_from_wrenches(Sb[low], w[low], t_min, t_max)
+    return out
 
 
 def wrench_feasible(S: np.ndarray, w: np.ndarray, t_min: float, t_max: float, margin: float = 0.0) -> np.ndarray:

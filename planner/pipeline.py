@@ -565,7 +565,7 @@ def _check_path_only(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: 
     _length_range(limits, L, seg_index, run, where=lambda k: {"path_fraction": float(s[k] / path.s_end)})
     S = structure_matrices_from_transforms(rig, ps.T)
     w = required_wrenches(rig, ps.T)
-    m = tension_margins_from_wrenches(S, w, limits.tension_min_N, limits.tension_max_N)
+    m = tension_margins_from_wrenches(S, w, limits.tension_min_N, limits.tension_max_N, floor=opts.tension_margin_N)
     k = int(np.argmin(m))
     if m[k] < opts.tension_margin_N:
         raise InfeasibleError(
@@ -615,7 +615,8 @@ def timed_violations(rig: Rig, limits: Limits, opts, path: PosePath, timing, seg
         ps = path.evaluate(s)
     S = structure_matrices_from_transforms(rig, ps.T)
     A, B, C = wrench_coefficients_from_path(rig, ps)
-    m = tension_margins_from_wrenches(S, A * sdd[:, None] + B * (sd**2)[:, None] + C, limits.tension_min_N, limits.tension_max_N)
+    m = tension_margins_from_wrenches(S, A * sdd[:, None] + B * (sd**2)[:, None] + C, limits.tension_min_N, limits.tension_max_N,
+                                      floor=opts.tension_margin_N)
     k = int(np.argmin(m))
     if m[k] < opts.tension_margin_N:
         problems.append(dict(constraint="tension margin", cable=None, value=float(m[k]), limit=opts.tension_margin_N, time_s=float(t_start + tt[k])))

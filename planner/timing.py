@@ -399,6 +399,10 @@ TRUST_GROWTH = 1.0
 #: Sequential-LP iterations at most, and the relative duration change that ends them.
 SLP_MAX_ITER = 6
 SLP_TOL = 2e-3
+#: The first δ of a cold start (it halves per iteration, and iterations end below 0.05).
+#: Measured from 0.5: on the benchmark ride 0.125 needs 51 LP solves instead of 71 for the
+#: same durations (within 5e-5); on the sample rides durations move by −0.3 … +0.15 %.
+SLP_FIRST_DELTA = 0.125
 #: Cap slack and first δ of a warm start; iterations of a warm-started refinement round (one:
 #: on the benchmark ride a second gained 1e-5 of the duration for a fifth of all LP solves).
 WARM_DELTA = 0.04
@@ -429,7 +433,7 @@ def third_order_timing(
     lp.set_scales(r_scale, m_scale)
     n1 = s.size
     cap = np.minimum(np.clip(x_start, 0.0, None), ceiling)
-    delta = 0.5
+    delta = SLP_FIRST_DELTA
     if x_warm is not None:
         cap = np.minimum(ceiling, np.clip(x_warm, 0.0, None) * (1 + WARM_DELTA))
         delta = WARM_DELTA

@@ -67,3 +67,19 @@ def test_paper_snapshot_is_feasible_and_tilted_far_is_not(rig):
     S = structure_matrices_from_transforms(rig, T)
     m = tension_margins_from_wrenches(S, static_wrenches(rig, T), T_MIN, T_MAX)
     assert m[0] > 0 and m[1] < 0
+
+
+@pytest.mark.parametrize("floor", [-50.0, 0.0, 25.0, 400.0])
+def test_margins_with_a_floor_are_exact_below_it(rig, rng, floor):
+    """With `floor` a margin is exact or a lower bound that clears the floor: every verdict,
+    and the minimum and its index when below the floor, are the exact ones."""
+    S, w = _cases(rig, rng, 600)
+    exact = tension_margins_from_wrenches(S, w, T_MIN, T_MAX)
+    fast = tension_margins_from_wrenches(S, w, T_MIN, T_MAX, floor=floor)
+    below = exact < floor
+    assert 0 < below.sum() < below.size  # both kinds of case
+    np.testing.assert_array_equal(fast[below], exact[below])
+    assert np.all(fast[~below] >= floor) and np.all(fast <= exact + 1e-9)
+    assert (fast < floor).tolist() == below.tolist()
+    assert np.argmin(fast) == np.argmin(exact) and fast.min() == exact.min()
+    assert 0 < np.mean(fast != exact)  # and the bound stood in for some
