@@ -22,9 +22,10 @@ from .statics import required_wrenches, structure_matrices_from_transforms
 from .transforms import cross, dot
 
 
-def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False) -> tuple[np.ndarray, ...]:
+def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False, geometry: bool = False) -> tuple[np.ndarray, ...]:
     """(L, dL/ds, d²L/ds²), each (N, n), from a path sample; with `third` also d³L/ds³ (the
-    sample must carry dddp and ddw).
+    sample must carry dddp and ddw); with `geometry` then also the unit vectors û (N, 3, n)
+    from attachment to anchor and r = R a_i (N, 3, n), the structure matrix's ingredients.
 
     P_i′ = p′ + w × r_i, P_i″ = p″ + w′ × r_i + w × (w × r_i), r_i = R a_i,
     P_i‴ = p‴ + w″ × r_i + 2 w′ × (w × r_i) + w × (P_i″ − p″);
@@ -45,11 +46,11 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False
     perp2 = dot(P1, P1, axis=1) - uP1**2  # |P′⊥|²
     uP2 = dot(u, P2, axis=1)
     L2 = -uP2 + perp2 / L
-    if not third:
-        return L, L1, L2
-    P3 = ps.dddp[:, :, None] + cross(ps.ddw[:, :, None], r, axis=1) + 2 * cross(ps.dw[:, :, None], wxr, axis=1) + cross(w, r2, axis=1)
-    L3 = -dot(u, P3, axis=1) + 3 * (dot(P1, P2, axis=1) - uP1 * uP2) / L + 3 * uP1 * perp2 / L**2
-    return L, L1, L2, L3
+    out: tuple[np.ndarray, ...] = (L, L1, L2)
+    if third:
+        P3 = ps.dddp[:, :, None] + cross(ps.ddw[:, :, None], r, axis=1) + 2 * cross(ps.dw[:, :, None], wxr, axis=1) + cross(w, r2, axis=1)
+        out += (-dot(u, P3, axis=1) + 3 * (dot(P1, P2, axis=1) - uP1 * uP2) / L + 3 * uP1 * perp2 / L**2,)
+    return out + (u, r) if geometry else out
 
 
 def cable_jerk_terms_from_path(rig: Rig, path: PosePath, s: np.ndarray, *, with_sample: bool = False) -> tuple:

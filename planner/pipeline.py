@@ -33,7 +33,7 @@ from .ride import Keyframe, RideFile, SineMotion
 from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded
 from .timing import SmoothTimeScaling, TimeScaling, TimingFailed, jerk_limited, time_optimal
 from .track import Track
-from .transforms import poses_from_poses_deg, quaternions_from_rotations, rotations_from_euler_zyx
+from .transforms import cross, poses_from_poses_deg, quaternions_from_rotations, rotations_from_euler_zyx
 
 Progress = Callable[[str, float], None]
 
@@ -173,12 +173,9 @@ def compile_ride(
     clock["segments_and_timing"] = time.perf_counter() - t0
     t1 = time.perf_counter()
     progress("sampling", 0.0)
-    track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads)
-    clock["sampling"] = time.perf_counter() - t1
-    t2 = time.perf_counter()
-    progress("tensions", 0.0)
-    track = distribute_tensions(rig, limits, track, segments, margin=opts.tension_margin_N, t_ref=t_ref, threads=threads)
-    clock["tensions"] = time.perf_counter() - t2
+    track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref)
+    progress("tensions", 1.0)
+    clock["sampling_and_tensions"] = time.perf_counter() - t1
     report: dict[str, Any] = {"ok": True, "checks": []}
     if verify:
         from .verify import verify_track
@@ -705,9 +702,13 @@ def minimum_duration(rig: Rig, limits: Limits, opts, path: PosePath) -> float | 
 # -------------------------------------------------------------------------------- sampling
 
 
-def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, threads: int = 1) -> Track:
+def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, threads: int = 1, limits: Limits | None = None,
+                    margin: float = 0.0, t_ref: float | None = None) -> Track:
     """Sample the ride at `rate_hz` from t = 0; the end is padded at rest to the next tick
-    (the segments in `threads` threads)."""
+    (the segments in `threads` threads). With `limits`, also the tensions, from the same path
+    samples: the bounded QP (continuous in time) within [t_min + margin, t_max − margin] around
+    `t_ref`; samples where the timing grid left no margin fall back to the plain bounds. Raises
+    `InfeasibleError` at the first sample without tensions in the plain bounds."""
     total = segments[-1].end if segments else 0.0
     K = int(np.ceil(total * rate_hz - 1e-9)) + 1
     t = np.arange(K) / rate_hz
@@ -719,25 +720,34 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
     Lk = np.zeros((K, n))
     Ld = np.zeros((K, n))
     Ldd = np.zeros((K, n))
+    tensions = np.zeros((K, n))
+    feasible = np.ones(K, dtype=bool)
     bounds = np.searchsorted(idx, np.arange(len(segments) + 1))  # idx is sorted
+    # the final tick(s) past the end: at rest at the final pose
+    past = t > total + 1e-12
 
     def one(seg: Segment) -> None:  # fills the segment's own rows
         sel = np.arange(bounds[seg.index], bounds[seg.index + 1])
         if sel.size == 0:
             return
         s, sd, sdd = seg.timing.at_time(t[sel] - seg.start)
+        sd, sdd = np.where(past[sel], 0.0, sd), np.where(past[sel], 0.0, sdd)
         ps = seg.path.evaluate(s)
-        L, L1, L2 = cable_derivatives_from_path(rig, ps)
+        L, L1, L2, u, r = cable_derivatives_from_path(rig, ps, geometry=True)
         out["p"][sel] = ps.p
-        out["v"][sel], out["a"][sel] = time_derivatives(ps.dp, ps.ddp, sd, sdd)
-        out["omega"][sel], out["alpha"][sel] = time_derivatives(ps.w, ps.dw, sd, sdd)
+        v, a = out["v"][sel], out["a"][sel] = time_derivatives(ps.dp, ps.ddp, sd, sdd)
+        om, al = out["omega"][sel], out["alpha"][sel] = time_derivatives(ps.w, ps.dw, sd, sdd)
         q[sel] = quaternions_from_rotations(ps.R)
         Lk[sel] = L
         Ld[sel], Ldd[sel] = time_derivatives(L1, L2, sd, sdd)
+        if limits is not None:  # S = [û ; r × û] (eq. 10) from the same geometry
+            S = np.concatenate([u, cross(r, u, axis=-2)], axis=-2)
+            w = required_wrenches(rig, ps.T, omega=om, acc=a, alpha=al)
+            tensions[sel], feasible[sel] = _tensions(limits, S, w, margin, t_ref)
 
     thread_map(one, segments, threads_for(K, threads))
-    # the final tick(s) past the end: at rest at the final pose
-    past = t > total + 1e-12
+    if not feasible.all():
+        _tension_infeasible(limits, segments, t, idx, int(np.flatnonzero(~feasible)[0]))
     for name in ("v", "a", "omega", "alpha"):
         out[name][past] = 0.0
     Ld[past] = 0.0
@@ -750,37 +760,44 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
     if K > 1:
         jerk[1:] = np.diff(Ldd, axis=0) * rate_hz
     return Track(rate_hz=float(rate_hz), t=t, p=out["p"], q=q, v=out["v"], omega=out["omega"], a=out["a"], alpha=out["alpha"],
-                 lengths=Lk, speeds=Ld, accels=Ldd, jerks=jerk, tensions=np.zeros((K, n)), segment=idx)
+                 lengths=Lk, speeds=Ld, accels=Ldd, jerks=jerk, tensions=tensions, segment=idx)
+
+
+def _tensions(limits: Limits, S: np.ndarray, w: np.ndarray, margin: float, t_ref: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """The bounded QP's tensions (..., n) for S t = w within the margined bounds, falling back
+    to the plain bounds where they leave none; and where any were found (...)."""
+    lo, hi = limits.tension_min_N + margin, limits.tension_max_N - margin
+    ref = np.clip(0.5 * (lo + hi) if t_ref is None else t_ref, lo, hi)
+    t, ok = tensions_bounded(S, w, lo, hi, ref)
+    if not ok.all():
+        bad = ~ok
+        t[bad], ok[bad] = tensions_bounded(S[bad], w[bad], limits.tension_min_N, limits.tension_max_N, ref)
+    return t, ok
+
+
+def _tension_infeasible(limits: Limits, segments, t: np.ndarray, segment_of: np.ndarray, k: int):
+    seg = segments[int(segment_of[k])]
+    raise InfeasibleError(
+        f"segment {seg.index}: no tensions within [{limits.tension_min_N}, {limits.tension_max_N}] N hold the "
+        f"platform on its trajectory at t = {t[k]:.4f} s",
+        report=_report("tension infeasible", segment=seg.index, keyframe=seg.items[0], constraint="tension bounds",
+                       value=None, limit=[limits.tension_min_N, limits.tension_max_N], time_s=float(t[k])),
+    )
 
 
 def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, margin: float, t_ref: float, threads: int = 1) -> Track:
-    """Tensions from the bounded QP (continuous in time) within the margined bounds; samples
-    where the timing grid left no margin fall back to the plain bounds (in `threads` threads:
-    each sample is its own problem)."""
+    """The tensions of an existing track's samples: the problem `sample_segments` solves with
+    `limits`, posed from the track's own arrays (in `threads` threads: each sample is its own
+    problem)."""
     from .transforms import rotations_from_quaternions, transforms_from_rotations
-
-    lo, hi = limits.tension_min_N + margin, limits.tension_max_N - margin
-    ref = np.clip(t_ref, lo, hi)
 
     def chunk(sl: slice) -> tuple[np.ndarray, np.ndarray]:
         T = transforms_from_rotations(rotations_from_quaternions(track.q[sl]), track.p[sl])
-        S = structure_matrices_from_transforms(rig, T)
         w = required_wrenches(rig, T, omega=track.omega[sl], acc=track.a[sl], alpha=track.alpha[sl])
-        t, ok = tensions_bounded(S, w, lo, hi, ref)
-        if not ok.all():
-            bad = ~ok
-            t[bad], ok[bad] = tensions_bounded(S[bad], w[bad], limits.tension_min_N, limits.tension_max_N, ref)
-        return t, ok
+        return _tensions(limits, structure_matrices_from_transforms(rig, T), w, margin, t_ref)
 
     parts = thread_map(chunk, sample_chunks(track.n_samples, threads), threads)
     t, ok = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
     if not ok.all():
-        k = int(np.flatnonzero(~ok)[0])
-        seg = segments[int(track.segment[k])]
-        raise InfeasibleError(
-            f"segment {seg.index}: no tensions within [{limits.tension_min_N}, {limits.tension_max_N}] N hold the "
-            f"platform on its trajectory at t = {track.t[k]:.4f} s",
-            report=_report("tension infeasible", segment=seg.index, keyframe=seg.items[0], constraint="tension bounds",
-                           value=None, limit=[limits.tension_min_N, limits.tension_max_N], time_s=float(track.t[k])),
-        )
+        _tension_infeasible(limits, segments, track.t, track.segment, int(np.flatnonzero(~ok)[0]))
     return track.replace(tensions=t)

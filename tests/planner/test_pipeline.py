@@ -270,3 +270,28 @@ def test_untimed_chains_are_planned_ahead(planners_ahead, after):
     assert sum(s.kind == "move" for s in c.segments) == len(pts)
     (ahead,) = planners_ahead
     assert (ahead.taken, ahead.computed) == (len(pts), 0 if after == "nothing" else 1)
+
+
+def test_sampled_tensions_are_the_tracks_own_and_infeasibility_is_named(compiled_rides):
+    """Tensions come with the samples, from the path's geometry: the same problem as posed from
+    the track's own arrays (to rounding). Where no tensions exist, the error names the segment
+    and the first such time."""
+    from dataclasses import replace
+
+    from planner.pipeline import distribute_tensions, sample_segments
+
+    c = compiled_rides["car_chicane"]
+    segs = list(c.segments)
+    t_ref = c.planning["tension_reference_N"]
+    margin = c.planning["tension_margin_N"]
+    tr = sample_segments(c.rig, segs, c.track.rate_hz, limits=c.limits, margin=margin, t_ref=t_ref)
+    np.testing.assert_array_equal(tr.tensions, c.track.tensions)  # what the compile exported
+    again = distribute_tensions(c.rig, c.limits, tr.replace(tensions=np.zeros_like(tr.tensions)), segs, margin=margin, t_ref=t_ref)
+    np.testing.assert_allclose(again.tensions, tr.tensions, rtol=0, atol=1e-8)
+    # a tension ceiling below what holds the platform up: infeasible from the first sample on
+    low = replace(c.limits, tension_max_N=150.0)
+    with pytest.raises(InfeasibleError) as e:
+        sample_segments(c.rig, segs, c.track.rate_hz, limits=low, margin=0.0, t_ref=t_ref)
+    rep = e.value.report
+    assert rep["constraint"] == "tension bounds" and rep["segment"] == 0 and rep["time_s"] == 0.0
+    assert "no tensions within [20.0, 150.0] N" in str(e.value)
