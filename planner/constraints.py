@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from .feasibility import facets_from_structure_matrices
+from .kinematics import rotated_attachments
 from .path import PathSample, PosePath
 from .rig import Rig
 from .statics import required_wrenches, structure_matrices_from_transforms
@@ -32,7 +33,7 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False
     L′ = −û·P′, L″ = −û·P″ + |P′⊥|²/L with P′⊥ = P′ − (û·P′) û,
     L‴ = −û·P‴ + 3 P′⊥·P″/L + 3 (û·P′) |P′⊥|²/L².
     """
-    r = ps.R @ rig.attachments.T  # (N, 3, n): vectors along axis 1
+    r = rotated_attachments(rig, ps.R)  # (N, 3, n): vectors along axis 1
     d = rig.anchors.T - (r + ps.p[:, :, None])
     L = np.sqrt(dot(d, d, axis=1))
     u = d / L[:, None, :]

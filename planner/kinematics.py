@@ -22,23 +22,31 @@ FK_RESIDUAL_TOL_M = 1e-9
 FK_UNREACHABLE_TOL_M = 1e-3
 
 
+def rotated_attachments(rig: Rig, R: np.ndarray) -> np.ndarray:
+    """R a_i: (..., 3, 3) → (..., 3, n), as one matrix product over the whole batch (numpy's
+    stacked 3×3 products cost twice as much; the same values)."""
+    R = np.ascontiguousarray(R, dtype=float)
+    A = rig.attachments.T
+    return (R.reshape(-1, 3) @ A).reshape(R.shape[:-1] + A.shape[-1:])
+
+
 def platform_points_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
     """Eq. (1): (..., 4, 4) → (..., n, 3) attachment points in {B} [m]."""
     T = np.asarray(T, dtype=float)
-    return np.swapaxes(T[..., :3, :3] @ rig.attachments.T + T[..., :3, 3:4], -1, -2)
+    return np.swapaxes(rotated_attachments(rig, T[..., :3, :3]) + T[..., :3, 3:4], -1, -2)
 
 
 def lengths_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
     """Eq. (2): (..., 4, 4) → (..., n) cable lengths [m]."""
     T = np.asarray(T, dtype=float)
-    d = rig.anchors.T - (T[..., :3, :3] @ rig.attachments.T + T[..., :3, 3:4])  # (..., 3, n)
+    d = rig.anchors.T - (rotated_attachments(rig, T[..., :3, :3]) + T[..., :3, 3:4])  # (..., 3, n)
     return np.sqrt(np.einsum("...in,...in->...n", d, d))
 
 
 def lengths_from_poses(rig: Rig, poses: np.ndarray) -> np.ndarray:
     """(..., 6) pose vectors [m, rad] → (..., n) cable lengths [m]."""
     q = np.asarray(poses, dtype=float)
-    d = rig.anchors.T - (rotations_from_euler_zyx(q[..., 3:]) @ rig.attachments.T + q[..., :3, None])
+    d = rig.anchors.T - (rotated_attachments(rig, rotations_from_euler_zyx(q[..., 3:])) + q[..., :3, None])
     return np.sqrt(np.einsum("...in,...in->...n", d, d))
 
 
@@ -48,7 +56,7 @@ def unit_vectors_from_transforms(rig: Rig, T: np.ndarray) -> tuple[np.ndarray, n
     Column-major (vectors along axis -2) so that the structure matrix is a concatenation.
     """
     T = np.asarray(T, dtype=float)
-    r = T[..., :3, :3] @ rig.attachments.T
+    r = rotated_attachments(rig, T[..., :3, :3])
     d = rig.anchors.T - (r + T[..., :3, 3:4])
     L = np.sqrt(np.einsum("...in,...in->...n", d, d))
     return d / L[..., None, :], L, r

@@ -51,6 +51,7 @@ def required_wrenches(
     T = np.asarray(T, dtype=float)
     R = T[..., :3, :3]
     shape = T.shape[:-2] + (3,)
+    still = {k: np.ndim(x) == 0 and x == 0.0 for k, x in (("omega", omega), ("alpha", alpha))}  # terms that vanish
     omega = np.broadcast_to(np.asarray(omega, dtype=float), shape)
     acc = np.broadcast_to(np.asarray(acc, dtype=float), shape)
     alpha = np.broadcast_to(np.asarray(alpha, dtype=float), shape)
@@ -59,8 +60,15 @@ def required_wrenches(
     f = rig.mass * a_cg
     if gravity:
         f = f - rig.mass * rig.gravity_vector - np.array([0.0, 0.0, rig.offload_force])
-    I_B = np.einsum("...ij,jk,...lk->...il", R, rig.inertia, R)
-    n = cross(r, f) + np.einsum("...ij,...j->...i", I_B, alpha) + cross(omega, np.einsum("...ij,...j->...i", I_B, omega))
+
+    def inertia_times(x):  # I_B x = R (I (Rᵀ x)), without forming I_B per sample
+        return np.einsum("...ij,...j->...i", R, np.einsum("...ji,...j->...i", R, x) @ rig.inertia.T)
+
+    n = cross(r, f)
+    if not still["alpha"]:
+        n = n + inertia_times(alpha)
+    if not still["omega"]:
+        n = n + cross(omega, inertia_times(omega))
     w = np.concatenate([f, n], axis=-1)
     return w - np.asarray(external, dtype=float)
 
