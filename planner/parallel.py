@@ -8,9 +8,10 @@ items (segments, samples, checks), so results do not depend on the number of thr
 
 from __future__ import annotations
 
+import contextlib
 import os
 from concurrent.futures import ThreadPoolExecutor
-from typing import Callable, Iterable, TypeVar
+from typing import Callable, Iterable, Iterator, TypeVar
 
 import numpy as np
 
@@ -42,6 +43,19 @@ def resolve(threads: int | None) -> int:
 def threads_for(K: int, threads: int) -> int:
     """Threads for a per-sample step over K samples: `threads` from PARALLEL_MIN_SAMPLES, else one."""
     return threads if K >= PARALLEL_MIN_SAMPLES else 1
+
+
+@contextlib.contextmanager
+def blas_single_threaded() -> Iterator[None]:
+    """BLAS (OpenBLAS under numpy) in one thread inside: the planner's own threads already use
+    the cores, and OpenBLAS's threads, which wake for larger matrix products and then spin,
+    took them away (measured: the benchmark compile's timing stage 2.4 → 3.7 s of CPU from one
+    batched product). Process-wide while active, restored after."""
+    import scipy.linalg  # noqa: F401  (scipy's own OpenBLAS, else first loaded inside, unlimited)
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        yield
 
 
 def thread_map(fn: Callable[[T], R], items: Iterable[T], threads: int) -> list[R]:

@@ -26,7 +26,7 @@ from .constraints import cable_derivatives_from_path, cable_jerk_terms_from_path
 from .errors import InfeasibleError, InputError, VerificationError
 from .feasibility import tension_margins_from_wrenches
 from .parallel import resolve as resolve_threads
-from .parallel import sample_chunks, thread_map, threads_for
+from .parallel import blas_single_threaded, sample_chunks, thread_map, threads_for
 from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from .rig import Limits, Rig, load_rig
 from .ride import Keyframe, RideFile, SineMotion
@@ -127,6 +127,7 @@ def _noop(stage: str, fraction: float) -> None:
 # ----------------------------------------------------------------------------------- entry
 
 
+@blas_single_threaded()
 def compile_ride(
     ride: RideFile,
     *,

@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from .parallel import blas_single_threaded
 from .transforms import dot, norms
 
 #: FK of the lengths must reproduce every platform point within this [m].
@@ -94,6 +95,7 @@ def _argmax2(a: np.ndarray) -> tuple[int, int | None]:
     return int(k), int(c) + 1
 
 
+@blas_single_threaded()
 def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = None) -> dict[str, Any]:
     """Verify `track` (a `planner.track.Track` or anything with the same arrays). From
     `planner.parallel.PARALLEL_MIN_SAMPLES` samples, FK, the safety checks and the safe stops

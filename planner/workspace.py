@@ -32,6 +32,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from .errors import format_pydantic_errors
 from .feasibility import tension_margins_from_particular
 from .kinematics import lengths_from_transforms
+from .parallel import blas_single_threaded
 from .rig import Rig
 from .safety import floor_and_ceiling, interference_distances
 from .constraints import pseudo_inverses
@@ -206,6 +207,7 @@ def acceleration_jacobians(rig: Rig, T: np.ndarray) -> np.ndarray:
     return np.stack(cols, axis=-1)
 
 
+@blas_single_threaded()
 def workspace_map(
     rig: Rig,
     *,
