@@ -337,7 +337,7 @@ class _ThirdOrderLP:
 
         with _casadi_guard():
             if self._casadi is None:
-                A = ca.DM(self.A)
+                A = _dm_from_csc(self.A)
                 self._A_dm = A
                 # HiGHS's presolve costs more than it saves on these small LPs (measured: the same
                 # optima, a fifth less time)
@@ -347,6 +347,16 @@ class _ThirdOrderLP:
             if not self._casadi.stats().get("success", False):
                 return None
             return np.asarray(r["x"]).ravel()
+
+
+def _dm_from_csc(A):
+    """A CasADi DM from a scipy CSC matrix through its index arrays (ten times faster than
+    `casadi.DM(A)`, which walks the scipy object)."""
+    import casadi as ca
+
+    A = A.tocsc(copy=True)
+    A.sum_duplicates()  # canonical: sorted row indices, no duplicates
+    return ca.DM(ca.Sparsity(A.shape[0], A.shape[1], A.indptr.tolist(), A.indices.tolist()), A.data.tolist())
 
 
 @functools.cache

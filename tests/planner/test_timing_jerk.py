@@ -125,3 +125,20 @@ def test_every_iterate_is_feasible_for_the_exact_rate_rows():
     assert np.abs(sd_true[:, None] * G).max() <= prob.r_max * (1 + 1e-6)
     np.testing.assert_allclose(x[1:] - x[:-1], ds * (1 + 0.5 * ends) * (u[1:] + u[:-1]), atol=1e-9)
     assert stats["iterations"] >= 2 and stats["rows_kept"] < stats["rows_total"]
+
+
+def test_casadi_matrix_from_csc_is_casadis_own_conversion():
+    """The LP matrix reaches CasADi through its index arrays: the same sparsity and values as
+    `casadi.DM(A)`, duplicates summed, unsorted input too."""
+    import casadi as ca
+    import scipy.sparse as sp
+
+    from planner.timing import _dm_from_csc
+
+    rng = np.random.default_rng(0)
+    rows, cols, vals = rng.integers(0, 50, 400), rng.integers(0, 30, 400), rng.normal(size=400)
+    A = sp.csc_matrix((vals, (rows, cols)), shape=(50, 30))
+    for M in (A, sp.coo_matrix((vals, (rows, cols)), shape=(50, 30))):
+        D = _dm_from_csc(M)
+        assert D.sparsity() == ca.DM(A).sparsity()
+        np.testing.assert_array_equal(np.array(D.full()), A.toarray())
