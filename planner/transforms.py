@@ -132,13 +132,15 @@ def cross(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
 
 
 def dot(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
-    """Dot products of 3-vectors along `axis` (broadcast like numpy), component-wise: the same
-    sum, in the same order, as np.sum(a * b, axis), and two to three times faster."""
-    a = np.moveaxis(np.asarray(a, dtype=float), axis, 0)
-    b = np.moveaxis(np.asarray(b, dtype=float), axis, 0)
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    """Dot products of vectors along `axis` (broadcast like numpy) by one einsum, without the
+    product array of np.sum(a * b, axis): 1.5 to 4 times faster on the planner's batches of
+    3-vectors; the same sums to rounding (einsum adds along an axis contiguous in memory in
+    its own order)."""
+    a = np.moveaxis(np.asarray(a, dtype=float), axis, -1)
+    b = np.moveaxis(np.asarray(b, dtype=float), axis, -1)
+    return np.einsum("...i,...i->...", a, b)
 
 
 def norms(x: np.ndarray, axis: int = -1) -> np.ndarray:
-    """Lengths of 3-vectors along `axis`: np.linalg.norm(x, axis=axis), component-wise."""
+    """Lengths of vectors along `axis`: np.linalg.norm(x, axis=axis) by `dot`."""
     return np.sqrt(dot(x, x, axis))

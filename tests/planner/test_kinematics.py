@@ -121,14 +121,16 @@ def test_cross_equals_numpy(v):
 
 
 @given(arrays(np.float64, (2, 4, 3), elements=st.floats(-1e3, 1e3, allow_nan=False)))
-def test_dot_and_norms_are_numpys_sums_exactly(v):
-    """The component-wise forms add in numpy's order, so they agree to the bit (values)."""
+def test_dot_and_norms_are_numpys_sums(v):
+    """One einsum per dot product: numpy's sums, to rounding (einsum adds a contiguous axis in
+    its own order)."""
     from planner.transforms import dot, norms
 
-    np.testing.assert_array_equal(dot(v[0], v[1]), np.sum(v[0] * v[1], axis=-1))
-    np.testing.assert_array_equal(dot(v[0].T, v[1].T, axis=0), np.sum(v[0].T * v[1].T, axis=0))
-    np.testing.assert_array_equal(dot(v[0], v[1][0]), np.sum(v[0] * v[1][0], axis=-1))
-    np.testing.assert_array_equal(norms(v[0]), np.linalg.norm(v[0], axis=-1))
+    close = dict(rtol=1e-14, atol=1e-9)  # products up to 1e6: an ulp of a sum is below 1e-9
+    np.testing.assert_allclose(dot(v[0], v[1]), np.sum(v[0] * v[1], axis=-1), **close)
+    np.testing.assert_allclose(dot(v[0], v[1][0]), np.sum(v[0] * v[1][0], axis=-1), **close)
+    np.testing.assert_allclose(norms(v[0]), np.linalg.norm(v[0], axis=-1), **close)
+    np.testing.assert_allclose(dot(v[0].T, v[1].T, axis=0), np.sum(v[0].T * v[1].T, axis=0), **close)
     w = np.swapaxes(v, 1, 2)  # (2, 3, 4): vectors along axis 1, as the cable arrays hold them
-    np.testing.assert_array_equal(norms(w, axis=1), np.linalg.norm(w, axis=1))
-    np.testing.assert_array_equal(dot(w, w[:1], axis=1), np.sum(w * w[:1], axis=1))
+    np.testing.assert_allclose(norms(w, axis=1), np.linalg.norm(w, axis=1), **close)
+    np.testing.assert_allclose(dot(w, w[:1], axis=1), np.sum(w * w[:1], axis=1), **close)
