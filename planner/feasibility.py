@@ -125,12 +125,14 @@ def tension_margins_from_wrenches(S: np.ndarray, w: np.ndarray, t_min: float, t_
     if floor is None:
         return tension_margins_from_particular(nullspace_bases_from_structure_matrices(S), tensions_particular(S, w), t_min, t_max)
     mid, half = 0.5 * (t_min + t_max), 0.5 * (t_max - t_min)
-    Sb = np.broadcast_to(S, w.shape[:-1] + S.shape[-2:])
-    out = half - np.abs(tensions_particular(Sb, w - mid * Sb.sum(axis=-1))).max(axis=-1)
+    batch = np.broadcast_shapes(S.shape[:-2], w.shape[:-1])
+    Sb = np.broadcast_to(S, batch + S.shape[-2:]).reshape(-1, *S.shape[-2:])
+    wb = np.broadcast_to(w, batch + w.shape[-1:]).reshape(-1, w.shape[-1])
+    out = half - np.abs(tensions_particular(Sb, wb - mid * Sb.sum(axis=-1))).max(axis=-1)
     low = out < floor + FLOOR_SLACK_N
     if low.any():
-        out[low] = tension_margins_from_wrenches(Sb[low], w[low], t_min, t_max)
-    return out
+        out[low] = tension_margins_from_wrenches(Sb[low], wb[low], t_min, t_max)
+    return out.reshape(batch)
 
 
 def wrench_feasible(S: np.ndarray, w: np.ndarray, t_min: float, t_max: float, margin: float = 0.0) -> np.ndarray:

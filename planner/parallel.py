@@ -47,10 +47,12 @@ def threads_for(K: int, threads: int) -> int:
 
 @contextlib.contextmanager
 def blas_single_threaded() -> Iterator[None]:
-    """BLAS (OpenBLAS under numpy) in one thread inside: the planner's own threads already use
-    the cores, and OpenBLAS's threads, which wake for larger matrix products and then spin,
-    took them away (measured: the benchmark compile's timing stage 2.4 → 3.7 s of CPU from one
-    batched product). Process-wide while active, restored after."""
+    """BLAS (OpenBLAS under numpy and scipy) in one thread inside: the planner's own threads
+    already use the cores, and OpenBLAS's threads, which wake for larger matrix products and
+    then spin, took them away (measured: the benchmark compile's timing stage 2.4 → 3.7 s of
+    CPU from one batched product). Nests. The setting is process-wide and threadpoolctl lets
+    one thread at a time control OpenBLAS's shared pool, so of calls overlapping from several
+    threads only the first one's limit holds, while it runs (speed only: results are the same)."""
     import scipy.linalg  # noqa: F401  (scipy's own OpenBLAS, else first loaded inside, unlimited)
     from threadpoolctl import threadpool_limits
 

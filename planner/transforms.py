@@ -118,7 +118,7 @@ def accelerations_of_points(a, alpha, omega, r):
 
 
 def cross(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
-    """Cross products of 3-vectors along `axis` (broadcast like numpy): np.cross computed
+    """Cross products of 3-vectors along `axis` of each operand (as `dot`): np.cross computed
     component-wise into one array, which is several times faster for large batches of small
     vectors."""
     a = np.moveaxis(np.asarray(a, dtype=float), axis, 0)
@@ -132,7 +132,8 @@ def cross(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
 
 
 def dot(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
-    """Dot products of vectors along `axis` (broadcast like numpy) by one einsum, without the
+    """Dot products of vectors along `axis` of each operand (broadcast like numpy after that
+    axis is moved last: give operands of one rank, or a negative axis) by one einsum, without the
     product array of np.sum(a * b, axis): 1.5 to 4 times faster on the planner's batches of
     3-vectors; the same sums to rounding (einsum adds along an axis contiguous in memory in
     its own order)."""

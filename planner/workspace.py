@@ -207,7 +207,6 @@ def acceleration_jacobians(rig: Rig, T: np.ndarray) -> np.ndarray:
     return np.stack(cols, axis=-1)
 
 
-@blas_single_threaded()
 def workspace_map(
     rig: Rig,
     *,
@@ -237,6 +236,7 @@ def workspace_map(
     return _workspace_map(rig, spec, progress)
 
 
+@blas_single_threaded()
 def _workspace_map(rig: Rig, spec: WorkspaceSpec, progress) -> WorkspaceMap:
     ori = np.asarray(spec.orientation_deg, dtype=float)
     accel_m_s2, angular_accel_rad_s2, margin_N = spec.accel_m_s2, spec.angular_accel_rad_s2, spec.margin_N

@@ -83,3 +83,17 @@ def test_margins_with_a_floor_are_exact_below_it(rig, rng, floor):
     assert (fast < floor).tolist() == below.tolist()
     assert np.argmin(fast) == np.argmin(exact) and fast.min() == exact.min()
     assert 0 < np.mean(fast != exact)  # and the bound stood in for some
+
+
+def test_margins_with_a_floor_take_single_poses_and_broadcast_batches(rig, rng):
+    S, w = _cases(rig, rng, 40)
+    exact = tension_margins_from_wrenches(S, w, T_MIN, T_MAX)
+    k = int(np.argmin(exact))
+    single = tension_margins_from_wrenches(S[k], w[k], T_MIN, T_MAX)
+    assert np.shape(single) == () and single == pytest.approx(exact[k], abs=1e-9)
+    for floor in (exact[k] + 1.0, -1e9):  # below and above the floor
+        one = tension_margins_from_wrenches(S[k], w[k], T_MIN, T_MAX, floor=floor)
+        assert np.shape(one) == () and (one == single if floor > exact[k] else one >= floor)
+    shared = tension_margins_from_wrenches(S, w[k], T_MIN, T_MAX)  # one wrench, many poses
+    np.testing.assert_array_equal(tension_margins_from_wrenches(S, w[k], T_MIN, T_MAX, floor=1e9), shared)
+    assert tension_margins_from_wrenches(S[:6].reshape(2, 3, 6, 9), w[:6].reshape(2, 3, 6), T_MIN, T_MAX, floor=0.0).shape == (2, 3)

@@ -19,6 +19,17 @@ def test_blas_runs_in_one_thread_inside_and_is_restored():
     assert _blas_threads() == before
 
 
+def test_nested_limits_restore_the_outer_setting():
+    import scipy.linalg  # noqa: F401
+
+    before = _blas_threads()
+    with blas_single_threaded():
+        with blas_single_threaded():
+            assert set(_blas_threads()) == {1}
+        assert set(_blas_threads()) == {1}
+    assert _blas_threads() == before
+
+
 def test_a_compile_runs_with_one_blas_thread(monkeypatch):
     import planner.pipeline as pl
     from planner.ride import ride_from_document
@@ -32,5 +43,7 @@ def test_a_compile_runs_with_one_blas_thread(monkeypatch):
         return sample(*a, **k)
 
     monkeypatch.setattr(pl, "sample_segments", spy)
-    pl.compile_ride(ride_from_document(ride_doc()), threads=2)
+    with threadpoolctl.threadpool_limits(limits=2, user_api="blas"):  # (also on a single core)
+        pl.compile_ride(ride_from_document(ride_doc()), threads=2)
+        assert set(_blas_threads()) == {2}
     assert seen and set(seen[0]) == {1}

@@ -138,7 +138,12 @@ def test_casadi_matrix_from_csc_is_casadis_own_conversion():
     rng = np.random.default_rng(0)
     rows, cols, vals = rng.integers(0, 50, 400), rng.integers(0, 30, 400), rng.normal(size=400)
     A = sp.csc_matrix((vals, (rows, cols)), shape=(50, 30))
-    for M in (A, sp.coo_matrix((vals, (rows, cols)), shape=(50, 30))):
+    # a CSC matrix as given: per column, row indices unsorted and repeated
+    order = np.lexsort((rng.random(400), cols))
+    counts = np.bincount(cols, minlength=30)
+    raw = sp.csc_matrix((vals[order], rows[order], np.concatenate([[0], np.cumsum(counts)])), shape=(50, 30))
+    assert not raw.has_canonical_format
+    for M in (A, sp.coo_matrix((vals, (rows, cols)), shape=(50, 30)), raw):
         D = _dm_from_csc(M)
         assert D.sparsity() == ca.DM(A).sparsity()
-        np.testing.assert_array_equal(np.array(D.full()), A.toarray())
+        np.testing.assert_allclose(np.array(D.full()), A.toarray(), rtol=1e-15, atol=1e-15)
