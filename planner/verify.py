@@ -2,7 +2,8 @@
 
 Trusts nothing from the planner but the samples: it takes the track arrays, the rig document
 and the limits (both as JSON-able dicts, exactly what an MCAP file carries) and recomputes every
-quantity with its own, deliberately plain code — its own rotation conversions (scipy), its own
+quantity with its own, deliberately plain code — its own rotation conversions (scipy, and
+quaternion algebra for the orientation differences), its own
 structure matrix and Newton–Euler, finite differences of the samples for cable speed,
 acceleration and jerk. Forward kinematics comes from `planner.kinematics` (the check "FK of the
 lengths reproduces the pose" is a check *of* it); inverse kinematics is recomputed here. The
@@ -47,6 +48,23 @@ def _rot(q: np.ndarray) -> np.ndarray:
     from scipy.spatial.transform import Rotation
 
     return Rotation.from_quat(q).as_matrix()
+
+
+def _relative_rotvecs(q1: np.ndarray, q0: np.ndarray) -> np.ndarray:
+    """Rotation vectors (K, 3) of q1 ⊗ q0⁻¹ for unit quaternions (K, 4), [x, y, z, w] (scipy's
+    order): the rotation from q0 to q1, angle in [0, π]. Plain quaternion algebra (scipy's
+    Rotation composition costs ten times as much on a long track; tested against it)."""
+    q1 = q1 / np.linalg.norm(q1, axis=-1, keepdims=True)
+    q0 = q0 / np.linalg.norm(q0, axis=-1, keepdims=True)
+    v1, w1, v0, w0 = q1[:, :3], q1[:, 3], -q0[:, :3], q0[:, 3]  # q0⁻¹ = (−v0, w0)
+    w = w1 * w0 - np.sum(v1 * v0, axis=-1)
+    v = w1[:, None] * v0 + w0[:, None] * v1 + np.cross(v1, v0)
+    sign = np.where(w < 0, -1.0, 1.0)  # the shorter way round
+    w, v = w * sign, v * sign[:, None]
+    n = np.linalg.norm(v, axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = np.where(n > 1e-12, 2 * np.arctan2(n, w) / n, 2 / w)
+    return v * scale[:, None]
 
 
 class _Checks:
@@ -178,8 +196,6 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
         # Accelerations change within a sample period, so the allowance is the largest change of dx
         # within ±2 samples (plus, for the velocities, h times that of the accelerations) and
         # CONSISTENCY_REL of the largest value. A wrong or missing term shows up far above that.
-        from scipy.spatial.transform import Rotation
-
         def spread(x: np.ndarray) -> np.ndarray:
             """Largest difference among the neighbours x[i±1], x[i±2] (x[i] itself excluded, so a
             corrupted sample cannot excuse itself), interior samples i = 1..K−2."""
@@ -192,8 +208,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
                     out = np.maximum(out, norms(nb[i] - nb[j]))
             return out[1:-1]
 
-        rel = Rotation.from_quat(q[2:]) * Rotation.from_quat(q[:-2]).inv()
-        fd_q = rel.as_rotvec() / (2 * h)
+        fd_q = _relative_rotvecs(q[2:], q[:-2]) / (2 * h)
         for name, fd, dx, ddx, rel_tol, unit, what in (
             ("velocity_consistency", (p[2:] - p[:-2]) / (2 * h), v, a, CONSISTENCY_REL, "m/s", "velocity matches the positions"),
             ("angular_velocity_consistency", fd_q, om, al, CONSISTENCY_REL, "rad/s", "angular velocity matches the orientations"),

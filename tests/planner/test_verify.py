@@ -108,3 +108,18 @@ def test_threaded_verification_raises_in_the_serial_order_and_leaves_no_thread(g
         errors.append(e.value.args)
     assert errors[0] == errors[1] == ("cable_speed_max_m_s",)
     assert not [th for th in threading.enumerate() if th.name.startswith("vss")]
+
+
+def test_orientation_differences_match_scipy():
+    """The verifier's quaternion algebra for q1 ⊗ q0⁻¹ against scipy's Rotation: random pairs,
+    neighbours 1e-4 rad apart, and the same rotation given with the opposite sign."""
+    from scipy.spatial.transform import Rotation
+
+    from planner.verify import _relative_rotvecs
+
+    rng = np.random.default_rng(5)
+    q0 = Rotation.random(2000, random_state=3).as_quat()
+    near = (Rotation.from_rotvec(rng.normal(size=(2000, 3)) * 1e-4) * Rotation.from_quat(q0)).as_quat()
+    for q1 in (Rotation.random(2000, random_state=4).as_quat(), near, -near, -q0):
+        want = (Rotation.from_quat(q1) * Rotation.from_quat(q0).inv()).as_rotvec()
+        np.testing.assert_allclose(_relative_rotvecs(q1, q0), want, rtol=0, atol=1e-12)
