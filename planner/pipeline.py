@@ -30,10 +30,10 @@ from .parallel import blas_single_threaded, sample_chunks, thread_map, threads_f
 from .path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from .rig import Limits, Rig, load_rig
 from .ride import Keyframe, RideFile, SineMotion
-from .statics import required_wrenches, structure_matrices_from_transforms, tensions_bounded
+from .statics import required_wrenches, structure_matrices_from_transforms, structure_matrices_from_unit_vectors, tensions_bounded
 from .timing import SmoothTimeScaling, TimeScaling, TimingFailed, jerk_limited, time_optimal
 from .track import Track
-from .transforms import cross, poses_from_poses_deg, quaternions_from_rotations, rotations_from_euler_zyx
+from .transforms import poses_from_poses_deg, quaternions_from_rotations, rotations_from_euler_zyx
 
 Progress = Callable[[str, float], None]
 
@@ -741,8 +741,8 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
         q[sel] = quaternions_from_rotations(ps.R)
         Lk[sel] = L
         Ld[sel], Ldd[sel] = time_derivatives(L1, L2, sd, sdd)
-        if limits is not None:  # S = [û ; r × û] (eq. 10) from the same geometry
-            S = np.concatenate([u, cross(r, u, axis=-2)], axis=-2)
+        if limits is not None:  # the structure matrix from the same geometry
+            S = structure_matrices_from_unit_vectors(u, r)
             w = required_wrenches(rig, ps.T, omega=om, acc=a, alpha=al)
             tensions[sel], feasible[sel] = _tensions(limits, S, w, margin, t_ref)
 

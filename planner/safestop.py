@@ -193,6 +193,14 @@ class SafeStopPlan:
         return SafeStops(time_s, dist, ok)
 
 
+def _accel_jerk_ok(W1, W2, W3, v, a, j, A: float, J: float) -> np.ndarray:
+    """Cable acceleration ℓ″ σ̇² + ℓ′ σ̈ and jerk ℓ‴ σ̇³ + 3 ℓ″ σ̇ σ̈ + ℓ′ σ⃛ within A and J, from
+    bounds W1 ≥ |ℓ′|, W2 ≥ |ℓ″|, W3 ≥ |ℓ‴| and v = σ̇, a ≥ |σ̈|, j ≥ |σ⃛| (elementwise). One
+    expression for the sample screen, the cables' maxima and every cable: every term is ≥ 0
+    and rounding keeps the order, so larger bounds never pass where smaller ones fail."""
+    return (W2 * v**2 + W1 * a <= A) & (W3 * v**3 + 3 * W2 * v * a + W1 * j <= J)
+
+
 def safe_stops_from_track(rig, limits: dict, track, *, margin: float = 0.0, threads: int = 1) -> SafeStops:
     """The safe stop of every sample (see the module docstring). `limits` as a dict; the track's
     time base must be uniform (verification checks it first). From
@@ -252,8 +260,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
         # anyway, without a gather (the jerk of a short stop, |ℓ'| 16/(3T²), rules out most)
         a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
         s1, s2, s3 = plan.speeds[todo], plan.accels[todo], plan.jerks[todo]
-        first = ((s1 * sv[0] <= V) & (s2 * sv[0] ** 2 + s1 * a0 <= A)
-                 & (s3 * sv[0] ** 3 + 3 * s2 * sv[0] * a0 + s1 * j0 <= J)).all(axis=1)
+        first = ((s1 * sv[0] <= V) & _accel_jerk_ok(s1, s2, s3, sv[0], a0, j0, A, J)).all(axis=1)
         if np.floor(d[0] * rate + 1e-9) != 0:  # (the first instant past the sample: no screen)
             first[:] = True
         alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
@@ -276,16 +283,15 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             # speed, exactly with the cables' maximum (a product by σ̇ ≥ 0 keeps the order)
             X1 = range_max_at(X1t, ia, ib)
             g = np.flatnonzero(np.all(X1 * v_l <= V, axis=1))
-            # screen: acceleration and jerk with the cables' maxima (every term is ≥ 0 and
-            # rounding keeps the order, so passing it passes every cable), and the tensions
-            # bounded by the extremes over the cables (with ten_eps for the summation order)
+            # screen: acceleration and jerk with the cables' maxima (passing it passes every
+            # cable: `_accel_jerk_ok`), and the tensions bounded by the extremes over the cables
+            # (with ten_eps for the summation order)
             X1 = X1[g]
             X2 = range_max_at(X2t, ia[g], ib[g])
             X3 = range_max_at(X3t, ia[g], ib[g])
             c0, c1, c2 = coef[None, :, 0], coef[None, :, 1], np.abs(coef[None, :, 2])
             TX = np.take(TEN_X, ji[g], axis=0)  # (g, instants, 5)
-            screened = (np.all(X2 * v_l**2 + X1 * a_m <= A, axis=1)
-                        & np.all(X3 * v_l**3 + 3 * X2 * v_l * a_m + X1 * j_m <= J, axis=1)
+            screened = (np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
                         & np.all(c0 * TX[..., 0] + c1 * TX[..., 2] - c2 * TX[..., 4] >= lo + ten_eps, axis=1)
                         & np.all(c0 * TX[..., 1] + c1 * TX[..., 3] + c2 * TX[..., 4] <= hi - ten_eps, axis=1))
             good = np.zeros(alive.size, dtype=bool)
@@ -293,12 +299,8 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             # the others cable by cable (the check itself)
             g = g[~screened]
             if g.size:
-                v3, a3, j3 = v_l[..., None], a_m[..., None], j_m[..., None]
-                W1, W2 = range_max_at(W1t, ia[g], ib[g]), range_max_at(W2t, ia[g], ib[g])
-                g2 = np.all(W2 * v3**2 + W1 * a3 <= A, axis=(1, 2))
-                g, W1, W2 = g[g2], W1[g2], W2[g2]
-                W3 = range_max_at(W3t, ia[g], ib[g])
-                g = g[np.all(W3 * v3**3 + 3 * W2 * v3 * a3 + W1 * j3 <= J, axis=(1, 2))]
+                W1, W2, W3 = (range_max_at(Wt, ia[g], ib[g]) for Wt in (W1t, W2t, W3t))
+                g = g[np.all(_accel_jerk_ok(W1, W2, W3, v_l[..., None], a_m[..., None], j_m[..., None], A, J), axis=(1, 2))]
                 # tensions at the instants w0..w1−1 (and the last one with the last block): the
                 # nominal sample at or before each σ
                 ten = np.einsum("kiqn,iq->kin", np.take(TEN, ji[g], axis=0), coef)

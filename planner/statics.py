@@ -20,6 +20,11 @@ from .transforms import accelerations_of_points, cross
 def structure_matrices_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
     """Eq. (10): (..., 4, 4) → (..., 6, n); column i = [û_i ; (R p_i) × û_i]."""
     u, _, r = unit_vectors_from_transforms(rig, T)
+    return structure_matrices_from_unit_vectors(u, r)
+
+
+def structure_matrices_from_unit_vectors(u: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Eq. (10) from its ingredients: û (..., 3, n) and r = R a_i (..., 3, n) → (..., 6, n)."""
     return np.concatenate([u, cross(r, u, axis=-2)], axis=-2)
 
 
@@ -51,7 +56,7 @@ def required_wrenches(
     T = np.asarray(T, dtype=float)
     R = T[..., :3, :3]
     shape = T.shape[:-2] + (3,)
-    still = {k: np.ndim(x) == 0 and x == 0.0 for k, x in (("omega", omega), ("alpha", alpha))}  # terms that vanish
+    no_omega, no_alpha = (np.ndim(x) == 0 and x == 0.0 for x in (omega, alpha))  # terms that vanish
     omega = np.broadcast_to(np.asarray(omega, dtype=float), shape)
     acc = np.broadcast_to(np.asarray(acc, dtype=float), shape)
     alpha = np.broadcast_to(np.asarray(alpha, dtype=float), shape)
@@ -65,9 +70,9 @@ def required_wrenches(
         return np.einsum("...ij,...j->...i", R, np.einsum("...ji,...j->...i", R, x) @ rig.inertia.T)
 
     n = cross(r, f)
-    if not still["alpha"]:
+    if not no_alpha:
         n = n + inertia_times(alpha)
-    if not still["omega"]:
+    if not no_omega:
         n = n + cross(omega, inertia_times(omega))
     w = np.concatenate([f, n], axis=-1)
     return w - np.asarray(external, dtype=float)
