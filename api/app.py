@@ -43,10 +43,11 @@ def bootstrap(settings: Settings, Session) -> str | None:
 def _load_samples(session, settings: Settings) -> None:
     if not settings.load_sample_rides:
         return
-    from planner.ride import load_ride, ride_sha256
+    from sqlalchemy import select
+
+    from planner.model.ride import load_ride, ride_sha256
 
     from .db import RideRevision, RideRow, Tenant
-    from sqlalchemy import select
 
     rides_dir = Path(__file__).resolve().parents[1] / "rides"
     tenant = session.scalar(select(Tenant).where(Tenant.name == "default"))

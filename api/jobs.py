@@ -73,10 +73,10 @@ def _session(db_url: str):
 
 def _compile(ride_doc: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
     """A compile job's work: the verified MCAP and the report."""
-    from planner.export import track_mcap_bytes
-    from planner.pipeline import compile_ride
-    from planner.rig import load_rig
-    from planner.ride import RideFile, ride_sha256
+    from planner.export.track_file import track_mcap_bytes
+    from planner.model.ride import RideFile, ride_sha256
+    from planner.pipeline.compile import compile_ride
+    from planner.rigs.loading import load_rig
 
     ride = RideFile.model_validate(ride_doc)
     compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress)
@@ -93,8 +93,8 @@ def _compile(ride_doc: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
 
 def _workspace(params: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
     """A workspace job's work: the plot and the map's summary."""
-    from planner.rig import load_rig
-    from planner.workspace import WorkspaceSpec, workspace_png
+    from planner.rigs.loading import load_rig
+    from planner.tools.workspace import WorkspaceSpec, workspace_png
 
     ws = WorkspaceSpec.model_validate(params).compute(load_rig(rig_doc), progress=progress)
     progress("plot", 0.0)
@@ -103,8 +103,8 @@ def _workspace(params: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
 
 def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
     """Run, verify and store one job of either kind. Runs in a worker process; returns the final state."""
-    from planner.errors import VssError
-    from planner.export import write_atomic
+    from planner.base.errors import VssError
+    from planner.export.track_file import write_atomic
     from planner.pipeline import overall_progress
 
     with _session(db_url) as s:

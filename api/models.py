@@ -7,8 +7,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from planner.rig import RigFile
-from planner.ride import RideFile
+from planner.model.ride import RideFile
+from planner.model.rig import RigFile
 
 
 class _Out(BaseModel):

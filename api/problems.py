@@ -9,7 +9,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from planner.errors import InfeasibleError, InputError, UnreachableError, VerificationError, VssError
+from planner.base.errors import InfeasibleError, InputError, UnreachableError, VerificationError, VssError
 
 PROBLEM = "application/problem+json"
 
@@ -35,7 +35,7 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(RequestValidationError)
     async def _validation(request: Request, exc: RequestValidationError):
-        from planner.errors import _loc
+        from planner.base.errors import _loc
 
         errors = [{"loc": _loc(tuple(e.get("loc", ()))[1:] if e.get("loc", ("",))[0] == "body" else tuple(e.get("loc", ()))),
                    "msg": str(e.get("msg", "")).removeprefix("Value error, ")} for e in exc.errors()]

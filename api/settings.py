@@ -7,7 +7,7 @@ from pathlib import Path
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from planner.workspace import GRID_MAX
+from planner.tools.workspace import GRID_MAX
 
 
 class Settings(BaseSettings):

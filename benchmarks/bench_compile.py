@@ -57,11 +57,11 @@ def main() -> None:
     args = ap.parse_args()
 
     t_import = time.perf_counter()
-    from planner.export import export_compiled
-    from planner.pipeline import compile_ride
-    from planner.ride import ride_from_document
-
     import toppra  # noqa: F401  (counted as import time, not compile time)
+
+    from planner.export.track_file import export_compiled
+    from planner.model.ride import ride_from_document
+    from planner.pipeline.compile import compile_ride
 
     t0 = time.perf_counter()
     ride = ride_from_document(make_ride(args.rate))
@@ -76,7 +76,7 @@ def main() -> None:
     print(f"ride: {kf} keyframes, {len(segs)} segments ({sum(s.kind == 'move' and not s.authored for s in segs)} jerk-limited, "
           f"{sum(s.kind == 'move' and s.authored for s in segs)} authored, {sum(s.kind == 'hold' for s in segs)} holds), "
           f"{compiled.duration:.3f} s, {compiled.track.n_samples} samples at {args.rate:g} Hz")
-    from planner.parallel import resolve
+    from planner.base.parallel import resolve
 
     print(f"{'stage':28s} {'seconds':>9s}   ({resolve(args.threads)} threads)")
     print(f"{'imports':28s} {t0 - t_import:9.3f}")

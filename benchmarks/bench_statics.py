@@ -33,11 +33,12 @@ def main() -> None:
     from scipy.optimize import least_squares, linprog, minimize
     from scipy.spatial.transform import Rotation
 
-    from planner.feasibility import tension_margins_from_wrenches
-    from planner.kinematics import lengths_from_poses, lengths_from_transforms, transforms_from_lengths
-    from planner.rig import load_rig
-    from planner.statics import static_wrenches, structure_matrices_from_transforms, tensions_bounded
-    from planner.transforms import transforms_from_poses
+    from planner.physics.distribution import tensions_bounded
+    from planner.physics.feasibility import tension_margins_from_wrenches
+    from planner.physics.kinematics import lengths_from_poses, lengths_from_transforms, structure_matrices_from_transforms, transforms_from_lengths
+    from planner.physics.statics import static_wrenches
+    from planner.physics.transforms import transforms_from_poses
+    from planner.rigs.loading import load_rig
 
     rig = load_rig("williams2007")
     rng = np.random.default_rng(1)

@@ -23,10 +23,11 @@ def main() -> None:
 
     from scipy.optimize import linprog
 
-    from planner.rig import load_rig
-    from planner.statics import required_wrenches, structure_matrices_from_transforms
-    from planner.transforms import transforms_from_poses
-    from planner.workspace import workspace_map
+    from planner.physics.kinematics import structure_matrices_from_transforms
+    from planner.physics.statics import required_wrenches
+    from planner.physics.transforms import transforms_from_poses
+    from planner.rigs.loading import load_rig
+    from planner.tools.workspace import workspace_map
 
     rig = load_rig("williams2007")
     n = args.grid

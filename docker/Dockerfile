@@ -18,7 +18,7 @@ WORKDIR /app
 COPY pyproject.toml README.md ./
 COPY planner ./planner
 COPY api ./api
-RUN python3 -m venv /opt/venv && /opt/venv/bin/pip install --quiet ".[test]"
+RUN python3 -m venv /opt/venv && /opt/venv/bin/pip install --quiet ".[service,test]"
 COPY rides ./rides
 COPY tests ./tests
 COPY benchmarks ./benchmarks

@@ -32,7 +32,7 @@ def paper_cases() -> dict:
 
 @pytest.fixture(scope="session")
 def rig():
-    from planner.rig import load_rig
+    from planner.rigs.loading import load_rig
 
     return load_rig("williams2007")
 
@@ -48,8 +48,8 @@ RIDES = sorted((ROOT / "rides").glob("*.yaml"))
 @pytest.fixture(scope="session")
 def compiled_rides():
     """Every sample ride compiled once per test session (name → CompiledRide)."""
-    from planner.pipeline import compile_ride
-    from planner.ride import load_ride
+    from planner.model.ride import load_ride
+    from planner.pipeline.compile import compile_ride
 
     return {p.stem: compile_ride(load_ride(p)) for p in RIDES}
 

@@ -3,7 +3,7 @@
 import numpy as np
 from hypothesis import strategies as st
 
-from planner.transforms import poses_from_poses_deg
+from planner.physics.transforms import poses_from_poses_deg
 
 #: A box inside the paper rig's wrench-feasible workspace (metres, degrees).
 WORKSPACE = {

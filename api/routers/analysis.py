@@ -5,8 +5,8 @@ from __future__ import annotations
 from fastapi import APIRouter, Request
 from starlette.concurrency import run_in_threadpool
 
-from planner import analysis
-from planner.rig import load_rig
+from planner.rigs.loading import load_rig
+from planner.tools import analysis
 
 from ..deps import PrincipalDep
 from ..models import FeasibilityOut, FeasibilityRequest, FkOut, FkRequest, IkOut, PoseRequest, TensionsOut, TensionsRequest
@@ -17,7 +17,7 @@ router = APIRouter(prefix="/v1/analysis", tags=["analysis"])
 
 async def _rig(request: Request, who, ref: str):
     """Built-in rigs come from the in-process cache; a custom rig is read in the threadpool."""
-    from planner.rig import BUILTIN_RIGS
+    from planner.rigs.loading import BUILTIN_RIGS
 
     if ref in BUILTIN_RIGS:
         return load_rig(ref)

@@ -6,9 +6,9 @@ from pydantic import ValidationError
 from sqlalchemy import or_, select
 from sqlalchemy.orm import Session
 
-from planner.errors import format_pydantic_errors
-from planner.rig import BUILTIN_RIGS, load_rig
-from planner.ride import Keyframe, RideFile, SineMotion
+from planner.base.errors import format_pydantic_errors
+from planner.model.ride import Keyframe, RideFile, SineMotion
+from planner.rigs.loading import BUILTIN_RIGS, load_rig
 
 from ..db import RigRow
 from ..problems import Problem

@@ -8,7 +8,7 @@ from fastapi import APIRouter, Body, Header, Query, Request, Response
 from fastapi.responses import FileResponse
 from sqlalchemy import select, update
 
-from planner.workspace import WorkspaceSpec
+from planner.tools.workspace import WorkspaceSpec
 
 from ..db import JobRow, now
 from ..deps import PrincipalDep, SessionDep, SettingsDep

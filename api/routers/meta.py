@@ -5,8 +5,8 @@ from __future__ import annotations
 from fastapi import APIRouter, Request
 from sqlalchemy import text
 
-from planner.rig import rig_json_schema
-from planner.ride import ride_json_schema
+from planner.model.ride import ride_json_schema
+from planner.model.rig import rig_json_schema
 
 from ..problems import Problem
 

@@ -7,7 +7,7 @@ from typing import Annotated
 from fastapi import APIRouter, Body, Header, Path, Query, Response
 from sqlalchemy import func, select
 
-from planner.ride import RideFile, ride_sha256
+from planner.model.ride import RideFile, ride_sha256
 
 from ..db import RideRevision, RideRow, now
 from ..deps import PrincipalDep, SessionDep, SettingsDep

@@ -7,8 +7,9 @@ from typing import Annotated
 from fastapi import APIRouter, Body, Response
 from sqlalchemy import select
 
-from planner.errors import VssError
-from planner.rig import BUILTIN_RIGS, RigFile, load_rig
+from planner.base.errors import VssError
+from planner.model.rig import RigFile
+from planner.rigs.loading import BUILTIN_RIGS, load_rig
 
 from ..db import RigRow
 from ..deps import PrincipalDep, SessionDep

@@ -7,7 +7,7 @@ import sys
 import time
 
 from api.jobs import sweep_temp_files
-from planner.export import write_atomic
+from planner.export.track_file import write_atomic
 
 
 def test_write_atomic_names_its_writer(tmp_path, monkeypatch):

@@ -1,0 +1,248 @@
+"""MCAP export of a verified track: the interface to hardware (README "MCAP contract").
+
+Deterministic: log and publish times are ride time in ns from 0, no wall clock anywhere, fixed
+chunking and compression, so the same ride and rig give byte-identical files.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import __version__
+from ..base.errors import InputError, VerificationError
+from ..model.track import Track
+from .ros_msgs import (
+    QOS_YAML,
+    SCHEMAS,
+    decode_joint_states,
+    decode_pose_stamped,
+    decode_vector_pair_stamped,
+    encode_joint_states,
+    encode_marker_arrays,
+    encode_pose_stamped,
+    encode_tf,
+    encode_vector_pair_stamped,
+)
+
+FORMAT = "vss-track/1"
+BASE_FRAME = "vss_base"
+PLATFORM_FRAME = "vss_platform"
+TOPIC_CABLES = "/vss/cables"
+TOPIC_POSE = "/vss/pose"
+TOPIC_TWIST = "/vss/twist"
+TOPIC_ACCEL = "/vss/accel"
+TOPIC_TF = "/tf"
+TOPIC_MARKERS = "/vss/markers"
+TF_RATE_HZ = 100.0
+MARKER_RATE_HZ = 30.0
+CHUNK_SIZE = 4 * 1024 * 1024
+
+
+def _ns(t: np.ndarray) -> np.ndarray:
+    return np.round(np.asarray(t) * 1e9).astype(np.int64)
+
+
+def _decimate(track: Track, rate: float) -> np.ndarray:
+    step = max(1, int(round(track.rate_hz / rate)))
+    idx = np.arange(0, track.n_samples, step)
+    if idx[-1] != track.n_samples - 1:
+        idx = np.append(idx, track.n_samples - 1)
+    return idx
+
+
+#: The two markers of /vss/markers: the nine cables (LINE_LIST) and the platform outline.
+MARKERS = (
+    {"ns": "cables", "id": 0, "type": 5, "scale": (0.02, 0.0, 0.0), "color": (1.0, 0.8, 0.1, 1.0)},
+    {"ns": "platform", "id": 1, "type": 4, "scale": (0.04, 0.0, 0.0), "color": (0.2, 0.6, 1.0, 1.0)},
+)
+
+
+def _marker_messages(track: Track, rig_doc: dict, idx: np.ndarray) -> np.ndarray:
+    """MarkerArray rows: cables as anchor→attachment segments, platform outline closed."""
+    from ..physics.transforms import rotations_from_quaternions
+
+    anchors = np.array([c["anchor_m"] for c in rig_doc["cables"]])
+    attach = np.array([c["attachment_m"] for c in rig_doc["cables"]])
+    R = rotations_from_quaternions(track.q[idx])
+    P = np.einsum("kij,cj->kci", R, attach) + track.p[idx][:, None, :]
+    from ..model.rig import distinct_point_indices
+
+    uniq = distinct_point_indices(attach)
+    K = idx.size
+    cables = np.stack([np.broadcast_to(anchors, P.shape), P], axis=2).reshape(K, -1, 3)
+    outline = P[:, uniq + uniq[:1], :]
+    return encode_marker_arrays(_ns(track.t[idx]), BASE_FRAME, list(MARKERS), [cables, outline])
+
+
+def track_mcap_bytes(
+    track: Track,
+    *,
+    rig_doc: dict,
+    limits: dict,
+    ride_doc: dict,
+    ride_sha256: str,
+    verification: dict,
+    cable_names: tuple[str, ...] | list[str],
+    planning: dict | None = None,
+) -> bytes:
+    """Encode a verified track as MCAP (ros2 profile). Refuses an unverified one."""
+    from ..verification.checks import summary
+    from .writer import Stream, write_mcap
+
+    if not verification.get("ok"):
+        raise VerificationError("refusing to export a track that failed verification", report=verification)
+    K = track.n_samples
+    t_ns = _ns(track.t)
+    topics = (
+        (TOPIC_CABLES, "sensor_msgs/msg/JointState"),
+        (TOPIC_POSE, "geometry_msgs/msg/PoseStamped"),
+        (TOPIC_TWIST, "geometry_msgs/msg/TwistStamped"),
+        (TOPIC_ACCEL, "geometry_msgs/msg/AccelStamped"),
+        (TOPIC_TF, "tf2_msgs/msg/TFMessage"),
+        (TOPIC_MARKERS, "visualization_msgs/msg/MarkerArray"),
+    )
+    schemas = [(name, "ros2msg", SCHEMAS[name].encode()) for _, name in topics]
+    qos = {"offered_qos_profiles": QOS_YAML}
+    channels = [(topic, "cdr", i + 1, qos) for i, (topic, _) in enumerate(topics)]
+    itf = _decimate(track, TF_RATE_HZ)
+    imk = _decimate(track, MARKER_RATE_HZ)
+    streams = [
+        Stream(1, t_ns, encode_joint_states(t_ns, list(cable_names), track.lengths, track.speeds, track.tensions)),
+        Stream(2, t_ns, encode_pose_stamped(t_ns, track.p, track.q, BASE_FRAME)),
+        Stream(3, t_ns, encode_vector_pair_stamped(t_ns, track.v, track.omega, BASE_FRAME)),
+        Stream(4, t_ns, encode_vector_pair_stamped(t_ns, track.a, track.alpha, BASE_FRAME)),
+        Stream(5, t_ns[itf], encode_tf(t_ns[itf], track.p[itf], track.q[itf], BASE_FRAME, PLATFORM_FRAME)),
+        Stream(6, t_ns[imk], _marker_messages(track, rig_doc, imk)),
+    ]
+    dumps = lambda o: json.dumps(o, sort_keys=True, separators=(",", ":"))  # noqa: E731
+    meta = {
+        "format": FORMAT,
+        "rig": dumps(rig_doc),
+        "limits": dumps(limits),
+        "ride_sha256": ride_sha256,
+        "planner_version": __version__,
+        "output_rate_hz": repr(float(track.rate_hz)),
+        "verification": dumps(summary(verification)),
+        "duration_s": repr(track.duration),
+        "samples": str(K),
+        "cable_names": json.dumps(list(cable_names)),
+        "planning": dumps(planning or {}),
+    }
+    attachments = [
+        (name, "application/json", json.dumps(doc, sort_keys=True, indent=2).encode())
+        for name, doc in (("ride.json", ride_doc), ("rig.json", rig_doc), ("verification.json", verification))
+    ]
+    return write_mcap(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels,
+                      streams=streams, metadata=[("vss", meta)], attachments=attachments, chunk_size=CHUNK_SIZE)
+
+
+def export_compiled(compiled, path: str | Path) -> Path:
+    """Write a compiled ride's MCAP atomically (temp file, fsync, rename)."""
+    from ..model.ride import ride_sha256
+
+    data = track_mcap_bytes(
+        compiled.track,
+        rig_doc=compiled.rig.to_json_dict(),
+        limits=compiled.limits.to_dict(),
+        ride_doc=compiled.ride.model_dump(mode="json"),
+        ride_sha256=ride_sha256(compiled.ride),
+        verification=compiled.verification,
+        cable_names=compiled.rig.cable_names,
+        planning=compiled.planning,
+    )
+    return write_atomic(path, data)
+
+
+def write_atomic(path: str | Path, data: bytes) -> Path:
+    import socket
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    # the temp name says who writes it (host, pid): a sweeper can tell a dead writer's leftovers
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.{socket.gethostname()}-{os.getpid()}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def read_track_mcap(path: str | Path) -> tuple[Track, dict[str, Any]]:
+    """A track and its metadata, using only what is inside the file."""
+    from mcap.exceptions import McapError
+    from mcap.records import Channel, Header, Message, Metadata
+    from mcap.stream_reader import StreamReader
+
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"no file {str(p)!r}", location="file")
+    wanted = (TOPIC_CABLES, TOPIC_POSE, TOPIC_TWIST, TOPIC_ACCEL)
+    raw: dict[str, list[bytes]] = {t: [] for t in wanted}
+    meta: dict[str, str] = {}
+    profile = None
+    try:
+        # one streaming pass validates every CRC (chunks and the whole data section)
+        with open(p, "rb") as f:
+            topic_of: dict[int, str] = {}
+            for rec in StreamReader(f, validate_crcs=True).records:
+                if isinstance(rec, Header):
+                    profile = rec.profile
+                elif isinstance(rec, Channel):
+                    topic_of[rec.id] = rec.topic
+                elif isinstance(rec, Message):
+                    t = topic_of.get(rec.channel_id)
+                    if t in raw:
+                        raw[t].append(rec.data)
+                elif isinstance(rec, Metadata) and rec.name == "vss":
+                    meta = dict(rec.metadata)
+    except (McapError, OSError, ValueError, EOFError) as exc:
+        raise InputError(f"{p}: unreadable or corrupt MCAP: {exc}", location="file") from None
+    except Exception as exc:  # the mcap reader raises plain exceptions for some corruptions
+        raise InputError(f"{p}: unreadable or corrupt MCAP: {type(exc).__name__}: {exc}", location="file") from None
+    if profile != "ros2":
+        raise InputError(f"{p}: profile {profile!r} is not ros2", location="file")
+    if meta.get("format") != FORMAT:
+        raise InputError(f"{p}: not a VSS track (metadata 'vss' with format {FORMAT} missing)", location="file")
+    names = json.loads(meta["cable_names"])
+    js = decode_joint_states(raw[TOPIC_CABLES], names)
+    ps = decode_pose_stamped(raw[TOPIC_POSE], BASE_FRAME)
+    tw = decode_vector_pair_stamped(raw[TOPIC_TWIST], BASE_FRAME)
+    ac = decode_vector_pair_stamped(raw[TOPIC_ACCEL], BASE_FRAME)
+    K = js["position"].shape[0]
+    if not (ps["first"].shape[0] == tw["first"].shape[0] == ac["first"].shape[0] == K):
+        raise InputError(f"{p}: topics have different sample counts", location="file")
+    if not (np.array_equal(js["stamp_ns"], ps["stamp_ns"]) and np.array_equal(js["stamp_ns"], tw["stamp_ns"])):
+        raise InputError(f"{p}: topics are not sampled at the same instants", location="file")
+    rate = float(meta["output_rate_hz"])
+    L = js["position"]
+    acc = np.gradient(js["velocity"], 1.0 / rate, axis=0) if K > 2 else np.zeros_like(L)
+    jerk = np.zeros_like(L)
+    track = Track(
+        rate_hz=rate, t=js["stamp_ns"] / 1e9, p=ps["first"], q=ps["second"], v=tw["first"], omega=tw["second"],
+        a=ac["first"], alpha=ac["second"], lengths=L, speeds=js["velocity"], accels=acc, jerks=jerk, tensions=js["effort"],
+    )
+    info = {**meta, "rig_doc": json.loads(meta["rig"]), "limits_doc": json.loads(meta["limits"])}
+    return track, info
+
+
+def verify_mcap(path: str | Path) -> dict[str, Any]:
+    """Re-verify a file from its own contents."""
+    from ..verification.verify import verify_track
+
+    track, info = read_track_mcap(path)
+    report = verify_track(track, info["rig_doc"], info["limits_doc"])
+    report["file"] = str(path)
+    report["ride_sha256"] = info.get("ride_sha256")
+    return report

@@ -1,0 +1,167 @@
+"""The ride file (`format: vss-ride/1`, YAML or JSON): what a ride author writes.
+
+A ride is a list of *items*: pose keyframes and canned motions. See the README ("Ride files")
+for the timing semantics. File/wire model only (pydantic v2, frozen, ``extra="forbid"``); the
+planner turns it into segments in `planner.segments`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
+
+from ..base.documents import parse_document
+from ..base.errors import InputError, format_pydantic_errors
+from .limits import LimitsOverride
+from .safety import SafetyOverride
+
+Pose6 = Annotated[list[float], Field(min_length=6, max_length=6)]
+Vec6 = Annotated[list[float], Field(min_length=6, max_length=6)]
+
+MAX_ITEMS = 2000
+MAX_RATE_HZ = 10_000.0
+MAX_DURATION_S = 3600.0
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class Keyframe(_Frozen):
+    """A pose the platform passes through (or stops at)."""
+
+    pose: Pose6 = Field(description="[x, y, z, alpha, beta, gamma]: metres and degrees, Z-Y-X")
+    t: float | None = Field(default=None, ge=0, le=MAX_DURATION_S, description="absolute ride time wanted here [s]")
+    hold: float = Field(default=0.0, ge=0, le=MAX_DURATION_S, description="seconds at rest here [s]")
+    stop: bool = Field(default=False, description="come to rest here even without a hold")
+    interpolation: Literal["spline", "ptp"] = Field(
+        default="spline",
+        description="spline: pass smoothly through (C⁴ path between stops); ptp: a jerk-limited rest-to-rest move "
+        "(Ruckig) from the previous keyframe to this one",
+    )
+    label: str | None = Field(default=None, max_length=200)
+
+
+class SineMotion(_Frozen):
+    """Canned motion: sines on the six pose coordinates about the pose where it starts.
+
+    pose(τ) = start + e(τ) · amplitude ∘ sin(omega τ + phase) − e(τ) · amplitude ∘ sin(phase),
+    τ ∈ [0, duration], e a C³ envelope rising over `ramp` and falling over the last `ramp`
+    seconds, so the motion starts and ends at rest at the start pose.
+    """
+
+    motion: Literal["sine"]
+    duration: float = Field(gt=0, le=MAX_DURATION_S, description="[s]")
+    amplitude: Vec6 = Field(description="[x, y, z, alpha, beta, gamma]: metres and degrees")
+    omega_rad_s: Vec6 = Field(description="angular frequency per coordinate [rad/s]")
+    phase_deg: Vec6 = Field(default_factory=lambda: [0.0] * 6, description="phase per coordinate [deg]")
+    ramp: float = Field(default=1.0, gt=0, description="fade-in and fade-out time [s]")
+    label: str | None = Field(default=None, max_length=200)
+
+    @model_validator(mode="after")
+    def _ramp_fits(self) -> SineMotion:
+        if 2 * self.ramp > self.duration:
+            raise ValueError(f"ramp ({self.ramp} s) must be at most half the duration ({self.duration} s)")
+        return self
+
+
+def _item_kind(v: Any) -> str:
+    if isinstance(v, dict):
+        return "motion" if "motion" in v else "keyframe"
+    return "motion" if isinstance(v, SineMotion) else "keyframe"
+
+
+Item = Annotated[Union[Annotated[Keyframe, Tag("keyframe")], Annotated[SineMotion, Tag("motion")]], Discriminator(_item_kind)]
+
+
+class Planning(_Frozen):
+    """Planner options (all optional)."""
+
+    tension_margin_N: float = Field(default=5.0, ge=0, description="safety margin kept from t_min and t_max [N]")
+    tension_reference_N: float | None = Field(
+        default=None, description="reference tension of the bounded distribution [N]; default t_min + 10 % of the range"
+    )
+    limit_fraction: float = Field(
+        default=0.99, gt=0.5, le=1.0, description="plan speeds and accelerations to this fraction of the limits"
+    )
+    grid_points: int | None = Field(default=None, ge=20, le=20000, description="timing grid points per segment")
+    jerk_fraction: float = Field(
+        default=0.97, gt=0.5, le=1.0, description="plan cable jerk to this fraction of its limit"
+    )
+    stretch_infeasible: bool = Field(
+        default=False,
+        description="play an authored segment that breaks a limit uniformly slower, by the smallest factor that meets every limit "
+        "(reported per segment), instead of failing",
+    )
+
+
+class Transitions(_Frozen):
+    """Optional moves between the rig's home pose and the ride (jerk-limited PTP, verified)."""
+
+    from_home: bool = Field(default=False, description="start at the home pose and move to the first keyframe")
+    to_home: bool = Field(default=False, description="after the last keyframe, move back to the home pose")
+
+
+class RideFile(_Frozen):
+    format: Literal["vss-ride/1"] = "vss-ride/1"
+    name: str = Field(min_length=1, max_length=200)
+    description: str = ""
+    rig: str = Field(default="williams2007", description="built-in rig name or rig file path")
+    output_rate_hz: float = Field(default=1000.0, gt=0, le=MAX_RATE_HZ)
+    limits: LimitsOverride = Field(default_factory=LimitsOverride)
+    safety: SafetyOverride = Field(default_factory=SafetyOverride, description="tighter rider/interference settings than the rig's")
+    planning: Planning = Field(default_factory=Planning)
+    transitions: Transitions = Field(default_factory=Transitions)
+    keyframes: list[Item] = Field(min_length=1, max_length=MAX_ITEMS)
+
+    @model_validator(mode="after")
+    def _shape(self) -> RideFile:
+        if not isinstance(self.keyframes[0], Keyframe):
+            raise ValueError("keyframes[0]: a ride starts with a pose keyframe (the start pose)")
+        last_t = 0.0
+        if self.keyframes[0].interpolation == "ptp":
+            raise ValueError("keyframes[0].interpolation: the first keyframe is the start pose; ptp applies to the move into a keyframe")
+        for i, it in enumerate(self.keyframes):
+            if isinstance(it, Keyframe) and it.t is not None:
+                if i == 0 and it.t != 0:
+                    raise ValueError("keyframes[0].t: the first keyframe is at t = 0")
+                if it.t < last_t:
+                    raise ValueError(f"keyframes[{i}].t: times must not decrease ({it.t} < {last_t})")
+                last_t = it.t
+        if len(self.keyframes) == 1 and self.keyframes[0].hold == 0:
+            raise ValueError("keyframes: one keyframe without a hold is an empty ride")
+        return self
+
+
+def ride_json_schema() -> dict[str, Any]:
+    return RideFile.model_json_schema()
+
+
+def ride_from_document(doc: str | dict, *, source: str = "ride") -> RideFile:
+    data = parse_document(doc, source=source) if isinstance(doc, str) else doc
+    if not isinstance(data, dict):
+        raise InputError(f"{source} must be a mapping with the keys of a ride file")
+    try:
+        return RideFile.model_validate(data)
+    except ValidationError as exc:
+        raise format_pydantic_errors(exc) from None
+
+
+def load_ride(path: str | Path) -> RideFile:
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"no ride file {str(p)!r}", location="ride")
+    return ride_from_document(p.read_text(), source=str(p))
+
+
+def ride_canonical_json(ride: RideFile) -> str:
+    """Deterministic JSON (sorted keys, defaults filled in): hashed as `ride_sha256`."""
+    return json.dumps(ride.model_dump(mode="json"), sort_keys=True, separators=(",", ":"))
+
+
+def ride_sha256(ride: RideFile) -> str:
+    return hashlib.sha256(ride_canonical_json(ride).encode()).hexdigest()

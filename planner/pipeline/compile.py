@@ -1,0 +1,133 @@
+"""`compile_ride`: the single entry from a ride to a verified track (the CLI and the service
+only parse, call this, and map errors). Export is a separate step (`planner.export`).
+
+Stages: segments (ride → paths) → timing (authored s = t, or planned: TOPP-RA's optimum, then
+jerk-limited) → sampling at the output rate → tension distribution → independent verification.
+
+Timing semantics (README "Ride files"): the ride is cut into segments at *stops* (the first
+and last keyframe, keyframes with `hold` or `stop`, and both ends of canned motions). Between
+stops, keyframes form one C⁴ path. If every keyframe after the first of a segment has a `t`,
+the segment is *authored*: the path is the time spline through (t, pose) and is checked
+against every limit; otherwise it is *planned*: as fast as the limits allow, jerk included
+(TOPP-RA's time-optimal scaling warm-starts the jerk-limited one, `planner.timing`).
+A `t` on the closing stop of a planned segment alone is an arrival time: the platform waits
+there until then (an error names the earliest possible arrival when it cannot make it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from .. import __version__
+from ..base.errors import InputError, VerificationError
+from ..base.parallel import blas_single_threaded
+from ..base.parallel import resolve as resolve_threads
+from ..model.limits import Limits
+from ..model.ride import RideFile
+from ..model.rig import Rig
+from ..model.track import Track
+from ..rigs.loading import load_rig
+from .progress import Progress, _noop
+from .sampling import sample_segments
+from .segments import Segment, build_segments
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledRide:
+    ride: RideFile
+    rig: Rig
+    limits: Limits
+    segments: tuple[Segment, ...]
+    track: Track
+    verification: dict[str, Any]
+    planning: dict[str, Any] = field(default_factory=dict)
+    timings_s: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def duration(self) -> float:
+        return self.track.duration
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "ride": self.ride.name,
+            "rig": self.rig.name,
+            "planner_version": __version__,
+            "duration_s": self.duration,
+            "samples": self.track.n_samples,
+            "output_rate_hz": self.track.rate_hz,
+            "segments": [s.describe() for s in self.segments],
+            "verification": {"ok": self.verification["ok"], "checks": self.verification["checks"]},
+            "planning": self.planning,
+        }
+
+
+@blas_single_threaded()
+def compile_ride(
+    ride: RideFile,
+    *,
+    rig: Rig | None = None,
+    progress: Progress | None = None,
+    verify: bool = True,
+    threads: int | None = None,
+) -> CompiledRide:
+    """Ride → verified track. Raises `InputError`, `InfeasibleError` or `VerificationError`.
+
+    `threads` (default: `planner.parallel.default_threads()`) plan the segments side by side
+    and share the sampling, tensions and verification; the result is the same for any number."""
+    import time
+
+    progress = progress or _noop
+    clock: dict[str, float] = {}
+    t0 = time.perf_counter()
+    base_rig = rig if rig is not None else load_rig(ride.rig)
+    limits = base_rig.limits.with_overrides(ride.limits)
+    rig = base_rig if limits is base_rig.limits else base_rig.with_limits(limits)
+    if ride.safety.model_dump(exclude_none=True):
+        from ..model.safety import effective_safety
+
+        try:
+            safety, _ = effective_safety(rig.file.safety, ride.safety)
+        except ValueError as exc:
+            raise InputError(str(exc), location="safety") from None
+        rig = rig.with_safety(safety)
+    opts = ride.planning
+    t_ref = opts.tension_reference_N
+    if t_ref is None:
+        t_ref = limits.tension_min_N + 0.1 * (limits.tension_max_N - limits.tension_min_N)
+    planning = {
+        "tension_margin_N": opts.tension_margin_N,
+        "tension_reference_N": t_ref,
+        "limit_fraction": opts.limit_fraction,
+        "grid_points": opts.grid_points,
+    }
+    if 2 * opts.tension_margin_N >= limits.tension_max_N - limits.tension_min_N:
+        raise InputError("the tension margin leaves no tension range", location="planning.tension_margin_N")
+    progress("segments", 0.0)
+    threads = resolve_threads(threads)
+    segments = build_segments(ride, rig, limits, progress=progress, threads=threads)
+    clock["segments_and_timing"] = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    progress("sampling", 0.0)
+    track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref)
+    progress("tensions", 1.0)
+    clock["sampling_and_tensions"] = time.perf_counter() - t1
+    report: dict[str, Any] = {"ok": True, "checks": []}
+    if verify:
+        from ..verification.verify import verify_track
+
+        t3 = time.perf_counter()
+        progress("verification", 0.0)
+        report = verify_track(track, rig.to_json_dict(), limits.to_dict(), threads=threads)
+        clock["verification"] = time.perf_counter() - t3
+        if not report["ok"]:
+            bad = [c for c in report["checks"] if not c["ok"]]
+            raise VerificationError(
+                "the sampled track failed verification: " + "; ".join(c["message"] for c in bad), report=report
+            )
+    progress("done", 1.0)
+    clock["compile_total"] = time.perf_counter() - t0
+    return CompiledRide(
+        ride=ride, rig=rig, limits=limits, segments=tuple(segments), track=track, verification=report,
+        planning=planning, timings_s=clock,
+    )

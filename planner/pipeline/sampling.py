@@ -1,0 +1,119 @@
+"""Sampling the segments at the output rate, with the bounded, continuous tension distribution."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..base.errors import InfeasibleError
+from ..base.parallel import sample_chunks, thread_map, threads_for
+from ..model.limits import Limits
+from ..model.rig import Rig
+from ..model.track import Track
+from ..physics.distribution import tensions_bounded
+from ..physics.kinematics import structure_matrices_from_transforms, structure_matrices_from_unit_vectors
+from ..physics.statics import required_wrenches
+from ..physics.transforms import quaternions_from_rotations
+from ..trajectory.constraints import cable_derivatives_from_path, time_derivatives
+from .checks import _report
+from .segments import Segment
+
+
+def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, threads: int = 1, limits: Limits | None = None,
+                    margin: float = 0.0, t_ref: float | None = None) -> Track:
+    """Sample the ride at `rate_hz` from t = 0; the end is padded at rest to the next tick
+    (the segments in `threads` threads). With `limits`, also the tensions, from the same path
+    samples: the bounded QP (continuous in time) within [t_min + margin, t_max − margin] around
+    `t_ref`; samples where the timing grid left no margin fall back to the plain bounds. Raises
+    `InfeasibleError` at the first sample without tensions in the plain bounds."""
+    total = segments[-1].end if segments else 0.0
+    K = int(np.ceil(total * rate_hz - 1e-9)) + 1
+    t = np.arange(K) / rate_hz
+    starts = np.array([s.start for s in segments])
+    idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(segments) - 1)
+    n = rig.n_cables
+    out = {k: np.zeros((K, 3)) for k in ("p", "v", "a", "omega", "alpha")}
+    q = np.zeros((K, 4))
+    Lk = np.zeros((K, n))
+    Ld = np.zeros((K, n))
+    Ldd = np.zeros((K, n))
+    tensions = np.zeros((K, n))
+    feasible = np.ones(K, dtype=bool)
+    bounds = np.searchsorted(idx, np.arange(len(segments) + 1))  # idx is sorted
+    # the final tick(s) past the end: at rest at the final pose
+    past = t > total + 1e-12
+
+    def one(seg: Segment) -> None:  # fills the segment's own rows
+        sel = np.arange(bounds[seg.index], bounds[seg.index + 1])
+        if sel.size == 0:
+            return
+        s, sd, sdd = seg.timing.at_time(t[sel] - seg.start)
+        sd, sdd = np.where(past[sel], 0.0, sd), np.where(past[sel], 0.0, sdd)
+        ps = seg.path.evaluate(s)
+        L, L1, L2, u, r = cable_derivatives_from_path(rig, ps, geometry=True)
+        out["p"][sel] = ps.p
+        v, a = out["v"][sel], out["a"][sel] = time_derivatives(ps.dp, ps.ddp, sd, sdd)
+        om, al = out["omega"][sel], out["alpha"][sel] = time_derivatives(ps.w, ps.dw, sd, sdd)
+        q[sel] = quaternions_from_rotations(ps.R)
+        Lk[sel] = L
+        Ld[sel], Ldd[sel] = time_derivatives(L1, L2, sd, sdd)
+        if limits is not None:  # the structure matrix from the same geometry
+            S = structure_matrices_from_unit_vectors(u, r)
+            w = required_wrenches(rig, ps.T, omega=om, acc=a, alpha=al)
+            tensions[sel], feasible[sel] = _tensions(limits, S, w, margin, t_ref)
+
+    thread_map(one, segments, threads_for(K, threads))
+    if not feasible.all():
+        _tension_infeasible(limits, segments, t, idx, int(np.flatnonzero(~feasible)[0]))
+    for name in ("v", "a", "omega", "alpha"):
+        out[name][past] = 0.0
+    Ld[past] = 0.0
+    Ldd[past] = 0.0
+    # keep quaternions in one hemisphere along time (continuity for consumers)
+    flip = np.concatenate([[False], np.sum(q[1:] * q[:-1], axis=-1) < 0])
+    sign = np.where(np.logical_xor.accumulate(flip), -1.0, 1.0)
+    q = q * sign[:, None]
+    jerk = np.zeros_like(Ldd)
+    if K > 1:
+        jerk[1:] = np.diff(Ldd, axis=0) * rate_hz
+    return Track(rate_hz=float(rate_hz), t=t, p=out["p"], q=q, v=out["v"], omega=out["omega"], a=out["a"], alpha=out["alpha"],
+                 lengths=Lk, speeds=Ld, accels=Ldd, jerks=jerk, tensions=tensions, segment=idx)
+
+
+def _tensions(limits: Limits, S: np.ndarray, w: np.ndarray, margin: float, t_ref: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """The bounded QP's tensions (..., n) for S t = w within the margined bounds, falling back
+    to the plain bounds where they leave none; and where any were found (...)."""
+    lo, hi = limits.tension_min_N + margin, limits.tension_max_N - margin
+    ref = np.clip(0.5 * (lo + hi) if t_ref is None else t_ref, lo, hi)
+    t, ok = tensions_bounded(S, w, lo, hi, ref)
+    if not ok.all():
+        bad = ~ok
+        t[bad], ok[bad] = tensions_bounded(S[bad], w[bad], limits.tension_min_N, limits.tension_max_N, ref)
+    return t, ok
+
+
+def _tension_infeasible(limits: Limits, segments, t: np.ndarray, segment_of: np.ndarray, k: int):
+    seg = segments[int(segment_of[k])]
+    raise InfeasibleError(
+        f"segment {seg.index}: no tensions within [{limits.tension_min_N}, {limits.tension_max_N}] N hold the "
+        f"platform on its trajectory at t = {t[k]:.4f} s",
+        report=_report("tension infeasible", segment=seg.index, keyframe=seg.items[0], constraint="tension bounds",
+                       value=None, limit=[limits.tension_min_N, limits.tension_max_N], time_s=float(t[k])),
+    )
+
+
+def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, margin: float, t_ref: float, threads: int = 1) -> Track:
+    """The tensions of an existing track's samples: the problem `sample_segments` solves with
+    `limits`, posed from the track's own arrays (in `threads` threads: each sample is its own
+    problem)."""
+    from ..physics.transforms import rotations_from_quaternions, transforms_from_rotations
+
+    def chunk(sl: slice) -> tuple[np.ndarray, np.ndarray]:
+        T = transforms_from_rotations(rotations_from_quaternions(track.q[sl]), track.p[sl])
+        w = required_wrenches(rig, T, omega=track.omega[sl], acc=track.a[sl], alpha=track.alpha[sl])
+        return _tensions(limits, structure_matrices_from_transforms(rig, T), w, margin, t_ref)
+
+    parts = thread_map(chunk, sample_chunks(track.n_samples, threads), threads)
+    t, ok = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+    if not ok.all():
+        _tension_infeasible(limits, segments, track.t, track.segment, int(np.flatnonzero(~ok)[0]))
+    return track.replace(tensions=t)

@@ -1,0 +1,242 @@
+"""The ride cut into segments with their timings (README "Ride files": stops, authored and
+planned segments, canned motions, PTP moves, holds and waits)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..base.errors import InfeasibleError, InputError
+from ..model.limits import Limits
+from ..model.ride import Keyframe, RideFile, SineMotion
+from ..model.rig import Rig
+from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
+from ..trajectory.path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
+from ..trajectory.scaling import SmoothTimeScaling, TimeScaling
+from .ahead import _Ahead, _in_place
+from .checks import _check_authored, _check_keyframe, _report
+from .moves import _NO_PLAN, _planned_move, _ptp
+from .progress import Progress, _noop
+
+#: Two keyframe times closer than this are the same instant [s].
+TIME_EPS_S = 1e-9
+
+
+@dataclass(frozen=True, eq=False)
+class Segment:
+    """One piece of the ride: a path, its timing and where it came from."""
+
+    index: int
+    kind: str  # "hold" | "move" | "motion" | "ptp"
+    items: tuple[int, ...]  # indices into ride.keyframes
+    path: PosePath
+    timing: TimeScaling | SmoothTimeScaling
+    start: float
+    authored: bool
+    optimal_duration: float | None = None  # TOPP-RA optimum of the same path (moves)
+    stretch: float = 1.0  # authored segments played slower (planning.stretch_infeasible)
+    stats: dict[str, Any] | None = None  # jerk-limited timing statistics
+
+    @property
+    def duration(self) -> float:
+        return self.timing.duration
+
+    @property
+    def end(self) -> float:
+        return self.start + self.duration
+
+    def describe(self) -> dict[str, Any]:
+        return {
+            "segment": self.index,
+            "kind": self.kind,
+            "keyframes": list(self.items),
+            "start_s": self.start,
+            "duration_s": self.duration,
+            "timing": ("authored" if self.stretch == 1.0 else "authored, stretched") if self.authored else (
+                "jerk-limited" if self.kind in ("move", "ptp") else "fixed"),
+            "optimal_duration_s": self.optimal_duration,
+            "ratio_to_optimal": None if not self.optimal_duration else self.duration / self.optimal_duration,
+            "stretch_factor": self.stretch,
+        }
+
+
+def _pose(kf: Keyframe) -> tuple[np.ndarray, np.ndarray]:
+    q = poses_from_poses_deg(np.array(kf.pose, dtype=float))
+    return q[:3], rotations_from_euler_zyx(q[3:])
+
+
+def _is_stop(items, i: int) -> bool:
+    it = items[i]
+    last = i == len(items) - 1
+    nxt = None if last else items[i + 1]
+    nxt_rest = isinstance(nxt, SineMotion) or (isinstance(nxt, Keyframe) and nxt.interpolation == "ptp")
+    return last or it.hold > 0 or it.stop or nxt_rest or it.interpolation == "ptp"
+
+
+def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop, threads: int = 1) -> list[Segment]:
+    """The ride's segments with their timings (see the module docstring).
+
+    With `threads` > 1 the costly steps (planned moves, checks of authored segments, PTP moves)
+    run ahead in that many threads (`_Ahead`); the segments, and any error, are the same as
+    with one."""
+    if threads <= 1:
+        return _build_segments(ride, rig, limits, progress, _in_place)
+    from concurrent.futures import ThreadPoolExecutor
+
+    from ..trajectory.jerk import load_lp_solver
+
+    load_lp_solver()  # (loading a CasADi plugin from two threads at once is not known to be safe)
+    pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
+    try:
+        ahead = _Ahead(pool)
+        try:
+            _build_segments(ride, rig, limits, _noop, ahead)
+        except Exception:  # noqa: BLE001  (and _StopDry) the real pass meets it again, in its place
+            pass
+        ahead.dry = False
+        return _build_segments(ride, rig, limits, progress, ahead)
+    finally:  # also on Ctrl-C: drop the queued steps, wait only for the running ones
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress, call) -> list[Segment]:
+    items = ride.keyframes
+    opts = ride.planning
+    segs: list[Segment] = []
+    t_now = 0.0
+    first = items[0]
+    pos, rot = _pose(first)
+    _check_keyframe(rig, limits, opts.tension_margin_N, 0, pos, rot)
+
+    delay = 0.0  # how much later than authored the ride runs after stretched segments
+
+    def add(kind, idx, path, timing, authored, opt=None, stretch=1.0, stats=None, until=None):
+        nonlocal t_now, delay
+        seg = Segment(len(segs), kind, tuple(idx), path, timing, t_now, authored, opt, stretch, stats)
+        segs.append(seg)
+        t_now = seg.end if until is None else until  # a wait ends exactly at its time
+        delay += seg.duration - path.s_end if stretch != 1.0 else 0.0
+
+    if ride.transitions.from_home:
+        hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
+        path = call(_ptp, (rig, limits, opts, hp, hr, pos, rot, None), (len(segs), [0], t_now, "the transition from home"))
+        add("ptp", [0], path, TimeScaling.identity(path.s_end), False, path.s_end)
+    if first.hold > 0:
+        add("hold", [0], StationaryPath(pos, rot, first.hold), TimeScaling.identity(first.hold), True)
+    run = [0]
+    n_items = len(items)
+    for i in range(1, n_items):
+        it = items[i]
+        progress("timing", i / n_items)
+        if isinstance(it, SineMotion):
+            start = np.concatenate([pos, _euler_of(rot)])
+            amp = np.array(it.amplitude, dtype=float)
+            amp[3:] = np.deg2rad(amp[3:])
+            path = SinePath(start, amp, np.array(it.omega_rad_s), np.deg2rad(np.array(it.phase_deg)), it.duration, it.ramp)
+            seg_index = len(segs)
+            k = call(_check_authored, (rig, limits, opts, path), (seg_index, [i], t_now, "motion"), guess=1.0)
+            add("motion", [i], path, _authored_timing(path, k), True, stretch=k)
+            run = [i]  # the pose after the motion is its start pose
+            continue
+        pos_i, rot_i = _pose(it)
+        _check_keyframe(rig, limits, opts.tension_margin_N, i, pos_i, rot_i)
+        run.append(i)
+        if _is_stop(items, i) and it.interpolation == "ptp":
+            start = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
+            p_from = start.p[0] if start is not None else _pose(items[0])[0]
+            r_from = start.R[0] if start is not None else _pose(items[0])[1]
+            requested = None if it.t is None else it.t + delay - t_now
+            path = call(_ptp, (rig, limits, opts, p_from, r_from, pos_i, rot_i, requested), (len(segs), run, t_now, f"the PTP move into keyframes[{i}]"))
+            add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else path.s_end)
+            pos, rot = pos_i, rot_i
+            if it.hold > 0:
+                add("hold", [i], StationaryPath(pos, rot, it.hold), TimeScaling.identity(it.hold), True)
+            run = [i]
+            continue
+        if _is_stop(items, i):
+            _move(ride, rig, limits, run, segs, add, lambda: t_now, delay, call)
+            pos, rot = pos_i, rot_i
+            # arrival at a timed stop keyframe earlier than its time: wait
+            due = None if it.t is None else it.t + delay
+            if due is not None and due > t_now + TIME_EPS_S:
+                add("hold", [i], StationaryPath(pos, rot, due - t_now), TimeScaling.identity(due - t_now), True, until=due)
+            elif due is not None and due < t_now - TIME_EPS_S:
+                last = segs[-1]
+                raise InfeasibleError(
+                    f"keyframes[{i}].t = {it.t:.3f} s cannot be met: the platform arrives at {t_now:.3f} s at the earliest",
+                    report=_report(
+                        "requested time too short", segment=last.index, keyframe=i, constraint="arrival time",
+                        value=it.t, limit=t_now, time_s=t_now, min_feasible_duration_s=last.optimal_duration or last.duration,
+                    ),
+                )
+            if it.hold > 0:
+                add("hold", [i], StationaryPath(pos, rot, it.hold), TimeScaling.identity(it.hold), True)
+            run = [i]
+    if ride.transitions.to_home:
+        end = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
+        p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
+        hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
+        if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > 1e-9:
+            path = call(_ptp, (rig, limits, opts, p_from, r_from, hp, hr, None), (len(segs), [n_items - 1], t_now, "the transition to home"))
+            add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, path.s_end)
+    return segs
+
+
+def _euler_of(R: np.ndarray) -> np.ndarray:
+    from ..physics.transforms import euler_zyx_from_rotations
+
+    return euler_zyx_from_rotations(R)
+
+
+def _authored_timing(path: PosePath, factor: float) -> TimeScaling:
+    return TimeScaling.identity(path.s_end) if factor == 1.0 else TimeScaling.stretched(path.s_end, factor)
+
+
+def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, now, delay: float, call=_in_place) -> None:
+    items = ride.keyframes
+    opts = ride.planning
+    if len(run) < 2:
+        return
+    poses = [_pose(items[k]) if isinstance(items[k], Keyframe) else None for k in run]
+    if poses[0] is None:  # run starts right after a motion: at the motion's start pose
+        prev = segs[-1].path.evaluate(np.array([segs[-1].path.s_end]))
+        poses[0] = (prev.p[0], prev.R[0])
+    P = np.array([p for p, _ in poses])
+    R = np.array([r for _, r in poses])
+    knots = chord_knots(P, R)
+    steps = np.diff(knots)
+    if len(run) == 2 and steps[0] < 1e-9:
+        return  # a stop at the pose the platform is already at (e.g. after a canned motion)
+    for j, st in enumerate(steps):
+        if st < 1e-9:
+            raise InputError(
+                f"keyframes[{run[j + 1]}] repeats the pose of keyframes[{run[j]}]; use hold to stay", location=f"keyframes[{run[j + 1]}].pose"
+            )
+    timed = [items[k].t is not None for k in run[1:]]
+    seg_index = len(segs)
+    t_start = now()
+    if all(timed):
+        times = np.array([items[k].t for k in run[1:]], dtype=float) + delay - t_start
+        if times[0] <= TIME_EPS_S:
+            raise InfeasibleError(
+                f"keyframes[{run[1]}].t = {items[run[1]].t:.3f} s is not after the segment start at {t_start:.3f} s",
+                report=_report("requested time too short", segment=seg_index, keyframe=run[1], constraint="keyframe time",
+                               value=float(items[run[1]].t), limit=t_start, time_s=t_start),
+            )
+        path = SplinePath(np.concatenate([[0.0], times]), P, R, ends="rest")
+        k = call(_check_authored, (rig, limits, opts, path), (seg_index, run, t_start, "move"), guess=1.0)
+        add("move", run, path, _authored_timing(path, k), True, stretch=k)
+        return
+    if any(timed[:-1]):
+        with_t = [run[1 + j] for j, x in enumerate(timed) if x]
+        without = [run[1 + j] for j, x in enumerate(timed) if not x]
+        raise InputError(
+            f"keyframes {with_t} have a time and {without} do not, between the same stops; give t to all or none "
+            f"of them (a time on the closing stop alone is an arrival time), or add stop: true",
+            location=f"keyframes[{without[0]}].t",
+        )
+    path = SplinePath(knots, P, R, ends="free")
+    ts, opt, stats = call(_planned_move, (rig, limits, opts, path), (seg_index, run, t_start), guess=_NO_PLAN)
+    add("move", run, path, ts, False, opt.duration, stats=stats)

@@ -1,0 +1,341 @@
+"""The jerk-limited stage: a third-order time scaling by sequential linear programs (HiGHS
+through CasADi's `conic`), warm-started from TOPP-RA's optimum, on a `ThirdOrderProblem`."""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import threading
+
+import numpy as np
+
+from ..model.limits import Limits
+from ..model.rig import Rig
+from .canonical import ThirdOrderProblem, TimingFailed
+from .constraints import cable_rates_at_times
+from .path import PosePath
+from .scaling import SmoothTimeScaling, TimeScaling
+from .topp import time_optimal
+
+
+def jerk_grid_for(path: PosePath, n_points: int | None) -> np.ndarray:
+    """The jerk-limited timing's grid: coarser than TOPP-RA's by default (its LPs grow with the
+    grid; on the sample rides 120 intervals time within 0.1 % of 330)."""
+    if n_points is None:
+        n_points = int(np.clip(50 * path.s_end + 60, 100, 600))
+    return np.linspace(0.0, path.s_end, n_points + 1)
+
+
+class _ThirdOrderLP:
+    """The linearised problem as one sparse LP over z = [x_0..x_N, u_0..u_N]; only bounds and
+    the objective change between iterations, so the matrix (and the solver) are built once."""
+
+    def __init__(self, prob: ThirdOrderProblem, solver: str, x_ceiling: np.ndarray):
+        import scipy.sparse as sp
+
+        s = prob.s
+        n1 = s.size
+        N = n1 - 1
+        ds = np.diff(s)
+        X = x_ceiling
+        self.n1, self.solver = n1, solver
+        self.ceiling = X
+        # the u range the node rows allow for some x in [0, X] (a sound box for pruning)
+        Hu, Hx, h = prob.Hu, prob.Hx, prob.h
+        rhs = h - np.minimum(0.0, Hx * X[:, None])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            q = rhs / Hu
+        u_hi = np.min(np.where(Hu > 1e-12, q, np.inf), axis=1)
+        u_lo = np.max(np.where(Hu < -1e-12, q, -np.inf), axis=1)
+        u_hi, u_lo = np.maximum(u_hi, 0.0), np.minimum(u_lo, 0.0)
+        with np.errstate(invalid="ignore"):
+            box_u = np.where(Hu > 0, Hu * u_hi[:, None], np.where(Hu < 0, Hu * u_lo[:, None], 0.0))
+        box_max = box_u + np.maximum(0.0, Hx * X[:, None])
+        keep = box_max > h - 1e-9 * (1 + np.abs(h))  # rows that can bind somewhere in the box
+        ii, kk = np.nonzero(keep)
+        self.rows_kept = int(ii.size)
+        self.rows_total = int(keep.size)
+        r_eq = np.arange(N)
+        eq_rows = np.concatenate([r_eq, r_eq, r_eq, r_eq])
+        eq_cols = np.concatenate([r_eq + 1, r_eq, n1 + r_eq, n1 + r_eq + 1])
+        # the two end intervals leave or reach rest with constant path jerk: there
+        # x₁ = (3/2) Δs u₁ exactly (linear u in s would make x₁ = Δs u₁, which no C² s(t) has)
+        ends = np.zeros(N)
+        ends[[0, -1]] = 1.0
+        ds_eff = ds * (1 + 0.5 * ends)
+        eq_vals = np.concatenate([np.ones(N), -np.ones(N), -ds_eff, -ds_eff])
+        m0 = N
+        nr = ii.size
+        node_rows = m0 + np.concatenate([np.arange(nr), np.arange(nr)])
+        node_cols = np.concatenate([ii, n1 + ii])
+        node_vals = np.concatenate([Hx[ii, kk], Hu[ii, kk]])
+        m1 = m0 + nr
+        J = prob.r_us.shape[1]
+        iv, jv = np.meshgrid(np.arange(N), np.arange(J), indexing="ij")
+        iv, jv = iv.ravel(), jv.ravel()
+        nrr = iv.size
+        rr = m1 + np.arange(nrr)
+        # interior intervals: u_s = Δu/Δs and interval means; end intervals (constant path jerk
+        # j = u₁ṡ₁/(3Δs) from or to rest): u_s = Δu/(3Δs) and the moving node's u, x (the largest)
+        end_iv = ends[iv]
+        cu = prob.r_us[iv, jv] / (ds[iv] * (1 + 2 * end_iv))
+        self.rate_scale = np.broadcast_to(np.asarray(prob.r_max, dtype=float), (N,))[iv]
+        hu = 0.5 * prob.r_u[iv, jv] * (1 + end_iv)
+        hx = 0.5 * prob.r_x[iv, jv] * (1 + end_iv)
+        rate_rows = np.concatenate([rr, rr, rr, rr])
+        rate_cols = np.concatenate([n1 + iv, n1 + iv + 1, iv, iv + 1])
+        rate_vals = np.concatenate([hu - cu, hu + cu, hx, hx])
+        m2 = m1 + nrr
+        mr = m2 + np.arange(nrr)
+        mu, mx = 0.5 * prob.m_u[iv, jv], 0.5 * prob.m_x[iv, jv]
+        mid_rows = np.concatenate([mr, mr, mr, mr])
+        mid_cols = np.concatenate([n1 + iv, n1 + iv + 1, iv, iv + 1])
+        mid_vals = np.concatenate([mu, mu, mx, mx])
+        m = m2 + nrr
+        A = sp.csc_matrix(
+            (np.concatenate([eq_vals, node_vals, rate_vals, mid_vals]),
+             (np.concatenate([eq_rows, node_rows, rate_rows, mid_rows]), np.concatenate([eq_cols, node_cols, rate_cols, mid_cols]))),
+            shape=(m, 2 * n1),
+        )
+        self.A = A
+        self.mid_ub = np.broadcast_to(np.asarray(prob.m_max, dtype=float), (N,))[iv]
+        self.m_eq, self.m_node = m0, m1
+        self.node_ub = h[ii, kk]
+        self.rate_c = prob.r_c[iv, jv]
+        self.rate_iv = iv
+        self._casadi = None
+        self._rate_base, self._mid_base = self.rate_scale.copy(), self.mid_ub.copy()
+
+    def set_scales(self, r_scale: np.ndarray | None, m_scale: np.ndarray | None) -> None:
+        """Scale the rate and midpoint bounds per interval (1 = as built)."""
+        iv = self.rate_iv
+        self.rate_scale = self._rate_base * (1.0 if r_scale is None else np.asarray(r_scale)[iv])
+        self.mid_ub = self._mid_base * (1.0 if m_scale is None else np.asarray(m_scale)[iv])
+
+    def solve(self, c: np.ndarray, x_cap: np.ndarray, sd_ref: np.ndarray) -> np.ndarray | None:
+        """Minimise c·x subject to the rows with rate bounds r_max / ṡ_ref per interval and
+        0 ≤ x ≤ x_cap; x and u are zero at both ends. Returns z or None if the LP failed."""
+        n1 = self.n1
+        b = self.rate_scale / np.maximum(sd_ref, 1e-9)[self.rate_iv]
+        lba = np.concatenate([np.zeros(self.m_eq), np.full(self.m_node - self.m_eq, -np.inf), -b - self.rate_c, -self.mid_ub])
+        uba = np.concatenate([np.zeros(self.m_eq), self.node_ub, b - self.rate_c, self.mid_ub])
+        lbx = np.concatenate([np.zeros(n1), np.full(n1, -np.inf)])
+        ubx = np.concatenate([x_cap, np.full(n1, np.inf)])
+        for k in (0, n1 - 1):
+            ubx[k] = 0.0
+            lbx[n1 + k] = ubx[n1 + k] = 0.0
+        g = np.concatenate([c, np.zeros(n1)])
+        if self.solver == "scipy":
+            return _solve_lp_scipy(self.A, g, lba, uba, lbx, ubx, self.m_eq)
+        return self._solve_casadi(g, lba, uba, lbx, ubx)
+
+    def _solve_casadi(self, g, lba, uba, lbx, ubx):
+        import casadi as ca
+
+        with _casadi_guard():
+            if self._casadi is None:
+                A = _dm_from_csc(self.A)
+                self._A_dm = A
+                # HiGHS's presolve costs more than it saves on these small LPs (measured: the same
+                # optima, a fifth less time)
+                self._casadi = ca.conic("third_order_lp", "highs", {"a": A.sparsity(), "h": ca.Sparsity(self.A.shape[1], self.A.shape[1])},
+                                        {"error_on_fail": False, "highs": {"output_flag": False, "presolve": "off"}})
+            r = self._casadi(g=g, a=self._A_dm, lba=lba, uba=uba, lbx=lbx, ubx=ubx)
+            if not self._casadi.stats().get("success", False):
+                return None
+            return np.asarray(r["x"]).ravel()
+
+
+def _dm_from_csc(A):
+    """A CasADi DM from a scipy CSC matrix through its index arrays (ten times faster than
+    `casadi.DM(A)`, which walks the scipy object)."""
+    import casadi as ca
+
+    A = A.tocsc(copy=True)
+    A.sum_duplicates()  # canonical: sorted row indices, no duplicates
+    return ca.DM(ca.Sparsity(A.shape[0], A.shape[1], A.indptr.tolist(), A.indices.tolist()), A.data.tolist())
+
+
+@functools.cache
+def _casadi_guard():
+    """What CasADi calls run under: nothing where its build makes symbolics thread-safe (the
+    wheels of 3.8.2 are built with CASADI_WITH_THREADSAFE_SYMBOLICS), else one lock for all threads."""
+    import casadi as ca
+
+    if "CASADI_WITH_THREADSAFE_SYMBOLICS" in ca.CasadiMeta.compiler_flags():
+        return contextlib.nullcontext()
+    return threading.Lock()
+
+
+@functools.cache
+def load_lp_solver() -> None:
+    """Load CasADi's HiGHS plugin now (its first use would); once per process."""
+    import casadi as ca
+
+    ca.conic("load_highs", "highs", {"a": ca.Sparsity.dense(1, 1), "h": ca.Sparsity(1, 1)})
+
+
+def _solve_lp_scipy(A, g, lba, uba, lbx, ubx, m_eq):
+    """The same LP through scipy's HiGHS (an independent oracle for the CasADi path in tests)."""
+    import scipy.sparse as sp
+    from scipy.optimize import linprog
+
+    A = sp.csr_matrix(A)
+    eq = np.arange(m_eq)
+    ineq = np.arange(m_eq, A.shape[0])
+    up = ineq[np.isfinite(uba[ineq])]
+    lo = ineq[np.isfinite(lba[ineq])]
+    A_ub = sp.vstack([A[up], -A[lo]])
+    b_ub = np.concatenate([uba[up], -lba[lo]])
+    res = linprog(g, A_ub=A_ub, b_ub=b_ub, A_eq=A[eq], b_eq=uba[eq], bounds=list(zip(lbx, ubx)), method="highs")
+    return res.x if res.status == 0 else None
+
+
+#: Caps never exceed TOPP-RA's ṡ² by more than this factor. The time-optimal profile is the
+#: pointwise upper envelope of all feasible ones, so this only bounds the search box (and lets
+#: the node rows that cannot bind below it be pruned); the slack absorbs the different
+#: discretisations of the two problems.
+TOPP_ENVELOPE_SLACK = 1.05
+
+
+def envelope_ceiling(prob: ThirdOrderProblem, x_topp: np.ndarray) -> np.ndarray:
+    """Upper bound of ṡ² for the search: the speed limit and TOPP_ENVELOPE_SLACK × TOPP-RA's."""
+    return np.minimum(prob.x_max, TOPP_ENVELOPE_SLACK * np.clip(x_topp, 0.0, None))
+
+
+#: Relative growth the trust caps allow per iteration where they bind.
+TRUST_GROWTH = 1.0
+#: Sequential-LP iterations at most, and the relative duration change that ends them.
+SLP_MAX_ITER = 6
+SLP_TOL = 2e-3
+#: The first δ of a cold start (it halves per iteration, and iterations end below 0.05).
+#: Measured from 0.5: on the benchmark ride 0.125 needs 51 LP solves instead of 71 for the
+#: same durations (within 5e-5); on the sample rides durations move by −0.3 … +0.15 %.
+SLP_FIRST_DELTA = 0.125
+#: Cap slack and first δ of a warm start; iterations of a warm-started refinement round (one:
+#: on the benchmark ride a second gained 1e-5 of the duration for a fifth of all LP solves).
+WARM_DELTA = 0.04
+WARM_ITER = 1
+
+
+def third_order_timing(
+    prob: ThirdOrderProblem, x_start: np.ndarray, *, solver: str = "casadi", x_warm: np.ndarray | None = None, max_iter: int | None = None,
+    lp: _ThirdOrderLP | None = None, r_scale: np.ndarray | None = None, m_scale: np.ndarray | None = None,
+) -> tuple[SmoothTimeScaling, dict]:
+    """Jerk-limited (third-order) rest-to-rest timing by sequential linear programming.
+
+    The rate rows are nonlinear only through ṡ = √x. Each iteration fixes a trust cap x ≤ c
+    and imposes |G| ≤ r_max / √c, which implies |ṡ G| ≤ r_max for every x the LP may choose:
+    every iterate is feasible for the discretised problem, not only the last one. The
+    objective is the duration linearised at the caps. Caps start at `x_start` (TOPP-RA's ṡ², an
+    upper envelope of every feasible profile), then follow the iterates: where a cap binds it
+    grows by TRUST_GROWTH, elsewhere by a shrinking δ so the √c over-estimate vanishes.
+    `x_warm` (a previous solution of a nearby problem) starts the caps just above it instead;
+    `lp` reuses a built LP of the same problem, with its rate and midpoint bounds scaled per
+    interval by `r_scale`, `m_scale`.
+    Returns the best iterate and solver statistics.
+    """
+    s = prob.s
+    if lp is None:
+        lp = _ThirdOrderLP(prob, solver, envelope_ceiling(prob, x_start))
+    ceiling = lp.ceiling
+    lp.set_scales(r_scale, m_scale)
+    n1 = s.size
+    cap = np.minimum(np.clip(x_start, 0.0, None), ceiling)
+    delta = SLP_FIRST_DELTA
+    if x_warm is not None:
+        cap = np.minimum(ceiling, np.clip(x_warm, 0.0, None) * (1 + WARM_DELTA))
+        delta = WARM_DELTA
+    best = None
+    best_T = np.inf
+    history = []
+    for _ in range(max_iter or SLP_MAX_ITER):
+        cap_ref = np.maximum(cap, 1e-12)
+        sd_ref = np.sqrt(np.maximum(cap_ref[:-1], cap_ref[1:]))
+        sq = np.sqrt(cap_ref)
+        dT = -np.diff(s) / (sq[:-1] + sq[1:]) ** 2  # ∂Δt_i/∂√x at either end
+        grad = np.zeros(n1)
+        grad[:-1] += dT / (2 * sq[:-1])
+        grad[1:] += dT / (2 * sq[1:])
+        grad[[0, -1]] = 0.0
+        z = lp.solve(grad / np.abs(grad).max(), cap, sd_ref)
+        if z is None:
+            break
+        x, u = np.clip(z[:n1], 0.0, None), z[n1:]
+        T = SmoothTimeScaling.from_nodes(s, x, u).duration
+        history.append(T)
+        if T < best_T:
+            improved = (best_T - T) / T if np.isfinite(best_T) else np.inf
+            best, best_T = (x, u), T
+        else:
+            improved = 0.0
+        binding = x >= cap * (1 - 1e-6) - 1e-12
+        binding[[0, -1]] = False
+        if improved < SLP_TOL and delta < 0.05 and not binding.any():
+            break
+        cap = np.minimum(ceiling, x * (1 + np.where(binding, TRUST_GROWTH, delta)))
+        delta *= 0.5
+    if best is None:
+        raise TimingFailed("the jerk-limited linear programs found no timing")
+    x, u = best
+    stats = {"iterations": len(history), "durations_s": history, "rows_kept": lp.rows_kept, "rows_total": lp.rows_total}
+    return SmoothTimeScaling.from_nodes(s, x, u), stats
+
+
+#: Points per knot interval where the reconstructed cable jerk is measured, and how many
+#: times intervals whose measured peak exceeds the planned bound get a tightened bound.
+PEAK_POINTS = 12
+REFINE_ROUNDS = 4
+
+
+def jerk_limited(
+    rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
+    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = "casadi",
+) -> tuple[SmoothTimeScaling, dict]:
+    """The jerk-limited rest-to-rest scaling of `path` (cable speed, acceleration and jerk,
+    tension feasibility with dynamics) on `jerk_grid_for(path, n_points)`, warm-started from the
+    TOPP-RA optimum `optimal` (computed on its own grid when not given). Raises `TimingFailed`.
+
+    The LP bounds jerk and acceleration at nodes and interval midpoints; the C² reconstruction
+    can peak above that inside an interval. So the reconstructed cable jerk and acceleration
+    are measured PEAK_POINTS times per interval, and each interval that peaks above its planned
+    bound gets that bound scaled down by the excess, up to REFINE_ROUNDS times (the rest of the
+    profile keeps its bounds).
+    """
+    from .constraints import third_order_problem_from_path
+
+    if optimal is None:
+        optimal = time_optimal(rig, path, limits, tension_margin=tension_margin, limit_fraction=limit_fraction, n_points=n_points)
+    grid = jerk_grid_for(path, n_points)
+    prob = third_order_problem_from_path(
+        rig, path, grid, limits, tension_margin=tension_margin,
+        speed_fraction=limit_fraction, accel_fraction=limit_fraction, jerk_fraction=jerk_fraction,
+    )
+    x_topp = np.interp(grid, optimal.s, optimal.sd**2)  # TOPP-RA's ṡ² is piecewise linear in s
+    target = jerk_fraction * limits.cable_jerk_max_m_s3
+    a_target = limit_fraction * limits.cable_accel_max_m_s2
+    N = grid.size - 1
+    scale = np.ones(N)
+    a_scale = np.ones(N)
+    frac = (np.arange(PEAK_POINTS) + 0.5) / PEAK_POINTS
+    stats: dict = {"rounds": 0, "lp_solves": 0}
+    lp = _ThirdOrderLP(prob, solver, envelope_ceiling(prob, x_topp))
+    sc = None
+    for rnd in range(REFINE_ROUNDS + 1):
+        sc, st = third_order_timing(prob, x_topp, solver=solver, x_warm=None if rnd == 0 else sc.sd**2,
+                                    max_iter=None if rnd == 0 else WARM_ITER, lp=lp, r_scale=scale, m_scale=a_scale)
+        stats["lp_solves"] += st["iterations"]
+        stats.update(rows_kept=st["rows_kept"], rows_total=st["rows_total"], rounds=rnd + 1)
+        t = (sc.t[:-1, None] + frac[None, :] * np.diff(sc.t)[:, None]).ravel()
+        _, _, acc, jerk = cable_rates_at_times(rig, path, sc, t)
+        peak = np.abs(jerk).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
+        a_peak = np.abs(acc).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
+        over, a_over = peak > target, a_peak > a_target
+        stats["peak_jerk_m_s3"] = float(peak.max())
+        stats["peak_accel_m_s2"] = float(a_peak.max())
+        if not (over.any() or a_over.any()):
+            break
+        scale[over] *= 0.98 * target / peak[over]
+        a_scale[a_over] *= 0.995 * a_target / a_peak[a_over]
+    stats["tightened_intervals"] = int(np.count_nonzero((scale < 1) | (a_scale < 1)))
+    return sc, stats

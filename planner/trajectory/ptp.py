@@ -1,0 +1,108 @@
+"""Point-to-point moves with Ruckig: rest-to-rest, jerk-limited, time-synchronised.
+
+The move runs on four coordinates that Ruckig synchronises: the three position coordinates of
+P and the angle θ along the SO(3) geodesic R(θ) = R₀ exp(θ k̂) from the start to the goal
+orientation (so orientation is never interpolated as Euler angles). ω = θ̇ R₀k̂, α = θ̈ R₀k̂.
+Ruckig limits live in pose space; cable limits and tensions do not, so the move is checked at
+the pipeline's check rate against every cable limit (speed, acceleration, jerk), the length range and the
+tension margin, and the pose-space limits are scaled down until it passes.
+No intermediate waypoints (the community edition sends those to a remote server) and no Ruckig
+position limits (silently ignored there): positions are checked here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model.limits import Limits
+from ..model.rig import Rig
+from .path import PathSample, PosePath
+
+#: Lever arm that turns cable limits into angular limits for the first try [m/rad].
+ANGULAR_LEVER_M = 0.6
+#: Pose-space limits shrink by this factor per failed check.
+SCALE_STEP = 0.8
+MAX_TRIES = 30
+
+
+def _exp(k: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    th = theta[:, None, None]
+    return np.eye(3) + np.sin(th) * K + (1 - np.cos(th)) * (K @ K)
+
+
+#: Relative step of the difference that gives a Ruckig move's jerk (one-sided at its ends).
+JERK_STEP_S = 1e-5
+
+
+class PtpPath(PosePath):
+    """A Ruckig rest-to-rest move, parameterised by its own time (s = t)."""
+
+    def __init__(self, p0, R0, p1, R1, *, v, a, j, min_duration: float | None = None):
+        import ruckig
+        from scipy.spatial.transform import Rotation
+
+        self.p0, self.R0 = np.asarray(p0, float), np.asarray(R0, float)
+        rv = Rotation.from_matrix(self.R0.T @ np.asarray(R1, float)).as_rotvec()
+        phi = float(np.linalg.norm(rv))
+        self.k = rv / phi if phi > 1e-12 else np.array([1.0, 0.0, 0.0])
+        self.k_base = self.R0 @ self.k
+        inp = ruckig.InputParameter(4)
+        inp.current_position = [*self.p0, 0.0]
+        inp.current_velocity = [0.0] * 4
+        inp.current_acceleration = [0.0] * 4
+        inp.target_position = [*np.asarray(p1, float), phi]
+        inp.target_velocity = [0.0] * 4
+        inp.target_acceleration = [0.0] * 4
+        inp.max_velocity = [v[0]] * 3 + [v[1]]
+        inp.max_acceleration = [a[0]] * 3 + [a[1]]
+        inp.max_jerk = [j[0]] * 3 + [j[1]]
+        if min_duration:
+            inp.minimum_duration = float(min_duration)
+        self.traj = ruckig.Trajectory(4)
+        res = ruckig.Ruckig(4).calculate(inp, self.traj)
+        if res not in (ruckig.Result.Working, ruckig.Result.Finished):
+            raise ValueError(f"Ruckig could not plan the move: {res}")
+        self.s_end = float(self.traj.duration)
+
+    def _states(self, s: np.ndarray) -> np.ndarray:
+        """Ruckig's (position, velocity, acceleration) of [x, y, z, φ] at times s: (..., 3, 4)."""
+        return np.array([self.traj.at_time(float(t)) for t in s.ravel()]).reshape(s.shape + (3, 4))
+
+    def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:
+        s = np.clip(np.asarray(s, dtype=float), 0.0, self.s_end)
+        pos, vel, acc = np.moveaxis(self._states(s), -2, 0)
+        R = self.R0 @ _exp(self.k, pos[..., 3].ravel()).reshape(s.shape + (3, 3))
+        dddp = ddw = None
+        if third:  # Ruckig's jerk is piecewise constant: the central difference of its exact acceleration
+            h = JERK_STEP_S * max(self.s_end, 1.0)
+            sp, sm = np.minimum(s + h, self.s_end), np.maximum(s - h, 0.0)
+            jerk = (self._states(sp)[..., 2, :] - self._states(sm)[..., 2, :]) / np.maximum(sp - sm, 1e-300)[..., None]
+            dddp, ddw = jerk[..., :3], jerk[..., 3:4] * self.k_base
+        return PathSample(s=s, p=pos[..., :3], dp=vel[..., :3], ddp=acc[..., :3], R=R,
+                          w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base, dddp=dddp, ddw=ddw)
+
+
+def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction: float, requested: float | None = None):
+    """The fastest verified PTP move (or the move lasting `requested` seconds).
+
+    `check(path) -> list of violations` (empty when the move meets the cable limits, jerk
+    included, the lengths and the tension margin). Returns (path, scale, tries); raises ValueError with the last violation.
+    """
+    f = limit_fraction
+    v = (f * limits.cable_speed_max_m_s, f * limits.cable_speed_max_m_s / ANGULAR_LEVER_M)
+    a = (f * limits.cable_accel_max_m_s2, f * limits.cable_accel_max_m_s2 / ANGULAR_LEVER_M)
+    j = (f * limits.cable_jerk_max_m_s3, f * limits.cable_jerk_max_m_s3 / ANGULAR_LEVER_M)
+    scale = 1.0
+    last = None
+    for tries in range(1, MAX_TRIES + 1):
+        path = PtpPath(p0, R0, p1, R1, v=[x * scale for x in v], a=[x * scale for x in a], j=[x * scale for x in j],
+                       min_duration=requested)
+        if requested is not None and path.s_end > requested + 1e-9:
+            raise ValueError(f"needs at least {path.s_end:.3f} s within the limits (asked {requested:.3f} s)", path.s_end)
+        problems = list(check(path))
+        if not problems:
+            return path, scale, tries
+        last = problems[0]
+        scale *= SCALE_STEP
+    raise ValueError(f"no PTP move within the limits after {MAX_TRIES} tries: {last}", None)

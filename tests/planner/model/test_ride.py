@@ -1,0 +1,61 @@
+import pytest
+
+from planner.base.errors import InputError
+from planner.model.ride import load_ride, ride_from_document, ride_json_schema, ride_sha256
+from tests.conftest import RIDES, ride_doc
+
+
+def test_issue_example_is_accepted():
+    r = ride_from_document(
+        """
+format: vss-ride/1
+name: chicane
+rig: williams2007
+output_rate_hz: 1000
+limits: {}
+keyframes:
+  - pose: [0, 0, 1.5, 0, 0, 0]
+    hold: 1.0
+  - pose: [0.4, 0.1, 1.7, 10, 5, 0]
+    t: 3.0
+"""
+    )
+    assert r.keyframes[1].t == 3.0 and r.keyframes[0].hold == 1.0
+
+
+@pytest.mark.parametrize("path", RIDES, ids=lambda p: p.stem)
+def test_sample_rides_parse(path):
+    assert load_ride(path).format == "vss-ride/1"
+
+
+@pytest.mark.parametrize(
+    "over, loc, words",
+    [
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [1, 2, 3]}]}, "keyframes[1].pose", "at least 6"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.6, 0, 0, 0], "speed": 3}]}, "keyframes[1].speed", "Extra inputs"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.6, 0, 0, 0], "hold": -1}]}, "keyframes[1].hold", "greater than or equal"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"motion": "sine", "duration": 2, "amplitude": [0] * 6, "omega_rad_s": [0] * 6, "ramp": 1.5}]},
+         "keyframes[1]", "ramp"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"motion": "spiral", "duration": 2}]}, "keyframes[1].motion", "sine"),
+        ({"output_rate_hz": 0}, "output_rate_hz", "greater than 0"),
+        ({"output_rate_hz": 1e6}, "output_rate_hz", "less than or equal"),
+        ({"limits": {"cable_speed_max_m_s": -1}}, "limits.cable_speed_max_m_s", "greater than 0"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.6, 0, 0, 0], "t": 3}, {"pose": [0, 0, 1.7, 0, 0, 0], "t": 2}]},
+         "keyframes", "must not decrease"),
+        ({"keyframes": []}, "keyframes", "at least 1"),
+    ],
+)
+def test_bad_rides_name_the_field(over, loc, words):
+    with pytest.raises(InputError) as ei:
+        ride_from_document(ride_doc(**over))
+    assert words in str(ei.value)
+    assert str(ei.value).startswith(loc)
+
+
+def test_schema_and_hash():
+    s = ride_json_schema()
+    assert s["additionalProperties"] is False and "keyframes" in s["required"]
+    a = ride_from_document(ride_doc())
+    b = ride_from_document(ride_doc())
+    c = ride_from_document(ride_doc(name="other"))
+    assert ride_sha256(a) == ride_sha256(b) != ride_sha256(c)

@@ -1,0 +1,329 @@
+import json
+
+import numpy as np
+import pytest
+
+from planner.base.errors import InfeasibleError, InputError
+from planner.model.ride import ride_from_document
+from planner.pipeline.compile import compile_ride
+from tests.conftest import RIDES, ROOT, ride_doc
+
+#: Stated bound on jerk-limited / TOPP-RA durations of the sample rides' planned moves (measured
+#: 1.10 chicane, 1.25 coaster, 1.34 aircraft, whose short moves are dominated by jerk ramps; 1.71
+#: for those at the machine's full limits).
+JERK_RATIO_MAX = 1.8
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", [p.stem for p in RIDES])
+def test_every_sample_ride_compiles_and_verifies(compiled_rides, name):
+    c = compiled_rides[name]
+    assert c.verification["ok"]
+    enforced = [ch for ch in c.verification["checks"] if ch["enforced"]]
+    assert all(ch["ok"] for ch in enforced) and len(enforced) >= 15
+    tr = c.track
+    assert tr.t[0] == 0 and np.allclose(np.diff(tr.t), 1 / tr.rate_hz)
+    assert np.all(tr.tensions >= c.limits.tension_min_N) and np.all(tr.tensions <= c.limits.tension_max_N)
+    assert np.abs(tr.v[[0, -1]]).max() == 0 and np.abs(tr.speeds[[0, -1]]).max() == 0
+
+
+def test_paper_ride_symmetries_survive_the_pipeline(compiled_rides):
+    tr = compiled_rides["paper_5_3_sine"].track
+    for group in ((0, 2, 4), (1, 3, 5), (6, 7, 8)):
+        np.testing.assert_allclose(tr.lengths[:, group], np.repeat(tr.lengths[:, group[:1]], 3, axis=1), atol=1e-9)
+    assert tr.duration == pytest.approx(10.0)
+    # between the ramps the motion is the paper's
+    k = (tr.t > 1.0) & (tr.t < 9.0)
+    np.testing.assert_allclose(tr.p[k, 2], 1.5 + np.sin(tr.t[k]), atol=1e-12)
+
+
+def test_optimal_moves_report_their_optimum(compiled_rides):
+    segs = compiled_rides["car_chicane"].segments
+    moves = [s for s in segs if s.kind == "move"]
+    # jerk-limited: never faster than TOPP-RA's optimum of the same path, within the stated factor
+    assert moves and all(s.optimal_duration <= s.duration <= JERK_RATIO_MAX * s.optimal_duration for s in moves)
+    assert [s.kind for s in segs] == ["hold", "move", "hold"]
+
+
+def test_authored_times_are_met(compiled_rides):
+    c = compiled_rides["car_braking"]
+    r = c.ride
+    for i, kf in enumerate(r.keyframes):
+        if getattr(kf, "t", None) is not None:
+            k = int(round(kf.t * c.track.rate_hz))
+            np.testing.assert_allclose(c.track.p[k], np.array(kf.pose[:3]), atol=1e-9)
+
+
+def test_keyframe_outside_workspace_is_named():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.5, 0, 70, 0]}])
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride_from_document(doc))
+    assert "keyframes[1]" in str(ei.value) and "wrench-feasible" in str(ei.value)
+    rep = ei.value.report
+    assert rep["keyframe"] == 1 and rep["constraint"] == "tension margin" and rep["value"] < rep["limit"]
+
+
+def test_length_out_of_range_names_the_cable():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.5, 0, 0, 0], "hold": 1}], limits={"length_max_m": 2.0})
+    with pytest.raises(InfeasibleError, match="keyframes\\[0\\]: cable 1 would be 2.5658 m long, beyond length_max_m = 2.0 m") as ei:
+        # the first keyframe (here the home pose itself) breaks the ride's tightened range
+        compile_ride(ride_from_document(doc))
+    assert ei.value.report["cable"] == 1 and ei.value.report["keyframe"] == 0
+
+
+def test_length_out_of_range_at_a_keyframe():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 0.7, 0, 0, 0]}], limits={"length_min_m": 0.8})
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride_from_document(doc))
+    rep = ei.value.report
+    assert rep["cable"] in range(1, 10) and rep["constraint"] in ("length_min_m", "length_max_m") and rep["keyframe"] == 1
+
+
+def test_requested_time_too_short_reports_the_minimum():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.4, 0.1, 1.7, 10, 5, 0], "t": 0.3}])
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride_from_document(doc))
+    rep = ei.value.report
+    assert rep["segment"] == 0 and rep["keyframe"] == 1 and rep["requested_duration_s"] == pytest.approx(0.3)
+    assert rep["min_feasible_duration_s"] > 0.3 and rep["time_s"] is not None
+    assert rep["constraint"] in ("cable_speed_max_m_s", "cable_accel_max_m_s2", "tension margin")
+    assert "at least" in str(ei.value)
+    # and the reported minimum is enough... with the authored spline shape it need not be
+    # exactly feasible (a different time law), but a generous time is
+    doc["keyframes"][1]["t"] = 4 * rep["min_feasible_duration_s"]
+    assert compile_ride(ride_from_document(doc)).verification["ok"]
+
+
+def test_mixed_times_between_stops_are_refused():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.1, 0, 1.5, 0, 0, 0], "t": 2}, {"pose": [0.2, 0, 1.5, 0, 0, 0]}])
+    with pytest.raises(InputError, match="all or none"):
+        compile_ride(ride_from_document(doc))
+
+
+def test_hold_until_a_later_time_and_arrival_too_late():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0], "t": 5.0, "stop": True}])
+    c = compile_ride(ride_from_document(doc))
+    assert c.track.duration == pytest.approx(5.0, abs=1e-2)
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 0.05, "stop": True}])
+    with pytest.raises(InfeasibleError):
+        compile_ride(ride_from_document(doc))
+
+
+def test_tighter_margin_is_slower_or_equal():
+    base = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0.2, 1.9, 10, 5, 5]}])
+    a = compile_ride(ride_from_document(base | {"planning": {"tension_margin_N": 0.0}})).track.duration
+    b = compile_ride(ride_from_document(base | {"planning": {"tension_margin_N": 40.0}})).track.duration
+    assert a <= b + 1e-9
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("key", ["cable_speed_max_m_s", "cable_accel_max_m_s2", "tension_max_N", "tension_min_N"])
+def test_loosening_a_limit_never_lengthens_a_ride(compiled_rides, key):
+    """Ride level: the chicane (time-optimal) with one limit loosened by 30 %."""
+    from planner.model.safety import SafetyOverride, effective_safety
+
+    c = compiled_rides["car_chicane"]
+    value = getattr(c.limits, key)
+    looser = value / 1.3 if key == "tension_min_N" else value * 1.3
+    doc = c.ride.model_dump(mode="json")
+    doc["limits"] = doc["limits"] | {key: looser}
+    # the faster ride may leave the default rider envelope: that is not what is tested here
+    wide = c.rig.file.safety.model_copy(update={"max_ride_envelope_scale": 3.0})
+    rig = c.rig.with_safety(effective_safety(wide, SafetyOverride(envelope_scale=3.0))[0])
+    loose = compile_ride(ride_from_document(doc), rig=rig)
+    assert loose.track.duration <= c.track.duration
+    assert loose.verification["ok"]
+
+
+@pytest.mark.parametrize("name", [p.stem for p in RIDES])
+def test_sample_rides_are_jerk_limited_within_the_stated_factor(compiled_rides, name):
+    c = compiled_rides[name]
+    jerk = next(x for x in c.verification["checks"] if x["name"] == "cable_jerk")
+    assert jerk["enforced"] and jerk["ok"] and jerk["worst"] <= c.limits.cable_jerk_max_m_s3
+    for s in c.segments:
+        if s.kind == "move" and not s.authored:
+            assert s.optimal_duration <= s.duration <= JERK_RATIO_MAX * s.optimal_duration
+            assert s.describe()["timing"] == "jerk-limited"
+
+
+FAST = [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 0.6}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 2.0},
+        {"pose": [0.0, 0, 1.5, 0, 0, 0], "t": 4.0}]
+
+
+def test_authored_jerk_violation_names_the_jerk_and_the_minimum():
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride_from_document(ride_doc(keyframes=FAST[:2])))
+    rep = e.value.report
+    assert rep["constraint"] == "cable_jerk_max_m_s3" and rep["value"] > rep["limit"] == 50.0 and rep["cable"]
+    assert rep["segment"] == 0 and rep["keyframe"] == 1
+    assert 0.6 < rep["min_feasible_duration_s"] < 2.0
+    assert "cable_jerk_max_m_s3" in str(e.value) and "needs at least" in str(e.value)
+
+
+def test_stretch_slows_only_the_infeasible_segment_and_reports_it():
+    doc = ride_doc(keyframes=[FAST[0], FAST[1] | {"stop": True}, FAST[3] | {"stop": True}], planning={"stretch_infeasible": True})
+    c = compile_ride(ride_from_document(doc))
+    moves = [s for s in c.segments if s.kind == "move"]
+    first, second = moves
+    assert first.stretch > 1.0 and first.describe()["timing"] == "authored, stretched"
+    assert first.duration == pytest.approx(0.6 * first.stretch)
+    assert second.stretch == 1.0 and second.duration == pytest.approx(4.0 - 0.6)  # keeps its authored length
+    assert c.duration == pytest.approx(4.0 + first.duration - 0.6, abs=1.0 / c.track.rate_hz)
+    assert c.verification["ok"]
+    # the smallest stretch: 1 % less breaks a limit
+    from planner.pipeline.checks import timed_violations
+    from planner.trajectory.scaling import TimeScaling
+
+    assert timed_violations(c.rig, c.limits, c.ride.planning, first.path, TimeScaling.stretched(first.path.s_end, first.stretch / 1.01),
+                            0, [0, 1], 0.0)
+
+
+def _threaded_and_serial(doc, monkeypatch):
+    """compile_ride of `doc` with one thread and with two (every per-sample step split too):
+    the compiled rides, or the errors."""
+    import planner.base.parallel
+
+    monkeypatch.setattr(planner.base.parallel, "PARALLEL_MIN_SAMPLES", 0)
+    out = []
+    for n in (1, 2):
+        try:
+            out.append(compile_ride(ride_from_document(doc), threads=n))
+        except (InfeasibleError, InputError) as exc:
+            out.append(exc)
+    return out
+
+
+def test_threads_change_nothing(monkeypatch, tmp_path):
+    """The planning threads run the costly steps ahead (guessing what a planned move or an
+    authored check returns); the track must be byte for byte the serial one, also where the
+    guesses are wrong: an untimed planned move, then an authored run (its start depends on the
+    move's real duration), a stretched segment and a PTP move."""
+    from planner.export.track_file import export_compiled
+
+    doc = ride_doc(
+        keyframes=[
+            {"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 5, 3, 0]}, {"pose": [0.1, -0.1, 1.5, 0, 2, 4], "stop": True},
+            {"pose": [0.0, 0.1, 1.6, 0, 0, 0], "t": 4.0}, {"pose": [0.2, 0.0, 1.5, 3, 0, 0], "t": 6.0, "stop": True},
+            FAST[0] | {"t": 7.0, "stop": True}, FAST[1] | {"t": 7.6, "stop": True},
+            {"pose": [0.1, 0.1, 1.55, 0, 0, 5], "interpolation": "ptp"}, {"pose": [0.0, 0.0, 1.6, 0, 0, 0], "t": 12.0, "stop": True},
+        ],
+        planning={"stretch_infeasible": True},
+    )
+    one, two = _threaded_and_serial(doc, monkeypatch)
+    assert [s.describe() for s in one.segments] == [s.describe() for s in two.segments]
+    assert any(s.stretch > 1 for s in one.segments) and any(s.kind == "ptp" for s in one.segments)
+    files = [export_compiled(c, tmp_path / f"{n}.mcap").read_bytes() for n, c in (("one", one), ("two", two))]
+    assert files[0] == files[1]
+
+
+@pytest.mark.parametrize("keyframes", [
+    [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0], "stop": True}, {"pose": [0.4, 0.1, 1.7, 10, 5, 0], "t": 0.3}],
+    [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0], "t": 0.05, "stop": True}],
+    [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0, 1.5, 0, 0, 0], "stop": True}, FAST[0] | {"t": 5.0}, FAST[1] | {"t": 5.6}],
+    # raised in the dry pass (a PTP move it waits for), then again in the real one
+    [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0.1, 1.7, 10, 5, 0], "interpolation": "ptp", "t": 0.1}],
+])
+def test_threads_raise_the_serial_error(monkeypatch, keyframes):
+    one, two = _threaded_and_serial(ride_doc(keyframes=keyframes), monkeypatch)
+    assert isinstance(one, InfeasibleError) and type(two) is type(one)
+    assert str(one) == str(two) and one.report == two.report
+
+
+@pytest.fixture
+def planners_ahead(monkeypatch):
+    """The `_Ahead` of every threaded build in the test, to read its counts."""
+    import planner.pipeline.segments as pl
+
+    made = []
+
+    class Counted(pl._Ahead):
+        def __init__(self, pool):
+            super().__init__(pool)
+            made.append(self)
+
+    monkeypatch.setattr(pl, "_Ahead", Counted)
+    return made
+
+
+def test_planning_ahead_takes_every_step_from_its_thread(planners_ahead):
+    """Planned moves closed by an arrival time, then authored runs: the dry pass foresees every
+    costly step, so the real pass computes none of them itself."""
+    doc = ride_doc(keyframes=[
+        {"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 5, 3, 0]}, {"pose": [0.1, -0.1, 1.5, 0, 2, 4], "t": 3.0, "stop": True},
+        {"pose": [0.0, 0.1, 1.6, 0, 0, 0], "t": 5.0}, {"pose": [0.2, 0.0, 1.5, 3, 0, 0], "t": 7.0, "stop": True},
+        {"pose": [0.0, 0.0, 1.6, 0, 0, 0], "t": 10.0, "stop": True},
+    ])
+    c = compile_ride(ride_from_document(doc), threads=2)
+    assert [(s.kind, s.authored) for s in c.segments] == [("move", False), ("hold", True), ("move", True), ("move", True)]
+    (ahead,) = planners_ahead
+    assert (ahead.taken, ahead.computed) == (3, 0)
+
+
+@pytest.mark.parametrize("after", ["nothing", "ptp", "to_home"])
+def test_untimed_chains_are_planned_ahead(planners_ahead, after):
+    """Untimed stops one after the other: each start time depends on the moves before it, which
+    the dry pass can only guess; the moves do not (times only name places in errors), so every
+    one comes from its thread. A PTP move or the return home after them is computed in place."""
+    pts = [[0.2, 0.1, 1.6, 5, 3, 0], [0.1, -0.1, 1.5, 0, 2, 4], [0.0, 0.1, 1.6, 0, 0, 0], [0.2, 0.0, 1.5, 3, 0, 0]]
+    kfs = [{"pose": [0, 0, 1.5, 0, 0, 0]}] + [{"pose": p, "stop": True} for p in pts]
+    if after == "ptp":
+        kfs.append({"pose": [0.1, 0.1, 1.55, 0, 0, 5], "interpolation": "ptp"})
+    doc = ride_doc(keyframes=kfs, **({"transitions": {"to_home": True}} if after == "to_home" else {}))
+    c = compile_ride(ride_from_document(doc), threads=2, verify=False)
+    assert sum(s.kind == "move" for s in c.segments) == len(pts)
+    (ahead,) = planners_ahead
+    assert (ahead.taken, ahead.computed) == (len(pts), 0 if after == "nothing" else 1)
+
+
+def test_sampled_tensions_are_the_tracks_own_and_infeasibility_is_named(compiled_rides):
+    """Tensions come with the samples, from the path's geometry: the same problem as posed from
+    the track's own arrays (to rounding). Where no tensions exist, the error names the segment
+    and the first such time."""
+    from dataclasses import replace
+
+    from planner.pipeline.sampling import distribute_tensions, sample_segments
+
+    c = compiled_rides["car_chicane"]
+    segs = list(c.segments)
+    t_ref = c.planning["tension_reference_N"]
+    margin = c.planning["tension_margin_N"]
+    tr = sample_segments(c.rig, segs, c.track.rate_hz, limits=c.limits, margin=margin, t_ref=t_ref)
+    np.testing.assert_array_equal(tr.tensions, c.track.tensions)  # what the compile exported
+    again = distribute_tensions(c.rig, c.limits, tr.replace(tensions=np.zeros_like(tr.tensions)), segs, margin=margin, t_ref=t_ref)
+    np.testing.assert_allclose(again.tensions, tr.tensions, rtol=0, atol=1e-8)
+    # a tension ceiling below what holds the platform up: infeasible from the first sample on
+    low = replace(c.limits, tension_max_N=150.0)
+    with pytest.raises(InfeasibleError) as e:
+        sample_segments(c.rig, segs, c.track.rate_hz, limits=low, margin=0.0, t_ref=t_ref)
+    rep = e.value.report
+    assert rep["constraint"] == "tension bounds" and rep["segment"] == 0 and rep["time_s"] == 0.0
+    assert "no tensions within [20.0, 150.0] N" in str(e.value)
+
+
+GOLDEN = json.loads((ROOT / "tests" / "data" / "golden_tracks.json").read_text())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", [p.stem for p in RIDES])
+def test_every_sample_ride_gives_its_golden_track(compiled_rides, name):
+    """The sample rides' MCAP bytes are those recorded in tests/data/golden_tracks.json (update
+    them in the commit that bumps the planner version, with the reason)."""
+    import hashlib
+
+    from planner import __version__
+
+    data = mcap_bytes_of(compiled_rides[name])
+    got = hashlib.sha256(data).hexdigest()
+    assert GOLDEN["planner_version"] == __version__, "golden tracks recorded for another planner version: record them anew"
+    assert got == GOLDEN["sha256"][name], (
+        f"{name}: the MCAP bytes changed (recorded with {GOLDEN['recorded_with']}); a change of behaviour needs a planner "
+        "version bump and new golden hashes")
+
+
+def mcap_bytes_of(compiled) -> bytes:
+    from planner.export.track_file import track_mcap_bytes
+    from planner.model.ride import ride_sha256
+
+    return track_mcap_bytes(compiled.track, rig_doc=compiled.rig.to_json_dict(), limits=compiled.limits.to_dict(),
+                            ride_doc=compiled.ride.model_dump(mode="json"), ride_sha256=ride_sha256(compiled.ride),
+                            verification=compiled.verification, cable_names=compiled.rig.cable_names, planning=compiled.planning)

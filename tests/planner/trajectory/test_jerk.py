@@ -1,0 +1,151 @@
+"""Jerk-limited timing (planner.timing: ThirdOrderProblem, third_order_timing, jerk_limited)."""
+
+import numpy as np
+import pytest
+
+from planner.trajectory.constraints import cable_rates_at_times, third_order_problem_from_path
+from planner.trajectory.jerk import _ThirdOrderLP, jerk_grid_for, jerk_limited, third_order_timing
+from planner.trajectory.scaling import SmoothTimeScaling
+from planner.trajectory.topp import time_optimal
+from tests.planner.trajectory.test_topp import MARGIN, PATH, RIG
+
+LIM = RIG.limits
+
+
+@pytest.fixture(scope="module")
+def timed():
+    opt = time_optimal(RIG, PATH, LIM, tension_margin=MARGIN, limit_fraction=0.99)
+    jl, stats = jerk_limited(RIG, PATH, LIM, tension_margin=MARGIN, limit_fraction=0.99, optimal=opt)
+    return opt, jl, stats
+
+
+def test_constant_jerk_from_rest_is_reproduced_exactly():
+    # s = j t³/6: the end interval's relation x₁ = (3/2) Δs u₁ and the knot-time rule are exact
+    j, t1 = 3.0, 0.4
+    s1, sd1, sdd1 = j * t1**3 / 6, j * t1**2 / 2, j * t1
+    assert sd1**2 == pytest.approx(1.5 * s1 * sdd1)
+    sc = SmoothTimeScaling.from_nodes(np.array([0.0, s1]), np.array([0.0, sd1**2]), np.array([0.0, sdd1]))
+    assert sc.duration == pytest.approx(t1, rel=1e-12)
+    t = np.linspace(0, t1, 11)
+    np.testing.assert_allclose(sc.jerk_at(t), j, rtol=1e-9)
+    np.testing.assert_allclose(sc.at_time(t)[0], j * t**3 / 6, atol=1e-12)
+
+
+def test_smooth_scaling_is_the_quintic_hermite_through_its_knots():
+    """Each piece meets s, ṡ, s̈ of both its knots (C² joins), and its derivatives are those of
+    scipy's Bernstein form of the same interpolant (an independent construction)."""
+    from scipy.interpolate import BPoly
+
+    rng = np.random.default_rng(5)
+    s = np.concatenate([[0.0], np.cumsum(rng.uniform(0.01, 0.05, 60))])
+    x, u = rng.uniform(0.01, 1.0, s.size), rng.normal(size=s.size)
+    x[[0, -1]] = u[[0, -1]] = 0.0
+    sc = SmoothTimeScaling.from_nodes(s, x, u)
+    for side, tol in ((-1e-13, 1e-7), (0.0, 1e-9)):  # knot times from the left piece and from the right one
+        got = sc.at_time(sc.t + side * sc.duration)
+        for g, want in zip(got, (s, np.sqrt(x), u)):
+            np.testing.assert_allclose(g, want, atol=tol)
+    ref = BPoly.from_derivatives(sc.t, np.stack([s, np.sqrt(x), u], axis=1))
+    t = np.linspace(0.0, sc.duration, 3001)
+    for k, g in enumerate((*sc.at_time(t), sc.jerk_at(t))):
+        np.testing.assert_allclose(g, ref(t, k), atol=1e-9 * (1 + np.abs(ref(t, k)).max()))
+
+
+def test_jerk_limited_is_slower_than_toppra_but_meets_every_cable_limit(timed):
+    opt, jl, _ = timed
+    assert opt.duration < jl.duration < 1.8 * opt.duration
+    t = np.linspace(0, jl.duration, int(jl.duration * 4000) + 1)
+    _, vel, acc, jerk = cable_rates_at_times(RIG, PATH, jl, t)
+    assert np.abs(vel).max() <= LIM.cable_speed_max_m_s
+    assert np.abs(acc).max() <= LIM.cable_accel_max_m_s2
+    assert np.abs(jerk).max() <= LIM.cable_jerk_max_m_s3
+    # rest to rest with zero path acceleration at both ends (joins holds continuously)
+    s, sd, sdd = jl.at_time(np.array([0.0, jl.duration]))
+    np.testing.assert_allclose([sd[0], sd[1], sdd[0], sdd[1]], 0.0, atol=1e-12)
+    assert s[1] == pytest.approx(PATH.s_end)
+
+
+def test_jerk_limited_timing_is_monotone_and_c2(timed):
+    _, jl, _ = timed
+    t = np.linspace(0, jl.duration, 20001)
+    s, sd, sdd = jl.at_time(t)
+    assert np.all(np.diff(s) >= -1e-12) and sd.min() >= -1e-9
+    # C²: the acceleration has no jumps (a step would show as a finite difference ≫ the jerk)
+    assert np.abs(np.diff(sdd)).max() / (t[1] - t[0]) < 1.01 * np.abs(jl.jerk_at(t)).max() + 1e-6
+
+
+def test_a_tighter_jerk_limit_is_never_faster(timed):
+    opt, jl, _ = timed
+    tight = LIM.with_overrides({"cable_jerk_max_m_s3": 0.5 * LIM.cable_jerk_max_m_s3})
+    jt, _ = jerk_limited(RIG, PATH, tight, tension_margin=MARGIN, limit_fraction=0.99, optimal=opt)
+    assert jt.duration > jl.duration
+
+
+def _problem_and_start():
+    opt = time_optimal(RIG, PATH, LIM, tension_margin=MARGIN, limit_fraction=0.99)
+    grid = jerk_grid_for(PATH, None)
+    prob = third_order_problem_from_path(RIG, PATH, grid, LIM, tension_margin=MARGIN, speed_fraction=0.99, accel_fraction=0.99,
+                                         jerk_fraction=0.97)
+    return prob, np.interp(grid, opt.s, opt.sd**2)
+
+
+def test_casadi_lp_matches_scipy_linprog_oracle():
+    prob, x0 = _problem_and_start()
+    cap = np.minimum(prob.x_max, x0)
+    sd_ref = np.sqrt(np.maximum(cap[:-1], cap[1:]))
+    c = -np.ones(cap.size)
+    zs = [_ThirdOrderLP(prob, solver, 1.05 * cap).solve(c, cap, sd_ref) for solver in ("casadi", "scipy")]
+    assert all(z is not None for z in zs)
+    assert c @ zs[0][: cap.size] == pytest.approx(c @ zs[1][: cap.size], rel=1e-7)
+
+
+def test_pruned_rows_never_bind_in_the_full_lp():
+    # pruning is exact: the LP over all node rows (nothing pruned) has the same optimum
+    prob, x0 = _problem_and_start()
+    cap = np.minimum(prob.x_max, x0)
+    sd_ref = np.sqrt(np.maximum(cap[:-1], cap[1:]))
+    c = -np.ones(cap.size)
+    pruned = _ThirdOrderLP(prob, "scipy", 1.05 * cap)
+    full = _ThirdOrderLP(prob, "scipy", np.full(cap.size, 1e12))
+    assert pruned.rows_kept < full.rows_kept
+    a, b = pruned.solve(c, cap, sd_ref), full.solve(c, cap, sd_ref)
+    assert c @ a[: cap.size] == pytest.approx(c @ b[: cap.size], rel=1e-7)
+
+
+def test_every_iterate_is_feasible_for_the_exact_rate_rows():
+    # the conservative linearisation: |√x · G| ≤ r_max holds with the true ṡ, not only ṡ_ref
+    prob, x0 = _problem_and_start()
+    sc, stats = third_order_timing(prob, x0, solver="casadi")
+    x, u, ds = sc.sd**2, sc.sdd, np.diff(prob.s)
+    ends = np.zeros(ds.size)
+    ends[[0, -1]] = 1
+    us = (u[1:] - u[:-1]) / (ds * (1 + 2 * ends))[:, None].ravel()
+    um = 0.5 * (u[1:] + u[:-1]) * (1 + ends)
+    xm = 0.5 * (x[1:] + x[:-1]) * (1 + ends)
+    G = prob.r_us * us[:, None] + prob.r_u * um[:, None] + prob.r_x * xm[:, None] + prob.r_c
+    sd_true = np.sqrt(np.maximum(x[1:], x[:-1]))
+    assert np.abs(sd_true[:, None] * G).max() <= prob.r_max * (1 + 1e-6)
+    np.testing.assert_allclose(x[1:] - x[:-1], ds * (1 + 0.5 * ends) * (u[1:] + u[:-1]), atol=1e-9)
+    assert stats["iterations"] >= 2 and stats["rows_kept"] < stats["rows_total"]
+
+
+def test_casadi_matrix_from_csc_is_casadis_own_conversion():
+    """The LP matrix reaches CasADi through its index arrays: the same sparsity and values as
+    `casadi.DM(A)`, duplicates summed, unsorted input too."""
+    import casadi as ca
+    import scipy.sparse as sp
+
+    from planner.trajectory.jerk import _dm_from_csc
+
+    rng = np.random.default_rng(0)
+    rows, cols, vals = rng.integers(0, 50, 400), rng.integers(0, 30, 400), rng.normal(size=400)
+    A = sp.csc_matrix((vals, (rows, cols)), shape=(50, 30))
+    # a CSC matrix as given: per column, row indices unsorted and repeated
+    order = np.lexsort((rng.random(400), cols))
+    counts = np.bincount(cols, minlength=30)
+    raw = sp.csc_matrix((vals[order], rows[order], np.concatenate([[0], np.cumsum(counts)])), shape=(50, 30))
+    assert not raw.has_canonical_format
+    for M in (A, sp.coo_matrix((vals, (rows, cols)), shape=(50, 30)), raw):
+        D = _dm_from_csc(M)
+        assert D.sparsity() == ca.DM(A).sparsity()
+        np.testing.assert_allclose(np.array(D.full()), A.toarray(), rtol=1e-15, atol=1e-15)

@@ -1,0 +1,174 @@
+"""Safe stops (planner.safestop), checked against an independent replay of a stop."""
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pytest
+
+from planner.pipeline.sampling import distribute_tensions, sample_segments
+from planner.verification.safestop import STOP_TIMES_S, safe_stops_from_track, warp_states
+from planner.verification.rigid_body import RigArrays
+from planner.verification.verify import verify_track
+
+
+def _arrays(rig) -> RigArrays:
+    """The verifier's view of a rig: its document as arrays."""
+    return RigArrays.from_document(rig.to_json_dict())
+
+
+def test_warp_profile_is_a_jerk_limited_stop():
+    T = np.array([[0.8]])
+    f = np.linspace(0, 1, 20001)[None, :]
+    d, v, a, j = warp_states(T, f)
+    tau = (T * f)[0]
+    assert v[0, 0] == pytest.approx(1.0) and v[0, -1] == pytest.approx(0.0, abs=1e-9) and a[0, -1] == pytest.approx(0.0, abs=1e-9)
+    assert d[0, -1] == pytest.approx(0.4)  # T/2 of nominal time
+    np.testing.assert_allclose(np.gradient(d[0], tau), v[0], atol=1e-3)
+    np.testing.assert_allclose(np.gradient(v[0], tau), a[0], atol=2e-2)
+    assert np.all(np.diff(v[0]) <= 1e-12)
+
+
+@dataclass(frozen=True)
+class _Warped:
+    """The nominal timing slowed by the stop's warp from nominal time t0 (a timing value)."""
+
+    base: object
+    t0: float
+    T: float
+
+    @property
+    def duration(self):
+        return self.T + 0.2  # then at rest
+
+    def at_time(self, t):
+        t = np.asarray(t, dtype=float)
+        d, v, a, _ = (x[0] for x in warp_states(np.array([[self.T]]), np.clip(t / self.T, 0, 1)[None, :]))
+        v = np.where(t >= self.T, 0.0, v)
+        a = np.where(t >= self.T, 0.0, a)
+        s, sd, sdd = self.base.at_time(self.t0 + d)
+        return s, sd * v, sdd * v**2 + sd * a
+
+
+@pytest.mark.parametrize("name", ["car_chicane", "roller_coaster_crest"])
+def test_the_certified_stop_replays_within_every_limit(compiled_rides, name):
+    c = compiled_rides[name]
+    stops = safe_stops_from_track(_arrays(c.rig), c.limits.to_dict(), c.track)
+    assert stops.ok.all() and stops.time_s.max() <= max(STOP_TIMES_S)
+    move = next(s for s in c.segments if s.kind == "move" and not s.authored)
+    sel = np.flatnonzero(c.track.segment == move.index)
+    k = int(sel[np.argmax(np.abs(c.track.speeds[sel]).max(axis=1))])  # the fastest sample of the move
+    T = float(stops.time_s[k])
+    assert 0 < T < np.inf
+    seg = replace(move, timing=_Warped(move.timing, float(c.track.t[k] - move.start), T), start=0.0, index=0)
+    track = sample_segments(c.rig, [seg], c.track.rate_hz)
+    track = distribute_tensions(c.rig, c.limits, track, [seg], margin=0.0, t_ref=0.5 * (c.limits.tension_min_N + c.limits.tension_max_N))
+    rep = verify_track(track, c.rig.to_json_dict(), c.limits.to_dict())
+    # it starts moving, so only its end is at rest (and its own stops are not the subject)
+    failed = [x["message"] for x in rep["checks"] if not x["ok"] and x["name"] not in ("rest_at_ends", "safe_stop")]
+    assert not failed
+    assert np.abs(track.v[-1]).max() == 0.0 and np.abs(track.v[0]).max() > 0.5
+    # the stop is where the certificate says: T long, and the platform travelled that far
+    travel = np.sum(np.linalg.norm(np.diff(track.p, axis=0), axis=1))
+    assert travel == pytest.approx(stops.distance_m[k], rel=0.02, abs=1e-3)
+
+
+def test_without_a_feasible_stop_verification_fails_and_names_the_time(compiled_rides):
+    c = compiled_rides["car_chicane"]
+    lim = c.limits.to_dict()
+    # a jerk limit the nominal just meets: hard stops add jerk, and at the fastest samples even
+    # the gentlest stop in STOP_TIMES_S cannot stay under it
+    lim["cable_jerk_max_m_s3"] = float(np.abs(np.gradient(np.gradient(c.track.speeds, 1e-3, axis=0), 1e-3, axis=0)).max()) * 0.999
+    stops = safe_stops_from_track(_arrays(c.rig), lim, c.track)
+    assert not stops.ok.all()
+    rep = verify_track(c.track, c.rig.to_json_dict(), lim)
+    chk = next(x for x in rep["checks"] if x["name"] == "safe_stop")
+    assert not chk["ok"] and chk["worst"] == (~stops.ok).sum() and chk["time_s"] is not None
+    assert rep["safe_stop"]["failed_samples"] == chk["worst"]
+
+
+def _stop_passes_plainly(track, tensions, limits, k: int, T: float) -> tuple[bool, float]:
+    """The certificate of the module docstring for sample k and stop length T, written out per
+    window and cable, without tables, screens or ranges. `tensions` (K, 3, n): [t_s, t_n, S⁺W_v].
+    Returns (passes, nominal sample index where the stop ends)."""
+    from planner.verification.safestop import stop_instants
+
+    rate = float(track.rate_hz)
+    sp = np.asarray(track.speeds)
+    acc = np.gradient(sp, 1 / rate, axis=0)
+    jrk = np.gradient(acc, 1 / rate, axis=0)
+    K = sp.shape[0]
+    x1, x2, x3 = (np.abs(np.concatenate([x, x[-1:]])) for x in (sp, acc, jrk))
+    d, sv, sa, sj = warp_states(T, stop_instants(T))
+    j = np.maximum.accumulate(np.clip(np.floor(k + d * rate + 1e-9).astype(int), 0, K - 1))
+    V, A, J = limits["cable_speed_max_m_s"], limits["cable_accel_max_m_s2"], limits["cable_jerk_max_m_s3"]
+    lo, hi = limits["tension_min_N"], limits["tension_max_N"]
+    for m in range(d.size - 1):
+        w = slice(j[m], j[m + 1] + 2)
+        W1, W2, W3 = x1[w].max(axis=0), x2[w].max(axis=0), x3[w].max(axis=0)
+        v, a_, j_ = sv[m], max(abs(sa[m]), abs(sa[m + 1])), max(abs(sj[m]), abs(sj[m + 1]))
+        if np.any(W1 * v > V) or np.any(W2 * v**2 + W1 * a_ > A) or np.any(W3 * v**3 + 3 * W2 * v * a_ + W1 * j_ > J):
+            return False, -1
+    for m in range(d.size):
+        ten = tensions[j[m], 0] * (1 - sv[m] ** 2) + tensions[j[m], 1] * sv[m] ** 2 + tensions[j[m], 2] * sa[m]
+        if not np.all((ten >= lo - 1e-9) & (ten <= hi + 1e-9)):
+            return False, -1
+    return True, int(j[-1])
+
+
+@pytest.mark.parametrize("tight", [None, "jerk", "tension"])
+def test_safe_stops_are_the_shortest_plain_certificate_in_any_split(compiled_rides, tight):
+    """Against the certificate written out plainly: each checked sample gets the shortest stop
+    that passes, from its own speeds and tensions; and the result does not depend on how the
+    track is split into ranges. `tight` narrows a limit until many samples fail the screen with
+    the cables' maxima: the jerk limit (half of the moving samples get no stop) or the tension
+    range (the track's own, less 10 N at both ends: stops fail or get longer)."""
+    from planner.physics.distribution import tensions_bounded
+    from planner.physics.kinematics import structure_matrices_from_transforms
+    from planner.physics.statics import required_wrenches, tensions_particular
+    from planner.physics.transforms import rotations_from_quaternions, transforms_from_rotations
+    from planner.verification.safestop import SafeStopPlan
+
+    c = compiled_rides["car_chicane"]
+    lim = c.limits.to_dict()
+    tr = c.track
+    nominal = safe_stops_from_track(_arrays(c.rig), lim, tr)
+    if tight == "jerk":  # as in the test above: the fastest samples have no stop, the others long ones
+        lim["cable_jerk_max_m_s3"] = float(np.abs(np.gradient(np.gradient(tr.speeds, 1e-3, axis=0), 1e-3, axis=0)).max()) * 0.999
+    if tight == "tension":
+        lim |= {"tension_min_N": float(tr.tensions.min()) + 10.0, "tension_max_N": float(tr.tensions.max()) - 10.0}
+    plan = SafeStopPlan.from_track(_arrays(c.rig), lim, tr)
+    whole = plan.join(plan.parts(1), [plan.solve(p) for p in plan.parts(1)])
+    for n in (2, 3, 7):
+        parts = plan.parts(n)
+        assert len(parts) == n and parts[0][0] == 0 and parts[-1][1] == tr.t.size
+        split = plan.join(parts, [plan.solve(p) for p in parts])
+        for a, b in (("time_s", "time_s"), ("distance_m", "distance_m"), ("ok", "ok")):
+            np.testing.assert_array_equal(getattr(split, a), getattr(whole, b))
+    assert whole.ok.all() == (tight is None)  # a tight limit leaves some samples without a stop
+    assert len(np.unique(whole.time_s)) > 8  # short and long stops
+    # the oracle's tensions: the same statics, from the samples
+    Tm = transforms_from_rotations(rotations_from_quaternions(tr.q), tr.p)
+    S = structure_matrices_from_transforms(c.rig, Tm)
+    t_s, feas = tensions_bounded(S, required_wrenches(c.rig, Tm), lim["tension_min_N"], lim["tension_max_N"])
+    P_v = tensions_particular(S, required_wrenches(c.rig, Tm, acc=tr.v, alpha=tr.omega, gravity=False))
+    ten = np.stack([np.where(feas[:, None], t_s, np.nan), tr.tensions, P_v], axis=1)
+    moving = np.flatnonzero(np.abs(tr.speeds).max(axis=1) > 1e-6)
+    rng = np.random.default_rng(3)
+    picks = set(rng.choice(moving, 60, replace=False)) | {int(np.argmax(np.where(np.isfinite(whole.time_s), whole.time_s, 0)))}
+    assert set(np.flatnonzero(whole.time_s == 0)).isdisjoint(moving)  # samples at rest need no stop
+    if tight:  # and samples where the tight limit decides: some without a stop, some whose stop
+        # it lengthened, and the samples around each edge between those with and without a stop
+        # (where the certificate is tight)
+        edges = np.flatnonzero(np.diff(whole.ok.astype(int)))
+        picks |= set(rng.choice(np.flatnonzero(~whole.ok), 10)) | set(rng.choice(np.flatnonzero(whole.ok & (whole.time_s != nominal.time_s)), 10))
+        picks |= {k for e in edges for k in range(e - 3, e + 5)} & set(moving.tolist())
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(tr.p, axis=0), axis=1))])
+    for k in sorted(picks):
+        for T in STOP_TIMES_S:
+            passes, end = _stop_passes_plainly(tr, ten, lim, int(k), T)
+            if passes:
+                assert whole.time_s[k] == T and whole.ok[k], (k, T, whole.time_s[k])
+                assert whole.distance_m[k] == pytest.approx(arc[end] - arc[k], abs=1e-12)
+                break
+        else:
+            assert not whole.ok[k] and np.isinf(whole.time_s[k])

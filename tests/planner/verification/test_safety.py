@@ -1,0 +1,169 @@
+"""Rider envelope, motion-sickness dose and interference (planner.safety)."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
+from planner.base.errors import InputError, VerificationError
+from planner.base.units import G0
+from planner.model.ride import ride_from_document
+from planner.pipeline.compile import compile_ride
+from planner.verification.interference import point_box_distances, segment_box_distances, segment_distances
+from planner.verification.safety import msdv_from_accelerations, wf_analog, wf_weighting
+from tests.conftest import ride_doc
+
+pts = arrays(np.float64, (4, 3), elements=st.floats(-2, 2, allow_nan=False))
+
+
+def _brute_segments(p1, q1, p2, q2, n=801):
+    u = np.linspace(0, 1, n)
+    a = p1 + u[:, None] * (q1 - p1)
+    b = p2 + u[:, None] * (q2 - p2)
+    return np.sqrt(((a[:, None, :] - b[None, :, :]) ** 2).sum(-1)).min()
+
+
+@settings(max_examples=150, deadline=None)
+@given(pts)
+def test_segment_distance_agrees_with_brute_force(P):
+    p1, q1, p2, q2 = P
+    d = float(segment_distances(p1, q1, p2, q2))
+    brute = _brute_segments(p1, q1, p2, q2)
+    step = max(np.linalg.norm(q1 - p1), np.linalg.norm(q2 - p2)) / 800
+    assert d <= brute + 1e-9 and brute - d <= step
+
+
+@settings(max_examples=150, deadline=None)
+@given(pts)
+def test_segment_box_distance_agrees_with_brute_force(P):
+    p, q, c, h = P[0], P[1], P[2] * 0.3, np.abs(P[3]) * 0.3 + 0.01
+    d = segment_box_distances(p, q, c, h)
+    u = np.linspace(0, 1, 20001)
+    brute = point_box_distances(p + u[:, None] * (q - p), c, h).min()
+    assert abs(float(d) - brute) <= np.linalg.norm(q - p) / 20000 + 1e-9
+
+
+def test_wf_digital_filter_matches_the_iso_analog_weighting():
+    from scipy import signal
+
+    fs = 50.0
+    f = np.array([0.05, 0.1, 0.16, 0.25, 0.4, 0.63, 1.0])
+    _, hd = signal.sosfreqz(wf_weighting(fs), worN=f, fs=fs)
+    b, a = wf_analog()
+    _, ha = signal.freqs(b, a, worN=2 * np.pi * f)
+    np.testing.assert_allclose(np.abs(hd), np.abs(ha), rtol=1e-2)
+    # ISO 2631-1 weighting factors of Wf (its table, third-octave centres): 0.695, 1.006, 0.854
+    np.testing.assert_allclose(np.abs(ha[[1, 2, 3]]), [0.695, 1.006, 0.854], atol=2e-3)
+
+
+@pytest.mark.parametrize("fs, seconds", [(50.0, 3.0), (50.0, 180.0), (100.0, 40.0)])
+def test_weighting_and_filter_match_scipy(fs, seconds):
+    """The closed-form bilinear sections and the FFT filter against scipy.signal's
+    bilinear_zpk and sosfilt (the oracle)."""
+    from scipy import signal
+
+    from planner.verification.safety import sos_filter
+
+    b, a = wf_analog()
+    z, p, k = signal.tf2zpk(b, a)
+    ref = signal.zpk2sos(*signal.bilinear_zpk(z, p, k, fs=fs))
+    f = np.geomspace(0.01, 0.45 * fs, 200)
+    np.testing.assert_allclose(np.abs(signal.sosfreqz(wf_weighting(fs), worN=f, fs=fs)[1]),
+                               np.abs(signal.sosfreqz(ref, worN=f, fs=fs)[1]), rtol=1e-9, atol=1e-12)
+    rng = np.random.default_rng(1)
+    x = np.cumsum(rng.normal(size=(int(seconds * fs), 3)), axis=0)
+    y = sos_filter(wf_weighting(fs), x, fs)
+    np.testing.assert_allclose(y, signal.sosfilt(ref, x, axis=0), atol=1e-9 * np.abs(x).max())
+
+
+def test_msdv_of_a_sine_is_its_weighted_rms_times_root_time():
+    from scipy import signal
+
+    fs, f0, A, T = 1000.0, 0.2, 2.0, 300.0
+    t = np.arange(int(T * fs)) / fs
+    acc = (A * np.sin(2 * np.pi * f0 * t))[:, None]
+    b, a = wf_analog()
+    gain = abs(signal.freqs(b, a, worN=[2 * np.pi * f0])[1][0])
+    expected = A * gain * np.sqrt(T / 2)
+    assert msdv_from_accelerations(acc, fs)[0] == pytest.approx(expected, rel=0.03)
+
+
+def _fails(doc, name):
+    with pytest.raises(VerificationError) as e:
+        compile_ride(ride_from_document(doc))
+    bad = {c["name"]: c for c in e.value.report["checks"] if not c["ok"]}
+    assert name in bad, list(bad)
+    return bad[name], str(e.value)
+
+
+def test_hard_braking_breaks_the_rider_envelope():
+    doc = ride_doc(keyframes=[{"pose": [-0.3, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0]}], safety={"envelope_scale": 0.6})
+    chk, msg = _fails(doc, "rider_gx")
+    assert chk["worst"] > 0 and chk["time_s"] is not None and "rider Gx" in msg and "allowed" in msg
+
+
+def test_slow_heave_at_0_2_hz_has_a_high_dose():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]},
+                              {"motion": "sine", "duration": 60, "amplitude": [0, 0, 0.5, 0, 0, 0], "omega_rad_s": [0, 0, 1.2566, 0, 0, 0],
+                               "phase_deg": [0, 0, 0, 0, 0, 0], "ramp": 3}], safety={"msdv_max_m_s15": 3.0})
+    chk, msg = _fails(doc, "msdv_z")
+    assert chk["worst"] > 3.0 and "motion-sickness dose" in msg
+
+
+def test_cables_closer_than_the_clearance_are_named():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 20, 10, 10]}], safety={"clearance_m": 0.62})
+    chk, msg = _fails(doc, "cable_cable_clearance")
+    assert chk["worst"] < 0.62 and "between cables" in msg and chk["time_s"] is not None
+
+
+def test_a_ride_cannot_loosen_the_rigs_safety():
+    for over in ({"envelope_scale": 1.5}, {"msdv_max_m_s15": 100.0}, {"clearance_m": 0.0}):
+        with pytest.raises(InputError):
+            compile_ride(ride_from_document(ride_doc(safety=over)))
+
+
+def test_rider_g_at_rest_is_one_g_up(compiled_rides):
+    c = compiled_rides["car_braking"]
+    s = c.verification["safety"]
+    assert s["peak_g"]["z"][0] < 1.0 + 1e-6 < s["peak_g"]["z"][1] + 1e-3
+    assert G0 == pytest.approx(9.80665)
+
+
+def test_cable_body_pruning_keeps_the_exact_minimum():
+    from planner.verification.interference import cable_body_distances
+
+    rng = np.random.default_rng(3)
+    p, q = rng.uniform(-2, 2, (500, 9, 3)), rng.uniform(-2, 2, (500, 9, 3))
+    c, h = np.array([0.1, 0.0, 0.2]), np.array([0.3, 0.2, 0.25])
+    exact = segment_box_distances(p, q, c, h)
+    pruned = cable_body_distances(p, q, c, h)
+    assert pruned.min() == exact.min() and np.argmin(pruned) == np.argmin(exact)
+    assert np.all(pruned >= exact - 1e-12)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_coherent_minimum_is_exact_along_a_motion(seed):
+    """Smooth random motions of nine segments: `coherent_minimum` finds the exact least
+    distance and where it is, and every other entry is a lower bound of its own value."""
+    from planner.verification.interference import coherent_minimum, displacements
+
+    rng = np.random.default_rng(seed)
+    K = 3000
+    t = np.linspace(0, 1, K)[:, None, None]
+    freq = rng.uniform(0.5, 6, (1, 9, 3))
+    a = rng.uniform(-1.5, 1.5, (1, 9, 3)) + 0.6 * np.sin(2 * np.pi * freq * t + rng.uniform(0, 6, (1, 9, 3)))
+    b = rng.uniform(-1.5, 1.5, (1, 9, 3)) + 0.6 * np.cos(2 * np.pi * freq[:, ::-1] * t)
+    c, h = np.array([0.1, 0.0, 0.2]), np.array([0.3, 0.2, 0.25])
+    exact = segment_box_distances(a, b, c, h)
+    got = coherent_minimum(lambda k, j: segment_box_distances(a[k, j], b[k, j], c, h),
+                           lambda k0: np.maximum(displacements(a, k0), displacements(b, k0)), K, 9, stride=25)
+    assert got.min() == exact.min() and np.argmin(got) == np.argmin(exact)
+    assert np.all(got <= exact + 1e-12)
+    assert np.count_nonzero(got == exact) < exact.size  # it did skip work
+    # two segments' distance: both move
+    I, J = np.array([(0, 1), (2, 5), (3, 8)]).T
+    exact2 = segment_distances(a[:, I], b[:, I], a[:, J], b[:, J])
+    got2 = coherent_minimum(lambda k, j: segment_distances(a[k, I[j]], b[k, I[j]], a[k, J[j]], b[k, J[j]]),
+                            lambda k0: (m := np.maximum(displacements(a, k0), displacements(b, k0)))[:, I] + m[:, J], K, 3, stride=25)
+    assert got2.min() == exact2.min() and np.argmin(got2) == np.argmin(exact2) and np.all(got2 <= exact2 + 1e-12)
