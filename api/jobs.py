@@ -73,19 +73,15 @@ def _session(db_url: str):
 
 def _compile(ride_doc: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
     """A compile job's work: the verified MCAP and the report."""
-    from planner.export.track_file import track_mcap_bytes
-    from planner.model.ride import RideFile, ride_sha256
-    from planner.pipeline.compile import compile_ride
-    from planner.rigs.loading import load_rig
+    from planner.export import bundle_mcap_bytes
+    from planner.model.ride import RideFile
+    from planner.pipeline import compile_ride
+    from planner.rigs import load_rig
 
     ride = RideFile.model_validate(ride_doc)
     compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress)
     progress("export", 0.0)
-    data = track_mcap_bytes(
-        compiled.track, rig_doc=compiled.rig.to_json_dict(), limits=compiled.limits.to_dict(),
-        ride_doc=compiled.ride.model_dump(mode="json"), ride_sha256=ride_sha256(compiled.ride),
-        verification=compiled.verification, cable_names=compiled.rig.cable_names, planning=compiled.planning,
-    )
+    data = bundle_mcap_bytes(compiled.bundle)
     summary = compiled.summary()
     return data, {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": summary["segments"],
                   "verification": compiled.verification}

@@ -59,7 +59,7 @@ def main() -> None:
     t_import = time.perf_counter()
     import toppra  # noqa: F401  (counted as import time, not compile time)
 
-    from planner.export.track_file import export_compiled
+    from planner.export import write_bundle
     from planner.model.ride import ride_from_document
     from planner.pipeline.compile import compile_ride
 
@@ -68,7 +68,7 @@ def main() -> None:
     t1 = time.perf_counter()
     compiled = compile_ride(ride, threads=args.threads)
     t2 = time.perf_counter()
-    path = export_compiled(compiled, args.out)
+    path = write_bundle(compiled.bundle, args.out)
     t3 = time.perf_counter()
     rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     kf = len(ride.keyframes)

@@ -10,9 +10,9 @@ from .common import _print_json, _progress
 
 def cmd_compile(args) -> int:
     from ..base.errors import VssError
-    from ..export.track_file import export_compiled
+    from ..export import write_bundle
     from ..model.ride import load_ride
-    from ..pipeline.compile import compile_ride
+    from ..pipeline import compile_ride
 
     ride = load_ride(args.ride)
     report_path = Path(args.report) if args.report else None
@@ -20,7 +20,7 @@ def cmd_compile(args) -> int:
         with _progress(not args.quiet) as cb:
             compiled = compile_ride(ride, progress=cb, threads=args.threads)
             cb("export", 0.0)
-            out = export_compiled(compiled, args.output)
+            out = write_bundle(compiled.bundle, args.output)
     except VssError as exc:
         if report_path:
             report_path.write_text(json.dumps(exc.to_dict(), indent=2, default=str))
@@ -42,7 +42,7 @@ def cmd_compile(args) -> int:
 
 
 def cmd_verify(args) -> int:
-    from ..export.track_file import verify_mcap
+    from ..export import verify_mcap
 
     rep = verify_mcap(args.file)
     if args.json:
@@ -65,15 +65,15 @@ def cmd_plot(args) -> int:
 
     src = Path(args.source)
     if src.suffix == ".mcap":
-        from ..export.track_file import read_track_mcap
+        from ..export import read_bundle
         from ..rigs.loading import rig_from_document
 
-        track, info = read_track_mcap(src)
-        rig = rig_from_document(info["rig_doc"], home_interference=False)
+        bundle = read_bundle(src)
+        track, rig = bundle.track, rig_from_document(bundle.rig_doc, home_interference=False)
         title = src.stem
     else:
         from ..model.ride import load_ride
-        from ..pipeline.compile import compile_ride
+        from ..pipeline import compile_ride
 
         ride = load_ride(src)
         with _progress(not args.quiet) as cb:

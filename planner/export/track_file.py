@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import __version__
 from ..base.errors import InputError, VerificationError
+from ..model.bundle import TrackBundle
 from ..model.track import Track
 from .ros_msgs import (
     QOS_YAML,
@@ -80,23 +81,16 @@ def _marker_messages(track: Track, rig_doc: dict, idx: np.ndarray) -> np.ndarray
     return encode_marker_arrays(_ns(track.t[idx]), BASE_FRAME, list(MARKERS), [cables, outline])
 
 
-def track_mcap_bytes(
-    track: Track,
-    *,
-    rig_doc: dict,
-    limits: dict,
-    ride_doc: dict,
-    ride_sha256: str,
-    verification: dict,
-    cable_names: tuple[str, ...] | list[str],
-    planning: dict | None = None,
-) -> bytes:
-    """Encode a verified track as MCAP (ros2 profile). Refuses an unverified one."""
+def bundle_mcap_bytes(bundle: TrackBundle) -> bytes:
+    """A verified track bundle as MCAP (ros2 profile; README "MCAP contract"). Refuses a bundle
+    that is not verified."""
     from ..verification.checks import summary
     from .writer import Stream, write_mcap
 
-    if not verification.get("ok"):
-        raise VerificationError("refusing to export a track that failed verification", report=verification)
+    if not bundle.verified:
+        raise VerificationError("refusing to export a track that was not verified or failed verification", report=bundle.verification)
+    track, rig_doc, limits, verification = bundle.track, bundle.rig_doc, bundle.limits, bundle.verification
+    cable_names = bundle.cable_names
     K = track.n_samples
     t_ns = _ns(track.t)
     topics = (
@@ -125,38 +119,26 @@ def track_mcap_bytes(
         "format": FORMAT,
         "rig": dumps(rig_doc),
         "limits": dumps(limits),
-        "ride_sha256": ride_sha256,
+        "ride_sha256": bundle.ride_sha256,
         "planner_version": __version__,
         "output_rate_hz": repr(float(track.rate_hz)),
         "verification": dumps(summary(verification)),
         "duration_s": repr(track.duration),
         "samples": str(K),
         "cable_names": json.dumps(list(cable_names)),
-        "planning": dumps(planning or {}),
+        "planning": dumps(bundle.planning),
     }
     attachments = [
         (name, "application/json", json.dumps(doc, sort_keys=True, indent=2).encode())
-        for name, doc in (("ride.json", ride_doc), ("rig.json", rig_doc), ("verification.json", verification))
+        for name, doc in (("ride.json", bundle.ride_doc), ("rig.json", rig_doc), ("verification.json", verification))
     ]
     return write_mcap(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels,
                       streams=streams, metadata=[("vss", meta)], attachments=attachments, chunk_size=CHUNK_SIZE)
 
 
-def export_compiled(compiled, path: str | Path) -> Path:
-    """Write a compiled ride's MCAP atomically (temp file, fsync, rename)."""
-    from ..model.ride import ride_sha256
-
-    data = track_mcap_bytes(
-        compiled.track,
-        rig_doc=compiled.rig.to_json_dict(),
-        limits=compiled.limits.to_dict(),
-        ride_doc=compiled.ride.model_dump(mode="json"),
-        ride_sha256=ride_sha256(compiled.ride),
-        verification=compiled.verification,
-        cable_names=compiled.rig.cable_names,
-        planning=compiled.planning,
-    )
-    return write_atomic(path, data)
+def write_bundle(bundle: TrackBundle, path: str | Path) -> Path:
+    """Write a verified track bundle's MCAP atomically (temp file, fsync, rename)."""
+    return write_atomic(path, bundle_mcap_bytes(bundle))
 
 
 def write_atomic(path: str | Path, data: bytes) -> Path:
@@ -179,10 +161,13 @@ def write_atomic(path: str | Path, data: bytes) -> Path:
     return path
 
 
-def read_track_mcap(path: str | Path) -> tuple[Track, dict[str, Any]]:
-    """A track and its metadata, using only what is inside the file."""
+def read_bundle(path: str | Path) -> TrackBundle:
+    """The track bundle in a track file, using only what is inside it: the samples, the `vss`
+    metadata (rig, limits, planning, ride hash) and the ride and verification attachments
+    (when a tool dropped those, the ride document is empty and the verification the metadata's
+    summary)."""
     from mcap.exceptions import McapError
-    from mcap.records import Channel, Header, Message, Metadata
+    from mcap.records import Attachment, Channel, Header, Message, Metadata
     from mcap.stream_reader import StreamReader
 
     p = Path(path)
@@ -191,6 +176,7 @@ def read_track_mcap(path: str | Path) -> tuple[Track, dict[str, Any]]:
     wanted = (TOPIC_CABLES, TOPIC_POSE, TOPIC_TWIST, TOPIC_ACCEL)
     raw: dict[str, list[bytes]] = {t: [] for t in wanted}
     meta: dict[str, str] = {}
+    attached: dict[str, bytes] = {}
     profile = None
     try:
         # one streaming pass validates every CRC (chunks and the whole data section)
@@ -207,6 +193,8 @@ def read_track_mcap(path: str | Path) -> tuple[Track, dict[str, Any]]:
                         raw[t].append(rec.data)
                 elif isinstance(rec, Metadata) and rec.name == "vss":
                     meta = dict(rec.metadata)
+                elif isinstance(rec, Attachment):
+                    attached[rec.name] = rec.data
     except (McapError, OSError, ValueError, EOFError) as exc:
         raise InputError(f"{p}: unreadable or corrupt MCAP: {exc}", location="file") from None
     except Exception as exc:  # the mcap reader raises plain exceptions for some corruptions
@@ -233,16 +221,18 @@ def read_track_mcap(path: str | Path) -> tuple[Track, dict[str, Any]]:
         rate_hz=rate, t=js["stamp_ns"] / 1e9, p=ps["first"], q=ps["second"], v=tw["first"], omega=tw["second"],
         a=ac["first"], alpha=ac["second"], lengths=L, speeds=js["velocity"], accels=acc, jerks=jerk, tensions=js["effort"],
     )
-    info = {**meta, "rig_doc": json.loads(meta["rig"]), "limits_doc": json.loads(meta["limits"])}
-    return track, info
+    doc = lambda name: json.loads(attached[name]) if name in attached else None  # noqa: E731
+    return TrackBundle(
+        track=track, rig_doc=json.loads(meta["rig"]), limits=json.loads(meta["limits"]), ride_doc=doc("ride.json") or {},
+        ride_sha256=meta.get("ride_sha256", ""), planning=json.loads(meta.get("planning", "{}")),
+        verification=doc("verification.json") or json.loads(meta.get("verification", "{}")), cable_names=tuple(names),
+    )
 
 
 def verify_mcap(path: str | Path) -> dict[str, Any]:
-    """Re-verify a file from its own contents."""
-    from ..verification.verify import verify_track
+    """Re-verify a file from its own contents (the report of `verify_bundle`, with the file
+    and the ride hash)."""
+    from ..verification.verify import verify_bundle
 
-    track, info = read_track_mcap(path)
-    report = verify_track(track, info["rig_doc"], info["limits_doc"])
-    report["file"] = str(path)
-    report["ride_sha256"] = info.get("ride_sha256")
-    return report
+    bundle = read_bundle(path)
+    return verify_bundle(bundle) | {"file": str(path), "ride_sha256": bundle.ride_sha256}

@@ -23,8 +23,9 @@ from .. import __version__
 from ..base.errors import InputError, VerificationError
 from ..base.parallel import blas_single_threaded
 from ..base.parallel import resolve as resolve_threads
+from ..model.bundle import TrackBundle
 from ..model.limits import Limits
-from ..model.ride import RideFile
+from ..model.ride import RideFile, ride_sha256
 from ..model.rig import Rig
 from ..model.track import Track
 from ..rigs.loading import load_rig
@@ -35,14 +36,28 @@ from .segments import Segment, build_segments
 
 @dataclass(frozen=True, eq=False)
 class CompiledRide:
+    """What `compile_ride` returns: the `TrackBundle` the exporter writes, and beside it the
+    planner's own view (the numeric rig and limits, the segments with their timings, and how
+    long each stage took)."""
+
     ride: RideFile
     rig: Rig
     limits: Limits
     segments: tuple[Segment, ...]
-    track: Track
-    verification: dict[str, Any]
-    planning: dict[str, Any] = field(default_factory=dict)
+    bundle: TrackBundle
     timings_s: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def track(self) -> Track:
+        return self.bundle.track
+
+    @property
+    def verification(self) -> dict[str, Any]:
+        return self.bundle.verification
+
+    @property
+    def planning(self) -> dict[str, Any]:
+        return self.bundle.planning
 
     @property
     def duration(self) -> float:
@@ -57,7 +72,7 @@ class CompiledRide:
             "samples": self.track.n_samples,
             "output_rate_hz": self.track.rate_hz,
             "segments": [s.describe() for s in self.segments],
-            "verification": {"ok": self.verification["ok"], "checks": self.verification["checks"]},
+            "verification": {"ok": self.bundle.verified, "checks": self.verification.get("checks", [])},
             "planning": self.planning,
         }
 
@@ -112,22 +127,20 @@ def compile_ride(
     track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref)
     progress("tensions", 1.0)
     clock["sampling_and_tensions"] = time.perf_counter() - t1
-    report: dict[str, Any] = {"ok": True, "checks": []}
-    if verify:
-        from ..verification.verify import verify_track
+    bundle = TrackBundle(track=track, rig_doc=rig.to_json_dict(), limits=limits.to_dict(), ride_doc=ride.model_dump(mode="json"),
+                         ride_sha256=ride_sha256(ride), planning=planning, cable_names=rig.cable_names)
+    if verify:  # (unverified bundles are never exported: the exporter refuses them)
+        from ..verification.verify import verify_bundle
 
         t3 = time.perf_counter()
         progress("verification", 0.0)
-        report = verify_track(track, rig.to_json_dict(), limits.to_dict(), threads=threads)
+        bundle = bundle.with_verification(verify_bundle(bundle, threads=threads))
         clock["verification"] = time.perf_counter() - t3
-        if not report["ok"]:
-            bad = [c for c in report["checks"] if not c["ok"]]
+        if not bundle.verified:
+            bad = [c for c in bundle.verification["checks"] if not c["ok"]]
             raise VerificationError(
-                "the sampled track failed verification: " + "; ".join(c["message"] for c in bad), report=report
+                "the sampled track failed verification: " + "; ".join(c["message"] for c in bad), report=bundle.verification
             )
     progress("done", 1.0)
     clock["compile_total"] = time.perf_counter() - t0
-    return CompiledRide(
-        ride=ride, rig=rig, limits=limits, segments=tuple(segments), track=track, verification=report,
-        planning=planning, timings_s=clock,
-    )
+    return CompiledRide(ride=ride, rig=rig, limits=limits, segments=tuple(segments), bundle=bundle, timings_s=clock)

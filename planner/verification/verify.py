@@ -243,3 +243,9 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
 
     ok = all(c["ok"] for c in chk.items if c["enforced"])
     return {"ok": bool(ok), "samples": int(K), "duration_s": float(t[-1]), "checks": chk.items, "safe_stop": worst, "safety": safety_report}
+
+
+def verify_bundle(bundle, *, threads: int | None = None) -> dict[str, Any]:
+    """The verification report of a `planner.model.bundle.TrackBundle`: its track against its
+    own rig document and limits (what a track file carries), nothing else."""
+    return verify_track(bundle.track, bundle.rig_doc, bundle.limits, threads=threads)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from planner.base.errors import VerificationError
-from planner.export.track_file import export_compiled, read_track_mcap, track_mcap_bytes, verify_mcap
+from planner.export import bundle_mcap_bytes, read_bundle, verify_mcap, write_bundle
 from tests.conftest import ROOT
 
 NODE_DIR = ROOT / "tests" / "node"
@@ -18,15 +18,15 @@ NODE_DIR = ROOT / "tests" / "node"
 @pytest.fixture(scope="module")
 def exported(compiled_rides, tmp_path_factory):
     d = tmp_path_factory.mktemp("mcap")
-    return {name: (c, export_compiled(c, d / f"{name}.mcap")) for name, c in compiled_rides.items()}
+    return {name: (c, write_bundle(c.bundle, d / f"{name}.mcap")) for name, c in compiled_rides.items()}
 
 
 def test_same_inputs_give_identical_bytes(compiled_rides, tmp_path):
     from planner.model.ride import load_ride
     from planner.pipeline.compile import compile_ride
 
-    a = export_compiled(compile_ride(load_ride(ROOT / "rides" / "car_braking.yaml")), tmp_path / "a.mcap").read_bytes()
-    b = export_compiled(compiled_rides["car_braking"], tmp_path / "b.mcap").read_bytes()
+    a = write_bundle(compile_ride(load_ride(ROOT / "rides" / "car_braking.yaml")).bundle, tmp_path / "a.mcap").read_bytes()
+    b = write_bundle(compiled_rides["car_braking"].bundle, tmp_path / "b.mcap").read_bytes()
     assert a == b
 
 
@@ -50,7 +50,11 @@ def test_metadata_and_attachments(exported):
 
 def test_round_trip_and_reverify(exported):
     c, path = exported["car_chicane"]
-    tr, info = read_track_mcap(path)
+    back = read_bundle(path)
+    tr = back.track
+    assert (back.rig_doc, back.limits, back.ride_doc, back.ride_sha256, back.planning, back.cable_names) == (
+        c.bundle.rig_doc, c.bundle.limits, c.bundle.ride_doc, c.bundle.ride_sha256, c.bundle.planning, c.bundle.cable_names)
+    assert back.verification == json.loads(json.dumps(c.verification))
     np.testing.assert_array_equal(tr.lengths, c.track.lengths)
     np.testing.assert_array_equal(tr.tensions, c.track.tensions)
     np.testing.assert_array_equal(tr.q, c.track.q)
@@ -59,10 +63,10 @@ def test_round_trip_and_reverify(exported):
 
 def test_unverified_track_is_never_exported(compiled_rides):
     c = compiled_rides["car_chicane"]
-    bad = dict(c.verification, ok=False)
     with pytest.raises(VerificationError):
-        track_mcap_bytes(c.track, rig_doc=c.rig.to_json_dict(), limits=c.limits.to_dict(), ride_doc={}, ride_sha256="",
-                         verification=bad, cable_names=c.rig.cable_names)
+        bundle_mcap_bytes(c.bundle.with_verification(dict(c.verification, ok=False)))
+    with pytest.raises(VerificationError, match="not verified"):
+        bundle_mcap_bytes(c.bundle.with_verification({}))
 
 
 def test_rosbags_reads_every_message(exported):

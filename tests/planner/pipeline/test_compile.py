@@ -198,7 +198,7 @@ def test_threads_change_nothing(monkeypatch, tmp_path):
     authored check returns); the track must be byte for byte the serial one, also where the
     guesses are wrong: an untimed planned move, then an authored run (its start depends on the
     move's real duration), a stretched segment and a PTP move."""
-    from planner.export.track_file import export_compiled
+    from planner.export import write_bundle
 
     doc = ride_doc(
         keyframes=[
@@ -212,7 +212,7 @@ def test_threads_change_nothing(monkeypatch, tmp_path):
     one, two = _threaded_and_serial(doc, monkeypatch)
     assert [s.describe() for s in one.segments] == [s.describe() for s in two.segments]
     assert any(s.stretch > 1 for s in one.segments) and any(s.kind == "ptp" for s in one.segments)
-    files = [export_compiled(c, tmp_path / f"{n}.mcap").read_bytes() for n, c in (("one", one), ("two", two))]
+    files = [write_bundle(c.bundle, tmp_path / f"{n}.mcap").read_bytes() for n, c in (("one", one), ("two", two))]
     assert files[0] == files[1]
 
 
@@ -321,9 +321,6 @@ def test_every_sample_ride_gives_its_golden_track(compiled_rides, name):
 
 
 def mcap_bytes_of(compiled) -> bytes:
-    from planner.export.track_file import track_mcap_bytes
-    from planner.model.ride import ride_sha256
+    from planner.export import bundle_mcap_bytes
 
-    return track_mcap_bytes(compiled.track, rig_doc=compiled.rig.to_json_dict(), limits=compiled.limits.to_dict(),
-                            ride_doc=compiled.ride.model_dump(mode="json"), ride_sha256=ride_sha256(compiled.ride),
-                            verification=compiled.verification, cable_names=compiled.rig.cable_names, planning=compiled.planning)
+    return bundle_mcap_bytes(compiled.bundle)

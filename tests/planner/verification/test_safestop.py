@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from planner.pipeline.sampling import distribute_tensions, sample_segments
-from planner.verification.safestop import STOP_TIMES_S, safe_stops_from_track, warp_states
 from planner.verification.rigid_body import RigArrays
+from planner.verification.safestop import STOP_TIMES_S, safe_stops_from_track, warp_states
 from planner.verification.verify import verify_track
 
 
