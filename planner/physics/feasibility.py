@@ -159,3 +159,13 @@ def facets_from_structure_matrices(
     g_pos = np.where(valid, off + h, 1.0)
     g_neg = np.where(valid, -off + h, 1.0)
     return np.concatenate([F, -F], axis=-2), np.concatenate([g_pos, g_neg], axis=-1)
+
+
+def static_tension_margins(rig, T: np.ndarray, t_min: float, t_max: float, *, floor: float | None = None) -> np.ndarray:
+    """Exact tension margins [N] (...) of holding poses T (..., 4, 4) still (the paper's static
+    case: gravity, offload and CG offset, no external wrench); `floor` as in
+    `tension_margins_from_wrenches`."""
+    from .kinematics import structure_matrices_from_transforms
+    from .statics import static_wrenches
+
+    return tension_margins_from_wrenches(structure_matrices_from_transforms(rig, T), static_wrenches(rig, T), t_min, t_max, floor=floor)

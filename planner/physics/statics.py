@@ -151,3 +151,13 @@ def pseudo_inverses(S: np.ndarray) -> np.ndarray:
     """(..., 6, n) → S⁺ = Sᵀ (S Sᵀ)⁻¹ (..., n, 6)."""
     St = np.swapaxes(S, -1, -2)
     return np.swapaxes(np.linalg.solve(S @ St, S), -1, -2)
+
+
+def wrenches_of_samples(rig: Rig, track, idx=slice(None)) -> tuple[np.ndarray, np.ndarray]:
+    """Structure matrices (K, 6, n) and required wrenches (K, 6) of a sampled track's states
+    `idx` (poses, velocities and accelerations as sampled)."""
+    from .kinematics import structure_matrices_from_transforms
+    from .transforms import rotations_from_quaternions, transforms_from_rotations
+
+    T = transforms_from_rotations(rotations_from_quaternions(track.q[idx]), track.p[idx])
+    return structure_matrices_from_transforms(rig, T), required_wrenches(rig, T, omega=track.omega[idx], acc=track.a[idx], alpha=track.alpha[idx])

@@ -6,31 +6,29 @@ from __future__ import annotations
 import numpy as np
 
 from ..base.errors import InfeasibleError
-from ..model.limits import Limits
-from ..model.rig import Rig
 from ..trajectory.canonical import TimingFailed
 from ..trajectory.jerk import jerk_limited
 from ..trajectory.path import PosePath
 from ..trajectory.scaling import TimeScaling
 from ..trajectory.topp import time_optimal
-from .checks import _check_path_only, _report, timed_violations
+from .checks import _check_path_only, timed_violations
+from .context import Context, Place, Violation, report
 
 
-def _ptp(rig, limits, opts, p0, R0, p1, R1, requested, seg_index, run, t_start, what):
+def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, place: Place):
     """A verified Ruckig PTP move, or an InfeasibleError naming why."""
-    from ..trajectory.ptp import plan_ptp
+    from ..trajectory.ptp import PtpInfeasible, plan_ptp
 
     def check(path):
-        return timed_violations(rig, limits, opts, path, TimeScaling.identity(path.s_end), seg_index, run, t_start)
+        return timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
 
     try:
-        path, scale, tries = plan_ptp(rig, limits, check, p0, R0, p1, R1, limit_fraction=opts.limit_fraction, requested=requested)
-    except ValueError as exc:
-        msg, minimum = exc.args[0], (exc.args[1] if len(exc.args) > 1 else None)
+        path, _, _ = plan_ptp(ctx.rig, ctx.limits, check, p0, R0, p1, R1, limit_fraction=ctx.opts.limit_fraction, requested=requested)
+    except PtpInfeasible as exc:
         raise InfeasibleError(
-            f"segment {seg_index} ({what}): {msg}",
-            report=_report("ptp infeasible", segment=seg_index, keyframe=run[-1], constraint="ptp", value=requested,
-                           limit=None, time_s=t_start, requested_duration_s=requested, min_feasible_duration_s=minimum),
+            f"{place.name()}: {exc}",
+            report=report("ptp infeasible", segment=place.segment, keyframe=place.last, constraint="ptp", value=requested,
+                          limit=None, time_s=place.t_start, requested_duration_s=requested, min_feasible_duration_s=exc.minimum_s),
         ) from None
     return path
 
@@ -39,10 +37,10 @@ def _ptp(rig, limits, opts, p0, R0, p1, R1, requested, seg_index, run, t_start, 
 _NO_PLAN = (TimeScaling.identity(0.0), TimeScaling.identity(0.0), None)
 
 
-def _planned_move(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float):
+def _planned_move(ctx: Context, path: PosePath, place: Place):
     """A planned move: the checks no timing can fix, then `_plan_move`."""
-    _check_path_only(rig, limits, opts, path, seg_index, run)
-    return _plan_move(rig, limits, opts, path, seg_index, run, t_start)
+    _check_path_only(ctx, path, place)
+    return _plan_move(ctx, path, place)
 
 
 #: Fractions of the limits a planned move is retried at when its check fails (speed and
@@ -50,11 +48,11 @@ def _planned_move(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int
 RETRY_FRACTIONS = ((1.0, 1.0), (0.97, 0.9), (0.93, 0.8))
 
 
-def _plan_move(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, run: list[int], t_start: float):
+def _plan_move(ctx: Context, path: PosePath, place: Place):
     """TOPP-RA's optimum, then the jerk-limited timing warm-started from it, checked against
     every limit (retried at lower fractions of the limits when the check fails)."""
-    where = f"segment {seg_index} (keyframes {run[0]}–{run[-1]})"
-    problems: list[dict] = []
+    rig, limits, opts = ctx.rig, ctx.limits, ctx.opts
+    problems: list[Violation] = []
     optimum = None  # TOPP-RA at the ride's own fraction: what the result is compared with
     for f_va, f_j in RETRY_FRACTIONS:
         fraction = opts.limit_fraction * f_va
@@ -66,18 +64,19 @@ def _plan_move(rig: Rig, limits: Limits, opts, path: PosePath, seg_index: int, r
                                      jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt)
         except TimingFailed as exc:
             raise InfeasibleError(
-                f"{where} could not be timed: {exc}",
-                report=_report("timing failed", segment=seg_index, keyframe=run[0], constraint="timing", value=None, limit=None, time_s=t_start),
+                f"{place.name()} could not be timed: {exc}",
+                report=report("timing failed", segment=place.segment, keyframe=place.first, constraint="timing", value=None, limit=None,
+                              time_s=place.t_start),
             ) from None
         mids = 0.5 * (ts.t[1:] + ts.t[:-1])
-        problems = timed_violations(rig, limits, opts, path, ts, seg_index, run, t_start, tension_times=np.concatenate([ts.t, mids]))
+        problems = timed_violations(ctx, path, ts, place, tension_times=np.concatenate([ts.t, mids]))
         if not problems:
             return ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j}
     p0 = problems[0]
-    cable = f" cable {p0['cable']}" if p0["cable"] else ""
+    cable = f" cable {p0.cable}" if p0.cable else ""
     raise InfeasibleError(
-        f"{where}: the jerk-limited timing still breaks {p0['constraint']}{cable} ({p0['value']:.3f} vs limit {p0['limit']} at "
-        f"t = {p0['time_s']:.3f} s) even planned at {opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the speed and "
+        f"{place.name()}: the jerk-limited timing still breaks {p0.constraint}{cable} ({p0.value:.3f} vs limit {p0.limit} at "
+        f"t = {p0.time_s:.3f} s) even planned at {opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the speed and "
         f"acceleration limits and {opts.jerk_fraction * RETRY_FRACTIONS[-1][1]:.0%} of the jerk limit",
-        report=_report("timing failed", segment=seg_index, keyframe=run[0], violations=problems, **{k: p0[k] for k in ("constraint", "cable", "value", "limit", "time_s")}),
+        report=report("timing failed", segment=place.segment, keyframe=place.first, violations=[v.to_dict() for v in problems], **p0.to_dict()),
     )

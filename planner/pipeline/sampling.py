@@ -10,11 +10,11 @@ from ..model.limits import Limits
 from ..model.rig import Rig
 from ..model.track import Track
 from ..physics.distribution import tensions_bounded
-from ..physics.kinematics import structure_matrices_from_transforms, structure_matrices_from_unit_vectors
+from ..physics.kinematics import structure_matrices_from_unit_vectors
 from ..physics.statics import required_wrenches
 from ..physics.transforms import quaternions_from_rotations
 from ..trajectory.constraints import cable_derivatives_from_path, time_derivatives
-from .checks import _report
+from .context import report
 from .segments import Segment
 
 
@@ -96,7 +96,7 @@ def _tension_infeasible(limits: Limits, segments, t: np.ndarray, segment_of: np.
     raise InfeasibleError(
         f"segment {seg.index}: no tensions within [{limits.tension_min_N}, {limits.tension_max_N}] N hold the "
         f"platform on its trajectory at t = {t[k]:.4f} s",
-        report=_report("tension infeasible", segment=seg.index, keyframe=seg.items[0], constraint="tension bounds",
+        report=report("tension infeasible", segment=seg.index, keyframe=seg.items[0], constraint="tension bounds",
                        value=None, limit=[limits.tension_min_N, limits.tension_max_N], time_s=float(t[k])),
     )
 
@@ -105,12 +105,10 @@ def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, mar
     """The tensions of an existing track's samples: the problem `sample_segments` solves with
     `limits`, posed from the track's own arrays (in `threads` threads: each sample is its own
     problem)."""
-    from ..physics.transforms import rotations_from_quaternions, transforms_from_rotations
+    from ..physics.statics import wrenches_of_samples
 
     def chunk(sl: slice) -> tuple[np.ndarray, np.ndarray]:
-        T = transforms_from_rotations(rotations_from_quaternions(track.q[sl]), track.p[sl])
-        w = required_wrenches(rig, T, omega=track.omega[sl], acc=track.a[sl], alpha=track.alpha[sl])
-        return _tensions(limits, structure_matrices_from_transforms(rig, T), w, margin, t_ref)
+        return _tensions(limits, *wrenches_of_samples(rig, track, sl), margin, t_ref)
 
     parts = thread_map(chunk, sample_chunks(track.n_samples, threads), threads)
     t, ok = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])

@@ -16,7 +16,8 @@ from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
 from ..trajectory.path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from ..trajectory.scaling import SmoothTimeScaling, TimeScaling
 from .ahead import _Ahead, _in_place
-from .checks import _check_authored, _check_keyframe, _report
+from .checks import _check_authored, _check_keyframe
+from .context import Context, Place, report
 from .moves import _NO_PLAN, _planned_move, _ptp
 from .progress import Progress, _noop
 
@@ -82,33 +83,34 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     run ahead in that many threads (`_Ahead`); the segments, and any error, are the same as
     with one."""
     if threads <= 1:
-        return _build_segments(ride, rig, limits, progress, _in_place)
+        return _build_segments(ride, Context(rig, limits, ride.planning), progress, _in_place)
     from concurrent.futures import ThreadPoolExecutor
 
     from ..trajectory.jerk import load_lp_solver
 
     load_lp_solver()  # (loading a CasADi plugin from two threads at once is not known to be safe)
     pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
+    ctx = Context(rig, limits, ride.planning)  # one for both passes: the steps are keyed by its identity
     try:
         ahead = _Ahead(pool)
         try:
-            _build_segments(ride, rig, limits, _noop, ahead)
+            _build_segments(ride, ctx, _noop, ahead)
         except Exception:  # noqa: BLE001  (and _StopDry) the real pass meets it again, in its place
             pass
         ahead.dry = False
-        return _build_segments(ride, rig, limits, progress, ahead)
+        return _build_segments(ride, ctx, progress, ahead)
     finally:  # also on Ctrl-C: drop the queued steps, wait only for the running ones
         pool.shutdown(wait=True, cancel_futures=True)
 
 
-def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress, call) -> list[Segment]:
+def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> list[Segment]:
     items = ride.keyframes
-    opts = ride.planning
+    rig = ctx.rig
     segs: list[Segment] = []
     t_now = 0.0
     first = items[0]
     pos, rot = _pose(first)
-    _check_keyframe(rig, limits, opts.tension_margin_N, 0, pos, rot)
+    _check_keyframe(ctx, 0, pos, rot)
 
     delay = 0.0  # how much later than authored the ride runs after stretched segments
 
@@ -121,7 +123,7 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
 
     if ride.transitions.from_home:
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
-        path = call(_ptp, (rig, limits, opts, hp, hr, pos, rot, None), (len(segs), [0], t_now, "the transition from home"))
+        path = call(_ptp, (ctx, hp, hr, pos, rot, None), (Place(len(segs), (0,), t_now, "the transition from home"),))
         add("ptp", [0], path, TimeScaling.identity(path.s_end), False, path.s_end)
     if first.hold > 0:
         add("hold", [0], StationaryPath(pos, rot, first.hold), TimeScaling.identity(first.hold), True)
@@ -135,20 +137,19 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
             amp = np.array(it.amplitude, dtype=float)
             amp[3:] = np.deg2rad(amp[3:])
             path = SinePath(start, amp, np.array(it.omega_rad_s), np.deg2rad(np.array(it.phase_deg)), it.duration, it.ramp)
-            seg_index = len(segs)
-            k = call(_check_authored, (rig, limits, opts, path), (seg_index, [i], t_now, "motion"), guess=1.0)
+            k = call(_check_authored, (ctx, path), (Place(len(segs), (i,), t_now), "motion"), guess=1.0)
             add("motion", [i], path, _authored_timing(path, k), True, stretch=k)
             run = [i]  # the pose after the motion is its start pose
             continue
         pos_i, rot_i = _pose(it)
-        _check_keyframe(rig, limits, opts.tension_margin_N, i, pos_i, rot_i)
+        _check_keyframe(ctx, i, pos_i, rot_i)
         run.append(i)
         if _is_stop(items, i) and it.interpolation == "ptp":
             start = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
             p_from = start.p[0] if start is not None else _pose(items[0])[0]
             r_from = start.R[0] if start is not None else _pose(items[0])[1]
             requested = None if it.t is None else it.t + delay - t_now
-            path = call(_ptp, (rig, limits, opts, p_from, r_from, pos_i, rot_i, requested), (len(segs), run, t_now, f"the PTP move into keyframes[{i}]"))
+            path = call(_ptp, (ctx, p_from, r_from, pos_i, rot_i, requested), (Place(len(segs), tuple(run), t_now, f"the PTP move into keyframes[{i}]"),))
             add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else path.s_end)
             pos, rot = pos_i, rot_i
             if it.hold > 0:
@@ -156,7 +157,7 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
             run = [i]
             continue
         if _is_stop(items, i):
-            _move(ride, rig, limits, run, segs, add, lambda: t_now, delay, call)
+            _move(ride, ctx, run, segs, add, lambda: t_now, delay, call)
             pos, rot = pos_i, rot_i
             # arrival at a timed stop keyframe earlier than its time: wait
             due = None if it.t is None else it.t + delay
@@ -166,7 +167,7 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
                 last = segs[-1]
                 raise InfeasibleError(
                     f"keyframes[{i}].t = {it.t:.3f} s cannot be met: the platform arrives at {t_now:.3f} s at the earliest",
-                    report=_report(
+                    report=report(
                         "requested time too short", segment=last.index, keyframe=i, constraint="arrival time",
                         value=it.t, limit=t_now, time_s=t_now, min_feasible_duration_s=last.optimal_duration or last.duration,
                     ),
@@ -179,7 +180,7 @@ def _build_segments(ride: RideFile, rig: Rig, limits: Limits, progress: Progress
         p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
         if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > 1e-9:
-            path = call(_ptp, (rig, limits, opts, p_from, r_from, hp, hr, None), (len(segs), [n_items - 1], t_now, "the transition to home"))
+            path = call(_ptp, (ctx, p_from, r_from, hp, hr, None), (Place(len(segs), (n_items - 1,), t_now, "the transition to home"),))
             add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, path.s_end)
     return segs
 
@@ -194,9 +195,8 @@ def _authored_timing(path: PosePath, factor: float) -> TimeScaling:
     return TimeScaling.identity(path.s_end) if factor == 1.0 else TimeScaling.stretched(path.s_end, factor)
 
 
-def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, now, delay: float, call=_in_place) -> None:
+def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: float, call=_in_place) -> None:
     items = ride.keyframes
-    opts = ride.planning
     if len(run) < 2:
         return
     poses = [_pose(items[k]) if isinstance(items[k], Keyframe) else None for k in run]
@@ -222,11 +222,11 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
         if times[0] <= TIME_EPS_S:
             raise InfeasibleError(
                 f"keyframes[{run[1]}].t = {items[run[1]].t:.3f} s is not after the segment start at {t_start:.3f} s",
-                report=_report("requested time too short", segment=seg_index, keyframe=run[1], constraint="keyframe time",
+                report=report("requested time too short", segment=seg_index, keyframe=run[1], constraint="keyframe time",
                                value=float(items[run[1]].t), limit=t_start, time_s=t_start),
             )
         path = SplinePath(np.concatenate([[0.0], times]), P, R, ends="rest")
-        k = call(_check_authored, (rig, limits, opts, path), (seg_index, run, t_start, "move"), guess=1.0)
+        k = call(_check_authored, (ctx, path), (Place(seg_index, tuple(run), t_start), "move"), guess=1.0)
         add("move", run, path, _authored_timing(path, k), True, stretch=k)
         return
     if any(timed[:-1]):
@@ -238,5 +238,5 @@ def _move(ride: RideFile, rig: Rig, limits: Limits, run: list[int], segs, add, n
             location=f"keyframes[{without[0]}].t",
         )
     path = SplinePath(knots, P, R, ends="free")
-    ts, opt, stats = call(_planned_move, (rig, limits, opts, path), (seg_index, run, t_start), guess=_NO_PLAN)
+    ts, opt, stats = call(_planned_move, (ctx, path), (Place(seg_index, tuple(run), t_start),), guess=_NO_PLAN)
     add("move", run, path, ts, False, opt.duration, stats=stats)

@@ -40,10 +40,9 @@ def _check_home(rig: Rig, *, interference: bool = True) -> None:
     S = structure_matrices_from_transforms(rig, T)
     if np.linalg.matrix_rank(S, tol=1e-9) < 6:
         raise InputError("the structure matrix is rank-deficient at the home pose (degenerate geometry)", location="cables")
-    from ..physics.feasibility import tension_margins_from_wrenches
-    from ..physics.statics import static_wrenches
+    from ..physics.feasibility import static_tension_margins
 
-    margin = float(tension_margins_from_wrenches(S, static_wrenches(rig, T), lim.tension_min_N, lim.tension_max_N))
+    margin = float(static_tension_margins(rig, T, lim.tension_min_N, lim.tension_max_N))
     if margin < 0:
         raise InputError(
             f"the home pose is not wrench-feasible: holding it still needs tensions outside "

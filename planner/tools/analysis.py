@@ -10,7 +10,7 @@ import numpy as np
 from ..base.errors import InputError
 from ..model.rig import Rig
 from ..physics.distribution import tensions_bounded
-from ..physics.feasibility import tension_margins_from_wrenches
+from ..physics.feasibility import static_tension_margins
 from ..physics.kinematics import lengths_from_transforms, platform_points_from_transforms, pose_from_lengths, structure_matrices_from_transforms
 from ..physics.statics import static_wrenches, tensions_lower_specified, tensions_nnls, tensions_particular
 from ..physics.transforms import poses_deg_from_poses, poses_from_poses_deg, transforms_from_poses
@@ -113,10 +113,9 @@ def tensions(rig: Rig, pose_deg, method: str = "qp", lower=None, reference_N: fl
 def feasibility(rig: Rig, pose_deg, margin_N: float = 0.0) -> dict:
     """Exact static wrench feasibility of a pose with the tension margin."""
     T = _transform(pose_deg)
-    S = structure_matrices_from_transforms(rig, T)
-    w = static_wrenches(rig, T)
     lim = rig.limits
-    m = float(tension_margins_from_wrenches(S, w, lim.tension_min_N, lim.tension_max_N))
+    m = float(static_tension_margins(rig, T, lim.tension_min_N, lim.tension_max_N))
+    w = static_wrenches(rig, T)
     L = lengths_from_transforms(rig, T)
     in_range = bool(np.all((L >= lim.length_min_m) & (L <= lim.length_max_m)))
     return {

@@ -17,9 +17,8 @@ def plot_track(track: Track, rig: Rig, out_dir: str | Path, *, title: str = "", 
     import matplotlib.pyplot as plt
 
     from ..physics.feasibility import tension_margins_from_wrenches
-    from ..physics.kinematics import structure_matrices_from_transforms
-    from ..physics.statics import required_wrenches, tensions_lower_specified, tensions_nnls, tensions_particular
-    from ..physics.transforms import euler_zyx_from_rotations, rotations_from_quaternions, transforms_from_rotations
+    from ..physics.statics import tensions_lower_specified, tensions_nnls, tensions_particular, wrenches_of_samples
+    from ..physics.transforms import euler_zyx_from_rotations, rotations_from_quaternions
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -27,9 +26,7 @@ def plot_track(track: Track, rig: Rig, out_dir: str | Path, *, title: str = "", 
     k = np.arange(0, track.n_samples, step)
     t = track.t[k]
     R = rotations_from_quaternions(track.q[k])
-    T = transforms_from_rotations(R, track.p[k])
-    S = structure_matrices_from_transforms(rig, T)
-    w = required_wrenches(rig, T, omega=track.omega[k], acc=track.a[k], alpha=track.alpha[k])
+    S, w = wrenches_of_samples(rig, track, k)
     lim = rig.limits
     n_low = rig.n_cables - 6
     low = tuple(range(6, rig.n_cables))

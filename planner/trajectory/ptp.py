@@ -83,11 +83,20 @@ class PtpPath(PosePath):
                           w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base, dddp=dddp, ddw=ddw)
 
 
+class PtpInfeasible(ValueError):
+    """No PTP move within the limits: the message says why; `minimum_s` is the shortest move
+    that meets them when a requested duration was too short (else None)."""
+
+    def __init__(self, message: str, minimum_s: float | None = None):
+        super().__init__(message)
+        self.minimum_s = minimum_s
+
+
 def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction: float, requested: float | None = None):
     """The fastest verified PTP move (or the move lasting `requested` seconds).
 
     `check(path) -> list of violations` (empty when the move meets the cable limits, jerk
-    included, the lengths and the tension margin). Returns (path, scale, tries); raises ValueError with the last violation.
+    included, the lengths and the tension margin). Returns (path, scale, tries); raises `PtpInfeasible`.
     """
     f = limit_fraction
     v = (f * limits.cable_speed_max_m_s, f * limits.cable_speed_max_m_s / ANGULAR_LEVER_M)
@@ -99,10 +108,10 @@ def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction:
         path = PtpPath(p0, R0, p1, R1, v=[x * scale for x in v], a=[x * scale for x in a], j=[x * scale for x in j],
                        min_duration=requested)
         if requested is not None and path.s_end > requested + 1e-9:
-            raise ValueError(f"needs at least {path.s_end:.3f} s within the limits (asked {requested:.3f} s)", path.s_end)
+            raise PtpInfeasible(f"needs at least {path.s_end:.3f} s within the limits (asked {requested:.3f} s)", path.s_end)
         problems = list(check(path))
         if not problems:
             return path, scale, tries
         last = problems[0]
         scale *= SCALE_STEP
-    raise ValueError(f"no PTP move within the limits after {MAX_TRIES} tries: {last}", None)
+    raise PtpInfeasible(f"no PTP move within the limits after {MAX_TRIES} tries: {last}")

@@ -18,13 +18,14 @@ the AND of the enforced checks (all of them today; the key stays for readers of 
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ..base.arrays import dot, norms
+from ..base.arrays import accelerations_of_points, dot, norms
 from ..base.parallel import blas_single_threaded
-from .checks import _argmax2, _Checks
+from .checks import CheckList, _argmax2
 from .rigid_body import RigArrays, transforms_from_lengths
 
 #: FK of the lengths must reproduce every platform point within this [m].
@@ -68,166 +69,198 @@ def _relative_rotvecs(q1: np.ndarray, q0: np.ndarray) -> np.ndarray:
     return v * scale[:, None]
 
 
-def _fk_checks(rig: RigArrays, t: np.ndarray, L: np.ndarray, attach: np.ndarray, P: np.ndarray) -> _Checks:
+@dataclass(frozen=True, eq=False)
+class _Samples:
+    """A track's arrays as the checks read them, and what several checks compute from them once:
+    t (K,) [s], rate [Hz], h = 1/rate [s]; p, v, a (K, 3) of P, q (K, 4), omega, alpha (K, 3), in {B};
+    L, Ld, ten (K, n): sampled lengths, speeds, tensions; R (K, 3, 3) from q; r (K, n, 3) the
+    rotated attachments, P = r + p the attachment points, d = anchors − P, L_ik = |d|."""
+
+    t: np.ndarray
+    rate: float
+    h: float
+    p: np.ndarray
+    q: np.ndarray
+    v: np.ndarray
+    om: np.ndarray
+    a: np.ndarray
+    al: np.ndarray
+    L: np.ndarray
+    Ld: np.ndarray
+    ten: np.ndarray
+    R: np.ndarray
+    r: np.ndarray
+    P: np.ndarray
+    d: np.ndarray
+    L_ik: np.ndarray
+
+    @property
+    def K(self) -> int:
+        return self.t.size
+
+
+def _fk_checks(rig: RigArrays, s: _Samples) -> CheckList:
     """FK of the sampled lengths (the verifier's own, `rigid_body.transforms_from_lengths`)
     must reproduce the platform points P."""
-    chk = _Checks(t)
-    T_fk = transforms_from_lengths(rig, L)
-    P_fk = np.swapaxes(T_fk[:, :3, :3] @ attach.T, -1, -2) + T_fk[:, None, :3, 3]
-    e = norms(P_fk - P).max(axis=-1)
+    chk = CheckList(s.t)
+    T_fk = transforms_from_lengths(rig, s.L)
+    P_fk = np.swapaxes(T_fk[:, :3, :3] @ rig.attach.T, -1, -2) + T_fk[:, None, :3, 3]
+    e = norms(P_fk - s.P).max(axis=-1)
     k = int(np.argmax(e))
     chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
     return chk
 
 
+def _cable_checks(s: _Samples, limits: dict, chk: CheckList) -> None:
+    """Length range; cable speed, acceleration and jerk by finite differences of the lengths;
+    the sampled speeds against the lengths."""
+    L, h = s.L, s.h
+    lo = L.min(axis=0)
+    c = int(np.argmin(lo))
+    chk.add("length_min", lo[c], limits["length_min_m"], "m", kind="min", k=int(np.argmin(L[:, c])), cable=c + 1, what="shortest cable")
+    hi = L.max(axis=0)
+    c = int(np.argmax(hi))
+    chk.add("length_max", hi[c], limits["length_max_m"], "m", k=int(np.argmax(L[:, c])), cable=c + 1, what="longest cable")
+    vel = np.gradient(L, h, axis=0, edge_order=2)
+    k, c = _argmax2(np.abs(vel))
+    chk.add("cable_speed", abs(vel[k, c - 1]), limits["cable_speed_max_m_s"], "m/s", k=k, cable=c, what="cable speed (finite differences)")
+    acc = np.zeros_like(L)
+    acc[1:-1] = (L[2:] - 2 * L[1:-1] + L[:-2]) / h**2
+    k, c = _argmax2(np.abs(acc))
+    chk.add("cable_accel", abs(acc[k, c - 1]), limits["cable_accel_max_m_s2"], "m/s²", k=k, cable=c, what="cable acceleration (finite differences)")
+    jerk = np.zeros_like(L)
+    jerk[2:-1] = (L[3:] - 3 * L[2:-1] + 3 * L[1:-2] - L[:-3]) / h**3
+    k, c = _argmax2(np.abs(jerk))
+    chk.add("cable_jerk", abs(jerk[k, c - 1]), limits["cable_jerk_max_m_s3"], "m/s³", k=k, cable=c, what="cable jerk (finite differences)")
+    e = np.abs(vel - s.Ld)[1:-1]
+    k, c = _argmax2(e)
+    chk.add("speed_consistency", e[k, c - 1], h * limits["cable_accel_max_m_s2"], "m/s", k=k + 1, cable=c, what="sampled speeds match the lengths")
+
+
+def _spread(x: np.ndarray) -> np.ndarray:
+    """Largest difference among the neighbours x[i±1], x[i±2] (x[i] itself excluded, so a
+    corrupted sample cannot excuse itself), interior samples i = 1..K−2."""
+    xp = np.concatenate([x[:1], x[:1], x, x[-1:], x[-1:]])
+    n = x.shape[0]
+    nb = [xp[2 + o : n + 2 + o] for o in (-2, -1, 1, 2)]
+    out = np.zeros(n)
+    for i in range(4):
+        for j in range(i + 1, 4):
+            out = np.maximum(out, norms(nb[i] - nb[j]))
+    return out[1:-1]
+
+
+def _consistency_checks(s: _Samples, chk: CheckList) -> None:
+    """Pose derivatives match the pose samples. A central difference (x[i+1] − x[i−1]) / 2h is
+    the mean of dx over [t−h, t+h]; it can differ from dx[i] by as much as dx varies near t_i.
+    Accelerations change within a sample period, so the allowance is the largest change of dx
+    within ±2 samples (plus, for the velocities, h times that of the accelerations) and
+    CONSISTENCY_REL of the largest value. A wrong or missing term shows up far above that."""
+    h, p, q, v, om, a, al = s.h, s.p, s.q, s.v, s.om, s.a, s.al
+    fd_q = _relative_rotvecs(q[2:], q[:-2]) / (2 * h)
+    for name, fd, dx, ddx, rel_tol, unit, what in (
+        ("velocity_consistency", (p[2:] - p[:-2]) / (2 * h), v, a, CONSISTENCY_REL, "m/s", "velocity matches the positions"),
+        ("angular_velocity_consistency", fd_q, om, al, CONSISTENCY_REL, "rad/s", "angular velocity matches the orientations"),
+        ("acceleration_consistency", (v[2:] - v[:-2]) / (2 * h), a, None, ACCEL_CONSISTENCY_REL, "m/s²", "acceleration matches the velocities"),
+        ("angular_acceleration_consistency", (om[2:] - om[:-2]) / (2 * h), al, None, ACCEL_CONSISTENCY_REL, "rad/s²",
+         "angular acceleration matches the angular velocities"),
+    ):
+        local = _spread(dx) + (0.0 if ddx is None else h * _spread(ddx))
+        e = norms(fd - dx[1:-1]) - local
+        k = int(np.argmax(e))
+        chk.add(name, max(e[k], 0.0), rel_tol * (1 + np.abs(dx).max()), unit, k=k + 1, what=what + " (beyond the local variation)")
+
+
+def _rest_and_tension_checks(s: _Samples, limits: dict, chk: CheckList) -> None:
+    """Rest at both ends; tensions within their bounds and (when limited) their rate."""
+    v, om, Ld, ten = s.v, s.om, s.Ld, s.ten
+    rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())
+    chk.add("rest_at_ends", rest, REST_TOL, "m/s", k=0 if np.abs(v[0]).max() > np.abs(v[-1]).max() else s.K - 1, what="first and last sample at rest")
+    k, c = _argmax2(-ten)
+    chk.add("tension_min", ten[k, c - 1], limits["tension_min_N"], "N", kind="min", k=k, cable=c, what="lowest tension")
+    k, c = _argmax2(ten)
+    chk.add("tension_max", ten[k, c - 1], limits["tension_max_N"], "N", k=k, cable=c, what="highest tension")
+    if limits.get("tension_rate_max_N_s"):
+        rate_t = np.abs(np.diff(ten, axis=0)) * s.rate
+        k, c = _argmax2(rate_t)
+        chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
+
+
+def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList) -> None:
+    """Dynamic equilibrium with the verifier's own Newton–Euler:
+    S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]."""
+    R, a, al, om, ten = s.R, s.a, s.al, s.om, s.ten
+    u = s.d / s.L_ik[..., None]
+    S_f = (ten[:, None, :] @ u)[:, 0, :]
+    S_n = (ten[:, None, :] @ np.cross(s.r, u))[:, 0, :]
+    rc = R @ rig.cg
+    a_cg = accelerations_of_points(a, al, om, rc)
+    f = rig.mass * a_cg - rig.mass * np.array([0.0, 0.0, -rig.gravity]) - np.array([0.0, 0.0, rig.offload])
+    IB = R @ rig.inertia @ np.swapaxes(R, -1, -2)
+    n_req = np.cross(rc, f) + (IB @ al[..., None])[..., 0] + np.cross(om, (IB @ om[..., None])[..., 0])
+    res = np.sqrt(dot(S_f - f, S_f - f) + dot(S_n - n_req, S_n - n_req))
+    scale = np.sqrt(dot(f, f) + dot(n_req, n_req))
+    rel_e = res / np.maximum(scale, 1.0)
+    k = int(np.argmax(rel_e))
+    chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
+
+
+def _plain_checks(s: _Samples, rig: RigArrays, limits: dict) -> CheckList:
+    chk = CheckList(s.t)
+    _cable_checks(s, limits, chk)
+    _consistency_checks(s, chk)
+    _rest_and_tension_checks(s, limits, chk)
+    _equilibrium_check(s, rig, chk)
+    return chk
+
+
 @blas_single_threaded()
 def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = None) -> dict[str, Any]:
-    """Verify `track` (a `planner.track.Track` or anything with the same arrays). From
-    `planner.parallel.PARALLEL_MIN_SAMPLES` samples, FK, the safety checks and the safe stops
-    share `threads` threads (default two) with the other checks; the report is the same."""
-    from ..base.parallel import resolve
+    """Verify `track` (a `planner.model.track.Track` or anything with the same arrays) against
+    a rig document and limits (the keys of a rig file's `limits`). From
+    `planner.base.parallel.PARALLEL_MIN_SAMPLES` samples, FK, the safety checks and the safe
+    stops share `threads` threads (default two) with the other checks; the report is the same."""
+    from ..base.parallel import resolve, thread_map, threads_for
+    from .safestop import SafeStopPlan
+    from .safety import safety_checks
 
     threads = resolve(threads)
     t = np.asarray(track.t, dtype=float)
     K = t.size
-    chk = _Checks(t)
+    chk = CheckList(t)
     rate = float(track.rate_hz)
     h = 1.0 / rate
-    anchors = np.array([c["anchor_m"] for c in rig_doc["cables"]], dtype=float)
-    attach = np.array([c["attachment_m"] for c in rig_doc["cables"]], dtype=float)
-    m = float(rig_doc["mass_kg"])
-    cg = np.array(rig_doc["cg_m"], dtype=float)
-    I_cg = np.array(rig_doc["inertia_kg_m2"], dtype=float)
-    g = float(rig_doc.get("gravity_m_s2", 9.81))
-    F_off = float(rig_doc.get("offload_force_N", 0.0))
-
+    rig = RigArrays.from_document(rig_doc)
     arrays = {k: np.asarray(getattr(track, k), dtype=float) for k in ("p", "q", "v", "omega", "a", "alpha", "lengths", "speeds", "tensions")}
     finite = all(np.all(np.isfinite(a)) for a in arrays.values())
     chk.add("finite", 0.0 if finite else 1.0, 0.0, "", what="all samples finite")
     if not finite or K < 2:
-        return {"ok": False, "samples": K, "duration_s": float(t[-1]) if K else 0.0, "checks": chk.items}
-    p, q, v, om, a, al = (arrays[k] for k in ("p", "q", "v", "omega", "a", "alpha"))
-    L, Ld, ten = arrays["lengths"], arrays["speeds"], arrays["tensions"]
-
-    # time base
+        return {"ok": False, "samples": K, "duration_s": float(t[-1]) if K else 0.0, "checks": [c.to_dict() for c in chk.items]}
     dt_err = np.abs(t - np.arange(K) * h)
     chk.add("time_base", dt_err.max(), TIME_TOL_S, "s", k=int(np.argmax(dt_err)), what=f"uniform samples at {rate:g} Hz from 0")
-
-    # IK (own code) and FK (planner's, checked here)
-    R = _rot(q)
-    r = np.swapaxes(R @ attach.T, -1, -2)  # (K, n, 3)
-    P = r + p[:, None, :]
-    d = anchors[None] - P
-    L_ik = norms(d)
-    e = np.abs(L_ik - L)
+    R = _rot(arrays["q"])
+    r = np.swapaxes(R @ rig.attach.T, -1, -2)  # (K, n, 3)
+    P = r + arrays["p"][:, None, :]
+    d = rig.anchors[None] - P
+    s = _Samples(t=t, rate=rate, h=h, p=arrays["p"], q=arrays["q"], v=arrays["v"], om=arrays["omega"], a=arrays["a"], al=arrays["alpha"],
+                 L=arrays["lengths"], Ld=arrays["speeds"], ten=arrays["tensions"], R=R, r=r, P=P, d=d, L_ik=norms(d))
+    e = np.abs(s.L_ik - s.L)
     k, c = _argmax2(e)
     chk.add("ik_lengths", e[k, c - 1], IK_TOL_M, "m", k=k, cable=c, what="lengths match the pose (IK)")
-    rig = RigArrays.from_document(rig_doc)
-    # FK, the plain checks, the safety checks and the safe stops (planner.safestop: from the
-    # samples and the rig alone, in contiguous ranges) fill lists of their own, side by side in
-    # threads on long tracks; joined (and of several errors, raised) in the serial order.
-    from ..base.parallel import thread_map, threads_for
-    from .safestop import SafeStopPlan
-    from .safety import safety_checks
 
-    def plain_checks() -> _Checks:
-        chk = _Checks(t)
-        # length range
-        lo = L.min(axis=0)
-        c = int(np.argmin(lo))
-        chk.add("length_min", lo[c], limits["length_min_m"], "m", kind="min", k=int(np.argmin(L[:, c])), cable=c + 1, what="shortest cable")
-        hi = L.max(axis=0)
-        c = int(np.argmax(hi))
-        chk.add("length_max", hi[c], limits["length_max_m"], "m", k=int(np.argmax(L[:, c])), cable=c + 1, what="longest cable")
-
-        # cable speed, acceleration, jerk from the samples
-        vel = np.gradient(L, h, axis=0, edge_order=2)
-        k, c = _argmax2(np.abs(vel))
-        chk.add("cable_speed", abs(vel[k, c - 1]), limits["cable_speed_max_m_s"], "m/s", k=k, cable=c, what="cable speed (finite differences)")
-        acc = np.zeros_like(L)
-        acc[1:-1] = (L[2:] - 2 * L[1:-1] + L[:-2]) / h**2
-        k, c = _argmax2(np.abs(acc))
-        chk.add("cable_accel", abs(acc[k, c - 1]), limits["cable_accel_max_m_s2"], "m/s²", k=k, cable=c, what="cable acceleration (finite differences)")
-        jerk = np.zeros_like(L)
-        jerk[2:-1] = (L[3:] - 3 * L[2:-1] + 3 * L[1:-2] - L[:-3]) / h**3
-        k, c = _argmax2(np.abs(jerk))
-        chk.add("cable_jerk", abs(jerk[k, c - 1]), limits["cable_jerk_max_m_s3"], "m/s³", k=k, cable=c, what="cable jerk (finite differences)")
-        e = np.abs(vel - Ld)[1:-1]
-        k, c = _argmax2(e)
-        chk.add("speed_consistency", e[k, c - 1], h * limits["cable_accel_max_m_s2"], "m/s", k=k + 1, cable=c, what="sampled speeds match the lengths")
-
-        # pose derivatives match the pose samples. A central difference (x[i+1] − x[i−1]) / 2h is the
-        # mean of dx over [t−h, t+h]; it can differ from dx[i] by as much as dx varies near t_i.
-        # Accelerations change within a sample period, so the allowance is the largest change of dx
-        # within ±2 samples (plus, for the velocities, h times that of the accelerations) and
-        # CONSISTENCY_REL of the largest value. A wrong or missing term shows up far above that.
-        def spread(x: np.ndarray) -> np.ndarray:
-            """Largest difference among the neighbours x[i±1], x[i±2] (x[i] itself excluded, so a
-            corrupted sample cannot excuse itself), interior samples i = 1..K−2."""
-            xp = np.concatenate([x[:1], x[:1], x, x[-1:], x[-1:]])
-            n = x.shape[0]
-            nb = [xp[2 + o : n + 2 + o] for o in (-2, -1, 1, 2)]
-            out = np.zeros(n)
-            for i in range(4):
-                for j in range(i + 1, 4):
-                    out = np.maximum(out, norms(nb[i] - nb[j]))
-            return out[1:-1]
-
-        fd_q = _relative_rotvecs(q[2:], q[:-2]) / (2 * h)
-        for name, fd, dx, ddx, rel_tol, unit, what in (
-            ("velocity_consistency", (p[2:] - p[:-2]) / (2 * h), v, a, CONSISTENCY_REL, "m/s", "velocity matches the positions"),
-            ("angular_velocity_consistency", fd_q, om, al, CONSISTENCY_REL, "rad/s", "angular velocity matches the orientations"),
-            ("acceleration_consistency", (v[2:] - v[:-2]) / (2 * h), a, None, ACCEL_CONSISTENCY_REL, "m/s²", "acceleration matches the velocities"),
-            ("angular_acceleration_consistency", (om[2:] - om[:-2]) / (2 * h), al, None, ACCEL_CONSISTENCY_REL, "rad/s²",
-             "angular acceleration matches the angular velocities"),
-        ):
-            local = spread(dx) + (0.0 if ddx is None else h * spread(ddx))
-            e = norms(fd - dx[1:-1]) - local
-            k = int(np.argmax(e))
-            chk.add(name, max(e[k], 0.0), rel_tol * (1 + np.abs(dx).max()), unit, k=k + 1, what=what + " (beyond the local variation)")
-
-        # rest at both ends
-        rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())
-        chk.add("rest_at_ends", rest, REST_TOL, "m/s", k=0 if np.abs(v[0]).max() > np.abs(v[-1]).max() else K - 1, what="first and last sample at rest")
-
-        # tensions
-        k, c = _argmax2(-ten)
-        chk.add("tension_min", ten[k, c - 1], limits["tension_min_N"], "N", kind="min", k=k, cable=c, what="lowest tension")
-        k, c = _argmax2(ten)
-        chk.add("tension_max", ten[k, c - 1], limits["tension_max_N"], "N", k=k, cable=c, what="highest tension")
-        if limits.get("tension_rate_max_N_s"):
-            rate_t = np.abs(np.diff(ten, axis=0)) * rate
-            k, c = _argmax2(rate_t)
-            chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
-
-        # dynamic equilibrium, own Newton–Euler: S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]
-        from ..base.arrays import accelerations_of_points
-
-        u = d / L_ik[..., None]
-        S_f = (ten[:, None, :] @ u)[:, 0, :]
-        S_n = (ten[:, None, :] @ np.cross(r, u))[:, 0, :]
-        rc = R @ cg
-        a_cg = accelerations_of_points(a, al, om, rc)
-        f = m * a_cg - m * np.array([0.0, 0.0, -g]) - np.array([0.0, 0.0, F_off])
-        IB = R @ I_cg @ np.swapaxes(R, -1, -2)
-        n_req = np.cross(rc, f) + (IB @ al[..., None])[..., 0] + np.cross(om, (IB @ om[..., None])[..., 0])
-        res = np.sqrt(dot(S_f - f, S_f - f) + dot(S_n - n_req, S_n - n_req))
-        scale = np.sqrt(dot(f, f) + dot(n_req, n_req))
-        rel_e = res / np.maximum(scale, 1.0)
-        k = int(np.argmax(rel_e))
-        chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
-        return chk
-
-    safety_chk = _Checks(t)
+    # FK, the plain checks, the safety checks and the safe stops (from the samples and the rig
+    # alone, in contiguous ranges) fill lists of their own, side by side in threads on long
+    # tracks; joined (and of several errors, raised) in the serial order.
+    safety_chk = CheckList(t)
     n_threads = threads_for(K, threads)
     plan = SafeStopPlan.from_track(rig, limits, track)
     # the ranges of safe stops last: they are the smallest items, so the threads end together
     stop_parts = plan.parts(STOP_PARTS_PER_THREAD * n_threads if n_threads > 1 else 1)
     parts = (
-        plain_checks,
-        lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=p, P=P, d=d, L=L_ik, omega=om,  # rider, dose, interference
-                              a=a, alpha=al, anchors=anchors, attach=attach, gravity=g),
-        lambda: _fk_checks(rig, t, L, attach, P),
+        functools.partial(_plain_checks, s, rig, limits),
+        lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=s.p, P=P, d=d, L=s.L_ik, omega=s.om,  # rider, dose, interference
+                              a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity),
+        functools.partial(_fk_checks, rig, s),
         *(functools.partial(plan.solve, part) for part in stop_parts),
     )
     plain_chk, safety_report, fk_chk, *stop_results = thread_map(lambda part: part(), parts, n_threads)
@@ -240,9 +273,9 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     chk.add("safe_stop", worst["failed_samples"], 0, "samples", k=k,
             what=f"samples without a safe stop within the cable and tension limits (longest stop {worst['max_stop_time_s']:.3f} s at "
                  f"t = {worst['at_time_s']:.3f} s, farthest {worst['max_stop_distance_m']:.3f} m)")
-
-    ok = all(c["ok"] for c in chk.items if c["enforced"])
-    return {"ok": bool(ok), "samples": int(K), "duration_s": float(t[-1]), "checks": chk.items, "safe_stop": worst, "safety": safety_report}
+    ok = all(c.ok for c in chk.items if c.enforced)
+    return {"ok": bool(ok), "samples": int(K), "duration_s": float(t[-1]), "checks": [c.to_dict() for c in chk.items],
+            "safe_stop": worst, "safety": safety_report}
 
 
 def verify_bundle(bundle, *, threads: int | None = None) -> dict[str, Any]:

@@ -172,10 +172,11 @@ def test_stretch_slows_only_the_infeasible_segment_and_reports_it():
     assert c.verification["ok"]
     # the smallest stretch: 1 % less breaks a limit
     from planner.pipeline.checks import timed_violations
+    from planner.pipeline.context import Context, Place
     from planner.trajectory.scaling import TimeScaling
 
-    assert timed_violations(c.rig, c.limits, c.ride.planning, first.path, TimeScaling.stretched(first.path.s_end, first.stretch / 1.01),
-                            0, [0, 1], 0.0)
+    assert timed_violations(Context(c.rig, c.limits, c.ride.planning), first.path,
+                            TimeScaling.stretched(first.path.s_end, first.stretch / 1.01), Place(0, (0, 1)))
 
 
 def _threaded_and_serial(doc, monkeypatch):

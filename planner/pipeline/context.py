@@ -1,0 +1,72 @@
+"""The values every step of the segment build passes on: what it plans with (`Context`), where
+it is (`Place`), and what it found (`Violation`, and the report of an `InfeasibleError`)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from ..model.limits import Limits
+from ..model.ride import Planning
+from ..model.rig import Rig
+
+
+@dataclass(frozen=True, eq=False)
+class Context:
+    """What every step of a compile shares: the rig (with the ride's limits and safety settings
+    applied), those limits and the ride's planning options. Steps of the look-ahead are keyed by
+    its identity: both passes share one."""
+
+    rig: Rig
+    limits: Limits
+    opts: Planning
+
+
+@dataclass(frozen=True)
+class Place:
+    """Where a step of the build is, for reports and messages only (never an input of its
+    result): the segment's index, its keyframes (indices into `ride.keyframes`), its start time
+    on the ride [s] and, where it has one, what messages call it."""
+
+    segment: int
+    keyframes: tuple[int, ...]
+    t_start: float = 0.0
+    what: str = ""
+
+    @property
+    def first(self) -> int:
+        return self.keyframes[0]
+
+    @property
+    def last(self) -> int:
+        return self.keyframes[-1]
+
+    def name(self) -> str:
+        """'segment 3 (keyframes 2–5)', or with `what`: 'segment 3 (the transition to home)'."""
+        return f"segment {self.segment} ({self.what or f'keyframes {self.first}–{self.last}'})"
+
+
+@dataclass(frozen=True)
+class Violation:
+    """One limit a timed segment breaks: the constraint, the cable (1-based, or None), the
+    worst value, the limit and the ride time of the worst value [s]."""
+
+    constraint: str
+    cable: int | None
+    value: float
+    limit: float
+    time_s: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"constraint": self.constraint, "cable": self.cable, "value": self.value, "limit": self.limit, "time_s": self.time_s}
+
+    def __str__(self) -> str:
+        """'cable_jerk_max_m_s3 cable 3: 61.200 vs limit 50.0 at t = 1.234 s'."""
+        cable = f" cable {self.cable}" if self.cable else ""
+        return f"{self.constraint}{cable}: {self.value:.3f} vs limit {self.limit} at t = {self.time_s:.3f} s"
+
+
+def report(kind: str, **fields) -> dict[str, Any]:
+    """The JSON report of an `InfeasibleError`: its kind and the fields naming the offender
+    (segment, keyframe, cable, constraint, value, limit, time, ...)."""
+    return {"kind": kind, **fields}
