@@ -22,6 +22,9 @@ from .safety import SafetyFile
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Pose6 = Annotated[list[float], Field(min_length=6, max_length=6)]
+#: Rounding allowed in the inertia tensor's symmetry and triangle-inequality checks [kg m²].
+INERTIA_TOL_KG_M2 = 1e-9
+
 
 
 class _Frozen(BaseModel):
@@ -57,12 +60,12 @@ class RigFile(_Frozen):
     @model_validator(mode="after")
     def _geometry(self) -> RigFile:
         inertia = np.array(self.inertia_kg_m2, dtype=float)
-        if not np.allclose(inertia, inertia.T, rtol=1e-9, atol=1e-9):
+        if not np.allclose(inertia, inertia.T, rtol=INERTIA_TOL_KG_M2, atol=INERTIA_TOL_KG_M2):
             raise ValueError("inertia_kg_m2 must be symmetric")
         eig = np.linalg.eigvalsh(inertia)
         if eig[0] <= 0:
             raise ValueError(f"inertia_kg_m2 must be positive definite (eigenvalues {np.round(eig, 6).tolist()})")
-        if eig[2] > eig[0] + eig[1] + 1e-9:
+        if eig[2] > eig[0] + eig[1] + INERTIA_TOL_KG_M2:
             raise ValueError(f"inertia_kg_m2 violates the triangle inequality of principal moments {np.round(eig, 6).tolist()}")
         anchors = np.array([c.anchor_m for c in self.cables])
         attach = np.array([c.attachment_m for c in self.cables])
@@ -71,7 +74,7 @@ class RigFile(_Frozen):
                 if np.linalg.norm(anchors[i] - anchors[j]) < POINT_TOL_M and np.linalg.norm(attach[i] - attach[j]) < POINT_TOL_M:
                     raise ValueError(f"cables {i + 1} and {j + 1} have coincident anchors and attachments (a duplicate cable)")
         centred = attach - attach.mean(axis=0)
-        if np.linalg.matrix_rank(centred, tol=1e-6) < 2:
+        if np.linalg.matrix_rank(centred, tol=POINT_TOL_M) < 2:
             raise ValueError("degenerate platform: the attachment points are collinear or coincident")
         return self
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..base.units import SINGULAR_DET
 from .statics import nullspace_bases_from_structure_matrices, tensions_particular
 
 #: Bound and KKT tolerance of the bounded distribution, relative to t_max.
@@ -100,7 +101,7 @@ def _bounded_nullspace(S, t0, lo, hi, tol, *, iterations: int = 25):
         hA = np.where(pad, 0.0, h[live[:, None], ai])
         M = GA @ np.swapaxes(GA, -1, -2) + np.eye(k) * pad[:, None, :]
         det = np.linalg.det(M)
-        sing = np.abs(det) < 1e-12
+        sing = np.abs(det) < SINGULAR_DET
         M[sing] = np.eye(k)
         mu = -np.linalg.solve(M, hA[..., None])[..., 0]
         zl = -np.einsum("rsk,rs->rk", GA, mu)
@@ -163,7 +164,7 @@ def _enumerate_active_sets(G, h, tol):
         GA = G[todo][:, cand, :]  # (r, C, s, k)
         hA = h[todo][:, cand]  # (r, C, s)
         M = GA @ np.swapaxes(GA, -1, -2)
-        good = np.abs(np.linalg.det(M)) > 1e-12
+        good = np.abs(np.linalg.det(M)) > SINGULAR_DET
         M = np.where(good[..., None, None], M, np.eye(M.shape[-1]))
         mu = -np.linalg.solve(M, hA[..., None])[..., 0]
         z = -np.einsum("rcsk,rcs->rck", GA, mu)

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..base.arrays import cross, dot
 from ..base.errors import UnreachableError
+from ..base.units import POINT_TOL_M, RANK_TOL
 from ..model.rig import Rig
 from .transforms import poses_from_transforms, rotations_from_euler_zyx, transforms_from_poses, transforms_from_rotations
 
@@ -21,6 +22,9 @@ FK_RESIDUAL_TOL_M = 1e-9
 #: Lengths whose best-fit pose misses them by more than this are "unreachable" [m]. Lengths
 #: measured or printed to 0.1 mm (the paper's §5.2) fit to ~3e-5 m.
 FK_UNREACHABLE_TOL_M = 1e-3
+#: Levenberg–Marquardt: the first damping, and the residual [m] at which every pose is done.
+LM_DAMPING = 1e-3
+LM_DONE_M = 1e-13
 
 
 def rotated_attachments(rig: Rig, R: np.ndarray) -> np.ndarray:
@@ -29,6 +33,18 @@ def rotated_attachments(rig: Rig, R: np.ndarray) -> np.ndarray:
     R = np.ascontiguousarray(R, dtype=float)
     A = rig.attachments.T
     return (R.reshape(-1, 3) @ A).reshape(R.shape[:-1] + A.shape[-1:])
+
+
+def cable_vectors_from_rotations(rig: Rig, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rotations (..., 3, 3) and positions (..., 3) of P → (d (..., 3, n) the cables from their
+    attachments to their anchors, r (..., 3, n) = R a_i), vectors along axis -2 [m]."""
+    r = rotated_attachments(rig, R)
+    return rig.anchors.T - (r + np.asarray(p, dtype=float)[..., :, None]), r
+
+
+def lengths_from_cable_vectors(d: np.ndarray) -> np.ndarray:
+    """(..., 3, n) cable vectors → (..., n) lengths [m]."""
+    return np.sqrt(np.einsum("...in,...in->...n", d, d))
 
 
 def platform_points_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
@@ -40,15 +56,13 @@ def platform_points_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
 def lengths_from_transforms(rig: Rig, T: np.ndarray) -> np.ndarray:
     """Eq. (2): (..., 4, 4) → (..., n) cable lengths [m]."""
     T = np.asarray(T, dtype=float)
-    d = rig.anchors.T - (rotated_attachments(rig, T[..., :3, :3]) + T[..., :3, 3:4])  # (..., 3, n)
-    return np.sqrt(np.einsum("...in,...in->...n", d, d))
+    return lengths_from_cable_vectors(cable_vectors_from_rotations(rig, T[..., :3, :3], T[..., :3, 3])[0])
 
 
 def lengths_from_poses(rig: Rig, poses: np.ndarray) -> np.ndarray:
     """(..., 6) pose vectors [m, rad] → (..., n) cable lengths [m]."""
     q = np.asarray(poses, dtype=float)
-    d = rig.anchors.T - (rotated_attachments(rig, rotations_from_euler_zyx(q[..., 3:])) + q[..., :3, None])
-    return np.sqrt(np.einsum("...in,...in->...n", d, d))
+    return lengths_from_cable_vectors(cable_vectors_from_rotations(rig, rotations_from_euler_zyx(q[..., 3:]), q[..., :3])[0])
 
 
 def unit_vectors_from_transforms(rig: Rig, T: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -57,9 +71,8 @@ def unit_vectors_from_transforms(rig: Rig, T: np.ndarray) -> tuple[np.ndarray, n
     Column-major (vectors along axis -2) so that the structure matrix is a concatenation.
     """
     T = np.asarray(T, dtype=float)
-    r = rotated_attachments(rig, T[..., :3, :3])
-    d = rig.anchors.T - (r + T[..., :3, 3:4])
-    L = np.sqrt(np.einsum("...in,...in->...n", d, d))
+    d, r = cable_vectors_from_rotations(rig, T[..., :3, :3], T[..., :3, 3])
+    L = lengths_from_cable_vectors(d)
     return d / L[..., None, :], L, r
 
 
@@ -101,7 +114,7 @@ def _detect_topology(rig: Rig) -> Topology | None:
     groups: list[list[int]] = []
     for i in range(9):
         for g in groups:
-            if np.linalg.norm(a[g[0]] - a[i]) < 1e-9:
+            if np.linalg.norm(a[g[0]] - a[i]) < POINT_TOL_M:
                 g.append(i)
                 break
         else:
@@ -112,7 +125,7 @@ def _detect_topology(rig: Rig) -> Topology | None:
     lower = next(g for g in groups if len(g) == 3)
     upper = [g for g in groups if len(g) == 2]
     anchors_distinct = all(
-        np.linalg.norm(rig.anchors[g[i]] - rig.anchors[g[j]]) > 1e-6
+        np.linalg.norm(rig.anchors[g[i]] - rig.anchors[g[j]]) > POINT_TOL_M
         for g in groups
         for i in range(len(g))
         for j in range(i + 1, len(g))
@@ -120,7 +133,7 @@ def _detect_topology(rig: Rig) -> Topology | None:
     if not anchors_distinct:
         return None
     ups = np.array([a[g[0]] for g in upper])
-    if np.linalg.matrix_rank(ups - ups.mean(axis=0), tol=1e-9) < 2:
+    if np.linalg.matrix_rank(ups - ups.mean(axis=0), tol=RANK_TOL) < 2:
         return None
     return Topology(
         lower=tuple(lower),  # type: ignore[arg-type]
@@ -226,7 +239,7 @@ def transforms_from_lengths_numerical(
     if T0 is None:
         T0 = transforms_from_poses(rig.home_pose)
     T = np.array(np.broadcast_to(T0, batch + (4, 4)), dtype=float)
-    lam = np.full(batch, 1e-3)
+    lam = np.full(batch, LM_DAMPING)
     pass  # (import now local)
 
     def cost(T):
@@ -247,7 +260,7 @@ def transforms_from_lengths_numerical(
         r = np.where(better[..., None], rn, r)
         c = np.where(better, cn, c)
         lam = np.where(better, lam * 0.3, lam * 10.0)
-        if np.all(np.sqrt(c) < 1e-13):
+        if np.all(np.sqrt(c) < LM_DONE_M):
             break
     return T
 

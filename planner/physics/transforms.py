@@ -110,3 +110,11 @@ def skew(v: np.ndarray) -> np.ndarray:
     S[..., 1, 0], S[..., 1, 2] = v[..., 2], -v[..., 0]
     S[..., 2, 0], S[..., 2, 1] = -v[..., 1], v[..., 0]
     return S
+
+
+def hemisphere_aligned(q: np.ndarray) -> np.ndarray:
+    """(K, 4) quaternions, each flipped into the hemisphere of the one before it (q and −q are
+    one rotation): a sequence without sign jumps, for splines and for consumers of a track."""
+    q = np.asarray(q, dtype=float)
+    flip = np.concatenate([[False], np.sum(q[1:] * q[:-1], axis=-1) < 0])
+    return q * np.where(np.logical_xor.accumulate(flip), -1.0, 1.0)[:, None]

@@ -12,11 +12,15 @@ from ..model.track import Track
 from ..physics.distribution import tensions_bounded
 from ..physics.kinematics import structure_matrices_from_unit_vectors
 from ..physics.statics import required_wrenches
-from ..physics.transforms import quaternions_from_rotations
+from ..physics.transforms import hemisphere_aligned, quaternions_from_rotations
 from ..trajectory.constraints import cable_derivatives_from_path, time_derivatives
 from .context import report
 from .segments import Segment
 
+#: Rounding allowed when a duration becomes a number of output ticks [ticks], and when a tick
+#: counts as past the end of the ride [s].
+TICK_SLACK = 1e-9
+PAST_END_S = 1e-12
 
 def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, threads: int = 1, limits: Limits | None = None,
                     margin: float = 0.0, t_ref: float | None = None) -> Track:
@@ -26,7 +30,7 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
     `t_ref`; samples where the timing grid left no margin fall back to the plain bounds. Raises
     `InfeasibleError` at the first sample without tensions in the plain bounds."""
     total = segments[-1].end if segments else 0.0
-    K = int(np.ceil(total * rate_hz - 1e-9)) + 1
+    K = int(np.ceil(total * rate_hz - TICK_SLACK)) + 1
     t = np.arange(K) / rate_hz
     starts = np.array([s.start for s in segments])
     idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(segments) - 1)
@@ -40,7 +44,7 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
     feasible = np.ones(K, dtype=bool)
     bounds = np.searchsorted(idx, np.arange(len(segments) + 1))  # idx is sorted
     # the final tick(s) past the end: at rest at the final pose
-    past = t > total + 1e-12
+    past = t > total + PAST_END_S
 
     def one(seg: Segment) -> None:  # fills the segment's own rows
         sel = np.arange(bounds[seg.index], bounds[seg.index + 1])
@@ -68,10 +72,7 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
         out[name][past] = 0.0
     Ld[past] = 0.0
     Ldd[past] = 0.0
-    # keep quaternions in one hemisphere along time (continuity for consumers)
-    flip = np.concatenate([[False], np.sum(q[1:] * q[:-1], axis=-1) < 0])
-    sign = np.where(np.logical_xor.accumulate(flip), -1.0, 1.0)
-    q = q * sign[:, None]
+    q = hemisphere_aligned(q)  # continuity along time for consumers
     jerk = np.zeros_like(Ldd)
     if K > 1:
         jerk[1:] = np.diff(Ldd, axis=0) * rate_hz

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from ..base.errors import InfeasibleError, InputError
+from ..base.units import POSE_EPS_M, TIME_EPS_S
 from ..model.limits import Limits
 from ..model.ride import Keyframe, RideFile, SineMotion
 from ..model.rig import Rig
@@ -20,9 +21,6 @@ from .checks import _check_authored, _check_keyframe
 from .context import Context, Place, report
 from .moves import _NO_PLAN, _planned_move, _ptp
 from .progress import Progress, _noop
-
-#: Two keyframe times closer than this are the same instant [s].
-TIME_EPS_S = 1e-9
 
 
 @dataclass(frozen=True, eq=False)
@@ -179,7 +177,7 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> l
         end = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
         p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
-        if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > 1e-9:
+        if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > POSE_EPS_M:
             path = call(_ptp, (ctx, p_from, r_from, hp, hr, None), (Place(len(segs), (n_items - 1,), t_now, "the transition to home"),))
             add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, path.s_end)
     return segs
@@ -207,10 +205,10 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
     R = np.array([r for _, r in poses])
     knots = chord_knots(P, R)
     steps = np.diff(knots)
-    if len(run) == 2 and steps[0] < 1e-9:
+    if len(run) == 2 and steps[0] < POSE_EPS_M:
         return  # a stop at the pose the platform is already at (e.g. after a canned motion)
     for j, st in enumerate(steps):
-        if st < 1e-9:
+        if st < POSE_EPS_M:
             raise InputError(
                 f"keyframes[{run[j + 1]}] repeats the pose of keyframes[{run[j]}]; use hold to stay", location=f"keyframes[{run[j + 1]}].pose"
             )

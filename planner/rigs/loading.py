@@ -12,6 +12,7 @@ from pydantic import ValidationError
 
 from ..base.documents import parse_document
 from ..base.errors import InputError, format_pydantic_errors
+from ..base.units import RANK_TOL
 from ..model.rig import Rig, RigFile, rig_from_file
 
 
@@ -38,7 +39,7 @@ def _check_home(rig: Rig, *, interference: bool = True) -> None:
                 location="home_pose",
             )
     S = structure_matrices_from_transforms(rig, T)
-    if np.linalg.matrix_rank(S, tol=1e-9) < 6:
+    if np.linalg.matrix_rank(S, tol=RANK_TOL) < 6:
         raise InputError("the structure matrix is rank-deficient at the home pose (degenerate geometry)", location="cables")
     from ..physics.feasibility import static_tension_margins
 

@@ -18,6 +18,8 @@ from ..physics.transforms import poses_deg_from_poses, poses_from_poses_deg, tra
 TensionMethod = Literal["particular", "nnls", "lower", "qp"]
 TENSION_METHODS: tuple[str, ...] = ("particular", "nnls", "lower", "qp")
 #: Equilibrium tolerance of a snapshot distribution, relative to the wrench norm.
+#: Tensions this far beyond a bound still count as within it [N] (rounding of the solvers).
+BOUND_SLACK_N = 1e-9
 EQUILIBRIUM_REL_TOL = 1e-6
 
 
@@ -98,7 +100,7 @@ def tensions(rig: Rig, pose_deg, method: str = "qp", lower=None, reference_N: fl
         t, _ = tensions_bounded(S, w, lim.tension_min_N, lim.tension_max_N, reference_N)
     t = np.asarray(t)
     eq = float(np.linalg.norm(S @ t - w) / max(np.linalg.norm(w), 1.0))
-    in_bounds = bool(np.all(t >= lim.tension_min_N - 1e-9) and np.all(t <= lim.tension_max_N + 1e-9))
+    in_bounds = bool(np.all(t >= lim.tension_min_N - BOUND_SLACK_N) and np.all(t <= lim.tension_max_N + BOUND_SLACK_N))
     return {
         "tensions_N": t.tolist(),
         "feasible": bool(in_bounds and eq <= EQUILIBRIUM_REL_TOL),

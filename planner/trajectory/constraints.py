@@ -16,9 +16,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..base.arrays import cross, dot
+from ..base.units import DIVISOR_FLOOR
 from ..model.rig import Rig
 from ..physics.feasibility import facets_from_structure_matrices
-from ..physics.kinematics import rotated_attachments, structure_matrices_from_transforms
+from ..physics.kinematics import cable_vectors_from_rotations, lengths_from_cable_vectors, structure_matrices_from_transforms
 from ..physics.statics import pseudo_inverses, required_wrenches
 from .path import PathSample, PosePath
 
@@ -33,9 +34,8 @@ def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False
     L′ = −û·P′, L″ = −û·P″ + |P′⊥|²/L with P′⊥ = P′ − (û·P′) û,
     L‴ = −û·P‴ + 3 P′⊥·P″/L + 3 (û·P′) |P′⊥|²/L².
     """
-    r = rotated_attachments(rig, ps.R)  # (N, 3, n): vectors along axis 1
-    d = rig.anchors.T - (r + ps.p[:, :, None])
-    L = np.sqrt(dot(d, d, axis=1))
+    d, r = cable_vectors_from_rotations(rig, ps.R, ps.p)  # (N, 3, n): vectors along axis 1
+    L = lengths_from_cable_vectors(d)
     u = d / L[:, None, :]
     w = ps.w[:, :, None]
     wxr = cross(w, r, axis=1)
@@ -189,7 +189,7 @@ def third_order_problem_from_path(rig: Rig, path: PosePath, grid: np.ndarray, li
     v_max = speed_fraction * limits.cable_speed_max_m_s
     a_max = accel_fraction * limits.cable_accel_max_m_s2
     L1n, L2n = L1[:n_nodes], L2[:n_nodes]
-    x_max = v_max**2 / np.maximum(np.max(L1n**2, axis=1), 1e-300)
+    x_max = v_max**2 / np.maximum(np.max(L1n**2, axis=1), DIVISOR_FLOOR)
     a, b, c, F, g = tension_canonical_from_path(rig, ps.take(np.arange(n_nodes)), limits.tension_min_N, limits.tension_max_N, tension_margin)
     Hu = np.concatenate([L1n, -L1n, np.einsum("nkj,nj->nk", F, a)], axis=1)
     Hx = np.concatenate([L2n, -L2n, np.einsum("nkj,nj->nk", F, b)], axis=1)

@@ -26,6 +26,16 @@ def jerk_grid_for(path: PosePath, n_points: int | None) -> np.ndarray:
     return np.linspace(0.0, path.s_end, n_points + 1)
 
 
+#: Constraint coefficients below this are zero when the node rows' u range is bounded.
+COEF_ZERO = 1e-12
+#: Relative slack under which a node row counts as able to bind (pruning keeps it).
+PRUNE_REL_SLACK = 1e-9
+#: Smallest ṡ a rate row's bound is divided by, and smallest ṡ² of a trust cap.
+SD_FLOOR = 1e-9
+X_FLOOR = 1e-12
+#: An iterate within this relative distance of its cap binds there.
+BINDING_REL = 1e-6
+
 class _ThirdOrderLP:
     """The linearised problem as one sparse LP over z = [x_0..x_N, u_0..u_N]; only bounds and
     the objective change between iterations, so the matrix (and the solver) are built once."""
@@ -45,13 +55,13 @@ class _ThirdOrderLP:
         rhs = h - np.minimum(0.0, Hx * X[:, None])
         with np.errstate(divide="ignore", invalid="ignore"):
             q = rhs / Hu
-        u_hi = np.min(np.where(Hu > 1e-12, q, np.inf), axis=1)
-        u_lo = np.max(np.where(Hu < -1e-12, q, -np.inf), axis=1)
+        u_hi = np.min(np.where(Hu > COEF_ZERO, q, np.inf), axis=1)
+        u_lo = np.max(np.where(Hu < -COEF_ZERO, q, -np.inf), axis=1)
         u_hi, u_lo = np.maximum(u_hi, 0.0), np.minimum(u_lo, 0.0)
         with np.errstate(invalid="ignore"):
             box_u = np.where(Hu > 0, Hu * u_hi[:, None], np.where(Hu < 0, Hu * u_lo[:, None], 0.0))
         box_max = box_u + np.maximum(0.0, Hx * X[:, None])
-        keep = box_max > h - 1e-9 * (1 + np.abs(h))  # rows that can bind somewhere in the box
+        keep = box_max > h - PRUNE_REL_SLACK * (1 + np.abs(h))  # rows that can bind somewhere in the box
         ii, kk = np.nonzero(keep)
         self.rows_kept = int(ii.size)
         self.rows_total = int(keep.size)
@@ -116,7 +126,7 @@ class _ThirdOrderLP:
         """Minimise c·x subject to the rows with rate bounds r_max / ṡ_ref per interval and
         0 ≤ x ≤ x_cap; x and u are zero at both ends. Returns z or None if the LP failed."""
         n1 = self.n1
-        b = self.rate_scale / np.maximum(sd_ref, 1e-9)[self.rate_iv]
+        b = self.rate_scale / np.maximum(sd_ref, SD_FLOOR)[self.rate_iv]
         lba = np.concatenate([np.zeros(self.m_eq), np.full(self.m_node - self.m_eq, -np.inf), -b - self.rate_c, -self.mid_ub])
         uba = np.concatenate([np.zeros(self.m_eq), self.node_ub, b - self.rate_c, self.mid_ub])
         lbx = np.concatenate([np.zeros(n1), np.full(n1, -np.inf)])
@@ -250,7 +260,7 @@ def third_order_timing(
     best_T = np.inf
     history = []
     for _ in range(max_iter or SLP_MAX_ITER):
-        cap_ref = np.maximum(cap, 1e-12)
+        cap_ref = np.maximum(cap, X_FLOOR)
         sd_ref = np.sqrt(np.maximum(cap_ref[:-1], cap_ref[1:]))
         sq = np.sqrt(cap_ref)
         dT = -np.diff(s) / (sq[:-1] + sq[1:]) ** 2  # ∂Δt_i/∂√x at either end
@@ -269,7 +279,7 @@ def third_order_timing(
             best, best_T = (x, u), T
         else:
             improved = 0.0
-        binding = x >= cap * (1 - 1e-6) - 1e-12
+        binding = x >= cap * (1 - BINDING_REL) - X_FLOOR
         binding[[0, -1]] = False
         if improved < SLP_TOL and delta < 0.05 and not binding.any():
             break

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..physics.transforms import quaternions_from_rotations, rotations_from_euler_zyx, rotations_from_quaternions
+from ..physics.transforms import hemisphere_aligned, quaternions_from_rotations, rotations_from_euler_zyx, rotations_from_quaternions
 
 #: Metres of path length per radian of rotation in the chord-length parameterisation.
 ROTATION_LENGTH_M_PER_RAD = 0.5
@@ -96,10 +96,7 @@ class SplinePath(PosePath):
         knots = np.asarray(knots, dtype=float)
         if knots.ndim != 1 or knots.size < 2 or np.any(np.diff(knots) <= 0):
             raise ValueError("knots must increase")
-        q = quaternions_from_rotations(np.asarray(rotations, dtype=float))
-        for i in range(1, len(q)):  # shortest arcs: keep consecutive quaternions in one hemisphere
-            if np.dot(q[i], q[i - 1]) < 0:
-                q[i] = -q[i]
+        q = hemisphere_aligned(quaternions_from_rotations(np.asarray(rotations, dtype=float)))  # shortest arcs between keyframes
         if ends == "rest":
             bc = ([(1, 0.0), (2, 0.0)], [(1, 0.0), (2, 0.0)])
         elif ends == "free":

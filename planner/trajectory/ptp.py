@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..base.units import DIVISOR_FLOOR, TIME_EPS_S
 from ..model.limits import Limits
 from ..model.rig import Rig
 from .path import PathSample, PosePath
@@ -23,6 +24,8 @@ ANGULAR_LEVER_M = 0.6
 #: Pose-space limits shrink by this factor per failed check.
 SCALE_STEP = 0.8
 MAX_TRIES = 30
+#: A rotation smaller than this is none: the move keeps its orientation [rad].
+ZERO_ROTATION_RAD = 1e-12
 
 
 def _exp(k: np.ndarray, theta: np.ndarray) -> np.ndarray:
@@ -45,7 +48,7 @@ class PtpPath(PosePath):
         self.p0, self.R0 = np.asarray(p0, float), np.asarray(R0, float)
         rv = Rotation.from_matrix(self.R0.T @ np.asarray(R1, float)).as_rotvec()
         phi = float(np.linalg.norm(rv))
-        self.k = rv / phi if phi > 1e-12 else np.array([1.0, 0.0, 0.0])
+        self.k = rv / phi if phi > ZERO_ROTATION_RAD else np.array([1.0, 0.0, 0.0])
         self.k_base = self.R0 @ self.k
         inp = ruckig.InputParameter(4)
         inp.current_position = [*self.p0, 0.0]
@@ -77,7 +80,7 @@ class PtpPath(PosePath):
         if third:  # Ruckig's jerk is piecewise constant: the central difference of its exact acceleration
             h = JERK_STEP_S * max(self.s_end, 1.0)
             sp, sm = np.minimum(s + h, self.s_end), np.maximum(s - h, 0.0)
-            jerk = (self._states(sp)[..., 2, :] - self._states(sm)[..., 2, :]) / np.maximum(sp - sm, 1e-300)[..., None]
+            jerk = (self._states(sp)[..., 2, :] - self._states(sm)[..., 2, :]) / np.maximum(sp - sm, DIVISOR_FLOOR)[..., None]
             dddp, ddw = jerk[..., :3], jerk[..., 3:4] * self.k_base
         return PathSample(s=s, p=pos[..., :3], dp=vel[..., :3], ddp=acc[..., :3], R=R,
                           w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base, dddp=dddp, ddw=ddw)
@@ -107,7 +110,7 @@ def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction:
     for tries in range(1, MAX_TRIES + 1):
         path = PtpPath(p0, R0, p1, R1, v=[x * scale for x in v], a=[x * scale for x in a], j=[x * scale for x in j],
                        min_duration=requested)
-        if requested is not None and path.s_end > requested + 1e-9:
+        if requested is not None and path.s_end > requested + TIME_EPS_S:
             raise PtpInfeasible(f"needs at least {path.s_end:.3f} s within the limits (asked {requested:.3f} s)", path.s_end)
         problems = list(check(path))
         if not problems:

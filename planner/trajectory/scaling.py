@@ -8,6 +8,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..base.units import DIVISOR_FLOOR
+
+#: Below this (relative to the speeds) a piece's acceleration change is none: the trapezoid rule.
+QUADRATIC_REL_TOL = 1e-12
+
 
 @dataclass(frozen=True, eq=False)
 class TimeScaling:
@@ -130,10 +135,10 @@ class SmoothTimeScaling:
         vs = sd[:-1] + sd[1:]
         da = (u[1:] - u[:-1]) / 12.0
         disc = vs**2 / 4 - 4 * da * ds
-        trap = 2 * ds / np.maximum(vs, 1e-300)
+        trap = 2 * ds / np.maximum(vs, DIVISOR_FLOOR)
         with np.errstate(invalid="ignore", divide="ignore"):
             root = (vs / 2 - np.sqrt(np.maximum(disc, 0.0))) / (2 * da)
-        dt = np.where((np.abs(da) > 1e-12 * np.maximum(vs, 1e-12)) & (disc >= 0) & (root > 0), root, trap)
+        dt = np.where((np.abs(da) > QUADRATIC_REL_TOL * np.maximum(vs, QUADRATIC_REL_TOL)) & (disc >= 0) & (root > 0), root, trap)
         return cls(s=np.asarray(s, float), sd=sd, sdd=np.asarray(u, float), t=np.concatenate([[0.0], np.cumsum(dt)]))
 
     def at_time(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..base.arrays import dot, norms
+from ..base.units import DIVISOR_FLOOR, POINT_TOL_M
 from ..model.safety import SafetyFile
 
 
@@ -70,7 +71,7 @@ def cable_body_distances(p: np.ndarray, q: np.ndarray, center, half, threshold: 
     argmin are exact; with it, "can be ≤ threshold", so every comparison with it is exact."""
     c, h = np.asarray(center, dtype=float), np.asarray(half, dtype=float)
     e = q - p
-    tc = np.clip(dot(c - p, e) / np.maximum(dot(e, e), 1e-300), 0.0, 1.0)
+    tc = np.clip(dot(c - p, e) / np.maximum(dot(e, e), DIVISOR_FLOOR), 0.0, 1.0)
     upper = norms(p + tc[..., None] * e - c)  # the centre is inside the box
     lower = upper - np.linalg.norm(h)
     out = upper.copy()
@@ -112,7 +113,7 @@ def displacements(x: np.ndarray, k0: np.ndarray) -> np.ndarray:
     return norms(x - x[k0])
 
 
-def cable_pairs(anchors: np.ndarray, attachments: np.ndarray, tol: float = 1e-9) -> list[tuple[int, int]]:
+def cable_pairs(anchors: np.ndarray, attachments: np.ndarray, tol: float = POINT_TOL_M) -> list[tuple[int, int]]:
     """Cable pairs that can touch away from their ends: pairs sharing an anchor or an
     attachment point meet there by construction and are left out."""
     n = anchors.shape[0]

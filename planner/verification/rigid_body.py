@@ -20,7 +20,7 @@ from itertools import combinations, product
 import numpy as np
 
 from ..base.arrays import accelerations_of_points, cross, dot, norms
-from ..base.units import POINT_TOL_M
+from ..base.units import POINT_TOL_M, RANK_TOL, SINGULAR_DET
 from ..model.rig import RigFile
 from ..model.safety import SafetyFile
 
@@ -140,10 +140,9 @@ def particular_tensions(S: np.ndarray, w: np.ndarray) -> np.ndarray:
     return (np.swapaxes(S, -1, -2) @ y)[..., 0]
 
 
-#: Relative rounding allowance of the bound and KKT tests in `bounded_tensions`.
+#: Relative rounding allowance of the bound and KKT tests in `bounded_tensions` (the planner's
+#: `physics.distribution.BOUNDED_REL_TOL`, the verifier's own).
 KKT_REL_TOL = 1e-9
-#: A Gram matrix of active constraints with |det| below this is singular.
-SINGULAR_DET = 1e-12
 
 
 def bounded_tensions(S: np.ndarray, w: np.ndarray, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
@@ -204,6 +203,9 @@ def _least_active_set(G: np.ndarray, h: np.ndarray, n: int, tol: float) -> tuple
 
 #: FK polishes (Levenberg–Marquardt) wherever the closed form misses the lengths by more [m].
 FK_POLISH_TOL_M = 1e-9
+#: Levenberg–Marquardt: the first damping, and the residual [m] at which every pose is done.
+LM_DAMPING = 1e-3
+LM_DONE_M = 1e-13
 
 
 def transforms_from_lengths(rig: RigArrays, L: np.ndarray) -> np.ndarray:
@@ -251,7 +253,7 @@ def _paper_topology(rig: RigArrays):
     lower = next(g for g in groups if len(g) == 3)
     upper = [g for g in groups if len(g) == 2]
     ups = np.array([rig.attach[g[0]] for g in upper])
-    if np.linalg.matrix_rank(ups - ups.mean(axis=0), tol=1e-9) < 2:
+    if np.linalg.matrix_rank(ups - ups.mean(axis=0), tol=RANK_TOL) < 2:
         return None
     return lower, upper, rig.attach[lower[0]].copy(), ups
 
@@ -317,7 +319,7 @@ def _levenberg_marquardt(rig: RigArrays, L: np.ndarray, T0: np.ndarray, iteratio
 
     T = np.array(T0, dtype=float)
     batch = L.shape[:-1]
-    lam = np.full(batch, 1e-3)
+    lam = np.full(batch, LM_DAMPING)
 
     def cost(T):
         r = lengths(rig, T[..., :3, :3], T[..., :3, 3]) - L
@@ -339,7 +341,7 @@ def _levenberg_marquardt(rig: RigArrays, L: np.ndarray, T0: np.ndarray, iteratio
         r = np.where(better[..., None], rn, r)
         c = np.where(better, cn, c)
         lam = np.where(better, lam * 0.3, lam * 10.0)
-        if np.all(np.sqrt(c) < 1e-13):
+        if np.all(np.sqrt(c) < LM_DONE_M):
             break
     return T
 

@@ -48,6 +48,8 @@ INSTANTS_PER_S = 60
 BLOCK_INSTANTS = 12
 #: A sample whose fastest cable moves slower than this is at rest [m/s].
 MOVING_M_S = 1e-6
+#: Rounding allowed when nominal times become sample indices [samples].
+INDEX_SLACK = 1e-9
 
 
 def stop_instants(T: float) -> np.ndarray:
@@ -262,7 +264,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
         a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
         s1, s2, s3 = plan.speeds[todo], plan.accels[todo], plan.jerks[todo]
         first = ((s1 * sv[0] <= V) & _accel_jerk_ok(s1, s2, s3, sv[0], a0, j0, A, J)).all(axis=1)
-        if np.floor(d[0] * rate + 1e-9) != 0:  # (the first instant past the sample: no screen)
+        if np.floor(d[0] * rate + INDEX_SLACK) != 0:  # (the first instant past the sample: no screen)
             first[:] = True
         alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
         # blocks of instants in stop order: a sample that fails early is not gathered further
@@ -272,7 +274,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             w1 = min(w0 + BLOCK_INSTANTS, m - 1)
             kk = todo[alive]
             # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
-            j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + 1e-9).astype(int), 0, K - 1), axis=1)
+            j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + INDEX_SLACK).astype(int), 0, K - 1), axis=1)
             ia, ib = window_rows(j[:, :-1] - a, j[:, 1:] + 1 - a, rows)  # windows [j_m, j_{m+1} + 1], inclusive
             v_l = sv[None, w0:w1]  # σ̇ decreases: its window maximum is at the left instant
             a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :]  # σ̈ piecewise linear

@@ -13,12 +13,12 @@ from __future__ import annotations
 import numpy as np
 
 from ..base.arrays import accelerations_of_points
-from ..base.units import G0
+from ..base.units import G0, GRAVITY_M_S2
 from ..model.safety import AxisEnvelope, SafetyFile
 from .interference import interference_distances
 
 
-def rider_g_from_samples(R, omega, a, alpha, point, gravity=9.81):
+def rider_g_from_samples(R, omega, a, alpha, point, gravity=GRAVITY_M_S2):
     """Specific force at the rider point in the rider (platform) frame [g], (K, 3).
     R: (K, 3, 3) platform rotations; a, alpha, omega (K, 3) of P in {B}."""
     f = accelerations_of_points(a, alpha, omega, R @ np.asarray(point, dtype=float)) - np.array([0.0, 0.0, -gravity])

@@ -44,6 +44,8 @@ ACCEL_CONSISTENCY_REL = 1e-3
 TIME_TOL_S = 1e-9
 #: Ranges of safe stops per verification thread (a few, so the threads' work evens out).
 STOP_PARTS_PER_THREAD = 2
+#: Below this |vector part| a relative rotation is taken to first order [rad / 2].
+SMALL_ANGLE_RAD = 1e-12
 
 
 def _rot(q: np.ndarray) -> np.ndarray:
@@ -65,7 +67,7 @@ def _relative_rotvecs(q1: np.ndarray, q0: np.ndarray) -> np.ndarray:
     w, v = w * sign, v * sign[:, None]
     n = np.linalg.norm(v, axis=-1)
     with np.errstate(divide="ignore", invalid="ignore"):
-        scale = np.where(n > 1e-12, 2 * np.arctan2(n, w) / n, 2 / w)
+        scale = np.where(n > SMALL_ANGLE_RAD, 2 * np.arctan2(n, w) / n, 2 / w)
     return v * scale[:, None]
 
 
