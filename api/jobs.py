@@ -1,7 +1,7 @@
 """Jobs: state in the database, work in worker processes, artifacts content-addressed.
 
 Two kinds: "compile" (a ride revision → verified MCAP track) and "workspace" (a rig and a
-`planner.workspace.WorkspaceSpec` → the map's summary as the report, its plot as a PNG).
+`planner.tools.workspace.WorkspaceSpec` → the map's summary as the report, its plot as a PNG).
 
 The embedded default runs a `JobRunner` inside the service: a dispatcher thread claims queued
 jobs (an atomic conditional UPDATE, safe for several runners on one database) and hands them to

@@ -2,7 +2,7 @@
 
 A ride is a list of *items*: pose keyframes and canned motions. See the README ("Ride files")
 for the timing semantics. File/wire model only (pydantic v2, frozen, ``extra="forbid"``); the
-planner turns it into segments in `planner.segments`.
+planner turns it into segments in `planner.pipeline.segments`.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The rig: geometry, mass properties and limits of a cable robot of the VSS family.
 
-Two layers (STYLE.md): `RigFile` is the file/wire format (pydantic v2, frozen, ``extra="forbid"``,
+Two layers (as ../shared/design/STYLE.md describes): `RigFile` is the file/wire format (pydantic v2, frozen, ``extra="forbid"``,
 JSON Schema via ``vss schema rig``); `Rig` is the numeric model (frozen dataclass of numpy
 arrays) built from it once by `rig_from_file`, after which the core trusts it.
 
@@ -9,7 +9,6 @@ Units: metres, kilograms, newtons, seconds; angles in the home pose in degrees (
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field, replace
 from typing import Annotated, Any, Literal
 
@@ -116,7 +115,7 @@ class Rig:
 
     def with_safety(self, safety: SafetyFile) -> Rig:
         """Same rig, other (already validated) safety settings: a ride's tightening, see
-        `planner.safety`. Nothing numeric depends on them, and the track is checked against
+        `planner.model.safety`. Nothing numeric depends on them, and the track is checked against
         them, not the rig's home pose."""
         return replace(self, file=self.file.model_copy(update={"safety": safety}))
 
@@ -167,8 +166,3 @@ def distinct_point_indices(points: np.ndarray, tol: float = POINT_TOL_M) -> list
 
 def rig_json_schema() -> dict[str, Any]:
     return RigFile.model_json_schema()
-
-
-def rig_canonical_json(rig: Rig) -> str:
-    """Deterministic JSON of the rig file (sorted keys): for hashing and MCAP metadata."""
-    return json.dumps(rig.to_json_dict(), sort_keys=True, separators=(",", ":"))

@@ -17,7 +17,7 @@ N of S: c_K is the generalised cross product of the three columns of N_K (four s
 minors). With any particular solution t_p of S t = w, ν·(w − S t_mid) = c·(t_p − t_mid). That
 replaces 126 6-D normals by 84 triple products of the rows of N — exact and cheap.
 
-Feasible with a safety margin m iff δ* ≥ m: linear in t_p, hence in w (`planner.constraints`).
+Feasible with a safety margin m iff δ* ≥ m: linear in t_p, hence in w (`planner.trajectory.constraints`).
 """
 
 from __future__ import annotations

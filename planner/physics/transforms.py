@@ -1,6 +1,6 @@
 """Rotations and poses: pure batch conversions (leading axes broadcast).
 
-Conventions (PLANNER_NOTES §1): Z-Y-X Euler angles, R = Rz(alpha) · Ry(beta) · Rx(gamma);
+Conventions (../shared/design/PLANNER_NOTES.md §1): Z-Y-X Euler angles, R = Rz(alpha) · Ry(beta) · Rx(gamma);
 a *pose vector* is ``[x, y, z, alpha, beta, gamma]`` with metres and **radians** inside the
 library (degrees only at the file/CLI boundary, in fields that say so); a *transform* is a
 homogeneous (..., 4, 4) matrix ``T = [[R, p], [0, 1]]`` of {P} in {B}.
@@ -100,16 +100,6 @@ def rotations_from_quaternions(q: np.ndarray) -> np.ndarray:
     R[..., 2, 1] = 2 * (y * z + x * w)
     R[..., 2, 2] = 1 - 2 * (x * x + y * y)
     return R
-
-
-def skew(v: np.ndarray) -> np.ndarray:
-    """(..., 3) → (..., 3, 3) cross-product matrices."""
-    v = np.asarray(v, dtype=float)
-    S = np.zeros(v.shape[:-1] + (3, 3))
-    S[..., 0, 1], S[..., 0, 2] = -v[..., 2], v[..., 1]
-    S[..., 1, 0], S[..., 1, 2] = v[..., 2], -v[..., 0]
-    S[..., 2, 0], S[..., 2, 1] = -v[..., 1], v[..., 0]
-    return S
 
 
 def hemisphere_aligned(q: np.ndarray) -> np.ndarray:

@@ -9,7 +9,7 @@ and last keyframe, keyframes with `hold` or `stop`, and both ends of canned moti
 stops, keyframes form one C⁴ path. If every keyframe after the first of a segment has a `t`,
 the segment is *authored*: the path is the time spline through (t, pose) and is checked
 against every limit; otherwise it is *planned*: as fast as the limits allow, jerk included
-(TOPP-RA's time-optimal scaling warm-starts the jerk-limited one, `planner.timing`).
+(TOPP-RA's time-optimal scaling warm-starts the jerk-limited one, `planner.trajectory`).
 A `t` on the closing stop of a planned segment alone is an arrival time: the platform waits
 there until then (an error names the earliest possible arrival when it cannot make it).
 """
@@ -88,7 +88,7 @@ def compile_ride(
 ) -> CompiledRide:
     """Ride → verified track. Raises `InputError`, `InfeasibleError` or `VerificationError`.
 
-    `threads` (default: `planner.parallel.default_threads()`) plan the segments side by side
+    `threads` (default: `planner.base.parallel.default_threads()`) plan the segments side by side
     and share the sampling, tensions and verification; the result is the same for any number."""
     import time
 

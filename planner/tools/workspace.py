@@ -6,13 +6,13 @@ A grid point is in the workspace when, at the given orientation and at rest:
   every linear acceleration in the box |a_j| ≤ A and angular acceleration |α_j| ≤ A_α (gravity,
   offload and the CG offset included), is reachable with tensions in [t_min + m, t_max − m].
   The required wrench is affine in (a, α) at rest, w = w₀ + M [a; α], so each of the 126 facets
-  of the tension zonotope (computed once per pose, `planner.feasibility`) is checked exactly
+  of the tension zonotope (computed once per pose, `planner.physics.feasibility`) is checked exactly
   over the whole box: its worst corner is |c·(t₀ − t_mid)| + Σ_j |c·S⁺M_j| A_j. A = 0 is the
   static workspace.
 * **in length range**: every cable inside [length_min, length_max];
 * **interference-free**: cables apart by the rig's clearance (pairs that do not share an end),
   each cable clear of the cockpit box, the box clear of the floor and the ceiling
-  (`planner.safety.interference_distances`).
+  (`planner.verification.interference.interference_distances`).
 
 The result is a value (`WorkspaceMap`): the per-point margins, the masks, the volume and a
 summary; `plot_workspace` draws it. The grid is cell-centred: n points per axis, each the

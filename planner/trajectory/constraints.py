@@ -1,4 +1,4 @@
-"""Physical limits reduced to the solvers' canonical forms (STYLE.md: one form between physics and solver).
+"""Physical limits reduced to the solvers' canonical forms (../shared/design/STYLE.md: one form between physics and solver).
 
 Along a path q(s) with u = s̈ and x = ṡ², every limit becomes, per grid point i,
 
@@ -7,7 +7,7 @@ Along a path q(s) with u = s̈ and x = ṡ², every limit becomes, per grid poin
 Producers here: cable speed and acceleration (exact, because the TOPP-RA path *is* the nine
 cable lengths L(s), `CablePath`) and tension feasibility with full rigid-body dynamics: the
 required wrench is affine in (u, x), w = A u + B x + C, and v = S⁺ w lies in the tension-margin
-polytope of `planner.feasibility`. The timing module consumes these arrays and knows nothing
+polytope of `planner.physics.feasibility`. The timing stages consume these arrays and knows nothing
 about cables.
 """
 
@@ -176,7 +176,7 @@ def tension_canonical_from_path(rig: Rig, ps: PathSample, t_min: float, t_max: f
 def third_order_problem_from_path(rig: Rig, path: PosePath, grid: np.ndarray, limits, *, tension_margin: float,
                                   speed_fraction: float, accel_fraction: float, jerk_fraction: float):
     """Every limit of a cable-robot path in the solver's canonical third-order form (see
-    `planner.timing.ThirdOrderProblem`): cable speed as x ≤ x_max; cable acceleration and
+    `planner.trajectory.canonical.ThirdOrderProblem`): cable speed as x ≤ x_max; cable acceleration and
     tension feasibility as node rows Hu u + Hx x ≤ h, cable acceleration also at the interval
     midpoints; cable jerk as interval rows
     |ṡ (L' u_s + 3 L'' u + L''' x)| ≤ j_max at the interval midpoints."""

@@ -176,7 +176,7 @@ def _envelope(tau: np.ndarray, duration: float, ramp: float) -> tuple[np.ndarray
 
 
 class SinePath(PosePath):
-    """The canned sine motion of `planner.ride.SineMotion`, parameterised by its own time.
+    """The canned sine motion of `planner.model.ride.SineMotion`, parameterised by its own time.
 
     Pose coordinates θ(τ) = start + e(τ) A ∘ (sin(ω τ + φ) − sin φ) in [x, y, z, α, β, γ]
     (metres, radians): the paper's §5.3 motion. Euler rates map to the angular velocity by

@@ -208,7 +208,7 @@ def _accel_jerk_ok(W1, W2, W3, v, a, j, A: float, J: float) -> np.ndarray:
 def safe_stops_from_track(rig: RigArrays, limits: dict, track, *, margin: float = 0.0, threads: int = 1) -> SafeStops:
     """The safe stop of every sample (see the module docstring). `limits` as a dict; the track's
     time base must be uniform (verification checks it first). From
-    `planner.parallel.PARALLEL_MIN_SAMPLES` moving samples, in `threads` threads."""
+    `planner.base.parallel.PARALLEL_MIN_SAMPLES` moving samples, in `threads` threads."""
     from ..base.parallel import thread_map, threads_for
 
     plan = SafeStopPlan.from_track(rig, limits, track, margin=margin)

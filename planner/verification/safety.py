@@ -1,6 +1,6 @@
 """Rider and machine safety beyond the cable limits: what the rider feels, the motion-sickness
 dose, cable interference, floor and ceiling (issue 6). Pure functions over sample arrays, used
-by `planner.verify`; the rig file's `safety` section configures them (`SafetyFile`), a ride may
+by `planner.verification.verify`; the rig file's `safety` section configures them (`SafetyFile`), a ride may
 only tighten it (`SafetyOverride`).
 
 Rider frame: the rider sits at `rider_point_m` in {P} facing +x, +y to the left, +z up (the
@@ -118,7 +118,7 @@ def msdv_from_accelerations(acc: np.ndarray, rate_hz: float) -> np.ndarray:
 
 
 def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anchors, attach, gravity) -> dict:
-    """Add the rider, dose and interference checks to a verification `chk` (planner.verify's
+    """Add the rider, dose and interference checks to a verification `chk` (`planner.verification.verify`'s
     check list); returns the per-axis figures for the report. P (K, n, 3) are the platform
     attachment points in {B}, d = anchors − P and L = |d| (what verification already has)."""
     G = rider_g_from_samples(R, omega, a, alpha, sf.rider_point_m, gravity)

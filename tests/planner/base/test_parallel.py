@@ -1,4 +1,4 @@
-"""planner.parallel: the planner's own threads, and BLAS kept to one thread beside them."""
+"""planner.base.parallel: the planner's own threads, and BLAS kept to one thread beside them."""
 
 import threadpoolctl
 

@@ -1,4 +1,4 @@
-"""Jerk-limited timing (planner.timing: ThirdOrderProblem, third_order_timing, jerk_limited)."""
+"""Jerk-limited timing (planner.trajectory.jerk: ThirdOrderProblem, third_order_timing, jerk_limited)."""
 
 import numpy as np
 import pytest

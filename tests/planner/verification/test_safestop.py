@@ -1,4 +1,4 @@
-"""Safe stops (planner.safestop), checked against an independent replay of a stop."""
+"""Safe stops (planner.verification.safestop), checked against an independent replay of a stop."""
 
 from dataclasses import dataclass, replace
 

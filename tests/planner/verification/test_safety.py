@@ -1,4 +1,4 @@
-"""Rider envelope, motion-sickness dose and interference (planner.safety)."""
+"""Rider envelope, motion-sickness dose and interference (planner.verification.safety)."""
 
 import numpy as np
 import pytest
