@@ -1,6 +1,5 @@
 """The verifier's own rigid-body code: the rig as arrays from its document, rotations, cable
-geometry, the structure matrix, Newton–Euler, forward kinematics and a static tension
-distribution.
+geometry, the structure matrix, Newton–Euler and forward kinematics (exact wrench feasibility is `zonotope`).
 
 Deliberate duplicates of the planner's physics (`planner.physics`), written so that
 verification depends on the model layer, numpy and scipy only and never trusts the code it
@@ -15,12 +14,11 @@ structure matrices (K, 6, n); wrenches (K, 6) [N, N·m at P, in {B}].
 from __future__ import annotations
 
 from dataclasses import dataclass
-from itertools import combinations, product
 
 import numpy as np
 
 from ..base.arrays import accelerations_of_points, cross, dot, norms
-from ..base.units import POINT_TOL_M, RANK_TOL, SINGULAR_DET
+from ..base.units import POINT_TOL_M, RANK_TOL
 from ..model.rig import RigFile
 from ..model.safety import SafetyFile
 
@@ -138,64 +136,6 @@ def particular_tensions(S: np.ndarray, w: np.ndarray) -> np.ndarray:
     """The minimum-norm tensions S⁺ w = Sᵀ (S Sᵀ)⁻¹ w (..., n) (may be negative)."""
     y = np.linalg.solve(S @ np.swapaxes(S, -1, -2), w[..., None])
     return (np.swapaxes(S, -1, -2) @ y)[..., 0]
-
-
-#: Relative rounding allowance of the bound and KKT tests in `bounded_tensions` (the planner's
-#: `physics.distribution.BOUNDED_REL_TOL`, the verifier's own).
-KKT_REL_TOL = 1e-9
-
-
-def bounded_tensions(S: np.ndarray, w: np.ndarray, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
-    """The unique minimiser of ‖t − t_mid‖² s.t. S t = w and lo ≤ t ≤ hi, per row, and whether
-    it exists: S (K, 6, n), w (K, 6) → (t (K, n), ok (K,)).
-
-    Plainly: the closed form t₀ = t_mid + S⁺(w − S t_mid) where it is within the bounds, else
-    every active set of one to n − 6 bounds, smallest first, is tried in the null space of S
-    and the first KKT point (feasible, multipliers ≥ 0) of least norm is taken. Rows without
-    one are infeasible and keep t₀."""
-    S, w = np.asarray(S, dtype=float), np.asarray(w, dtype=float)
-    n = S.shape[-1]
-    mid = 0.5 * (lo + hi)
-    t0 = mid + particular_tensions(S, w - mid * S.sum(axis=-1))
-    tol = KKT_REL_TOL * max(1.0, abs(hi))
-    ok = np.all((t0 >= lo - tol) & (t0 <= hi + tol), axis=-1)
-    t = t0.copy()
-    rest = np.flatnonzero(~ok)
-    if rest.size:
-        _, _, Vt = np.linalg.svd(S[rest])
-        N = np.swapaxes(Vt[:, 6:, :], -1, -2)  # (r, n, k) null-space bases
-        G = np.concatenate([-N, N], axis=1)  # g·z ≤ h: lo ≤ t0 + N z ≤ hi
-        h = np.concatenate([t0[rest] - lo, hi - t0[rest]], axis=1)
-        z, found = _least_active_set(G, h, n, tol)
-        t[rest] = np.where(found[:, None], np.clip(t0[rest] + np.einsum("rnk,rk->rn", N, z), lo, hi), t0[rest])
-        ok[rest] = found
-    return t, ok
-
-
-def _least_active_set(G: np.ndarray, h: np.ndarray, n: int, tol: float) -> tuple[np.ndarray, np.ndarray]:
-    m, _, k = G.shape
-    z_best, found = np.zeros((m, k)), np.zeros(m, dtype=bool)
-    for size in range(1, k + 1):
-        todo = np.flatnonzero(~found)
-        if todo.size == 0:
-            break
-        cand = np.array([[c + n * side for c, side in zip(cables, sides)]
-                         for cables in combinations(range(n), size) for sides in product((0, 1), repeat=size)])
-        GA = G[todo][:, cand, :]  # (r, C, size, k)
-        hA = h[todo][:, cand]
-        M = GA @ np.swapaxes(GA, -1, -2)
-        good = np.abs(np.linalg.det(M)) > SINGULAR_DET
-        M = np.where(good[..., None, None], M, np.eye(size))
-        mu = -np.linalg.solve(M, hA[..., None])[..., 0]
-        z = -np.einsum("rcsk,rcs->rck", GA, mu)
-        viol = np.einsum("rjk,rck->rcj", G[todo], z) - h[todo][:, None, :]
-        valid = good & np.all(mu >= -tol, axis=-1) & np.all(viol <= tol, axis=-1)
-        hit = valid.any(axis=1)
-        if hit.any():
-            best = np.argmin(np.where(valid, np.sum(z * z, axis=-1), np.inf), axis=1)
-            z_best[todo[hit]] = z[np.flatnonzero(hit), best[hit]]
-            found[todo[hit]] = True
-    return z_best, found
 
 
 # ----------------------------------------------------------------------- forward kinematics
@@ -346,5 +286,5 @@ def _levenberg_marquardt(rig: RigArrays, L: np.ndarray, T0: np.ndarray, iteratio
     return T
 
 
-__all__ = ["RigArrays", "bounded_tensions", "cable_vectors", "lengths", "norms", "particular_tensions", "required_wrenches",
+__all__ = ["RigArrays", "cable_vectors", "lengths", "norms", "particular_tensions", "required_wrenches",
            "rotations_from_quaternions", "structure_matrices", "transforms_from_lengths"]

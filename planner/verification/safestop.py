@@ -10,17 +10,21 @@ T/2 of nominal time). Then, with ℓ the nominal cable lengths as functions of n
     cable speed  ℓ' σ̇,   acceleration  ℓ'' σ̇² + ℓ' σ̈,   jerk  ℓ''' σ̇³ + 3 ℓ'' σ̇ σ̈ + ℓ' σ⃛
 
 and the required wrench is w = w_s + σ̇² (w_n − w_s) + σ̈ W_v (static, nominal, and the inertial
-wrench of accelerating along the velocity), so the tensions
-
-    t = t_s + σ̇² (t_n − t_s) + σ̈ S⁺ W_v
-
-hold it exactly (S t = w) — a certificate: if they lie in [t_min, t_max] the stop is
-tension-feasible. t_n are the track's tensions, t_s the bounded-QP static tensions.
+wrench of accelerating along the velocity). The stop is tension-feasible when that wrench can
+be held with tensions in [t_min, t_max]: it lies in the zonotope of the box, checked exactly at
+every instant against the facets (`zonotope`, in newtons of margin), with the particular
+tensions S⁺w_s, the track's own t_n and S⁺W_v: per facet c·t = (1 − σ̇²) c·S⁺w_s + σ̇² c·t_n +
+σ̈ c·S⁺W_v. This assumes what the MCAP contract asks of a player: during a stop its controller
+redistributes the tensions within [t_min, t_max] every cycle (for example with the bounded
+QP of `planner.physics.distribution`), rather than keeping a fixed combination. A screen with
+the margins m_s, m_n of w_s, w_n and κ = max_c |c·S⁺W_v| passes most samples without the
+facets: (1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ bounds every facet (triangle inequality).
 Cable speed, acceleration and jerk are bounded over the whole stop: between consecutive
 checked instants (`stop_instants`) the nominal |ℓ'|, |ℓ''|, |ℓ'''| are taken at their worst
 over the samples the stop passes, and σ̇, |σ̈|, |σ⃛| at their worst over the window, so
-nothing peaks unchecked.
-The tension certificate is evaluated at the instants (the nominal sample at or before each σ).
+nothing peaks unchecked. The wrench is checked at the instants (the nominal sample at or
+before each σ). A stop whose nominal time reaches a rest of the track (every cable at rest:
+the end of a segment, with zero acceleration there) ends there: the platform holds that pose.
 Each sample gets the shortest T of STOP_TIMES_S that passes. Samples at rest need no stop.
 Everything is computed from the samples and the rig alone (the verifier's own
 `planner.verification.rigid_body`), so `planner.verification.verify` runs it on
@@ -138,6 +142,7 @@ class SafeStopPlan:
     jerks: np.ndarray
     moving: np.ndarray  # (M,) indices of the moving samples
     need: np.ndarray  # (K,) bool: samples a stop can pass (moving ones and up to `reach` after)
+    rest_at: np.ndarray  # (K,) the first sample at rest at or after each sample (K − 1 if none)
     arc: np.ndarray  # (K,) platform path length [m]
     reach: int
     longest: int
@@ -164,11 +169,14 @@ class SafeStopPlan:
         count = np.cumsum(count)
         need = count[1:] > count[np.maximum(np.arange(1, K + 1) - reach, 0)]  # one moving in the last `reach`
         arc = np.concatenate([[0.0], np.cumsum(norms(np.diff(np.asarray(track.p), axis=0)))])
+        at_rest = np.ones(K, dtype=bool)
+        at_rest[moving] = False
+        rest_at = np.minimum.accumulate(np.where(at_rest, np.arange(K), K - 1)[::-1])[::-1]
         # the longest window between two checked instants sets the tables' depth
         longest = 2 + int(np.ceil(rate * max(np.diff(warp_states(T, stop_instants(T))[0]).max() for T in STOP_TIMES_S)))
         pad = lambda x: np.abs(np.concatenate([x, x[-1:]]))  # noqa: E731
         return cls(rig=rig, track=track, rate=rate, speeds=pad(speeds), accels=pad(accels), jerks=pad(jerks), moving=moving,
-                   need=need, arc=arc, reach=reach, longest=longest,
+                   need=need, rest_at=rest_at, arc=arc, reach=reach, longest=longest,
                    V=limits["cable_speed_max_m_s"], A=limits["cable_accel_max_m_s2"], J=limits["cable_jerk_max_m_s3"],
                    lo=limits["tension_min_N"] + margin, hi=limits["tension_max_N"] - margin)
 
@@ -217,7 +225,8 @@ def safe_stops_from_track(rig: RigArrays, limits: dict, track, *, margin: float 
 
 
 def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
-    from .rigid_body import bounded_tensions, particular_tensions, required_wrenches, rotations_from_quaternions, structure_matrices
+    from .rigid_body import particular_tensions, required_wrenches, rotations_from_quaternions, structure_matrices
+    from .zonotope import facet_values, facet_vectors, margins
 
     track, rig, rate, K = plan.track, plan.rig, plan.rate, plan.n_samples
     V, A, J, lo, hi = plan.V, plan.A, plan.J, plan.lo, plan.hi
@@ -228,24 +237,36 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     # the rows a stop from [a, b) can reach: [a, e) and the padding row after them
     e = min(K, b + plan.reach + 1)
     rows = e - a + 1
-    # static tensions t_s and S⁺W_v, only where a stop can pass
+    # particular tensions of the static wrench and of the velocity wrench W_v, and the track's
+    # own tensions (a particular solution of the nominal wrench), only where a stop can pass
     idx = a + np.flatnonzero(plan.need[a:e])
     Rm, pm = rotations_from_quaternions(np.asarray(track.q)[idx]), np.asarray(track.p)[idx]
-    S = structure_matrices(rig, Rm, pm)
     n = plan.speeds.shape[1]
-    t_s, P_v = np.zeros((e - a, n)), np.zeros((e - a, n))
-    static_ok = np.zeros(e - a, dtype=bool)
-    t_s[idx - a], static_ok[idx - a] = bounded_tensions(S, required_wrenches(rig, Rm), lo, hi)
+    S = np.zeros((e - a, 6, n))
+    S[idx - a] = structure_matrices(rig, Rm, pm)
+    P = np.zeros((e - a, 3, n))  # [S⁺w_s, t_n, S⁺W_v] per sample
+    P[idx - a, 0] = particular_tensions(S[idx - a], required_wrenches(rig, Rm))
+    P[:, 1] = np.asarray(track.tensions)[a:e]
     W_v = required_wrenches(rig, Rm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
-    P_v[idx - a] = particular_tensions(S, W_v)
-    t_s = np.where(static_ok[:, None], t_s, np.nan)
-    t_n = np.asarray(track.tensions)[a:e]
-    # one gather per instant: [t_s, t_n, S⁺W_v] per sample; NaN marks samples without a
-    # feasible static distribution, so every comparison with them fails
-    TEN = np.stack([t_s, t_n, P_v], axis=1)  # (rows − 1, 3, n)
-    # and their extremes over the cables, for the screen: [min t_s, max t_s, min t_n, max t_n, max |S⁺W_v|]
-    TEN_X = np.stack([t_s.min(axis=1), t_s.max(axis=1), t_n.min(axis=1), t_n.max(axis=1), np.abs(P_v).max(axis=1)], axis=1)
+    P[idx - a, 2] = particular_tensions(S[idx - a], W_v)
+    # per sample the exact margins [N] of the static and nominal wrenches in the box [lo, hi]
+    # and κ = max over the facets of |c·S⁺W_v|: the screen of the stop's tensions
+    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    MX = np.full((e - a, 3), np.nan)  # (rows − 1, 3): [m_s, m_n, κ]
+    shifted = P[idx - a] + np.array([0.0, 0.0, mid])[None, :, None]  # κ = half − margin of S⁺W_v + t_mid
+    MX[idx - a] = margins(S[idx - a], shifted, lo, hi)
+    MX[:, 2] = half - MX[:, 2]
     ten_eps = 1e-9 * max(1.0, abs(lo), abs(hi))  # far above the rounding of a three-term sum
+
+    def stop_tensions_ok(ji: np.ndarray, coef: np.ndarray) -> np.ndarray:
+        """Exactly: is the stop's wrench (1 − σ̇²) w_s + σ̇² w_n + σ̈ W_v, at the nominal sample
+        ji (g, instants) of each instant, in the zonotope of [lo, hi]? coef (instants, 3)."""
+        u, inv = np.unique(ji, return_inverse=True)
+        c, Ks, valid = facet_vectors(S[u])
+        E = facet_values(c, Ks, P[u] - np.array([mid, mid, 0.0])[None, :, None])  # (u, 3, 126)
+        v = np.einsum("giqf,iq->gif", E[inv.reshape(ji.shape)], coef)
+        return np.all(np.where(valid[inv.reshape(ji.shape)], np.abs(v), 0.0) <= half + ten_eps, axis=(1, 2))
+
     # window-maximum tables of |ℓ'|, |ℓ''|, |ℓ'''| per cable, and of their maxima over the cables
     local = [x[a : e + 1] for x in (plan.speeds, plan.accels, plan.jerks)]
     W1t, W2t, W3t = (sparse_table(x, plan.longest).reshape(-1, n) for x in local)
@@ -275,6 +296,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             kk = todo[alive]
             # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
             j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + INDEX_SLACK).astype(int), 0, K - 1), axis=1)
+            j = np.minimum(j, plan.rest_at[kk][:, None])  # a stop that reaches a rest of the track ends there
             ia, ib = window_rows(j[:, :-1] - a, j[:, 1:] + 1 - a, rows)  # windows [j_m, j_{m+1} + 1], inclusive
             v_l = sv[None, w0:w1]  # σ̇ decreases: its window maximum is at the left instant
             a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :]  # σ̈ piecewise linear
@@ -287,16 +309,16 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             X1 = range_max_at(X1t, ia, ib)
             g = np.flatnonzero(np.all(X1 * v_l <= V, axis=1))
             # screen: acceleration and jerk with the cables' maxima (passing it passes every
-            # cable: `_accel_jerk_ok`), and the tensions bounded by the extremes over the cables
-            # (with ten_eps for the summation order)
+            # cable: `_accel_jerk_ok`), and the tensions by the margins: per facet
+            # |(1 − σ̇²) e_s + σ̇² e_n + σ̈ e_v| ≤ (1 − σ̇²)(h − m_s) + σ̇² (h − m_n) + |σ̈| κ, so
+            # (1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ passes every facet (with ten_eps for the rounding)
             X1 = X1[g]
             X2 = range_max_at(X2t, ia[g], ib[g])
             X3 = range_max_at(X3t, ia[g], ib[g])
             c0, c1, c2 = coef[None, :, 0], coef[None, :, 1], np.abs(coef[None, :, 2])
-            TX = np.take(TEN_X, ji[g], axis=0)  # (g, instants, 5)
+            MM = np.take(MX, ji[g], axis=0)  # (g, instants, 3)
             screened = (np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
-                        & np.all(c0 * TX[..., 0] + c1 * TX[..., 2] - c2 * TX[..., 4] >= lo + ten_eps, axis=1)
-                        & np.all(c0 * TX[..., 1] + c1 * TX[..., 3] + c2 * TX[..., 4] <= hi - ten_eps, axis=1))
+                        & np.all(c0 * MM[..., 0] + c1 * MM[..., 1] - c2 * MM[..., 2] >= ten_eps, axis=1))
             good = np.zeros(alive.size, dtype=bool)
             good[g[screened]] = True
             # the others cable by cable (the check itself)
@@ -304,10 +326,10 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             if g.size:
                 W1, W2, W3 = (range_max_at(Wt, ia[g], ib[g]) for Wt in (W1t, W2t, W3t))
                 g = g[np.all(_accel_jerk_ok(W1, W2, W3, v_l[..., None], a_m[..., None], j_m[..., None], A, J), axis=(1, 2))]
-                # tensions at the instants w0..w1−1 (and the last one with the last block): the
-                # nominal sample at or before each σ
-                ten = np.einsum("kiqn,iq->kin", np.take(TEN, ji[g], axis=0), coef)
-                good[g[np.all((ten >= lo) & (ten <= hi), axis=(1, 2))]] = True
+                # the stop's wrench at the instants w0..w1−1 (and the last one with the last
+                # block), with the nominal sample at or before each σ, against every facet
+                if g.size:
+                    good[g[stop_tensions_ok(ji[g], coef)]] = True
             alive = alive[good]
             if last:
                 jend = j[good, -1]

@@ -5,7 +5,6 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from planner.physics.distribution import tensions_bounded
 from planner.physics.kinematics import lengths_from_transforms, structure_matrices_from_transforms, transforms_from_lengths
 from planner.physics.statics import required_wrenches, tensions_particular
 from planner.physics.transforms import quaternions_from_rotations, rotations_from_quaternions, transforms_from_poses
@@ -51,21 +50,10 @@ def test_newton_euler_matches_the_planners(rig, arrays, rng):
         np.testing.assert_allclose(mine, theirs, rtol=1e-12, atol=1e-9)
 
 
-def test_static_tensions_are_the_planners_unique_qp_solution(rig, arrays, rng):
+def test_particular_tensions_match_the_planners(rig, rng):
     T = _batch(rng, 200)
     S = structure_matrices_from_transforms(rig, T)
     w = required_wrenches(rig, T, acc=rng.normal(0, 3.0, (200, 3)))
-    lo, hi = rig.limits.tension_min_N, rig.limits.tension_max_N
-    active = 0
-    for a, b in ((lo, hi), (150.0, hi)):  # 150 N: many rows with an active lower bound
-        mine, ok_m = vb.bounded_tensions(S, w, a, b)
-        active += int(np.sum(np.isclose(mine[ok_m], a, atol=1e-9)))
-        theirs, ok_t = tensions_bounded(S, w, a, b)
-        np.testing.assert_array_equal(ok_m, ok_t)
-        np.testing.assert_allclose(mine[ok_m], theirs[ok_t], atol=1e-7)
-        assert np.all(mine[ok_m] >= a - 1e-9) and np.all(mine[ok_m] <= b + 1e-9)
-        np.testing.assert_allclose(np.einsum("kij,kj->ki", S[ok_m], mine[ok_m]), w[ok_m], atol=1e-6)
-    assert active > 0  # the active-set path was taken
     np.testing.assert_allclose(vb.particular_tensions(S, w), tensions_particular(S, w), rtol=1e-12, atol=1e-9)
 
 

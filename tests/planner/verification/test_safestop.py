@@ -86,10 +86,13 @@ def test_without_a_feasible_stop_verification_fails_and_names_the_time(compiled_
     assert rep["safe_stop"]["failed_samples"] == chk["worst"]
 
 
-def _stop_passes_plainly(track, tensions, limits, k: int, T: float) -> tuple[bool, float]:
-    """The certificate of the module docstring for sample k and stop length T, written out per
-    window and cable, without tables, screens or ranges. `tensions` (K, 3, n): [t_s, t_n, S⁺W_v].
+def _stop_passes_plainly(track, wrenches, limits, k: int, T: float) -> tuple[bool, float]:
+    """The stop of the module docstring for sample k and stop length T, written out per window
+    and cable, without tables, screens or ranges; its wrench checked with the planner's exact
+    feasibility (`physics.feasibility`, itself tested against linprog), not the verifier's.
+    `wrenches`: S (K, 6, n), the static, nominal and velocity wrenches w_s, w_n, W_v (K, 6).
     Returns (passes, nominal sample index where the stop ends)."""
+    from planner.physics.feasibility import tension_margins_from_wrenches
     from planner.verification.safestop import stop_instants
 
     rate = float(track.rate_hz)
@@ -100,18 +103,19 @@ def _stop_passes_plainly(track, tensions, limits, k: int, T: float) -> tuple[boo
     x1, x2, x3 = (np.abs(np.concatenate([x, x[-1:]])) for x in (sp, acc, jrk))
     d, sv, sa, sj = warp_states(T, stop_instants(T))
     j = np.maximum.accumulate(np.clip(np.floor(k + d * rate + 1e-9).astype(int), 0, K - 1))
+    at_rest = np.flatnonzero(np.abs(sp[k:]).max(axis=1) <= 1e-6)
+    j = np.minimum(j, k + at_rest[0] if at_rest.size else K - 1)  # a stop ends at the next rest
     V, A, J = limits["cable_speed_max_m_s"], limits["cable_accel_max_m_s2"], limits["cable_jerk_max_m_s3"]
-    lo, hi = limits["tension_min_N"], limits["tension_max_N"]
     for m in range(d.size - 1):
         w = slice(j[m], j[m + 1] + 2)
         W1, W2, W3 = x1[w].max(axis=0), x2[w].max(axis=0), x3[w].max(axis=0)
         v, a_, j_ = sv[m], max(abs(sa[m]), abs(sa[m + 1])), max(abs(sj[m]), abs(sj[m + 1]))
         if np.any(W1 * v > V) or np.any(W2 * v**2 + W1 * a_ > A) or np.any(W3 * v**3 + 3 * W2 * v * a_ + W1 * j_ > J):
             return False, -1
-    for m in range(d.size):
-        ten = tensions[j[m], 0] * (1 - sv[m] ** 2) + tensions[j[m], 1] * sv[m] ** 2 + tensions[j[m], 2] * sa[m]
-        if not np.all((ten >= lo - 1e-9) & (ten <= hi + 1e-9)):
-            return False, -1
+    S, w_s, w_n, W_v = wrenches
+    w = (1 - sv[:, None] ** 2) * w_s[j] + sv[:, None] ** 2 * w_n[j] + sa[:, None] * W_v[j]
+    if np.any(tension_margins_from_wrenches(S[j], w, limits["tension_min_N"], limits["tension_max_N"]) < -1e-9):
+        return False, -1
     return True, int(j[-1])
 
 
@@ -121,10 +125,10 @@ def test_safe_stops_are_the_shortest_plain_certificate_in_any_split(compiled_rid
     that passes, from its own speeds and tensions; and the result does not depend on how the
     track is split into ranges. `tight` narrows a limit until many samples fail the screen with
     the cables' maxima: the jerk limit (half of the moving samples get no stop) or the tension
-    range (the track's own, less 10 N at both ends: stops fail or get longer)."""
-    from planner.physics.distribution import tensions_bounded
+    range (shrunk until the tightest moving sample keeps 2 N of margin: stops fail or get
+    longer, since the wrench of slowing down along the velocity needs margin)."""
     from planner.physics.kinematics import structure_matrices_from_transforms
-    from planner.physics.statics import required_wrenches, tensions_particular
+    from planner.physics.statics import required_wrenches
     from planner.physics.transforms import rotations_from_quaternions, transforms_from_rotations
     from planner.verification.safestop import SafeStopPlan
 
@@ -134,8 +138,14 @@ def test_safe_stops_are_the_shortest_plain_certificate_in_any_split(compiled_rid
     nominal = safe_stops_from_track(_arrays(c.rig), lim, tr)
     if tight == "jerk":  # as in the test above: the fastest samples have no stop, the others long ones
         lim["cable_jerk_max_m_s3"] = float(np.abs(np.gradient(np.gradient(tr.speeds, 1e-3, axis=0), 1e-3, axis=0)).max()) * 0.999
-    if tight == "tension":
-        lim |= {"tension_min_N": float(tr.tensions.min()) + 10.0, "tension_max_N": float(tr.tensions.max()) - 10.0}
+    if tight == "tension":  # the box shrunk until the least exact margin of a moving sample's wrench is 2 N
+        from planner.physics.feasibility import tension_margins_from_wrenches
+        from planner.physics.statics import wrenches_of_samples
+
+        moving = np.abs(tr.speeds).max(axis=1) > 1e-6
+        S_n, w_n = wrenches_of_samples(c.rig, tr, moving)
+        delta = float(tension_margins_from_wrenches(S_n, w_n, lim["tension_min_N"], lim["tension_max_N"]).min()) - 2.0
+        lim |= {"tension_min_N": lim["tension_min_N"] + delta, "tension_max_N": lim["tension_max_N"] - delta}
     plan = SafeStopPlan.from_track(_arrays(c.rig), lim, tr)
     whole = plan.join(plan.parts(1), [plan.solve(p) for p in plan.parts(1)])
     for n in (2, 3, 7):
@@ -146,12 +156,11 @@ def test_safe_stops_are_the_shortest_plain_certificate_in_any_split(compiled_rid
             np.testing.assert_array_equal(getattr(split, a), getattr(whole, b))
     assert whole.ok.all() == (tight is None)  # a tight limit leaves some samples without a stop
     assert len(np.unique(whole.time_s)) > 8  # short and long stops
-    # the oracle's tensions: the same statics, from the samples
+    # the oracle's wrenches: the planner's statics, from the samples
     Tm = transforms_from_rotations(rotations_from_quaternions(tr.q), tr.p)
-    S = structure_matrices_from_transforms(c.rig, Tm)
-    t_s, feas = tensions_bounded(S, required_wrenches(c.rig, Tm), lim["tension_min_N"], lim["tension_max_N"])
-    P_v = tensions_particular(S, required_wrenches(c.rig, Tm, acc=tr.v, alpha=tr.omega, gravity=False))
-    ten = np.stack([np.where(feas[:, None], t_s, np.nan), tr.tensions, P_v], axis=1)
+    wrenches = (structure_matrices_from_transforms(c.rig, Tm), required_wrenches(c.rig, Tm),
+                required_wrenches(c.rig, Tm, omega=tr.omega, acc=tr.a, alpha=tr.alpha),
+                required_wrenches(c.rig, Tm, acc=tr.v, alpha=tr.omega, gravity=False))
     moving = np.flatnonzero(np.abs(tr.speeds).max(axis=1) > 1e-6)
     rng = np.random.default_rng(3)
     picks = set(rng.choice(moving, 60, replace=False)) | {int(np.argmax(np.where(np.isfinite(whole.time_s), whole.time_s, 0)))}
@@ -165,7 +174,7 @@ def test_safe_stops_are_the_shortest_plain_certificate_in_any_split(compiled_rid
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(tr.p, axis=0), axis=1))])
     for k in sorted(picks):
         for T in STOP_TIMES_S:
-            passes, end = _stop_passes_plainly(tr, ten, lim, int(k), T)
+            passes, end = _stop_passes_plainly(tr, wrenches, lim, int(k), T)
             if passes:
                 assert whole.time_s[k] == T and whole.ok[k], (k, T, whole.time_s[k])
                 assert whole.distance_m[k] == pytest.approx(arc[end] - arc[k], abs=1e-12)

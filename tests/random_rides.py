@@ -1,0 +1,85 @@
+"""A seeded generator of random rides on the paper rig, as a new user would write them.
+
+Keyframes are reachable and statically wrench-feasible with at least MARGIN_N of tension
+margin: positions x, y in ±0.4 m, z in 1.05–1.9 m, angles within ±12°. Kinds:
+
+- "spline": 5–12 untimed spline keyframes, a few with holds or stops;
+- "ptp": untimed keyframes, every move point-to-point;
+- "sine": a start pose, a canned sine motion, a final pose;
+- "authored": every keyframe timed at a generous pace (`pace` × the TOPP-RA optimum of the
+  same path, at least 2).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Keyframes hold the platform at rest with at least this tension margin [N].
+MARGIN_N = 100.0
+POS_X = (-0.4, 0.4)
+POS_Y = (-0.4, 0.4)
+POS_Z = (1.05, 1.9)
+ANGLE_DEG = 12.0
+KINDS = ("spline", "ptp", "sine", "authored")
+
+
+def feasible_pose(rig, rng: np.random.Generator, margin: float = MARGIN_N, tries: int = 200) -> list[float]:
+    """A random pose [x, y, z m, α, β, γ deg] in the box, statically feasible with `margin`."""
+    from planner.physics.feasibility import static_tension_margins
+    from planner.physics.transforms import poses_from_poses_deg, transforms_from_poses
+
+    lim = rig.limits
+    for _ in range(tries):
+        pose = [rng.uniform(*POS_X), rng.uniform(*POS_Y), rng.uniform(*POS_Z), *rng.uniform(-ANGLE_DEG, ANGLE_DEG, 3)]
+        T = transforms_from_poses(poses_from_poses_deg(np.array(pose)))
+        if float(static_tension_margins(rig, T, lim.tension_min_N, lim.tension_max_N)) >= margin:
+            return [round(float(v), 4) for v in pose]
+    raise RuntimeError("no feasible pose found")
+
+
+def random_ride(rig, seed: int, kind: str | None = None, *, rate_hz: float = 200.0, n: tuple[int, int] = (5, 12)) -> dict:
+    """A ride document of `kind` (default: chosen by the seed), deterministic in `seed`."""
+    rng = np.random.default_rng(seed)
+    kind = kind or KINDS[int(rng.integers(len(KINDS)))]
+    count = int(rng.integers(n[0], n[1] + 1))
+    doc = {"format": "vss-ride/1", "name": f"random-{kind}-{seed}", "rig": "williams2007", "output_rate_hz": rate_hz}
+    if kind == "sine":
+        start = feasible_pose(rig, rng)
+        amp = [*rng.uniform(0.0, 0.12, 3), *rng.uniform(0.0, 5.0, 3)]
+        omega = list(rng.uniform(0.3, 2.5, 6))
+        doc["keyframes"] = [{"pose": start}, {"motion": "sine", "duration": float(rng.uniform(4, 10)), "amplitude": amp,
+                                              "omega_rad_s": omega, "ramp": 1.0}, {"pose": feasible_pose(rig, rng)}]
+        return doc
+    kfs = [{"pose": feasible_pose(rig, rng)}]
+    for i in range(1, count):
+        kf: dict = {"pose": feasible_pose(rig, rng)}
+        if kind == "ptp":
+            kf["interpolation"] = "ptp"
+        elif kind == "spline" and i < count - 1:
+            r = rng.uniform()
+            if r < 0.15:
+                kf["hold"] = float(round(rng.uniform(0.2, 1.5), 2))
+            elif r < 0.3:
+                kf["stop"] = True
+        kfs.append(kf)
+    doc["keyframes"] = kfs
+    return doc
+
+
+def authored_at_pace(rig, seed: int, pace: float = 2.5, *, rate_hz: float = 200.0) -> dict:
+    """A spline ride (no stops) whose keyframes are all timed at `pace` × the TOPP-RA optimum
+    of the same path (the planner's own untimed path through them)."""
+    from planner.model.ride import ride_from_document
+    from planner.pipeline.segments import build_segments
+
+    doc = random_ride(rig, seed, "spline", rate_hz=rate_hz)
+    doc["keyframes"] = [{"pose": k["pose"]} for k in doc["keyframes"]]
+    ride = ride_from_document(doc)
+    seg = build_segments(ride, rig, rig.limits)[0]
+    # knots of the untimed path are chord lengths: time each keyframe at its share of the path
+    knots = seg.path.knots
+    total = pace * seg.optimal_duration
+    t = knots / knots[-1] * total
+    for k, tk in zip(doc["keyframes"][1:], t[1:]):
+        k["t"] = round(float(tk), 3)
+    return doc
