@@ -5,8 +5,6 @@ name: aircraft_bank_turbulence
 description: Aircraft bank into a turn, turbulence, roll-out.
 rig: williams2007
 output_rate_hz: 1000
-# gentler than the machine allows, so the rider stays in the default G envelope (planner.safety)
-limits: {cable_accel_max_m_s2: 3.5, cable_jerk_max_m_s3: 30.0}
 keyframes:
   - pose: [0, 0, 1.6, 0, 0, 0]
   - pose: [0, -0.1, 1.6, 5, 2, 15]

@@ -5,8 +5,6 @@ name: car_chicane
 description: Car chicane, lateral sway with roll and yaw, time-optimal.
 rig: williams2007
 output_rate_hz: 1000
-# gentler than the machine allows, so the rider stays in the default G envelope (planner.safety)
-limits: {cable_accel_max_m_s2: 3.0, cable_jerk_max_m_s3: 20.0}
 keyframes:
   - pose: [0, 0, 1.4, 0, 0, 0]
     hold: 0.5

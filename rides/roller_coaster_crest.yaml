@@ -5,8 +5,6 @@ name: roller_coaster_crest
 description: Roller coaster lift hill, crest and drop.
 rig: williams2007
 output_rate_hz: 1000
-# gentler than the machine allows, so the rider stays in the default G envelope (planner.safety)
-limits: {cable_jerk_max_m_s3: 35.0}
 keyframes:
   - pose: [-0.3, 0, 1.0, 0, 0, 0]
     hold: 0.5

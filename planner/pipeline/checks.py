@@ -14,16 +14,26 @@ from ..trajectory.canonical import TimingFailed
 from ..trajectory.constraints import cable_derivatives_from_path, cable_jerk_terms_from_path, cable_rates_at_times, wrench_coefficients_from_path
 from ..trajectory.jerk import jerk_limited
 from ..trajectory.path import PosePath
+from ..trajectory.rider import rider_from_sample
 from ..trajectory.scaling import TimeScaling
 from ..trajectory.topp import time_optimal
 from .context import Context, Place, Violation, report
+from .stops import stop_failures, stop_tension_terms
 
-#: Instants per second at which a timed segment (authored, planned or PTP) is checked before
-#: sampling (for the error report; the final word is the verification of the sampled track).
+#: The instants at which a timed segment (authored, planned or PTP) is checked before sampling:
+#: CHECK_POINTS_PER_PIECE per smooth piece of its path and of its timing, at least
+#: CHECK_MIN_RATE_HZ and at most CHECK_RATE_HZ (so the work follows what is checked, not the
+#: duration: a slow authored segment of one spline piece is checked at 10 Hz). The final word
+#: is the verification of the sampled track.
 CHECK_RATE_HZ = 1000.0
-#: Path positions per unit of path parameter (and at least PATH_CHECK_MIN) at which the checks
-#: that no timing can fix are made.
-PATH_CHECK_PER_S = 400
+CHECK_MIN_RATE_HZ = 10.0
+CHECK_POINTS_PER_PIECE = 100
+#: The tension rate is checked against this share of its limit (the samples' finite differences
+#: at the output rate can see a little more than the check's).
+TENSION_RATE_FRACTION = 0.95
+#: Path positions per smooth piece (and at least PATH_CHECK_MIN) at which the checks that no
+#: timing can fix are made.
+PATH_CHECK_PER_PIECE = 60
 PATH_CHECK_MIN = 200
 
 
@@ -50,21 +60,59 @@ def _check_keyframe(ctx: Context, i: int, p: np.ndarray, R: np.ndarray) -> None:
 
 
 def _check_path_only(ctx: Context, path: PosePath, place: Place) -> None:
-    """Limits that no timing can fix: length range and static feasibility along the path."""
-    limits, margin = ctx.limits, ctx.opts.tension_margin_N
-    s = np.linspace(0.0, path.s_end, max(PATH_CHECK_MIN, int(PATH_CHECK_PER_S * path.s_end)) + 1)
+    """What no timing can fix, for planned and authored segments alike: the length range, the
+    static feasibility (holding the platform anywhere on the path, as a stop there would) and
+    interference (cables, cockpit, floor and ceiling) along the path. Each error names the
+    pose, the value, the limit, the nearest keyframes and what to change."""
+    from ..verification.interference import interference_distances  # (the geometry; the track is verified anew)
+
+    rig, limits, margin = ctx.rig, ctx.limits, ctx.opts.tension_margin_N
+    s = np.linspace(0.0, path.s_end, max(PATH_CHECK_MIN, PATH_CHECK_PER_PIECE * path.pieces) + 1)
     ps = path.evaluate(s)
-    L, _, _ = cable_derivatives_from_path(ctx.rig, ps)
+    L, _, _ = cable_derivatives_from_path(rig, ps)
     _length_range(limits, L, place, where=lambda k: {"path_fraction": float(s[k] / path.s_end)})
-    m = static_tension_margins(ctx.rig, ps.T, limits.tension_min_N, limits.tension_max_N, floor=margin)
+    m = static_tension_margins(rig, ps.T, limits.tension_min_N, limits.tension_max_N, floor=margin)
     k = int(np.argmin(m))
     if m[k] < margin:
-        raise InfeasibleError(
-            f"{place.name()} leaves the wrench-feasible workspace at {100 * s[k] / path.s_end:.0f} % of its path: "
-            f"static tension margin {m[k]:.1f} N < {margin} N",
-            report=report("path not wrench-feasible", segment=place.segment, keyframe=place.first, constraint="tension margin",
-                          value=float(m[k]), limit=margin, path_fraction=float(s[k] / path.s_end)),
-        )
+        raise _off_path(place, path, ps, s, k, "static tension margin", float(m[k]), margin, "N",
+                        "holding the platform there needs tensions outside the margined range, so no timing can help (a stop "
+                        "there would be impossible)", "move the keyframes toward the workspace centre, add a keyframe there, or "
+                        "lower planning.tension_margin_N")
+    sf = rig.file.safety
+    gap = interference_distances(sf, rig.anchors, rig.attachments, ps.R, ps.p, body_threshold=sf.clearance_m)
+    for name, d, what in (("cable_cable_clearance", gap["cable_cable"], "two cables come closer than the clearance"),
+                          ("cable_body_clearance", gap["cable_body"], "a cable passes closer to the cockpit than the clearance"),
+                          ("floor_clearance", gap["floor"][:, None], "the cockpit comes closer to the floor than the clearance"),
+                          ("ceiling_clearance", gap["ceiling"][:, None], "the cockpit comes closer to the ceiling than the clearance")):
+        if d.size and d.min() < sf.clearance_m:
+            k = int(np.unravel_index(int(np.argmin(d)), d.shape)[0])
+            raise _off_path(place, path, ps, s, k, name, float(d.min()), sf.clearance_m, "m", what,
+                            "move or re-orient the keyframes there (interference does not depend on the timing)")
+
+
+def _nearest_keyframes(place: Place, path: PosePath, s: float) -> tuple[int, int]:
+    """The keyframes (indices into ride.keyframes) on either side of path position s."""
+    knots = getattr(path, "knots", None)
+    if knots is None or len(knots) != len(place.keyframes):
+        return place.first, place.last
+    j = int(np.clip(np.searchsorted(knots, s, side="right") - 1, 0, len(knots) - 2))
+    return place.keyframes[j], place.keyframes[j + 1]
+
+
+def _off_path(place: Place, path: PosePath, ps, s: np.ndarray, k: int, constraint: str, value: float, limit: float, unit: str,
+              why: str, fix: str) -> InfeasibleError:
+    from ..physics.transforms import euler_zyx_from_rotations
+
+    a, b = _nearest_keyframes(place, path, float(s[k]))
+    pose = [*ps.p[k].tolist(), *np.rad2deg(euler_zyx_from_rotations(ps.R[k])).tolist()]
+    pose_txt = ", ".join(f"{v:.3f}" for v in pose)
+    return InfeasibleError(
+        f"{place.name()} leaves the feasible workspace between keyframes[{a}] and keyframes[{b}], at "
+        f"{100 * s[k] / path.s_end:.0f} % of its path (pose [{pose_txt}] m, deg): {constraint} {value:.4g} {unit} < {limit:g} {unit}; "
+        f"{why}. To fix: {fix}",
+        report=report("path outside the feasible workspace", segment=place.segment, keyframe=a, keyframes=[a, b], constraint=constraint,
+                      value=value, limit=limit, path_fraction=float(s[k] / path.s_end), pose=pose, timing_can_help=False),
+    )
 
 
 def _length_range(limits: Limits, L: np.ndarray, place: Place, where) -> None:
@@ -81,12 +129,21 @@ def _length_range(limits: Limits, L: np.ndarray, place: Place, where) -> None:
             )
 
 
+def check_instants(path: PosePath, timing) -> np.ndarray:
+    """Uniform instants [s] from 0 to the timing's end at which a timed segment is checked."""
+    T = timing.duration
+    n = min(CHECK_RATE_HZ * T, max(CHECK_POINTS_PER_PIECE * (path.pieces + timing.pieces), CHECK_MIN_RATE_HZ * T))
+    return np.linspace(0.0, T, max(2, int(np.ceil(n))) + 1)
+
+
 def timed_violations(ctx: Context, path: PosePath, timing, place: Place, *, tension_times: np.ndarray | None = None) -> list[Violation]:
-    """Violations of a timed segment, checked at CHECK_RATE_HZ: exact cable speed, acceleration
-    and jerk (the path's s-derivatives with the timing's), and the tension margin with full
-    dynamics at `tension_times` (default: every other instant). Lengths out of range raise."""
+    """Violations of a timed segment at its `check_instants`: exact cable speed, acceleration
+    and jerk (the path's s-derivatives with the timing's); the tension margin with full
+    dynamics at `tension_times` (default: every other instant); the rider envelope with its
+    durations and the onset limit at the rider point; and a safe stop from every other instant
+    (`planner.pipeline.stops`). Lengths out of range raise."""
     rig, limits, margin = ctx.rig, ctx.limits, ctx.opts.tension_margin_N
-    t = np.linspace(0.0, timing.duration, int(np.ceil(timing.duration * CHECK_RATE_HZ)) + 1)
+    t = check_instants(path, timing)
     L, vel, acc, jerk, ps_t, sd_t, sdd_t = cable_rates_at_times(rig, path, timing, t, with_sample=True)
     _length_range(limits, L, place, where=lambda k: {"time_s": float(place.t_start + t[k])})
     problems = []
@@ -98,19 +155,72 @@ def timed_violations(ctx: Context, path: PosePath, timing, place: Place, *, tens
         k, c = np.unravel_index(np.argmax(val), val.shape)
         if val[k, c] > lim:
             problems.append(Violation(name, int(c) + 1, float(val[k, c]), lim, float(place.t_start + t[k])))
-    if tension_times is None:  # every other instant of the rate check: its path sample
-        tt, ps, sd, sdd = t[::2], ps_t.take(slice(None, None, 2)), sd_t[::2], sdd_t[::2]
+    # tensions and stops from every other instant (a uniform time base for the stops' windows)
+    every = slice(None, None, 2)
+    ps2, sd2, sdd2 = ps_t.take(every), sd_t[every], sdd_t[every]
+    S2 = structure_matrices_from_transforms(rig, ps2.T)
+    A, B, C = wrench_coefficients_from_path(rig, ps2)
+    w2 = A * sdd2[:, None] + B * (sd2**2)[:, None] + C
+    if tension_times is None:
+        tt, S, w = t[every], S2, w2
     else:
         tt = np.asarray(tension_times, dtype=float)
         s, sd, sdd = timing.at_time(tt)
         ps = path.evaluate(s)
-    S = structure_matrices_from_transforms(rig, ps.T)
-    A, B, C = wrench_coefficients_from_path(rig, ps)
-    m = tension_margins_from_wrenches(S, A * sdd[:, None] + B * (sd**2)[:, None] + C, limits.tension_min_N, limits.tension_max_N, floor=margin)
+        S = structure_matrices_from_transforms(rig, ps.T)
+        At, Bt, Ct = wrench_coefficients_from_path(rig, ps)
+        w = At * sdd[:, None] + Bt * (sd**2)[:, None] + Ct
+    m = tension_margins_from_wrenches(S, w, limits.tension_min_N, limits.tension_max_N, floor=margin)
     k = int(np.argmin(m))
     if m[k] < margin:
         problems.append(Violation("tension margin", None, float(m[k]), margin, float(place.t_start + tt[k])))
+    problems += _rider_violations(ctx, t, *rider_from_sample(ps_t, sd_t, sdd_t, timing.jerk_at(t), ctx.rider), place)
+    if limits.tension_rate_max_N_s and t.size > 2:  # the planner's own distribution, as the samples will have it
+        from .sampling import _tensions
+
+        S1 = structure_matrices_from_transforms(rig, ps_t.T)  # at every instant: the peaks of a rate
+        A1, B1, C1 = wrench_coefficients_from_path(rig, ps_t)
+        ten, _ = _tensions(limits, S1, A1 * sdd_t[:, None] + B1 * (sd_t**2)[:, None] + C1, margin, ctx.tension_reference)
+        rate = np.abs(np.diff(ten, axis=0)) / (t[1] - t[0]) / TENSION_RATE_FRACTION
+        k, c = np.unravel_index(int(np.argmax(rate)), rate.shape)
+        if rate[k, c] > limits.tension_rate_max_N_s:
+            problems.append(Violation("tension_rate_max_N_s", int(c) + 1, float(rate[k, c]), limits.tension_rate_max_N_s,
+                                      float(place.t_start + t[k])))
+    ms, mn, kappa = stop_tension_terms(rig, limits, S2, w2, C, A * sd2[:, None])
+    failed = stop_failures(1.0 / (t[2] - t[0]) if t.size > 2 else CHECK_RATE_HZ, vel[every], acc[every], jerk[every], limits, ms, mn, kappa)
+    if failed.any():
+        k = int(np.argmax(failed))
+        problems.append(Violation("safe stop", None, float(np.count_nonzero(failed)), 0.0, float(place.t_start + t[every][k])))
     return problems
+
+
+def _longest_run(mask: np.ndarray) -> tuple[int, int]:
+    """(length, start) of the longest run of True in a 1-D mask ((0, −1) for none)."""
+    if not mask.any():
+        return 0, -1
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(np.int8), [0]])))
+    starts, ends = edges[::2], edges[1::2]
+    k = int(np.argmax(ends - starts))
+    return int(ends[k] - starts[k]), int(starts[k])
+
+
+def _rider_violations(ctx: Context, t: np.ndarray, G: np.ndarray, dG: np.ndarray, place: Place) -> list[Violation]:
+    """The rider envelope (per axis and side, each level for at most its time, measured one
+    instant long) and the onset limit at the instants t."""
+    sf = ctx.rig.file.safety
+    dt = float(t[1] - t[0])
+    out = []
+    for i, ax in enumerate("xyz"):
+        for side in ("max", "min"):
+            for allowed, g in getattr(sf.envelope[ax], side):
+                run, start = _longest_run(G[:, i] > g if side == "max" else G[:, i] < g)
+                if run and (run + 1) * dt > allowed:
+                    out.append(Violation(f"rider G{ax} {'above' if side == 'max' else 'below'} {g:g} g for [s]", None, run * dt, allowed,
+                                         float(place.t_start + t[start])))
+    k, c = np.unravel_index(int(np.argmax(np.abs(dG))), dG.shape)
+    if abs(dG[k, c]) > sf.onset_max_g_s:
+        out.append(Violation(f"rider onset |dG{'xyz'[c]}/dt| [g/s]", None, float(abs(dG[k, c])), sf.onset_max_g_s, float(place.t_start + t[k])))
+    return out
 
 
 def _check_authored(ctx: Context, path: PosePath, place: Place, kind: str) -> float:
@@ -120,6 +230,7 @@ def _check_authored(ctx: Context, path: PosePath, place: Place, kind: str) -> fl
     violation and the minimum feasible duration of the same path: the shorter of the uniform
     stretch and the jerk-limited optimum (when the path can be retimed freely)."""
     opts = ctx.opts
+    _check_path_only(ctx, path, place)
     problems = timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
     if not problems:
         return 1.0
@@ -162,8 +273,7 @@ def _stretch(ctx: Context, path: PosePath, place: Place) -> float | None:
     def ok(k: float) -> bool:
         return not timed_violations(ctx, path, TimeScaling.stretched(path.s_end, k), place)
 
-    s = np.linspace(0.0, path.s_end, int(np.ceil(path.s_end * CHECK_RATE_HZ)) + 1)
-    _, L1, L2, L3 = cable_jerk_terms_from_path(ctx.rig, path, s)
+    _, L1, L2, L3 = cable_jerk_terms_from_path(ctx.rig, path, check_instants(path, TimeScaling.identity(path.s_end)))
     k = max(1.0, float(np.abs(L1).max()) / limits.cable_speed_max_m_s, float(np.sqrt(np.abs(L2).max() / limits.cable_accel_max_m_s2)),
             float(np.cbrt(np.abs(L3).max() / limits.cable_jerk_max_m_s3)))
     if k > MAX_STRETCH:
@@ -186,11 +296,13 @@ def minimum_duration(ctx: Context, path: PosePath) -> float | None:
     TOPP-RA optimum, a lower bound); None when no timing exists."""
     rig, limits, opts = ctx.rig, ctx.limits, ctx.opts
     try:
-        opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points)
+        opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction, n_points=opts.grid_points,
+                           rider=ctx.rider)
     except TimingFailed:
         return None
     try:
         return jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction,
-                            jerk_fraction=opts.jerk_fraction, n_points=opts.grid_points, optimal=opt)[0].duration
+                            jerk_fraction=opts.jerk_fraction, n_points=opts.grid_points, optimal=opt, rider=ctx.rider,
+                                     tension_reference=ctx.tension_reference)[0].duration
     except TimingFailed:
         return opt.duration

@@ -29,6 +29,8 @@ from ..model.ride import RideFile, ride_sha256
 from ..model.rig import Rig
 from ..model.track import Track
 from ..rigs.loading import load_rig
+from .context import Context
+from .dose import check_dose
 from .progress import Progress, _noop
 from .sampling import sample_segments
 from .segments import Segment, build_segments
@@ -107,9 +109,8 @@ def compile_ride(
             raise InputError(str(exc), location="safety") from None
         rig = rig.with_safety(safety)
     opts = ride.planning
-    t_ref = opts.tension_reference_N
-    if t_ref is None:
-        t_ref = limits.tension_min_N + 0.1 * (limits.tension_max_N - limits.tension_min_N)
+    ctx = Context(rig, limits, opts)
+    t_ref = ctx.tension_reference
     planning = {
         "tension_margin_N": opts.tension_margin_N,
         "tension_reference_N": t_ref,
@@ -121,6 +122,7 @@ def compile_ride(
     progress("segments", 0.0)
     threads = resolve_threads(threads)
     segments = build_segments(ride, rig, limits, progress=progress, threads=threads)
+    check_dose(ctx, segments)  # a dose over the whole ride: before sampling
     clock["segments_and_timing"] = time.perf_counter() - t0
     t1 = time.perf_counter()
     progress("sampling", 0.0)
@@ -139,7 +141,9 @@ def compile_ride(
         if not bundle.verified:
             bad = [c for c in bundle.verification["checks"] if not c["ok"]]
             raise VerificationError(
-                "the sampled track failed verification: " + "; ".join(c["message"] for c in bad), report=bundle.verification
+                "internal planner defect: the sampled track failed its independent verification although every segment "
+                "passed the planner's own checks (please report the ride): " + "; ".join(c["message"] for c in bad),
+                report=bundle.verification
             )
     progress("done", 1.0)
     clock["compile_total"] = time.perf_counter() - t0

@@ -3,12 +3,14 @@ it is (`Place`), and what it found (`Violation`, and the report of an `Infeasibl
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Any
 
 from ..model.limits import Limits
 from ..model.ride import Planning
 from ..model.rig import Rig
+from ..trajectory.rider import RiderLimits
 
 
 @dataclass(frozen=True, eq=False)
@@ -20,6 +22,17 @@ class Context:
     rig: Rig
     limits: Limits
     opts: Planning
+
+    @property
+    def tension_reference(self) -> float:
+        """t_ref of the bounded distribution [N]: the ride's, or t_min + 10 % of the range."""
+        t_ref = self.opts.tension_reference_N
+        return self.limits.tension_min_N + 0.1 * (self.limits.tension_max_N - self.limits.tension_min_N) if t_ref is None else t_ref
+
+    @functools.cached_property
+    def rider(self) -> RiderLimits:
+        """The rig's rider envelope (a ride's tightening included) as the timing plans it."""
+        return RiderLimits.from_safety(self.rig.file.safety, self.rig.gravity)
 
 
 @dataclass(frozen=True)

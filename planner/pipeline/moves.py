@@ -44,8 +44,9 @@ def _planned_move(ctx: Context, path: PosePath, place: Place):
 
 
 #: Fractions of the limits a planned move is retried at when its check fails (speed and
-#: acceleration, jerk): the discrete plan can overshoot between grid points.
-RETRY_FRACTIONS = ((1.0, 1.0), (0.97, 0.9), (0.93, 0.8))
+#: acceleration, jerk): the discrete plan can overshoot between grid points, and a stop from
+#: every instant needs headroom (slower always helps: every term of a stop shrinks with speed).
+RETRY_FRACTIONS = ((1.0, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), (0.7, 0.5), (0.5, 0.3))
 
 
 def _plan_move(ctx: Context, path: PosePath, place: Place):
@@ -57,11 +58,12 @@ def _plan_move(ctx: Context, path: PosePath, place: Place):
     for f_va, f_j in RETRY_FRACTIONS:
         fraction = opts.limit_fraction * f_va
         try:
-            opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction, n_points=opts.grid_points)
+            opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction, n_points=opts.grid_points, rider=ctx.rider)
             if optimum is None:
                 optimum = opt
             ts, stats = jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
-                                     jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt)
+                                     jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt, rider=ctx.rider,
+                                     tension_reference=ctx.tension_reference)
         except TimingFailed as exc:
             raise InfeasibleError(
                 f"{place.name()} could not be timed: {exc}",
@@ -75,8 +77,9 @@ def _plan_move(ctx: Context, path: PosePath, place: Place):
     p0 = problems[0]
     cable = f" cable {p0.cable}" if p0.cable else ""
     raise InfeasibleError(
-        f"{place.name()}: the jerk-limited timing still breaks {p0.constraint}{cable} ({p0.value:.3f} vs limit {p0.limit} at "
-        f"t = {p0.time_s:.3f} s) even planned at {opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the speed and "
-        f"acceleration limits and {opts.jerk_fraction * RETRY_FRACTIONS[-1][1]:.0%} of the jerk limit",
+        f"{place.name()}: internal planner defect — the path passed every check no timing can fix, yet the jerk-limited "
+        f"timing still breaks {p0.constraint}{cable} ({p0.value:.3f} vs limit {p0.limit} at t = {p0.time_s:.3f} s) even planned at "
+        f"{opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the speed and acceleration limits and "
+        f"{opts.jerk_fraction * RETRY_FRACTIONS[-1][1]:.0%} of the jerk limit; please report the ride",
         report=report("timing failed", segment=place.segment, keyframe=place.first, violations=[v.to_dict() for v in problems], **p0.to_dict()),
     )

@@ -22,6 +22,7 @@ from ..physics.feasibility import facets_from_structure_matrices
 from ..physics.kinematics import cable_vectors_from_rotations, lengths_from_cable_vectors, structure_matrices_from_transforms
 from ..physics.statics import pseudo_inverses, required_wrenches
 from .path import PathSample, PosePath
+from .rider import RiderLimits, onset_rows_from_path, rider_canonical_from_path
 
 
 def cable_derivatives_from_path(rig: Rig, ps: PathSample, *, third: bool = False, geometry: bool = False) -> tuple[np.ndarray, ...]:
@@ -160,6 +161,22 @@ def make_tension_constraint(rig: Rig, path: PosePath, t_min: float, t_max: float
     return TensionConstraint()
 
 
+def make_rider_constraint(path: PosePath, rider: RiderLimits):
+    """The rider envelope's sustained levels as a toppra LinearConstraint (Interpolation scheme)."""
+    tc, _ = _toppra()
+
+    class RiderConstraint(tc.LinearConstraint):
+        def __init__(self):
+            super().__init__()
+            self.discretization_type = tc.DiscretizationType.Interpolation
+            self.identical = False
+
+        def compute_constraint_params(self, _cable_path, gridpoints, *args, **kwargs):
+            return (*rider_canonical_from_path(path.evaluate(np.asarray(gridpoints, dtype=float)), rider), None, None)
+
+    return RiderConstraint()
+
+
 def tension_canonical_from_path(rig: Rig, ps: PathSample, t_min: float, t_max: float, margin: float):
     """Tension feasibility with dynamics in canonical form at path samples: (a, b, c) (N, n) with
     v = a u + b x + c = S⁺ w, and facets (F, g) (N, 2C, n), (N, 2C): F v ≤ g."""
@@ -173,13 +190,21 @@ def tension_canonical_from_path(rig: Rig, ps: PathSample, t_min: float, t_max: f
     return a, b, c, F, g
 
 
+#: Share of a rate bound its constant term may take (the rest is for the path's own terms).
+RATE_CONSTANT_SHARE = 0.5
+
+
 def third_order_problem_from_path(rig: Rig, path: PosePath, grid: np.ndarray, limits, *, tension_margin: float,
-                                  speed_fraction: float, accel_fraction: float, jerk_fraction: float):
+                                  speed_fraction: float, accel_fraction: float, jerk_fraction: float, rider: RiderLimits | None = None,
+                                  tension_reference: float | None = None):
     """Every limit of a cable-robot path in the solver's canonical third-order form (see
     `planner.trajectory.canonical.ThirdOrderProblem`): cable speed as x ≤ x_max; cable acceleration and
     tension feasibility as node rows Hu u + Hx x ≤ h, cable acceleration also at the interval
     midpoints; cable jerk as interval rows
-    |ṡ (L' u_s + 3 L'' u + L''' x)| ≤ j_max at the interval midpoints."""
+    |ṡ (L' u_s + 3 L'' u + L''' x)| ≤ j_max at the interval midpoints. With `rider`, also the
+    rider envelope's sustained levels as node rows and its onset (`planner.trajectory.rider`) as
+    rate rows, scaled by j_max / onset so that one bound serves both; with a tension-rate limit
+    and `tension_reference`, the rate of the distribution's closed form (`tension_rate_rows_from_path`)."""
     from .canonical import ThirdOrderProblem
 
     grid = np.asarray(grid, dtype=float)
@@ -191,13 +216,35 @@ def third_order_problem_from_path(rig: Rig, path: PosePath, grid: np.ndarray, li
     L1n, L2n = L1[:n_nodes], L2[:n_nodes]
     x_max = v_max**2 / np.maximum(np.max(L1n**2, axis=1), DIVISOR_FLOOR)
     a, b, c, F, g = tension_canonical_from_path(rig, ps.take(np.arange(n_nodes)), limits.tension_min_N, limits.tension_max_N, tension_margin)
-    Hu = np.concatenate([L1n, -L1n, np.einsum("nkj,nj->nk", F, a)], axis=1)
-    Hx = np.concatenate([L2n, -L2n, np.einsum("nkj,nj->nk", F, b)], axis=1)
-    h = np.concatenate([np.full(L1n.shape, a_max), np.full(L1n.shape, a_max), g - np.einsum("nkj,nj->nk", F, c)], axis=1)
+    Hu = [L1n, -L1n, np.einsum("nkj,nj->nk", F, a)]
+    Hx = [L2n, -L2n, np.einsum("nkj,nj->nk", F, b)]
+    h = [np.full(L1n.shape, a_max), np.full(L1n.shape, a_max), g - np.einsum("nkj,nj->nk", F, c)]
+    j_max = jerk_fraction * limits.cable_jerk_max_m_s3
+    rates = [L1[n_nodes:], 3 * L2[n_nodes:], L3[n_nodes:], np.zeros_like(L1[n_nodes:])]
+    if rider is not None:
+        a, b, c, F, g = rider_canonical_from_path(ps.take(np.arange(n_nodes)), rider)
+        Hu.append(np.einsum("nkj,nj->nk", F, a))
+        Hx.append(np.einsum("nkj,nj->nk", F, b))
+        h.append(g - np.einsum("nkj,nj->nk", F, c))
+        k = j_max / (jerk_fraction * rider.onset_max)
+        onset = onset_rows_from_path(ps.take(np.arange(n_nodes, ps.s.size)), rider)
+        rates = [np.concatenate([r, k * o], axis=1) for r, o in zip(rates, onset)]
+    if limits.tension_rate_max_N_s and tension_reference is not None:
+        k = j_max / (jerk_fraction * limits.tension_rate_max_N_s)
+        ten = tension_rate_rows_from_path(rig, path, mid, tension_reference)
+        rates = [np.concatenate([r, k * o], axis=1) for r, o in zip(rates, ten)]
+    # a rate row with a constant term (the onset: gravity turning with the platform; the tension
+    # rate: the geometry changing) bounds |ṡ r_c| as well: keep ṡ where that takes at most
+    # RATE_CONSTANT_SHARE of the bound, so that the rows hold with u, x near their caps
+    r_c = np.abs(rates[3]).max(axis=1)  # (N,) per interval
+    with np.errstate(divide="ignore"):
+        cap = (RATE_CONSTANT_SHARE * j_max / r_c) ** 2
+    x_max = x_max.copy()
+    x_max[:-1] = np.minimum(x_max[:-1], cap)
+    x_max[1:] = np.minimum(x_max[1:], cap)
     return ThirdOrderProblem(
-        s=grid, x_max=x_max, Hu=Hu, Hx=Hx, h=h,
-        r_us=L1[n_nodes:], r_u=3 * L2[n_nodes:], r_x=L3[n_nodes:], r_c=np.zeros_like(L1[n_nodes:]),
-        r_max=jerk_fraction * limits.cable_jerk_max_m_s3,
+        s=grid, x_max=x_max, Hu=np.concatenate(Hu, axis=1), Hx=np.concatenate(Hx, axis=1), h=np.concatenate(h, axis=1),
+        r_us=rates[0], r_u=rates[1], r_x=rates[2], r_c=rates[3], r_max=j_max,
         m_u=L1[n_nodes:], m_x=L2[n_nodes:], m_max=a_max,
     )
 
@@ -211,3 +258,29 @@ def make_cable_constraints(v_max: float, a_max: float, n: int):
         tc.JointVelocityConstraint(vlim),
         tc.JointAccelerationConstraint(alim, discretization_scheme=tc.DiscretizationType.Interpolation),
     ]
+
+
+#: Relative step of the central differences of the tension coefficients along the path.
+TENSION_RATE_STEP = 1e-4
+
+
+def tension_rate_rows_from_path(rig: Rig, path: PosePath, s: np.ndarray, t_ref: float) -> tuple[np.ndarray, ...]:
+    """The tension rate as rate rows (N, n) at path positions s: where no bound is active the
+    bounded distribution is t = t_ref + S⁺ (w − S t_ref) = α u + β x + γ (α = S⁺A, β = S⁺B,
+    γ = S⁺(C − S t_ref) + t_ref), so dt/dt = ṡ (α u_s + (α′ + 2β) u + β′ x + γ′); the
+    s-derivatives by central differences. Where bounds are active the check of the timed
+    segment has the last word."""
+    h = TENSION_RATE_STEP * max(path.s_end, 1.0)
+    sp, sm = np.minimum(s + h, path.s_end), np.maximum(s - h, 0.0)
+
+    def coefficients(x: np.ndarray):
+        ps = path.evaluate(x)
+        S = structure_matrices_from_transforms(rig, ps.T)
+        P = pseudo_inverses(S)
+        A, B, C = wrench_coefficients_from_path(rig, ps)
+        gamma = np.einsum("nij,nj->ni", P, C - t_ref * S.sum(axis=-1)) + t_ref
+        return np.einsum("nij,nj->ni", P, A), np.einsum("nij,nj->ni", P, B), gamma
+
+    (a, b, _), (ap, bp, gp), (am, bm, gm) = coefficients(s), coefficients(sp), coefficients(sm)
+    d = (sp - sm)[:, None]
+    return a, (ap - am) / d + 2 * b, (bp - bm) / d, (gp - gm) / d

@@ -14,6 +14,7 @@ from ..model.rig import Rig
 from .canonical import ThirdOrderProblem, TimingFailed
 from .constraints import cable_rates_at_times
 from .path import PosePath
+from .rider import RiderLimits
 from .scaling import SmoothTimeScaling, TimeScaling
 from .topp import time_optimal
 
@@ -35,10 +36,16 @@ SD_FLOOR = 1e-9
 X_FLOOR = 1e-12
 #: An iterate within this relative distance of its cap binds there.
 BINDING_REL = 1e-6
+#: Weight of the total variation Σ|u_{i+1} − u_i| of the path acceleration in the LP objective
+#: (whose duration gradient is scaled to a largest entry of 1). The node equations
+#: x_{i+1} − x_i = Δs (u_i + u_{i+1}) leave an alternating u free (only the jerk rows bound
+#: it): without this term the LP's vertex solutions chatter in s̈ at the grid's own frequency.
+TV_WEIGHT = 1e-4
 
 class _ThirdOrderLP:
-    """The linearised problem as one sparse LP over z = [x_0..x_N, u_0..u_N]; only bounds and
-    the objective change between iterations, so the matrix (and the solver) are built once."""
+    """The linearised problem as one sparse LP over z = [x_0..x_N, u_0..u_N, v_0..v_{N−1}]
+    (v_i ≥ |u_{i+1} − u_i|, weighted by TV_WEIGHT in the objective); only bounds and the
+    objective change between iterations, so the matrix (and the solver) are built once."""
 
     def __init__(self, prob: ThirdOrderProblem, solver: str, x_ceiling: np.ndarray):
         import scipy.sparse as sp
@@ -96,19 +103,30 @@ class _ThirdOrderLP:
         rate_cols = np.concatenate([n1 + iv, n1 + iv + 1, iv, iv + 1])
         rate_vals = np.concatenate([hu - cu, hu + cu, hx, hx])
         m2 = m1 + nrr
-        mr = m2 + np.arange(nrr)
-        mu, mx = 0.5 * prob.m_u[iv, jv], 0.5 * prob.m_x[iv, jv]
+        im, jm = (x.ravel() for x in np.meshgrid(np.arange(N), np.arange(prob.m_u.shape[1]), indexing="ij"))
+        nmr = im.size
+        mr = m2 + np.arange(nmr)
+        mu, mx = 0.5 * prob.m_u[im, jm], 0.5 * prob.m_x[im, jm]
         mid_rows = np.concatenate([mr, mr, mr, mr])
-        mid_cols = np.concatenate([n1 + iv, n1 + iv + 1, iv, iv + 1])
+        mid_cols = np.concatenate([n1 + im, n1 + im + 1, im, im + 1])
         mid_vals = np.concatenate([mu, mu, mx, mx])
-        m = m2 + nrr
+        m3 = m2 + nmr
+        # total variation: ±(u_{i+1} − u_i) − v_i ≤ 0
+        tr_ = m3 + np.arange(2 * N)
+        r_n = np.arange(N)
+        tv_rows = np.concatenate([tr_, tr_, tr_])
+        tv_cols = np.concatenate([n1 + np.tile(r_n + 1, 2), n1 + np.tile(r_n, 2), 2 * n1 + np.tile(r_n, 2)])
+        tv_vals = np.concatenate([np.r_[np.ones(N), -np.ones(N)], np.r_[-np.ones(N), np.ones(N)], -np.ones(2 * N)])
+        m = m3 + 2 * N
         A = sp.csc_matrix(
-            (np.concatenate([eq_vals, node_vals, rate_vals, mid_vals]),
-             (np.concatenate([eq_rows, node_rows, rate_rows, mid_rows]), np.concatenate([eq_cols, node_cols, rate_cols, mid_cols]))),
-            shape=(m, 2 * n1),
+            (np.concatenate([eq_vals, node_vals, rate_vals, mid_vals, tv_vals]),
+             (np.concatenate([eq_rows, node_rows, rate_rows, mid_rows, tv_rows]),
+              np.concatenate([eq_cols, node_cols, rate_cols, mid_cols, tv_cols]))),
+            shape=(m, 2 * n1 + N),
         )
         self.A = A
-        self.mid_ub = np.broadcast_to(np.asarray(prob.m_max, dtype=float), (N,))[iv]
+        self.mid_ub = np.broadcast_to(np.asarray(prob.m_max, dtype=float), (N,))[im]
+        self.mid_iv = im
         self.m_eq, self.m_node = m0, m1
         self.node_ub = h[ii, kk]
         self.rate_c = prob.r_c[iv, jv]
@@ -120,21 +138,23 @@ class _ThirdOrderLP:
         """Scale the rate and midpoint bounds per interval (1 = as built)."""
         iv = self.rate_iv
         self.rate_scale = self._rate_base * (1.0 if r_scale is None else np.asarray(r_scale)[iv])
-        self.mid_ub = self._mid_base * (1.0 if m_scale is None else np.asarray(m_scale)[iv])
+        self.mid_ub = self._mid_base * (1.0 if m_scale is None else np.asarray(m_scale)[self.mid_iv])
 
     def solve(self, c: np.ndarray, x_cap: np.ndarray, sd_ref: np.ndarray) -> np.ndarray | None:
         """Minimise c·x subject to the rows with rate bounds r_max / ṡ_ref per interval and
         0 ≤ x ≤ x_cap; x and u are zero at both ends. Returns z or None if the LP failed."""
         n1 = self.n1
+        N = n1 - 1
         b = self.rate_scale / np.maximum(sd_ref, SD_FLOOR)[self.rate_iv]
-        lba = np.concatenate([np.zeros(self.m_eq), np.full(self.m_node - self.m_eq, -np.inf), -b - self.rate_c, -self.mid_ub])
-        uba = np.concatenate([np.zeros(self.m_eq), self.node_ub, b - self.rate_c, self.mid_ub])
-        lbx = np.concatenate([np.zeros(n1), np.full(n1, -np.inf)])
-        ubx = np.concatenate([x_cap, np.full(n1, np.inf)])
+        lba = np.concatenate([np.zeros(self.m_eq), np.full(self.m_node - self.m_eq, -np.inf), -b - self.rate_c, -self.mid_ub,
+                              np.full(2 * N, -np.inf)])
+        uba = np.concatenate([np.zeros(self.m_eq), self.node_ub, b - self.rate_c, self.mid_ub, np.zeros(2 * N)])
+        lbx = np.concatenate([np.zeros(n1), np.full(n1, -np.inf), np.zeros(N)])
+        ubx = np.concatenate([x_cap, np.full(n1, np.inf), np.full(N, np.inf)])
         for k in (0, n1 - 1):
             ubx[k] = 0.0
             lbx[n1 + k] = ubx[n1 + k] = 0.0
-        g = np.concatenate([c, np.zeros(n1)])
+        g = np.concatenate([c, np.zeros(n1), np.full(N, TV_WEIGHT)])
         if self.solver == "scipy":
             return _solve_lp_scipy(self.A, g, lba, uba, lbx, ubx, self.m_eq)
         return self._solve_casadi(g, lba, uba, lbx, ubx)
@@ -271,7 +291,7 @@ def third_order_timing(
         z = lp.solve(grad / np.abs(grad).max(), cap, sd_ref)
         if z is None:
             break
-        x, u = np.clip(z[:n1], 0.0, None), z[n1:]
+        x, u = np.clip(z[:n1], 0.0, None), z[n1 : 2 * n1]
         T = SmoothTimeScaling.from_nodes(s, x, u).duration
         history.append(T)
         if T < best_T:
@@ -300,7 +320,8 @@ REFINE_ROUNDS = 4
 
 def jerk_limited(
     rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
-    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = "casadi",
+    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = "casadi", rider: RiderLimits | None = None,
+    tension_reference: float | None = None,
 ) -> tuple[SmoothTimeScaling, dict]:
     """The jerk-limited rest-to-rest scaling of `path` (cable speed, acceleration and jerk,
     tension feasibility with dynamics) on `jerk_grid_for(path, n_points)`, warm-started from the
@@ -310,16 +331,21 @@ def jerk_limited(
     can peak above that inside an interval. So the reconstructed cable jerk and acceleration
     are measured PEAK_POINTS times per interval, and each interval that peaks above its planned
     bound gets that bound scaled down by the excess, up to REFINE_ROUNDS times (the rest of the
-    profile keeps its bounds).
+    profile keeps its bounds). With `rider`, the rider envelope's sustained levels and the onset
+    limit are planned too (the onset measured and tightened with the cable jerk); with a
+    tension-rate limit and `tension_reference`, the rate of the distribution's closed form.
     """
     from .constraints import third_order_problem_from_path
+    from .rider import rider_at_times
 
     if optimal is None:
-        optimal = time_optimal(rig, path, limits, tension_margin=tension_margin, limit_fraction=limit_fraction, n_points=n_points)
+        optimal = time_optimal(rig, path, limits, tension_margin=tension_margin, limit_fraction=limit_fraction, n_points=n_points,
+                               rider=rider)
     grid = jerk_grid_for(path, n_points)
     prob = third_order_problem_from_path(
         rig, path, grid, limits, tension_margin=tension_margin,
-        speed_fraction=limit_fraction, accel_fraction=limit_fraction, jerk_fraction=jerk_fraction,
+        speed_fraction=limit_fraction, accel_fraction=limit_fraction, jerk_fraction=jerk_fraction, rider=rider,
+        tension_reference=tension_reference,
     )
     x_topp = np.interp(grid, optimal.s, optimal.sd**2)  # TOPP-RA's ṡ² is piecewise linear in s
     target = jerk_fraction * limits.cable_jerk_max_m_s3
@@ -340,9 +366,13 @@ def jerk_limited(
         _, _, acc, jerk = cable_rates_at_times(rig, path, sc, t)
         peak = np.abs(jerk).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
         a_peak = np.abs(acc).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
-        over, a_over = peak > target, a_peak > a_target
         stats["peak_jerk_m_s3"] = float(peak.max())
         stats["peak_accel_m_s2"] = float(a_peak.max())
+        if rider is not None:  # the onset against its own target, as a share of the jerk target
+            onset = np.abs(rider_at_times(path, sc, t, rider)[1]).max(axis=1).reshape(N, PEAK_POINTS).max(axis=1)
+            stats["peak_onset_g_s"] = float(onset.max())
+            peak = np.maximum(peak, onset * (target / (jerk_fraction * rider.onset_max)))
+        over, a_over = peak > target, a_peak > a_target
         if not (over.any() or a_over.any()):
             break
         scale[over] *= 0.98 * target / peak[over]

@@ -51,9 +51,11 @@ class PathSample:
 
 
 class PosePath:
-    """Abstract geometric path on s ∈ [0, s_end]."""
+    """Abstract geometric path on s ∈ [0, s_end]; `pieces` is how many smooth pieces it has
+    (what a check must resolve)."""
 
     s_end: float
+    pieces: int = 1
 
     def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:  # pragma: no cover - interface
         raise NotImplementedError
@@ -116,6 +118,7 @@ class SplinePath(PosePath):
         self._dquat = [self._quat.derivative(k) for k in (1, 2, 3)]
         self.knots = knots
         self.s_end = float(knots[-1])
+        self.pieces = knots.size - 1
         self.ends = ends
         #: what the path is built from (equal keys, equal paths)
         self.key = ("spline", ends, knots, np.asarray(positions, dtype=float), np.asarray(rotations, dtype=float))
@@ -191,6 +194,8 @@ class SinePath(PosePath):
         self.duration = float(duration)
         self.ramp = float(ramp)
         self.s_end = self.duration
+        #: half periods of the fastest coordinate, and the two ramps
+        self.pieces = int(np.ceil(self.duration * float(np.abs(self.om).max()) / np.pi)) + 2
         #: what the path is built from (equal keys, equal paths)
         self.key = ("sine", self.duration, self.ramp, self.start, self.A, self.om, self.ph)
 

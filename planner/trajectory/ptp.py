@@ -67,6 +67,7 @@ class PtpPath(PosePath):
         if res not in (ruckig.Result.Working, ruckig.Result.Finished):
             raise ValueError(f"Ruckig could not plan the move: {res}")
         self.s_end = float(self.traj.duration)
+        self.pieces = 7  # the phases of a jerk-limited profile
 
     def _states(self, s: np.ndarray) -> np.ndarray:
         """Ruckig's (position, velocity, acceleration) of [x, y, z, φ] at times s: (..., 3, 4)."""

@@ -31,6 +31,10 @@ class TimeScaling:
     def duration(self) -> float:
         return float(self.t[-1])
 
+    @property
+    def pieces(self) -> int:
+        return self.t.size - 1
+
     @classmethod
     def from_grid(cls, s: np.ndarray, sd: np.ndarray) -> TimeScaling:
         s = np.asarray(s, dtype=float)
@@ -89,6 +93,10 @@ class SmoothTimeScaling:
     @property
     def duration(self) -> float:
         return float(self.t[-1])
+
+    @property
+    def pieces(self) -> int:
+        return self.t.size - 1
 
     @property
     def _coefficients(self) -> np.ndarray:

@@ -10,8 +10,9 @@ import numpy as np
 from ..model.limits import Limits
 from ..model.rig import Rig
 from .canonical import TimingFailed
-from .constraints import make_cable_constraints, make_cable_path, make_tension_constraint
+from .constraints import make_cable_constraints, make_cable_path, make_rider_constraint, make_tension_constraint
 from .path import PosePath
+from .rider import RiderLimits
 from .scaling import TimeScaling
 
 
@@ -22,16 +23,20 @@ def grid_for(path: PosePath, n_points: int | None) -> np.ndarray:
 
 
 def time_optimal(
-    rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, n_points: int | None = None
+    rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, n_points: int | None = None,
+    rider: RiderLimits | None = None,
 ) -> TimeScaling:
     """The time-optimal rest-to-rest scaling of `path` under cable speed, acceleration and
-    tension (with dynamics) limits. Raises `TimingFailed`."""
+    tension (with dynamics) limits, and with `rider` the rider envelope's sustained levels.
+    Raises `TimingFailed`."""
     import toppra.algorithm as ta
 
     logging.getLogger("toppra").setLevel(logging.ERROR)
     cable_path = make_cable_path(rig, path)
     cons = make_cable_constraints(limit_fraction * limits.cable_speed_max_m_s, limit_fraction * limits.cable_accel_max_m_s2, rig.n_cables)
     cons.append(make_tension_constraint(rig, path, limits.tension_min_N, limits.tension_max_N, tension_margin))
+    if rider is not None:
+        cons.append(make_rider_constraint(path, rider))
     grid = grid_for(path, n_points)
     algo = ta.TOPPRA(cons, cable_path, gridpoints=grid, solver_wrapper="seidel", parametrizer="ParametrizeConstAccel")
     _, sd, _, _ = algo.compute_parameterization(0.0, 0.0, return_data=True)

@@ -1,0 +1,131 @@
+"""Stop-ability of a timed segment, the planner's own check (the verifier has its own, on the
+samples): from every checked instant where the platform moves it can come to rest along its
+path within the cable limits and with tensions in [t_min, t_max], by the stop the verifier
+certifies.
+
+The stop slows the segment's clock: σ̇ from 1 to 0 in a jerk-limited profile of length T
+(σ⃛ = −β for T/4, σ̈ = −α for T/2, σ⃛ = +β for T/4; α = 4/(3T), β = 16/(3T²)), covering T/2
+of nominal time, and it ends at the segment's end (at rest) at the latest. The stop is cut
+into PHASES equal phases; in each, σ̇ lies between its values at the phase's ends, |σ̈| and
+|σ⃛| below their largest there, and the nominal time passed is a known span. With the largest
+|ℓ′|, |ℓ″|, |ℓ‴| of each cable over that span (W1, W2, W3) the cable speed, acceleration
+ℓ″σ̇² + ℓ′σ̈ and jerk ℓ‴σ̇³ + 3ℓ″σ̇σ̈ + ℓ′σ⃛ are bounded:
+
+    W1 σ̇ ≤ V,   W2 σ̇² + W1 |σ̈| ≤ A,   W3 σ̇³ + 3 W2 σ̇ |σ̈| + W1 |σ⃛| ≤ J,
+
+and the stop's wrench (1 − σ̇²) w_s + σ̇² w_n + σ̈ W_v is feasible where
+(1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ, with the least margins m_s, m_n of the static and nominal
+wrenches over the span and the largest κ = max over facets |c·S⁺W_v| (the margin is concave
+in the wrench, and per facet the triangle inequality). The phases' bounds contain those of
+the verifier's finer windows, so a segment that passes here passes there (tested); the limits
+are held to STOP_LIMIT_FRACTION of themselves, for what the verifier's finite differences of
+the samples may add.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.ndimage import maximum_filter1d, minimum_filter1d
+
+#: Stop durations tried [s] (the verifier tries more; one that passes here passes there).
+STOP_TIMES_S = (0.25, 0.5, 1.0, 2.0, 4.0)
+#: Equal phases a stop is cut into (a multiple of 4: the profile's switches at T/4 and 3T/4).
+PHASES = 16
+#: Share of the cable limits the stop's conditions are held to.
+STOP_LIMIT_FRACTION = 0.98
+#: A cable slower than this is at rest [m/s] (the segment's ends; no stop needed there).
+AT_REST_M_S = 1e-6
+
+
+def _warp(T: float, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(nominal time passed [s], σ̇) at times f·T of a stop of length T."""
+    tau = f * T
+    a, b = 4.0 / (3.0 * T), 16.0 / (3.0 * T * T)
+    t1, t3 = T / 4, 3 * T / 4
+    s1, v1 = t1 - b * t1**3 / 6, 1 - b * t1**2 / 2
+    s3, v3 = s1 + v1 * (t3 - t1) - a * (t3 - t1) ** 2 / 2, v1 - a * (t3 - t1)
+    u, w = tau - t1, tau - t3
+    d = np.where(tau < t1, tau - b * tau**3 / 6, np.where(tau < t3, s1 + v1 * u - a * u**2 / 2, s3 + v3 * w - a * w**2 / 2 + b * w**3 / 6))
+    v = np.where(tau < t1, 1 - b * tau**2 / 2, np.where(tau < t3, v1 - a * u, v3 - a * w + b * w**2 / 2))
+    return d, np.clip(v, 0.0, 1.0)
+
+
+def _phases(T: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Per phase: nominal time passed at its start and end [s], σ̇ at its start and end, and
+    the largest |σ̈| and |σ⃛| in it."""
+    f = np.linspace(0.0, 1.0, PHASES + 1)
+    d, v = _warp(T, f)
+    a, b = 4.0 / (3.0 * T), 16.0 / (3.0 * T * T)
+    mid = 0.5 * (f[:-1] + f[1:])
+    inner = (mid > 0.25) & (mid < 0.75)
+    # |σ̈| rises to α over the first quarter and falls from it over the last: largest at the end
+    # of a rising phase, at the start of a falling one
+    acc = np.where(inner, a, np.where(mid < 0.25, a * np.minimum(1.0, 4 * f[1:]), a * np.minimum(1.0, 4 * (1 - f[:-1]))))
+    jerk = np.where(inner, 0.0, b)
+    return np.stack([d[:-1], d[1:]], axis=1), np.stack([v[:-1], v[1:]], axis=1), acc, jerk
+
+
+def _span(filter_, x: np.ndarray, start: int, stop: int, fill: float) -> np.ndarray:
+    """For every k the extreme of x[k + start : k + stop + 1] along axis 0 (past the end:
+    `fill`, the rest the segment ends in)."""
+    w = stop - start + 1
+    pad = np.concatenate([x, np.full((stop + 1,) + x.shape[1:], fill)], axis=0)
+    return filter_(pad, size=w, axis=0, origin=-(w // 2), mode="nearest")[start : start + x.shape[0]]
+
+
+def stop_failures(rate_hz: float, vel: np.ndarray, acc: np.ndarray, jerk: np.ndarray, limits, margins_static: np.ndarray,
+                  margins_nominal: np.ndarray, kappa: np.ndarray) -> np.ndarray:
+    """Instants (K,) bool where the platform moves and no stop of STOP_TIMES_S meets the
+    conditions. vel, acc, jerk (K, n): the cables' ℓ′, ℓ″, ℓ‴ [m/s, m/s², m/s³] at instants
+    1/rate_hz apart, the last at rest; margins (K,) [N] of the static and nominal wrenches;
+    kappa (K,) [N·s]."""
+    V = STOP_LIMIT_FRACTION * limits.cable_speed_max_m_s
+    A = STOP_LIMIT_FRACTION * limits.cable_accel_max_m_s2
+    J = STOP_LIMIT_FRACTION * limits.cable_jerk_max_m_s3
+    x1, x2, x3 = np.abs(vel), np.abs(acc), np.abs(jerk)
+    failed = np.any(x1 > AT_REST_M_S, axis=1)
+    for T in STOP_TIMES_S:
+        if not failed.any():
+            break
+        spans, sd, sa, sj = _phases(T)
+        ok = np.ones_like(failed)
+        for p in range(PHASES):
+            i0 = int(np.floor(spans[p, 0] * rate_hz))
+            i1 = max(i0, int(np.ceil(spans[p, 1] * rate_hz)))
+            W1, W2, W3 = (_span(maximum_filter1d, x, i0, i1, 0.0) for x in (x1, x2, x3))
+            v = sd[p, 0]  # σ̇ decreases: its largest in the phase is at the start
+            ok &= (np.all(W1 * v <= V, axis=1) & np.all(W2 * v**2 + W1 * sa[p] <= A, axis=1)
+                   & np.all(W3 * v**3 + 3 * W2 * v * sa[p] + W1 * sj[p] <= J, axis=1))
+            ms = _span(minimum_filter1d, margins_static, i0, i1, np.inf)
+            mn = _span(minimum_filter1d, margins_nominal, i0, i1, np.inf)
+            k = _span(maximum_filter1d, kappa, i0, i1, 0.0)
+            for vv in sd[p]:  # (1 − σ̇²) m_s + σ̇² m_n is linear in σ̇²: its least at an end of the phase
+                ok &= (1 - vv**2) * ms + vv**2 * mn >= sa[p] * k
+        failed &= ~ok
+    return failed
+
+
+def stop_tension_terms(rig, limits, S: np.ndarray, w_nominal: np.ndarray, w_static: np.ndarray, w_velocity: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The tension terms of `stop_failures` at K instants: the margins [N] of the static and
+    nominal wrenches and κ = max over facets |c·S⁺W_v| — exact where cheap bounds
+    (margin ≥ h − ‖t₀ − t_mid‖∞ with the mid-range tensions t₀; κ ≤ ‖S⁺W_v‖∞, since Σ|c| = 1)
+    do not already pass the gentlest stop, those bounds elsewhere (never optimistic).
+    S (K, 6, n); wrenches (K, 6)."""
+    from ..physics.feasibility import tension_margins_from_particular, tension_margins_from_wrenches
+    from ..physics.statics import nullspace_bases_from_structure_matrices, tensions_particular
+
+    lo, hi = limits.tension_min_N, limits.tension_max_N
+    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    ones = S.sum(axis=-1)
+    ms = half - np.abs(tensions_particular(S, w_static - mid * ones)).max(axis=-1)
+    mn = half - np.abs(tensions_particular(S, w_nominal - mid * ones)).max(axis=-1)
+    p_v = tensions_particular(S, w_velocity)
+    kappa = np.abs(p_v).max(axis=-1)
+    weak = np.flatnonzero(np.minimum(ms, mn) < (4.0 / (3.0 * STOP_TIMES_S[-1])) * kappa)
+    if weak.size:
+        Sw = S[weak]
+        ms[weak] = tension_margins_from_wrenches(Sw, w_static[weak], lo, hi)
+        mn[weak] = tension_margins_from_wrenches(Sw, w_nominal[weak], lo, hi)
+        kappa[weak] = half - tension_margins_from_particular(nullspace_bases_from_structure_matrices(Sw), p_v[weak] + mid, lo, hi)
+    return ms, mn, kappa
