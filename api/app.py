@@ -106,6 +106,8 @@ def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> Fa
 
     for r in (meta.router, rigs.router, rides.router, jobs.router, analysis.router):
         app.include_router(r)
+    from .routers import web  # the authoring tool (web app) at /
+    app.include_router(web.router)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"], allow_headers=["*"],
                            expose_headers=["ETag", "Location", "Content-Length", "Content-Range"])
