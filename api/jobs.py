@@ -98,7 +98,18 @@ def _workspace(params: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
 
     ws = WorkspaceSpec.model_validate(params).compute(load_rig(rig_doc), progress=progress)
     progress("plot", 0.0)
-    return workspace_png(ws), ws.summary()
+    return workspace_png(ws), {**ws.summary(), "feasible_mask": _packed_mask(ws.feasible)}
+
+
+def _packed_mask(feasible) -> dict:
+    """The map's feasible cells for the authoring tool's 3-D view: numpy.packbits (MSB first) of
+    the (nx, ny, nz) boolean grid in C order, base64 (125 000 cells → 21 kB)."""
+    import base64
+
+    import numpy as np
+
+    return {"encoding": "base64 packbits, C order (x, y, z), MSB first", "shape": list(feasible.shape),
+            "data": base64.b64encode(np.packbits(np.asarray(feasible, dtype=bool).ravel())).decode("ascii")}
 
 
 def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
