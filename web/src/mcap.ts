@@ -47,8 +47,8 @@ const utf8 = new TextDecoder();
 
 class Cursor {
   dv: DataView;
-  constructor(public u8: Uint8Array, public p = 0) {
-    this.dv = new DataView(u8.buffer, u8.byteOffset, u8.byteLength);
+  constructor(public u8: Uint8Array, public p = 0, dv?: DataView) {
+    this.dv = dv ?? new DataView(u8.buffer, u8.byteOffset, u8.byteLength);
   }
   u8v(): number { return this.u8[this.p++]; }
   u16(): number { const v = this.dv.getUint16(this.p, true); this.p += 2; return v; }
@@ -106,94 +106,151 @@ export interface ReadOptions {
 
 export class McapError extends Error {}
 
-/** Read the whole track from an MCAP file in memory. */
-export async function readTrack(file: Uint8Array, opts: ReadOptions = {}): Promise<DecodedTrack> {
-  for (let i = 0; i < 8; i++) {
-    if (file[i] !== MAGIC[i] || file[file.length - 8 + i] !== MAGIC[i]) throw new McapError("not an MCAP file (bad magic)");
-  }
-  const schemas = new Map<number, Schema>();
-  const channels = new Map<number, Channel>();
-  const meta: Record<string, string> = {};
-  const attachments: Record<string, string> = {};
-  let profile = "";
-  let capacity = 0;
-  let chunkTotal = 0;
+type Handler = (u8: Uint8Array, dv: DataView, off: number, len: number, logNs: number) => void;
 
-  // summary first (statistics for the array sizes, metadata for the rate): optional
-  const foot = new Cursor(file, file.length - 8 - 29);
-  if (foot.u8v() === OP.Footer) {
-    foot.u64();
-    const summaryStart = foot.u64();
-    if (summaryStart > 0 && summaryStart < file.length) {
-      const c = new Cursor(file, summaryStart);
-      const end = file.length - 8 - 29;
-      while (c.p < end) {
-        const op = c.u8v();
-        const len = c.u64();
-        const next = c.p + len;
-        if (op === OP.Statistics) {
-          c.u64(); c.u16(); c.u32(); c.u32(); c.u32();
-          chunkTotal = c.u32();
-        } else if (op === OP.Channel || op === OP.Schema) {
-          parseDef(op, c, schemas, channels);
-        }
-        c.p = next;
-      }
-      const stats = statisticsCounts(file, summaryStart, end, channels);
-      capacity = stats["/vss/cables"] ?? 0;
+/**
+ * An incremental reader: `advance(n)` decodes every complete top-level record in the first n
+ * bytes of `file` (a buffer being filled by a download), so decompressing and decoding overlap
+ * the transfer; `finish()` checks the end and returns the columns.
+ */
+export class TrackReader {
+  private pos = 8;
+  private done = false;
+  private schemas = new Map<number, Schema>();
+  private channels = new Map<number, Channel>();
+  private meta: Record<string, string> = {};
+  private attachments: Record<string, string> = {};
+  private profile = "";
+  private decoder: Record<string, "fixed" | "generic"> = {};
+  private counters: Record<string, () => number> = {};
+  private nCables = 0;
+  private cables: { len: Columns; vel: Columns; eff: Columns } | null = null;
+  private t: Float64Array;
+  private vec: { pose: Columns; twist: Columns; accel: Columns };
+  private handlers = new Map<number, Handler | null>();
+  private generics = new Map<number, GenericReader>();
+  private cap: number;
+
+  constructor(private file: Uint8Array, private opts: ReadOptions = {}, capacity = 0) {
+    this.cap = Math.max(1024, capacity);
+    this.t = new Float64Array(this.cap);
+    this.vec = { pose: new Columns(7, this.cap), twist: new Columns(6, this.cap), accel: new Columns(6, this.cap) };
+  }
+
+  /** Decode the complete records in file[0, available). */
+  advance(available: number): void {
+    const u8 = this.file;
+    if (available < 8 || this.done) return;
+    if (this.pos === 8) for (let i = 0; i < 8; i++) if (u8[i] !== MAGIC[i]) throw new McapError("not an MCAP file (bad magic)");
+    const dv = new DataView(u8.buffer, u8.byteOffset, u8.byteLength);
+    while (!this.done && this.pos + 9 <= available) {
+      const op = u8[this.pos];
+      const len = dv.getUint32(this.pos + 1, true) + dv.getUint32(this.pos + 5, true) * 4294967296;
+      const body = this.pos + 9;
+      if (body + len > available) break;
+      this.record(u8, dv, op, body, body + len, true);
+      this.pos = body + len;
+      if (this.opts.onProgress) this.opts.onProgress(this.pos / u8.length);
     }
   }
 
-  const decoder: Record<string, "fixed" | "generic"> = {};
-  const counts: Record<string, number> = {};
-  let nCables = 0;
-  let cables: { len: Columns; vel: Columns; eff: Columns } | null = null;
-  const t = { data: new Float64Array(Math.max(capacity, 1024)) };
-  const vec = {
-    pose: new Columns(7, Math.max(capacity, 1024)),
-    twist: new Columns(6, Math.max(capacity, 1024)),
-    accel: new Columns(6, Math.max(capacity, 1024)),
-  };
-  const handlers = new Map<number, ((u8: Uint8Array, dv: DataView, off: number, len: number, logNs: number) => void) | null>();
-  const generics = new Map<number, GenericReader>();
+  private record(u8: Uint8Array, dv: DataView, op: number, body: number, next: number, top: boolean): void {
+    if (op === OP.Message) { // the hot path: no allocation
+      const chId = dv.getUint16(body, true);
+      const h = this.handlers.has(chId) ? this.handlers.get(chId) : this.handlerFor(chId);
+      if (h) h(u8, dv, body + 22, next - body - 22, dv.getUint32(body + 6, true) + dv.getUint32(body + 10, true) * 4294967296);
+      return;
+    }
+    const c = new Cursor(u8, body, dv);
+    switch (op) {
+      case OP.Header:
+        this.profile = c.str();
+        break;
+      case OP.Schema:
+      case OP.Channel:
+        parseDef(op, c, this.schemas, this.channels);
+        break;
+      case OP.Chunk: {
+        if (!top) throw new McapError("chunk inside a chunk");
+        c.u64(); c.u64();
+        const usize = c.u64();
+        c.u32();
+        const compression = c.str();
+        const records = c.bytes64();
+        let inner: Uint8Array;
+        if (compression === "") inner = records;
+        else if (compression === "zstd") {
+          if (!this.opts.zstd) throw new McapError("zstd chunks need a zstd decoder");
+          inner = this.opts.zstd.decompress(records, usize);
+        } else throw new McapError(`unsupported chunk compression ${JSON.stringify(compression)}`);
+        const idv = new DataView(inner.buffer, inner.byteOffset, inner.byteLength);
+        let p = 0;
+        while (p + 9 <= inner.length) {
+          const iop = inner[p];
+          const ilen = idv.getUint32(p + 1, true) + idv.getUint32(p + 5, true) * 4294967296;
+          const ib = p + 9;
+          if (ib + ilen > inner.length) throw new McapError(`truncated record (opcode ${iop}) in a chunk`);
+          this.record(inner, idv, iop, ib, ib + ilen, false);
+          p = ib + ilen;
+        }
+        break;
+      }
+      case OP.Metadata: {
+        const name = c.str();
+        const m = c.strMap();
+        if (name === "vss") Object.assign(this.meta, m);
+        break;
+      }
+      case OP.Attachment: {
+        c.u64(); c.u64();
+        const name = c.str();
+        const media = c.str();
+        const data = c.bytes64();
+        if (name.endsWith(".json") || media.includes("json")) this.attachments[name] = utf8.decode(data);
+        break;
+      }
+      case OP.DataEnd:
+        this.done = true;
+        break;
+      default:
+        break;
+    }
+  }
 
-  const handlerFor = (chId: number) => {
-    if (handlers.has(chId)) return handlers.get(chId)!;
-    const ch = channels.get(chId);
+  private handlerFor(chId: number): Handler | null {
+    const ch = this.channels.get(chId);
     const spec = ch && TOPICS[ch.topic];
-    if (!ch || !spec) { handlers.set(chId, null); return null; }
-    const schema = schemas.get(ch.schemaId);
-    const fixedOk = !opts.forceGeneric && ch.encoding === "cdr" && schema?.name === spec.type;
-    decoder[ch.topic] = fixedOk ? "fixed" : "generic";
-    counts[ch.topic] = 0;
-    const kind = spec.kind;
+    if (!ch || !spec) { this.handlers.set(chId, null); return null; }
+    const schema = this.schemas.get(ch.schemaId);
+    const fixedOk = !this.opts.forceGeneric && ch.encoding === "cdr" && schema?.name === spec.type;
+    this.decoder[ch.topic] = fixedOk ? "fixed" : "generic";
     let k = 0; // messages of this channel so far: the sample index
-    const genericRead = (u8: Uint8Array, off: number, len: number): Record<string, unknown> => {
-      let r = generics.get(chId);
+    this.counters[ch.topic] = () => k;
+    const generic = (u8: Uint8Array, off: number, len: number): Record<string, unknown> => {
+      let r = this.generics.get(chId);
       if (!r) {
-        if (!opts.generic) throw new McapError(`no generic decoder for ${ch.topic} (${schema?.name})`);
-        r = opts.generic(schema?.name ?? "", utf8.decode(schema?.data ?? new Uint8Array()));
-        generics.set(chId, r);
+        if (!this.opts.generic) throw new McapError(`no generic decoder for ${ch.topic} (${schema?.name})`);
+        r = this.opts.generic(schema?.name ?? "", utf8.decode(schema?.data ?? new Uint8Array()));
+        this.generics.set(chId, r);
       }
       return r.readMessage(u8.subarray(off, off + len)) as Record<string, unknown>;
     };
-    const h = (u8: Uint8Array, dv: DataView, off: number, len: number, logNs: number) => {
-      const le = u8[off] === 0 && u8[off + 1] === 1;
-      const fixed = fixedOk && le;
-      if (kind === "cables") {
-        if (k >= t.data.length) { const d = new Float64Array(t.data.length * 2); d.set(t.data); t.data = d; }
-        t.data[k] = logNs / 1e9;
-        const init = (m: number) => {
-          if (!cables) {
-            nCables = m;
-            const cap = Math.max(capacity, 1024);
-            cables = { len: new Columns(m, cap), vel: new Columns(m, cap), eff: new Columns(m, cap) };
-          }
-          if (m !== nCables) throw new McapError(`/vss/cables message ${k} has ${m} lengths, expected ${nCables}`);
-          cables.len.ensure(k); cables.vel.ensure(k); cables.eff.ensure(k);
-          return cables;
-        };
-        if (fixed) {
+    let h: Handler;
+    if (spec.kind === "cables") {
+      const init = (m: number) => {
+        if (!this.cables) {
+          this.nCables = m;
+          this.cables = { len: new Columns(m, this.cap), vel: new Columns(m, this.cap), eff: new Columns(m, this.cap) };
+        }
+        if (m !== this.nCables) throw new McapError(`/vss/cables message ${k} has ${m} lengths, expected ${this.nCables}`);
+        const cc = this.cables;
+        cc.len.ensure(k); cc.vel.ensure(k); cc.eff.ensure(k);
+        return cc;
+      };
+      h = (u8, dv, off, len, logNs) => {
+        if (k >= this.t.length) { const d = new Float64Array(this.t.length * 2); d.set(this.t); this.t = d; }
+        this.t[k] = logNs / 1e9;
+        if (fixedOk && u8[off] === 0 && u8[off + 1] === 1) {
           const base = off + 4;
           let p = skipHeader(dv, base, 0);
           p = align(p, 4);
@@ -205,129 +262,102 @@ export async function readTrack(file: Uint8Array, opts: ReadOptions = {}): Promi
             const m = dv.getUint32(base + p, true); p += 4;
             if (a === 0) cc = init(m);
             const cols = (a === 0 ? cc!.len : a === 1 ? cc!.vel : cc!.eff).cols;
-            if (m === 0 && a > 0) { for (let i = 0; i < nCables; i++) cols[i][k] = NaN; continue; }
-            if (m !== nCables) throw new McapError(`/vss/cables message ${k}: ${m} values, expected ${nCables}`);
+            if (m === 0 && a > 0) { for (let i = 0; i < this.nCables; i++) cols[i][k] = NaN; continue; }
+            if (m !== this.nCables) throw new McapError(`/vss/cables message ${k}: ${m} values, expected ${this.nCables}`);
             p = align(p, 8);
             for (let i = 0; i < m; i++) cols[i][k] = dv.getFloat64(base + p + 8 * i, true);
             p += 8 * m;
           }
         } else {
-          const msg = genericRead(u8, off, len);
+          const msg = generic(u8, off, len);
           const pos = msg.position as ArrayLike<number>, vel = msg.velocity as ArrayLike<number>, eff = msg.effort as ArrayLike<number>;
           const cc = init(pos.length);
-          for (let i = 0; i < nCables; i++) {
+          for (let i = 0; i < this.nCables; i++) {
             cc.len.cols[i][k] = pos[i];
             cc.vel.cols[i][k] = vel.length ? vel[i] : NaN;
             cc.eff.cols[i][k] = eff.length ? eff[i] : NaN;
           }
         }
-      } else {
-        const cols = vec[kind];
+        k++;
+      };
+    } else {
+      const kind = spec.kind;
+      const cols = this.vec[kind];
+      const w = kind === "pose" ? 7 : 6;
+      h = (u8, dv, off, len) => {
         cols.ensure(k);
-        const w = kind === "pose" ? 7 : 6;
-        if (fixed) {
+        if (fixedOk && u8[off] === 0 && u8[off + 1] === 1) {
           const base = off + 4;
-          const p = align(skipHeader(dv, base, 0), 8);
-          for (let i = 0; i < w; i++) cols.cols[i][k] = dv.getFloat64(base + p + 8 * i, true);
+          const p = base + align(skipHeader(dv, base, 0), 8);
+          const c = cols.cols;
+          for (let i = 0; i < w; i++) c[i][k] = dv.getFloat64(p + 8 * i, true);
         } else {
-          const m = genericRead(u8, off, len);
-          const vals = kind === "pose" ? poseValues(m) : kind === "twist" ? pairValues(m, "twist") : pairValues(m, "accel");
+          const m = generic(u8, off, len);
+          const vals = kind === "pose" ? poseValues(m) : pairValues(m, kind);
           for (let i = 0; i < w; i++) cols.cols[i][k] = vals[i];
         }
-      }
-      k++;
-      counts[ch.topic] = k;
-    };
-    handlers.set(chId, h);
-    return h;
-  };
-
-  const scan = (u8: Uint8Array, start: number, end: number, top: boolean) => {
-    const c = new Cursor(u8, start);
-    const dv = c.dv;
-    while (c.p < end) {
-      const op = c.u8v();
-      const len = c.u64();
-      const body = c.p;
-      const next = body + len;
-      if (next > end) throw new McapError(`truncated record (opcode ${op}) at ${body - 9}`);
-      switch (op) {
-        case OP.Header:
-          profile = c.str();
-          break;
-        case OP.Schema:
-        case OP.Channel:
-          parseDef(op, c, schemas, channels);
-          break;
-        case OP.Message: {
-          const chId = c.u16();
-          c.u32();
-          const logNs = c.u64();
-          c.u64();
-          const h = handlerFor(chId);
-          if (h) h(u8, dv, c.p, next - c.p, logNs);
-          break;
-        }
-        case OP.Chunk: {
-          if (!top) throw new McapError("chunk inside a chunk");
-          c.u64(); c.u64();
-          const usize = c.u64();
-          c.u32();
-          const compression = c.str();
-          const records = c.bytes64();
-          let inner: Uint8Array;
-          if (compression === "") inner = records;
-          else if (compression === "zstd") {
-            if (!opts.zstd) throw new McapError("zstd chunks need a zstd decoder");
-            inner = opts.zstd.decompress(records, usize);
-          } else throw new McapError(`unsupported chunk compression ${JSON.stringify(compression)}`);
-          scan(inner, 0, inner.length, false);
-          chunksDone++;
-          if (opts.onProgress && chunkTotal) opts.onProgress(Math.min(1, chunksDone / chunkTotal));
-          break;
-        }
-        case OP.Metadata: {
-          const name = c.str();
-          const m = c.strMap();
-          if (name === "vss") Object.assign(meta, m);
-          break;
-        }
-        case OP.Attachment: {
-          c.u64(); c.u64();
-          const name = c.str();
-          const media = c.str();
-          const data = c.bytes64();
-          if (name.endsWith(".json") || media.includes("json")) attachments[name] = utf8.decode(data);
-          break;
-        }
-        case OP.DataEnd:
-          return;
-        default:
-          break;
-      }
-      c.p = next;
+        k++;
+      };
     }
-  };
-  let chunksDone = 0;
-  scan(file, 8, file.length - 8, true);
-
-  if (!cables) throw new McapError("the file has no /vss/cables messages");
-  const cab = cables as { len: Columns; vel: Columns; eff: Columns };
-  const n = counts["/vss/cables"];
-  for (const topic of ["/vss/pose", "/vss/twist", "/vss/accel"]) {
-    if ((counts[topic] ?? 0) !== n) throw new McapError(`${topic} has ${counts[topic] ?? 0} messages, /vss/cables ${n}`);
+    this.handlers.set(chId, h);
+    return h;
   }
-  const tt = t.data.slice(0, n);
-  for (let i = 1; i < n; i++) if (!(tt[i] >= tt[i - 1])) throw new McapError(`/vss/cables messages out of time order at ${i}`);
-  const rate = Number(meta.output_rate_hz) || (n > 1 ? (n - 1) / (tt[n - 1] - tt[0]) : 1);
-  const pose = vec.pose.trimmed(n), tw = vec.twist.trimmed(n), ac = vec.accel.trimmed(n);
-  return {
-    n, nCables, rateHz: rate, t: tt,
-    length: cab.len.trimmed(n), speed: cab.vel.trimmed(n), tension: cab.eff.trimmed(n),
-    pos: pose.slice(0, 3), quat: pose.slice(3, 7), linVel: tw.slice(0, 3), angVel: tw.slice(3, 6),
-    linAcc: ac.slice(0, 3), angAcc: ac.slice(3, 6),
-    meta, attachments, profile, counts, decoder,
-  };
+
+  /** The decoded track (the whole file must be there). */
+  finish(): DecodedTrack {
+    const file = this.file;
+    this.advance(file.length);
+    for (let i = 0; i < 8; i++) if (file[file.length - 8 + i] !== MAGIC[i]) throw new McapError("not an MCAP file (bad magic at the end)");
+    if (!this.done) throw new McapError("the file ends before its data section does (no DataEnd record)");
+    if (!this.cables) throw new McapError("the file has no /vss/cables messages");
+    const counts: Record<string, number> = {};
+    for (const [topic, f] of Object.entries(this.counters)) counts[topic] = f();
+    const n = counts["/vss/cables"];
+    for (const topic of ["/vss/pose", "/vss/twist", "/vss/accel"]) {
+      if ((counts[topic] ?? 0) !== n) throw new McapError(`${topic} has ${counts[topic] ?? 0} messages, /vss/cables ${n}`);
+    }
+    const tt = this.t.slice(0, n);
+    for (let i = 1; i < n; i++) if (!(tt[i] >= tt[i - 1])) throw new McapError(`/vss/cables messages out of time order at ${i}`);
+    const rate = Number(this.meta.output_rate_hz) || (n > 1 ? (n - 1) / (tt[n - 1] - tt[0]) : 1);
+    const pose = this.vec.pose.trimmed(n), tw = this.vec.twist.trimmed(n), ac = this.vec.accel.trimmed(n);
+    const cab = this.cables;
+    return {
+      n, nCables: this.nCables, rateHz: rate, t: tt,
+      length: cab.len.trimmed(n), speed: cab.vel.trimmed(n), tension: cab.eff.trimmed(n),
+      pos: pose.slice(0, 3), quat: pose.slice(3, 7), linVel: tw.slice(0, 3), angVel: tw.slice(3, 6),
+      linAcc: ac.slice(0, 3), angAcc: ac.slice(3, 6),
+      meta: this.meta, attachments: this.attachments, profile: this.profile, counts, decoder: this.decoder,
+    };
+  }
+}
+
+/** The number of /vss/cables messages from the summary's statistics (0 when there is none). */
+export function summaryCapacity(file: Uint8Array): number {
+  if (file.length < 8 + 29 + 8) return 0;
+  const foot = new Cursor(file, file.length - 8 - 29);
+  if (foot.u8v() !== OP.Footer) return 0;
+  foot.u64();
+  const summaryStart = foot.u64();
+  if (!(summaryStart > 0 && summaryStart < file.length)) return 0;
+  const schemas = new Map<number, Schema>();
+  const channels = new Map<number, Channel>();
+  const end = file.length - 8 - 29;
+  const c = new Cursor(file, summaryStart);
+  while (c.p < end) {
+    const op = c.u8v();
+    const len = c.u64();
+    const next = c.p + len;
+    if (op === OP.Channel || op === OP.Schema) parseDef(op, c, schemas, channels);
+    c.p = next;
+  }
+  return statisticsCounts(file, summaryStart, end, channels)["/vss/cables"] ?? 0;
+}
+
+/** Read the whole track from an MCAP file in memory. */
+export async function readTrack(file: Uint8Array, opts: ReadOptions = {}): Promise<DecodedTrack> {
+  if (file.length < 16) throw new McapError("not an MCAP file (too short)");
+  const r = new TrackReader(file, opts, summaryCapacity(file));
+  return r.finish();
 }
 
 function parseDef(op: number, c: Cursor, schemas: Map<number, Schema>, channels: Map<number, Channel>) {
@@ -384,8 +414,7 @@ function poseValues(m: Record<string, unknown>): number[] {
 
 function pairValues(m: Record<string, unknown>, key: string): number[] {
   const v = m[key] as Record<string, Record<string, number>>;
-  const a = key === "twist" ? v.linear : v.linear;
-  const b = v.angular;
+  const a = v.linear, b = v.angular;
   return [a.x, a.y, a.z, b.x, b.y, b.z];
 }
 

@@ -41,6 +41,7 @@ export interface CompileState {
   summary: Record<string, unknown> | null; // the job report of a verified track
   doc: RideDoc | null; // the document that was compiled
   startedAt: number;
+  verifiedAt?: number; // performance.now() when the job was seen to succeed
 }
 
 export interface LoadedTrack {
@@ -324,7 +325,7 @@ export class EditorStore extends Emitter {
         this.emit();
       }, abort.signal);
       if (job.state === "succeeded") {
-        this.compileState = { ...this.compileState, phase: "verified", job, progress: 1, stage: "done", summary: job.report };
+        this.compileState = { ...this.compileState, phase: "verified", job, progress: 1, stage: "done", summary: job.report, verifiedAt: performance.now() };
         this.serverErrors = [];
         this.emit();
         this.loadTrack(job);
@@ -437,7 +438,10 @@ export class Playback extends Emitter {
 
   onTick(f: (t: number) => void): () => void { this.tickers.add(f); return () => this.tickers.delete(f); }
 
+  lastFrameMs = 0; // interval between the last two frames while playing
+
   private tick = (now: number) => {
+    this.lastFrameMs = now - this.last;
     const dt = Math.min(0.1, (now - this.last) / 1000);
     this.last = now;
     let t = this.time + dt * this.speed;
@@ -454,6 +458,7 @@ export class Playback extends Emitter {
     if (this.time >= this.duration - 1e-9) this.time = 0;
     this.playing = true;
     this.last = performance.now();
+    this.lastFrameMs = 0;
     this.raf = requestAnimationFrame(this.tick);
     this.emit();
   }

@@ -3,7 +3,7 @@
 // playback never stutters while a 50 MB track loads).
 
 import zstdWasmUrl from "@foxglove/wasm-zstd/dist/wasm-zstd.wasm?url";
-import { foxgloveGeneric, readTrack } from "./mcap";
+import { foxgloveGeneric, readTrack, TrackReader, type DecodedTrack } from "./mcap";
 import { sha256Hex } from "./sha256";
 import { riderG, runningMsdv } from "./track";
 import { loadZstd } from "./zstd";
@@ -25,28 +25,41 @@ self.onmessage = async (ev: MessageEvent<LoadRequest>) => {
     }
     const etag = (res.headers.get("ETag") ?? "").replace(/^W\//, "").replace(/"/g, "");
     const total = Number(res.headers.get("Content-Length")) || 0;
+    const [zstd, generic] = await Promise.all([zstdP, genericP]);
     let bytes: Uint8Array;
+    let tr: DecodedTrack;
+    let tDownload: number;
+    let decodeMs = 0;
     if (res.body && total) {
+      // decode while downloading: each complete record (a chunk) as soon as it is in
       bytes = new Uint8Array(total);
-      const reader = res.body.getReader();
+      const reader = new TrackReader(bytes, { zstd, generic }, Math.ceil(total / 200)); // ~274 B a sample at 1 kHz
+      const body = res.body.getReader();
       let got = 0, last = 0;
       for (;;) {
-        const { done, value } = await reader.read();
+        const { done, value } = await body.read();
         if (done) break;
-        if (got + value.length > bytes.length) { const b = new Uint8Array(Math.max(bytes.length * 2, got + value.length)); b.set(bytes.subarray(0, got)); bytes = b; }
+        if (got + value.length > bytes.length) throw new Error("the track is longer than its Content-Length");
         bytes.set(value, got);
         got += value.length;
+        const a = performance.now();
+        reader.advance(got);
+        decodeMs += performance.now() - a;
         if (got - last > 2e6) { last = got; post({ type: "progress", stage: "download", fraction: got / total }); }
       }
-      if (got !== bytes.length) bytes = bytes.slice(0, got);
+      if (got !== bytes.length) throw new Error(`the download stopped at ${got} of ${total} bytes`);
+      tDownload = performance.now();
+      const a = performance.now();
+      tr = reader.finish();
+      decodeMs += performance.now() - a;
     } else {
       bytes = new Uint8Array(await res.arrayBuffer());
+      tDownload = performance.now();
+      const a = performance.now();
+      tr = await readTrack(bytes, { zstd, generic });
+      decodeMs = performance.now() - a;
     }
-    const tDownload = performance.now();
     const shaP = sha256Hex(bytes);
-    const [zstd, generic] = await Promise.all([zstdP, genericP]);
-    const tr = await readTrack(bytes, { zstd, generic, onProgress: (f) => post({ type: "progress", stage: "decode", fraction: f }) });
-    const tDecode = performance.now();
     const rig = JSON.parse(tr.meta.rig ?? "{}");
     const rp = rig?.safety?.rider_point_m ?? [0, 0, 0.35];
     const G = riderG(tr, rp, rig?.gravity_m_s2 ?? 9.81);
@@ -59,7 +72,7 @@ self.onmessage = async (ev: MessageEvent<LoadRequest>) => {
     transfer.push(tr.t.buffer, dose.t.buffer);
     post({
       type: "track", track: tr, riderG: G, msdvT: dose.t, msdv: dose.msdv, sha256, etag, blob, bytes: bytes.length,
-      timings: { download_ms: tDownload - t0, decode_ms: tDecode - tDownload, total_ms: performance.now() - t0 },
+      timings: { download_ms: tDownload - t0, decode_ms: decodeMs, total_ms: performance.now() - t0 },
     }, transfer);
   } catch (e) {
     post({ type: "error", message: (e as Error).message ?? String(e) });

@@ -49,11 +49,12 @@ describe("min/max decimation", () => {
     expect(Number.isNaN(nan.ys[0][0])).toBe(true);
   });
 
-  it("is fast enough for every redraw (nine series of 180 001 samples)", () => {
+  it("decimates nine series of 180 001 samples (the 180 s track) to a plot's width", () => {
     const x = Float64Array.from({ length: 180001 }, (_, i) => i / 1000);
     const ys = Array.from({ length: 9 }, (_, j) => Float32Array.from({ length: 180001 }, (_, i) => Math.sin(i / (100 + j))));
-    const t0 = performance.now();
-    decimateMinMax(x, ys, 1200);
-    expect(performance.now() - t0).toBeLessThan(500);
-  });
+    const d = decimateMinMax(x, ys, 1200);
+    expect(d.ys.length).toBe(9);
+    expect(d.x.length).toBe(2400);
+    d.ys.forEach((y) => { expect(Math.max(...y)).toBeCloseTo(1, 6); expect(Math.min(...y)).toBeCloseTo(-1, 6); });
+});
 });

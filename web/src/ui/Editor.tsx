@@ -54,6 +54,7 @@ export function Editor({ api, id, schema }: { api: Api; id: string; schema: Reco
   const selItem = sel !== null ? doc.keyframes[sel] : undefined;
   const ghostPose = selItem ? (isMotion(selItem) ? poseAt(doc.keyframes, sel! - 1) : (selItem as Keyframe).pose) : null;
   const poseKey = ghostPose ? ghostPose.join(",") : "";
+  useEffect(() => playback.subscribe(() => scene.current?.setPlaying(playback.playing)), [playback]);
   useEffect(() => { probe.request(rigRef, ghostPose && ghostPose.every(Number.isFinite) ? ghostPose : null, margin); }, [poseKey, rigRef, margin]);
 
   // ------------------------------------------------------------ the track: plots, path, playback
@@ -68,7 +69,7 @@ export function Editor({ api, id, schema }: { api: Api; id: string; schema: Reco
     ps.set(plotSpecs(track), track.track.t[track.track.n - 1] ?? 0);
     playback.setDuration(track.track.t[track.track.n - 1] ?? 0);
     const tr = track.track;
-    const stride = Math.max(1, Math.ceil(tr.n / 3000));
+    const stride = Math.max(1, Math.ceil(tr.n / 1200));
     const m = Math.ceil(tr.n / stride);
     const xyz = new Float32Array(m * 3);
     for (let j = 0; j < m; j++) { const k = Math.min(tr.n - 1, j * stride); xyz[3 * j] = tr.pos[0][k]; xyz[3 * j + 1] = tr.pos[1][k]; xyz[3 * j + 2] = tr.pos[2][k]; }
@@ -76,6 +77,7 @@ export function Editor({ api, id, schema }: { api: Api; id: string; schema: Reco
     playback.seek(Math.min(playback.time, playback.duration));
     track.timings.ready_ms += performance.now() - t0;
     window.__vss = { ...(window.__vss ?? {}), plotsReadyAt: performance.now(), plotsMs: performance.now() - t0 };
+    requestAnimationFrame(() => requestAnimationFrame(() => { window.__vss = { ...(window.__vss ?? {}), plotsDrawnAt: performance.now() }; }));
     const onResize = () => ps.resize();
     addEventListener("resize", onResize);
     return () => removeEventListener("resize", onResize);
@@ -97,10 +99,22 @@ export function Editor({ api, id, schema }: { api: Api; id: string; schema: Reco
     const lim = lt.limits;
     s.setTrackPose([tr.pos[0][k], tr.pos[1][k], tr.pos[2][k]], [tr.quat[0][k], tr.quat[1][k], tr.quat[2][k], tr.quat[3][k]], ten, lim.tension_min_N ?? 0, lim.tension_max_N ?? 1, true);
   };
+  // While playing, the 3-D view draws every frame; the page's other moving parts (plot playheads,
+  // the plots' cursors and legends, the timeline's playhead, the clock and the slider) take turns,
+  // one group per frame (each ~15 Hz): with software compositing every DOM change repaints.
   useEffect(() => playback.onTick((t) => {
-    if (store.track) { showTrackAt(store.track, t); plots.current?.setTime(t); }
-    if (timeLabel.current) timeLabel.current.textContent = `${t.toFixed(3)} / ${playback.duration.toFixed(3)} s`;
-    if (scrub.current && document.activeElement !== scrub.current) scrub.current.value = String(t);
+    const playing = playback.playing;
+    const turn = playing ? playback.frames % 4 : -1;
+    if (playing && playback.lastFrameMs > 0) scene.current?.frameTook(playback.lastFrameMs);
+    if (store.track) {
+      showTrackAt(store.track, t);
+      if (turn === 0 || turn < 0) plots.current?.movePlayheads(t);
+      if (turn === 2 || turn < 0) plots.current?.moveCursor(t);
+    }
+    if (turn === 3 || turn < 0) {
+      if (timeLabel.current) timeLabel.current.textContent = `${t.toFixed(3)} / ${playback.duration.toFixed(3)} s`;
+      if (scrub.current && document.activeElement !== scrub.current) scrub.current.value = String(t);
+    }
   }), [playback, store]);
 
   // ------------------------------------------------------------ timeline

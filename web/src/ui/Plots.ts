@@ -30,7 +30,6 @@ interface Panel { spec: PlotSpec; u: uPlot; head: HTMLDivElement; hovering: bool
 export class PlotSet {
   private panels: Panel[] = [];
   private syncing = false;
-  private lastCursor = 0;
   private duration = 1;
   onSeek: ((t: number) => void) | null = null;
   onHover: ((t: number | null) => void) | null = null;
@@ -161,17 +160,23 @@ export class PlotSet {
     ctx.restore();
   }
 
-  /** Move the playhead on every plot; the cursor (legend values) follows it at ~12 Hz unless hovered. */
-  setTime(t: number, force = false): void {
-    const now = performance.now();
-    const cursor = force || now - this.lastCursor > 80;
-    if (cursor) this.lastCursor = now;
+  /** Move the playhead on every plot and (unless the pointer is on a plot) the cursor, so the legends read the values there. */
+  setTime(t: number): void {
+    this.movePlayheads(t);
+    this.moveCursor(t);
+  }
+
+  movePlayheads(t: number): void {
     for (const p of this.panels) {
       const px = p.u.valToPos(t, "x");
       p.head.style.transform = `translateX(${px}px)`;
       p.head.style.display = px < 0 || px > p.u.over.clientWidth ? "none" : "";
-      if (cursor && !this.panels.some((q) => q.hovering)) p.u.setCursor({ left: px, top: 10 }, false);
     }
+  }
+
+  moveCursor(t: number): void {
+    if (this.panels.some((q) => q.hovering)) return;
+    for (const p of this.panels) p.u.setCursor({ left: p.u.valToPos(t, "x"), top: 10 }, false);
   }
 
   get count(): number { return this.panels.length; }

@@ -11,6 +11,19 @@ import { LineSegments2 } from "three/examples/jsm/lines/LineSegments2.js";
 import { LineSegmentsGeometry } from "three/examples/jsm/lines/LineSegmentsGeometry.js";
 import { eulerZYXFromRotation, quatFromRotation, rotationFromEulerZYX, rotationFromQuat, type Mat3, type RigModel } from "../geometry";
 
+function glRenderer(): string {
+  try {
+    const gl = document.createElement("canvas").getContext("webgl");
+    if (!gl) return "";
+    const ext = gl.getExtension("WEBGL_debug_renderer_info");
+    const name = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension("WEBGL_lose_context")?.loseContext();
+    return name;
+  } catch {
+    return "";
+  }
+}
+
 /** Tension → colour: blue at t_min, green, yellow, red at t_max; magenta outside [t_min, t_max]. */
 export function tensionColor(t: number | null | undefined, tmin: number, tmax: number): [number, number, number] {
   if (t === null || t === undefined || !Number.isFinite(t)) return [0.55, 0.58, 0.62];
@@ -33,8 +46,8 @@ interface Body {
   box: THREE.Mesh;
   boxMat: THREE.MeshLambertMaterial;
   edges: THREE.LineSegments;
-  plate: THREE.Mesh;
 }
+
 
 export interface WorkspaceVoxels {
   bounds: number[][]; // [[x0, x1], [y0, y1], [z0, z1]]
@@ -60,13 +73,24 @@ export class Scene {
   private raf = 0;
   private ro: ResizeObserver;
   renders = 0;
+  readonly software: boolean;
+  private basePixelRatio = 1;
+  private scale = 1; // resolution scale while playing
+  private slow = 0;
+  private fast = 0;
   onGhostMove: ((pose: number[]) => void) | null = null;
   onGhostDrag: ((dragging: boolean) => void) | null = null;
   private settingGhost = false;
+  private playing = false;
+  private ghostShown = false;
 
   constructor(readonly container: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, alpha: false, powerPreference: "high-performance" });
-    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+    // A software rasterizer (SwiftShader: headless Chromium, VMs) pays for every pixel: no MSAA
+    // there, and the resolution adapts while playing (see `frameTook`).
+    this.software = /swiftshader|llvmpipe|software/i.test(glRenderer());
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software, alpha: false, powerPreference: "high-performance" });
+    this.basePixelRatio = Math.min(2, window.devicePixelRatio || 1);
+    this.renderer.setPixelRatio(this.basePixelRatio);
     this.renderer.setClearColor(0xf3f5f8);
     container.appendChild(this.renderer.domElement);
     this.renderer.domElement.setAttribute("aria-label", "3-D view of the rig");
@@ -124,6 +148,46 @@ export class Scene {
     this.renderNow();
   }
 
+  /**
+   * Playback reports each frame's interval [ms]: when frames take longer than 1/60 s the view
+   * renders at a lower resolution (down to 50 %), and climbs back when there is time to spare;
+   * `still()` restores the full resolution when playback stops.
+   */
+  frameTook(ms: number): void {
+    if (ms > 19) { this.slow++; this.fast = 0; } else if (ms < 17.5) { this.fast++; this.slow = 0; }
+    let s = this.scale;
+    if (this.slow >= 6 && s > 0.5) { s = Math.max(0.5, s * 0.8); this.slow = 0; }
+    else if (this.fast >= 90 && s < 1) { s = Math.min(1, s * 1.15); this.fast = 0; }
+    if (s !== this.scale) this.setScale(s);
+  }
+
+  /** While playing, the editing aids (ghost, gizmo) step aside: the track's platform is the view. */
+  setPlaying(on: boolean): void {
+    if (this.playing === on) return;
+    this.playing = on;
+    if (this.ghost) {
+      const show = !on && this.ghostShown;
+      this.ghost.group.visible = this.ghost.cables.visible = show;
+    }
+    this.gizmo.getHelper().visible = !on;
+    if (this.points) this.points.visible = !on;
+    if (!on) this.still();
+    this.requestRender();
+  }
+
+  still(): void {
+    this.slow = this.fast = 0;
+    if (this.scale !== 1) { this.setScale(1); this.renderNow(); }
+  }
+
+  get resolutionScale(): number { return this.scale; }
+
+  private setScale(s: number): void {
+    this.scale = s;
+    this.renderer.setPixelRatio(this.basePixelRatio * s);
+    this.resize();
+  }
+
   requestRender(): void {
     if (this.needs) return;
     this.needs = true;
@@ -140,38 +204,38 @@ export class Scene {
     this.rig = rig;
     this.fixed.clear();
     const [x0, x1, y0, y1] = rig.footprint();
-    const size = Math.max(x1 - x0, y1 - y0) * 1.35 + 1;
-    const grid = new THREE.GridHelper(size, Math.round(size * 2), 0x9aa4b2, 0xd0d6de);
-    grid.rotation.x = Math.PI / 2;
-    grid.position.set((x0 + x1) / 2, (y0 + y1) / 2, rig.floorZ);
-    this.fixed.add(grid);
-    const floor = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshLambertMaterial({ color: 0xe4e8ee }));
-    floor.position.set((x0 + x1) / 2, (y0 + y1) / 2, rig.floorZ - 0.002);
-    this.fixed.add(floor);
-    const ceil = new THREE.Mesh(
-      new THREE.PlaneGeometry(x1 - x0 + 0.6, y1 - y0 + 0.6),
-      new THREE.MeshBasicMaterial({ color: 0x8fa3bf, transparent: true, opacity: 0.12, side: THREE.DoubleSide, depthWrite: false }),
-    );
-    ceil.position.set((x0 + x1) / 2, (y0 + y1) / 2, rig.ceilingZ);
-    this.fixed.add(ceil);
-    const sphere = new THREE.SphereGeometry(0.05, 16, 10);
-    const anchorMat = new THREE.MeshLambertMaterial({ color: 0x38414d });
+    // one line set (a 1 m floor grid over the footprint, the ceiling anchors' outline, the axes of
+    // {B}) and the anchors: two draw calls (a filled floor cost a software rasterizer ~10 ms a frame)
+    const gx0 = Math.floor(x0 - 0.5), gx1 = Math.ceil(x1 + 0.5), gy0 = Math.floor(y0 - 0.5), gy1 = Math.ceil(y1 + 0.5);
+    const v: number[] = [];
+    const c: number[] = [];
+    const seg = (p: number[], q: number[], hex: number) => { const k = new THREE.Color(hex); v.push(...p, ...q); c.push(k.r, k.g, k.b, k.r, k.g, k.b); };
+    const fz = rig.floorZ;
+    for (let x = gx0; x <= gx1; x++) seg([x, gy0, fz], [x, gy1, fz], 0xc3cad3);
+    for (let y = gy0; y <= gy1; y++) seg([gx0, y, fz], [gx1, y, fz], 0xc3cad3);
+    seg([0, 0, fz + 0.001], [0.5, 0, fz + 0.001], 0xd62728);
+    seg([0, 0, fz + 0.001], [0, 0.5, fz + 0.001], 0x2ca02c);
+    seg([0, 0, fz], [0, 0, fz + 0.5], 0x1f77b4);
     const seen = new Set<string>();
-    const top: THREE.Vector3[] = [];
+    const top: number[][] = [];
+    const uniq: number[][] = [];
     for (const a of rig.anchors) {
-      const k = a.map((v) => v.toFixed(4)).join(",");
+      const k = a.map((x) => x.toFixed(4)).join(",");
       if (seen.has(k)) continue;
       seen.add(k);
-      const m = new THREE.Mesh(sphere, anchorMat);
-      m.position.set(a[0], a[1], a[2]);
-      this.fixed.add(m);
-      if (Math.abs(a[2] - rig.ceilingZ) < 1e-6) top.push(new THREE.Vector3(a[0], a[1], a[2]));
+      uniq.push(a);
+      if (Math.abs(a[2] - rig.ceilingZ) < 1e-6) top.push(a);
     }
-    if (top.length >= 3) {
-      const outline = new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(top), new THREE.LineBasicMaterial({ color: 0x6b7789 }));
-      this.fixed.add(outline);
-    }
-    this.fixed.add(new THREE.AxesHelper(0.5));
+    const cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+    top.sort((p, q) => Math.atan2(p[1] - cy, p[0] - cx) - Math.atan2(q[1] - cy, q[0] - cx));
+    if (top.length >= 3) top.forEach((p, i) => seg(p, top[(i + 1) % top.length], 0x6b7789));
+    const lines = new THREE.BufferGeometry();
+    lines.setAttribute("position", new THREE.Float32BufferAttribute(v, 3));
+    lines.setAttribute("color", new THREE.Float32BufferAttribute(c, 3));
+    this.fixed.add(new THREE.LineSegments(lines, new THREE.LineBasicMaterial({ vertexColors: true })));
+    const anchors = new THREE.InstancedMesh(new THREE.SphereGeometry(0.05, 12, 8), new THREE.MeshLambertMaterial({ color: 0x38414d }), uniq.length);
+    uniq.forEach((a, i) => anchors.setMatrixAt(i, new THREE.Matrix4().makeTranslation(a[0], a[1], a[2])));
+    this.fixed.add(anchors);
     if (this.body) { this.scene.remove(this.body.group, this.body.cables); }
     if (this.ghost) { this.gizmo.detach(); this.scene.remove(this.ghost.group, this.ghost.cables); }
     this.body = this.makeBody(rig, false);
@@ -182,38 +246,41 @@ export class Scene {
     this.requestRender();
   }
 
+  /**
+   * A platform in two draw calls (SwiftShader, headless Chromium's WebGL, pays 1–4 ms per draw):
+   * the cockpit box and one line set (box edges, the plate's outline, the lower attachments, the
+   * forward arrow, a cross at the rider point); plus the nine cables in one instanced draw.
+   */
   private makeBody(rig: RigModel, ghost: boolean): Body {
     const group = new THREE.Group();
     const bx = rig.box;
-    const boxMat = new THREE.MeshLambertMaterial({ color: ghost ? 0x58a6ff : 0x9aa7b8, transparent: true, opacity: ghost ? 0.35 : 0.75, depthWrite: !ghost });
+    const boxMat = new THREE.MeshLambertMaterial({ color: ghost ? 0x58a6ff : 0x9aa7b8, transparent: ghost, opacity: ghost ? 0.35 : 1, depthWrite: !ghost });
     const geo = new THREE.BoxGeometry(2 * bx.half_extents_m[0], 2 * bx.half_extents_m[1], 2 * bx.half_extents_m[2]);
+    geo.translate(bx.center_m[0], bx.center_m[1], bx.center_m[2]);
     const box = new THREE.Mesh(geo, boxMat);
-    box.position.set(bx.center_m[0], bx.center_m[1], bx.center_m[2]);
     group.add(box);
-    const edges = new THREE.LineSegments(new THREE.EdgesGeometry(geo), new THREE.LineBasicMaterial({ color: ghost ? 0x1f6feb : 0x39424e }));
-    edges.position.copy(box.position);
+    const v: number[] = [];
+    const c: number[] = [];
+    const ink = new THREE.Color(ghost ? 0x1f6feb : 0x39424e), fwd = new THREE.Color(ghost ? 0x1f6feb : 0xcf222e), head = new THREE.Color(0xe08a00);
+    const seg = (p: number[], q: number[], col: THREE.Color) => { v.push(...p, ...q); c.push(col.r, col.g, col.b, col.r, col.g, col.b); };
+    const e = new THREE.EdgesGeometry(geo).getAttribute("position");
+    for (let i = 0; i < e.count; i += 2) seg([e.getX(i), e.getY(i), e.getZ(i)], [e.getX(i + 1), e.getY(i + 1), e.getZ(i + 1)], ink);
+    for (const a of rig.attachments.filter((x) => x[2] < -1e-6)) seg([0, 0, 0], a, ink);
+    seg([0, 0, 0.02], [0.45, 0, 0.02], fwd);
+    seg([0.45, 0, 0.02], [0.37, 0.05, 0.02], fwd);
+    seg([0.45, 0, 0.02], [0.37, -0.05, 0.02], fwd);
+    // the platform plate: the outline through the attachment points in the platform plane
+    const pts: number[][] = [];
+    for (const p of rig.attachments) if (Math.abs(p[2]) < 1e-6 && !pts.some((u) => Math.hypot(u[0] - p[0], u[1] - p[1]) < 1e-6)) pts.push(p);
+    pts.sort((p, q) => Math.atan2(p[1], p[0]) - Math.atan2(q[1], q[0]));
+    if (pts.length >= 3) pts.forEach((p, i) => seg(p, pts[(i + 1) % pts.length], ink));
+    const [rx, ry, rz] = rig.riderPoint, h = 0.05;
+    seg([rx - h, ry, rz], [rx + h, ry, rz], head); seg([rx, ry - h, rz], [rx, ry + h, rz], head); seg([rx, ry, rz - h], [rx, ry, rz + h], head);
+    const lg0 = new THREE.BufferGeometry();
+    lg0.setAttribute("position", new THREE.Float32BufferAttribute(v, 3));
+    lg0.setAttribute("color", new THREE.Float32BufferAttribute(c, 3));
+    const edges = new THREE.LineSegments(lg0, new THREE.LineBasicMaterial({ vertexColors: true }));
     group.add(edges);
-    // the platform plate through the attachment points in the platform plane
-    const pts = rig.attachments.filter((a) => Math.abs(a[2]) < 1e-6);
-    const uniq: number[][] = [];
-    for (const p of pts) if (!uniq.some((u) => Math.hypot(u[0] - p[0], u[1] - p[1]) < 1e-6)) uniq.push(p);
-    uniq.sort((a, b) => Math.atan2(a[1], a[0]) - Math.atan2(b[1], b[0]));
-    const shape = new THREE.Shape(uniq.map((p) => new THREE.Vector2(p[0], p[1])));
-    const plate = new THREE.Mesh(new THREE.ShapeGeometry(shape), new THREE.MeshLambertMaterial({ color: ghost ? 0x58a6ff : 0x6e7b8c, transparent: true, opacity: ghost ? 0.3 : 0.9, side: THREE.DoubleSide, depthWrite: !ghost }));
-    group.add(plate);
-    // lower attachment(s) below the plate
-    const low = rig.attachments.filter((a) => a[2] < -1e-6);
-    if (low.length) {
-      const v: THREE.Vector3[] = [];
-      for (const a of low) v.push(new THREE.Vector3(0, 0, 0), new THREE.Vector3(a[0], a[1], a[2]));
-      group.add(new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(v), new THREE.LineBasicMaterial({ color: ghost ? 0x1f6feb : 0x39424e })));
-    }
-    // forward (+x) marker and the rider point
-    const arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 0, 0.02), 0.45, ghost ? 0x1f6feb : 0xcf222e, 0.1, 0.06);
-    group.add(arrow);
-    const head = new THREE.Mesh(new THREE.SphereGeometry(0.035, 12, 8), new THREE.MeshLambertMaterial({ color: 0xe08a00 }));
-    head.position.set(rig.riderPoint[0], rig.riderPoint[1], rig.riderPoint[2]);
-    group.add(head);
     const lg = new LineSegmentsGeometry();
     lg.setPositions(new Float32Array(rig.n * 6));
     lg.setColors(new Float32Array(rig.n * 6).fill(0.5));
@@ -221,7 +288,7 @@ export class Scene {
     const cables = new LineSegments2(lg, mat);
     cables.frustumCulled = false;
     this.scene.add(group, cables);
-    return { group, cables, box, boxMat, edges, plate };
+    return { group, cables, box, boxMat, edges };
   }
 
   private placeBody(b: Body, p: ArrayLike<number>, R: Mat3, quat: [number, number, number, number] | null, tensions: ArrayLike<number> | null, tmin: number, tmax: number, bad = false) {
@@ -250,6 +317,7 @@ export class Scene {
   setGhost(pose: number[] | null, tensions: number[] | null, feasible: boolean | null, tmin: number, tmax: number, editable: boolean): void {
     if (!this.rig || !this.ghost) return;
     const g = this.ghost;
+    this.ghostShown = !!pose;
     if (!pose) {
       g.group.visible = g.cables.visible = false;
       this.gizmo.detach();
@@ -259,9 +327,11 @@ export class Scene {
     this.settingGhost = true;
     const R = rotationFromEulerZYX(pose[3], pose[4], pose[5]);
     this.placeBody(g, pose, R, null, tensions, tmin, tmax);
+    if (this.playing) g.group.visible = g.cables.visible = false;
     g.boxMat.color.set(feasible === false ? 0xd9342b : 0x58a6ff);
-    (g.plate.material as THREE.MeshLambertMaterial).color.set(feasible === false ? 0xd9342b : 0x58a6ff);
-    (g.edges.material as THREE.LineBasicMaterial).color.set(feasible === false ? 0xcf222e : 0x1f6feb);
+    const em = g.edges.material as THREE.LineBasicMaterial;
+    if (em.vertexColors !== (feasible !== false)) { em.vertexColors = feasible !== false; em.needsUpdate = true; }
+    em.color.set(feasible === false ? 0xcf222e : 0xffffff);
     if (editable) { if (this.gizmo.object !== g.group) this.gizmo.attach(g.group); } else this.gizmo.detach();
     this.settingGhost = false;
     this.requestRender();
@@ -305,6 +375,7 @@ export class Scene {
       g.setAttribute("position", new THREE.BufferAttribute(pos, 3));
       g.setAttribute("color", new THREE.BufferAttribute(col, 3));
       this.points = new THREE.Points(g, new THREE.PointsMaterial({ size: 7, sizeAttenuation: false, vertexColors: true }));
+      this.points.visible = !this.playing;
       this.scene.add(this.points);
     }
     this.requestRender();

@@ -41,6 +41,7 @@ export function Timeline({ store, playback, data, hasTrack }: { store: EditorSto
     return () => ro.disconnect();
   }, []);
   useEffect(() => playback.onTick((t) => {
+    if (playback.playing && playback.frames % 4 !== 1) return; // its turn among the page's moving parts (Editor)
     const h = head.current;
     if (h) { const px = x(t); h.setAttribute("x1", String(px)); h.setAttribute("x2", String(px)); }
   }), [playback, width, duration]);

@@ -1,0 +1,107 @@
+"""The authoring tool in headless Chromium against a real `vss serve` (loopback, fresh SQLite):
+
+    python benchmarks/bench_web.py [--rate 1000] [--play 5] [--runs 3]
+
+Prints, for the 180 s benchmark ride of bench_compile.py (60 keyframes, 1 kHz, ~50 MB track):
+- first paint of the editor (first contentful paint, and the keyframe table rendered) [ms];
+- clicking Compile → the job's success seen → plots drawn [s], with the track's download and
+  decode times (aim: plots within 1 s of the job's success);
+- the frame rate of 3-D playback at 1× (aim: 60 fps), frames drawn by the 3-D view per second;
+- the bundle's size.
+Needs Debian's chromium and the playwright package (the test extra). Figures, not assertions.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+sys.path.insert(0, str(ROOT))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rate", type=float, default=1000.0)
+    ap.add_argument("--play", type=float, default=5.0, help="seconds of playback to measure the frame rate over")
+    ap.add_argument("--runs", type=int, default=3, help="first-paint measurements")
+    args = ap.parse_args()
+
+    from playwright.sync_api import sync_playwright
+
+    from bench_compile import make_ride
+    from tests.web.conftest import CHROMIUM_ARGS, start_server, stop_server
+
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if not chromium:
+        sys.exit("bench_web: Debian's chromium is not installed (apt-get install chromium)")
+    bundle = sum(f.stat().st_size for f in (ROOT / "api" / "webapp").rglob("*") if f.is_file())
+    with tempfile.TemporaryDirectory() as tmp:
+        srv = start_server(Path(tmp), VSS_LOAD_SAMPLE_RIDES="false")
+        try:
+            with srv.client() as c:
+                ride_id = c.post("/v1/rides", json=make_ride(args.rate)).json()["id"]
+            with sync_playwright() as pw:
+                browser = pw.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
+                ctx = browser.new_context(viewport={"width": 1440, "height": 1000})
+                ctx.add_init_script(f"sessionStorage.setItem('vss.apiKey', {json.dumps(srv.key)})")
+                fcp, ready = [], []
+                for _ in range(args.runs):
+                    pg = ctx.new_page()
+                    pg.goto(f"{srv.url}/#/ride/{ride_id}")
+                    pg.get_by_role("table", name="Keyframes").locator("tbody tr").first.wait_for()
+                    t = pg.evaluate("""() => ({fcp: (performance.getEntriesByName('first-contentful-paint')[0] || {}).startTime,
+                                              ready: performance.now()})""")
+                    fcp.append(t["fcp"])
+                    ready.append(t["ready"])
+                    pg.close()
+                pg = ctx.new_page()
+                errors = []
+                pg.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+                pg.goto(f"{srv.url}/#/ride/{ride_id}")
+                pg.get_by_role("table", name="Keyframes").locator("tbody tr").first.wait_for()
+                pg.wait_for_function("() => window.__vss && window.__vss.store.revision > 0")
+                pg.evaluate("() => { window.__clickAt = performance.now(); }")
+                pg.get_by_role("button", name="Compile", exact=True).click()
+                pg.wait_for_selector("[data-testid=verified], [data-testid=compile-failed]", timeout=600_000)
+                if pg.get_by_test_id("compile-failed").count():
+                    sys.exit("bench_web: the compile failed: " + pg.get_by_test_id("compile-error").inner_text())
+                pg.wait_for_function("() => window.__vss.plotsDrawnAt", timeout=120_000)
+                m = pg.evaluate("""() => { const s = window.__vss.store; const tr = s.track;
+                    return {click: window.__clickAt, verified: s.compileState.verifiedAt, drawn: window.__vss.plotsDrawnAt,
+                            timings: tr.timings, bytes: tr.bytes, samples: tr.track.n, plotsMs: window.__vss.plotsMs}; }""")
+                # playback at 1x: frames of the playback clock and renders of the 3-D view
+                pg.locator("h2", has_text="Plots").click()
+                pg.evaluate("() => window.__vss.playback.seek(0)")
+                f0 = pg.evaluate("() => [window.__vss.playback.frames, window.__vssScene.renders, performance.now()]")
+                pg.keyboard.press("Space")
+                time.sleep(args.play)
+                f1 = pg.evaluate("() => [window.__vss.playback.frames, window.__vssScene.renders, performance.now(), window.__vss.playback.time]")
+                pg.keyboard.press("Space")
+                browser.close()
+        finally:
+            stop_server(srv)
+    dt = (f1[2] - f0[2]) / 1000
+    ms = statistics.median
+    print(f"bench_web: 180 s ride at {args.rate:g} Hz, {m['samples']} samples, track {m['bytes'] / 1e6:.1f} MB; bundle {bundle / 1e6:.2f} MB")
+    print(f"first paint of the editor: first contentful paint {ms(fcp):.0f} ms, keyframe table rendered {ms(ready):.0f} ms "
+          f"(median of {args.runs}; aim < 1000 ms)")
+    print(f"Compile clicked -> job succeeded (seen): {(m['verified'] - m['click']) / 1000:.2f} s (the service's compile)")
+    print(f"job succeeded -> plots drawn: {(m['drawn'] - m['verified']) / 1000:.2f} s (aim < 1 s): download {m['timings']['download_ms']:.0f} ms, "
+          f"decode {m['timings']['decode_ms']:.0f} ms, worker total {m['timings']['total_ms']:.0f} ms, plots built {m['plotsMs']:.0f} ms")
+    print(f"Compile clicked -> plots drawn: {(m['drawn'] - m['click']) / 1000:.2f} s")
+    print(f"playback at 1x over {dt:.1f} s: {(f1[0] - f0[0]) / dt:.1f} fps (3-D view {(f1[1] - f0[1]) / dt:.1f} renders/s; aim 60); "
+          f"track time advanced {f1[3]:.2f} s")
+    if errors:
+        print(f"console errors: {errors[:5]}")
+
+
+if __name__ == "__main__":
+    main()
