@@ -82,6 +82,13 @@ export class FeasibilityMap extends Emitter {
 
   constructor(private api: Api, private concurrency = 3) { super(); }
 
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  /** One re-render of the table for a burst of answers. */
+  private soon(): void {
+    if (this.timer) return;
+    this.timer = setTimeout(() => { this.timer = null; this.emit(); }, this.queue.length || this.active ? 150 : 0);
+  }
+
   get(rig: string, pose: number[], margin: number): { feasible: boolean; margin: number } | "pending" | undefined {
     const key = keyOf(rig, pose, margin);
     const v = this.map.get(key);
@@ -100,7 +107,7 @@ export class FeasibilityMap extends Emitter {
       this.api.analysis<{ feasible: boolean; tension_margin_N: number; lengths_in_range: boolean }>("feasibility", { rig: j.rig, pose: j.pose, margin_N: j.margin })
         .then((r) => this.map.set(j.key, { feasible: r.data.feasible && r.data.tension_margin_N >= j.margin && r.data.lengths_in_range !== false, margin: r.data.tension_margin_N }))
         .catch(() => this.map.set(j.key, { feasible: false, margin: NaN }))
-        .finally(() => { this.active--; this.emit(); this.pump(); });
+        .finally(() => { this.active--; this.soon(); this.pump(); });
     }
   }
 }

@@ -156,6 +156,13 @@ export class Api {
   getRig(id: string) { return this.get<Record<string, unknown>>(`/v1/rigs/${encodeURIComponent(id)}`); }
   createRig(doc: unknown) { return this.post<Record<string, unknown>>("/v1/rigs", doc); }
   schema(kind: "ride" | "rig") { return this.get<Record<string, unknown>>(`/v1/schemas/${kind}`); }
+  private schemas = new Map<string, Promise<Record<string, unknown> | null>>();
+  /** The schema, fetched once per sign-in (null when the service does not give it). */
+  cachedSchema(kind: "ride" | "rig"): Promise<Record<string, unknown> | null> {
+    let p = this.schemas.get(kind);
+    if (!p) { p = this.schema(kind).then((r) => r.data).catch(() => null); this.schemas.set(kind, p); }
+    return p;
+  }
   analysis<T>(what: "ik" | "fk" | "tensions" | "feasibility", body: unknown, signal?: AbortSignal) {
     return this.request<T>("POST", `/v1/analysis/${what}`, { body, signal, retries: 1 });
   }

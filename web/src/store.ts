@@ -83,28 +83,33 @@ export class EditorStore extends Emitter {
   trackLoading: { stage: string; fraction: number } | null = null;
   rig: RigModel | null = null;
   rigError = "";
-  private validator: Validator | null;
+  private validator: Validator | null = null;
+  schema: Record<string, unknown> | null = null;
   private draftTimer: ReturnType<typeof setTimeout> | null = null;
   private worker: Worker | null = null;
   private abort: AbortController | null = null;
   private clientErrorsCache: { v: number; errs: FieldError[] } = { v: -1, errs: [] };
 
-  constructor(readonly api: Api, readonly id: string, readonly schema: Record<string, unknown> | null) {
+  loaded = false;
+
+  constructor(readonly api: Api, readonly id: string) {
     super();
-    this.validator = schema ? new Validator(schema) : null;
     this.doc = { name: "", keyframes: [] };
     this.saved = this.doc;
   }
 
-  /** Load the ride (and its rig) from the service; offer a stored draft. */
+  /** Load the ride, the ride schema (validation, defaults) and the rig; offer a stored draft. */
   async load(): Promise<void> {
-    const r = await this.api.getRide(this.id);
+    const [r, schema] = await Promise.all([this.api.getRide(this.id), this.api.cachedSchema("ride")]);
+    this.schema = schema;
+    this.validator = schema ? new Validator(schema) : null;
     this.adopt(r.data, r.etag ?? "");
+    this.loaded = true;
+    performance.mark("vss:ride-loaded");
     const d = drafts.get(this.id);
     this.draft = d && canonical(d.doc) !== canonical(this.saved) ? d : null;
     this.emit();
-    await this.loadRig();
-    await this.loadLastTrack();
+    await Promise.all([this.loadRig(), this.loadLastTrack()]);
   }
 
   private adopt(data: Record<string, unknown>, etag: string) {
@@ -472,10 +477,10 @@ export class Playback extends Emitter {
 
   toggle(): void { if (this.playing) this.pause(); else this.play(); }
 
+  /** Move the playhead: the tickers draw it (no re-render of the views: scrubbing is 60 Hz). */
   seek(t: number): void {
     this.time = Math.max(0, Math.min(this.duration, t));
     for (const f of this.tickers) f(this.time);
-    this.emit();
   }
 
   setDuration(d: number): void {

@@ -30,7 +30,6 @@ function useRoute(): Route {
 
 export function App() {
   const [key, setKey] = useState<string | null>(() => session.get());
-  const [schema, setSchema] = useState<Record<string, unknown> | null>(null);
   const [help, setHelp] = useState(false);
   const route = useRoute();
   const api = useMemo(() => {
@@ -40,10 +39,7 @@ export function App() {
     return a;
   }, [key]);
 
-  useEffect(() => {
-    if (!api) return;
-    api.schema("ride").then((r) => setSchema(r.data)).catch(() => setSchema(null));
-  }, [api]);
+  useEffect(() => { void api?.cachedSchema("ride"); }, [api]);
 
   useEffect(() => {
     const on = (e: KeyboardEvent) => {
@@ -70,7 +66,7 @@ export function App() {
       </header>
       <main>
         {route.page === "library" && <Library api={api} onAuthError={signOut} />}
-        {route.page === "ride" && <Editor key={route.id} api={api} id={route.id} schema={schema} />}
+        {route.page === "ride" && <Editor key={route.id} api={api} id={route.id} />}
         {route.page === "rig" && <RigView key={route.id} api={api} id={route.id} />}
       </main>
       {help && <ShortcutsDialog onClose={() => setHelp(false)} />}

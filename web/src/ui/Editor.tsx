@@ -9,7 +9,8 @@ import { navigate } from "./App";
 import { CompilePanel } from "./CompilePanel";
 import { download, pickFile, useEmitter } from "./hooks";
 import { KeyframeTable } from "./KeyframeTable";
-import { AXIS_COLORS, CABLE_COLORS, PlotSet, type Limit, type PlotSpec } from "./Plots";
+import type { Limit, PlotSet, PlotSpec } from "./Plots";
+import { AXIS_COLORS, CABLE_COLORS } from "./colors";
 import type { Scene } from "./Scene";
 import { SceneView } from "./SceneView";
 import { Settings } from "./Settings";
@@ -21,18 +22,20 @@ declare global {
   interface Window { __vss?: Record<string, unknown> }
 }
 
-export function Editor({ api, id, schema }: { api: Api; id: string; schema: Record<string, unknown> | null }) {
-  const store = useMemo(() => new EditorStore(api, id, schema), [api, id, schema]);
+export function Editor({ api, id }: { api: Api; id: string }) {
+  const [loadErr, setLoadErr] = useState("");
+  const store = useMemo(() => {
+    const s = new EditorStore(api, id);
+    s.load().catch((e) => setLoadErr((e as Error).message)); // at once, not after the first render
+    return s;
+  }, [api, id]);
   const playback = useMemo(() => new Playback(), [store]);
   const probe = useMemo(() => new Probe(api), [api]);
   const feas = useMemo(() => new FeasibilityMap(api), [api]);
   useEmitter(store);
-  useEmitter(playback);
-  useEmitter(probe);
-  useEmitter(feas);
+  useEmitter(playback); // play / pause / duration (not the playhead: its views are drawn by tickers)
   const [tab, setTab] = useState<"table" | "source" | "settings">("table");
   const [rigs, setRigs] = useState<RigSummary[]>([]);
-  const [loadErr, setLoadErr] = useState("");
   const scene = useRef<Scene | null>(null);
   const plotsRoot = useRef<HTMLDivElement>(null);
   const plots = useRef<PlotSet | null>(null);
@@ -41,7 +44,6 @@ export function Editor({ api, id, schema }: { api: Api; id: string; schema: Reco
   const dragging = useRef(false);
 
   useEffect(() => {
-    store.load().catch((e) => setLoadErr((e as Error).message));
     api.listRigs().then((r) => setRigs(r.data)).catch(() => undefined);
     window.__vss = { store, playback, probe, plots: () => plots.current, scene: () => scene.current };
     return () => { playback.pause(); store.dispose(); };
@@ -61,9 +63,18 @@ export function Editor({ api, id, schema }: { api: Api; id: string; schema: Reco
   const track = store.track;
   useEffect(() => {
     if (!track || !plotsRoot.current) return;
+    let gone = false;
+    let onResize: (() => void) | null = null;
+    void import("./Plots").then(({ PlotSet }) => {
+      if (gone || !plotsRoot.current) return;
+      onResize = buildPlots(track, new PlotSet(plotsRoot.current));
+    });
+    return () => { gone = true; if (onResize) removeEventListener("resize", onResize); };
+  }, [track]);
+  const buildPlots = (track: LoadedTrack, ps: PlotSet) => {
     const t0 = performance.now();
     plots.current?.destroy();
-    const ps = (plots.current = new PlotSet(plotsRoot.current));
+    plots.current = ps;
     ps.onSeek = (t) => playback.seek(t);
     ps.onHover = (t) => { if (!playback.playing) showTrackAt(track, t ?? playback.time); };
     ps.set(plotSpecs(track), track.track.t[track.track.n - 1] ?? 0);
@@ -80,8 +91,8 @@ export function Editor({ api, id, schema }: { api: Api; id: string; schema: Reco
     requestAnimationFrame(() => requestAnimationFrame(() => { window.__vss = { ...(window.__vss ?? {}), plotsDrawnAt: performance.now() }; }));
     const onResize = () => ps.resize();
     addEventListener("resize", onResize);
-    return () => removeEventListener("resize", onResize);
-  }, [track]);
+    return onResize;
+  };
   const pathRef = useRef<Float32Array | null>(null);
   useEffect(() => {
     const kps = doc.keyframes.filter((k) => !isMotion(k)).map((k) => (k as Keyframe).pose);
@@ -244,7 +255,7 @@ export function Editor({ api, id, schema }: { api: Api; id: string; schema: Reco
         <SceneView
           api={api} rig={store.rig} rigRef={rigRef} defaultMargin={margin}
           ghost={{
-            pose: ghostPose, editable: !!selItem && !isMotion(selItem), statics: probe.result, pending: probe.pending,
+            pose: ghostPose, editable: !!selItem && !isMotion(selItem), probe,
             label: sel === null ? "" : selItem && isMotion(selItem) ? `Motion ${sel}: starts here` : `Keyframe ${sel}`,
           }}
           onScene={(s) => { scene.current = s; if (s && store.track) showTrackAt(store.track, playback.time); }}

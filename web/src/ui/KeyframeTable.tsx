@@ -1,9 +1,10 @@
-import { useState } from "preact/hooks";
+import { useEffect, useState } from "preact/hooks";
 import type { FeasibilityMap } from "../analysis";
 import { CANNED, clone, isMotion, parseLoc, poseAt, type Item, type Keyframe } from "../ride";
 import type { FieldError } from "../schema";
 import type { EditorStore } from "../store";
 import { fmt, itemFromRow, POSE_COLS, rowFromItem, type Row } from "../table";
+import { useEmitter } from "./hooks";
 
 type Draft = { text: string; base: string };
 
@@ -29,11 +30,13 @@ const matches = (e: FieldError, field: string, sub: number | null) => {
 };
 
 export function KeyframeTable({ store, feas, margin }: { store: EditorStore; feas: FeasibilityMap; margin: number }) {
+  useEmitter(feas);
   const [drafts, setDrafts] = useState<Record<string, Draft>>({});
   const [localErr, setLocalErr] = useState<Record<string, FieldError>>({});
   const doc = store.doc;
   const items = doc.keyframes;
   const rig = doc.rig ?? "williams2007";
+  useEffect(() => { if (items.length && !performance.getEntriesByName("vss:table").length) performance.mark("vss:table"); });
 
   const onCell = (i: number, field: string, sub: number | null, text: string) => {
     const key = `${i}:${field}:${sub ?? ""}`;

@@ -2,7 +2,6 @@ import { useEffect, useMemo, useState } from "preact/hooks";
 import { Probe } from "../analysis";
 import type { Api } from "../api";
 import { RigModel, type RigDoc } from "../geometry";
-import { useEmitter } from "./hooks";
 import { SceneView } from "./SceneView";
 
 /** A rig in 3-D with a probe pose to move around (statics live) and its workspace map. */
@@ -11,7 +10,6 @@ export function RigView({ api, id }: { api: Api; id: string }) {
   const [err, setErr] = useState("");
   const [pose, setPose] = useState<number[] | null>(null);
   const probe = useMemo(() => new Probe(api), [api]);
-  useEmitter(probe);
   useEffect(() => {
     api.getRig(id).then((r) => {
       const m = new RigModel(r.data as unknown as RigDoc);
@@ -42,7 +40,7 @@ export function RigView({ api, id }: { api: Api; id: string }) {
       </div>
       <div class="view3d">
         <SceneView api={api} rig={rig} rigRef={id} defaultMargin={5} onScene={() => undefined}
-                   ghost={{ pose, editable: true, statics: probe.result, pending: probe.pending, label: "Probe pose" }}
+                   ghost={{ pose, editable: true, probe, label: "Probe pose" }}
                    onGhostMove={(p) => setPose(p)} />
       </div>
     </div>

@@ -1,8 +1,9 @@
 import { useEffect, useRef, useState } from "preact/hooks";
-import type { Statics } from "../analysis";
+import type { Probe } from "../analysis";
+import { useEmitter } from "./hooks";
 import type { Api, Job } from "../api";
 import type { RigModel } from "../geometry";
-import { Scene, type WorkspaceVoxels } from "./Scene";
+import type { Scene, WorkspaceVoxels } from "./Scene";
 
 /** Unpack the workspace job's feasible mask (base64 of numpy.packbits, MSB first, C order x, y, z). */
 export function unpackMask(b64: string, n: number): Uint8Array {
@@ -22,8 +23,7 @@ export function voxelsFromJob(job: Job): WorkspaceVoxels | null {
 export interface GhostState {
   pose: number[] | null;
   editable: boolean;
-  statics: Statics | null;
-  pending: boolean;
+  probe: Probe; // the pose's statics from the service
   label: string;
 }
 
@@ -45,14 +45,25 @@ export function SceneView(props: {
   const cb = useRef(props);
   cb.current = props;
 
+  const [ready, setReady] = useState(false);
   useEffect(() => {
-    const s = new Scene(box.current!);
-    scene.current = s;
-    s.onGhostMove = (p) => cb.current.onGhostMove?.(p);
-    s.onGhostDrag = (d) => cb.current.onGhostDrag?.(d);
-    props.onScene(s);
-    (window as unknown as { __vssScene: Scene }).__vssScene = s;
+    // three.js loads after the first paint (its own chunk): the table and the API calls go first
+    let s: Scene | null = null;
+    let gone = false;
+    void import("./Scene").then(({ Scene }) => {
+      if (gone || !box.current) return;
+      performance.mark("vss:three-loaded");
+      s = new Scene(box.current);
+      performance.mark("vss:scene-created");
+      scene.current = s;
+      s.onGhostMove = (p) => cb.current.onGhostMove?.(p);
+      s.onGhostDrag = (d) => cb.current.onGhostDrag?.(d);
+      cb.current.onScene(s);
+      (window as unknown as { __vssScene: Scene }).__vssScene = s;
+      setReady(true);
+    });
     const key = (e: KeyboardEvent) => {
+      if (!s) return;
       const t = e.target as HTMLElement;
       if (t && (t.tagName === "INPUT" || t.tagName === "TEXTAREA" || t.tagName === "SELECT") || e.ctrlKey || e.metaKey || e.altKey) return;
       if (e.key === "w" || e.key === "W") { setMode("translate"); }
@@ -60,13 +71,14 @@ export function SceneView(props: {
       else if (e.key === "f" || e.key === "F") { s.frame(); }
     };
     addEventListener("keydown", key);
-    return () => { removeEventListener("keydown", key); props.onScene(null); s.dispose(); scene.current = null; };
+    return () => { gone = true; removeEventListener("keydown", key); if (s) { cb.current.onScene(null); s.dispose(); } scene.current = null; };
   }, []);
-  useEffect(() => { if (props.rig) { scene.current?.setRig(props.rig); scene.current?.frame(); } }, [props.rig]);
-  useEffect(() => { scene.current?.setGizmoMode(mode); }, [mode]);
+  useEffect(() => { if (props.rig) { scene.current?.setRig(props.rig); scene.current?.frame(); } }, [props.rig, ready]);
+  useEffect(() => { scene.current?.setGizmoMode(mode); }, [mode, ready]);
 
   const g = props.ghost;
-  const st = g.statics;
+  useEmitter(g.probe);
+  const st = g.probe.result;
   const lim = props.rig?.limits;
   const tmin = lim?.tension_min_N ?? 0, tmax = lim?.tension_max_N ?? 1;
   useEffect(() => {
@@ -87,7 +99,7 @@ export function SceneView(props: {
       </div>
       {g.pose && (
         <div class={`overlay tr readout ${infeasible ? "infeasible" : ""}`} data-testid="readout" data-feasible={st ? String(st.feasible) : ""}>
-          <div class="row"><b>{g.label}</b><span class="spacer" />{g.pending && <span class="muted">…</span>}</div>
+          <div class="row"><b>{g.label}</b><span class="spacer" />{g.probe.pending && <span class="muted">…</span>}</div>
           {st ? (
             <>
               <div class={st.feasible ? "ok" : "bad"} data-testid="margin">
