@@ -317,7 +317,19 @@ def test_everyday_editing(page, web, tmp_path):
     page.keyboard.press("Control+s")
     page.wait_for_function("() => !window.__vss.store.dirty && window.__vss.store.revision === 2")
     assert page.evaluate(f"() => localStorage.getItem('vss.draft.{rid}')") is None
+    # drag a timed keyframe on the timeline to retime it (one undo step)
+    marker = page.locator("g.marker.timed[data-index='2']")
+    box = marker.bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.down()
+    page.mouse.move(box["x"] + box["width"] / 2 + 30, box["y"] + box["height"] / 2, steps=5)
+    page.mouse.move(box["x"] + box["width"] / 2 + 60, box["y"] + box["height"] / 2, steps=5)
+    page.mouse.up()
+    t2 = float(page.get_by_label("keyframes[2].t").input_value())
+    assert t2 > 6.05, t2
     page.locator("h2", has_text="Plots").click()
+    page.keyboard.press("Control+z")
+    assert page.get_by_label("keyframes[2].t").input_value() == "6"
     page.keyboard.press("?")
     dialog = page.get_by_role("dialog", name="Keyboard shortcuts")
     assert "play / pause" in dialog.inner_text() and "undo" in dialog.inner_text()

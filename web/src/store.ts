@@ -104,6 +104,7 @@ export class EditorStore extends Emitter {
     this.schema = schema;
     this.validator = schema ? new Validator(schema) : null;
     this.adopt(r.data, r.etag ?? "");
+    if (this.selected === null && this.doc.keyframes.length) this.selected = 0; // the 3-D view shows the first pose at once
     this.loaded = true;
     performance.mark("vss:ride-loaded");
     const d = drafts.get(this.id);

@@ -268,7 +268,7 @@ export function Editor({ api, id }: { api: Api; id: string }) {
         <Timeline store={store} playback={playback} data={timeline} hasTrack={!!track} />
         <div class="transport">
           <button class="small" onClick={() => playback.toggle()} disabled={!track} aria-label={playback.playing ? "Pause" : "Play"} title="Play / pause (Space)">{playback.playing ? "❚❚ Pause" : "▶ Play"}</button>
-          <input ref={scrub} type="range" aria-label="Scrub" min={0} max={playback.duration || 1} step={0.001} disabled={!track}
+          <input ref={scrub} type="range" aria-label="Scrub" min={0} max={playback.duration || 1} step={0.001} value={playback.time} disabled={!track}
                  onInput={(e) => playback.seek(Number((e.target as HTMLInputElement).value))} />
           <span ref={timeLabel} class="mono" data-testid="time">{playback.time.toFixed(3)} / {playback.duration.toFixed(3)} s</span>
           <select aria-label="Playback speed" value={String(playback.speed)} onChange={(e) => { playback.speed = Number((e.target as HTMLSelectElement).value); playback.emit(); }}>

@@ -150,8 +150,8 @@ export function Library({ api, onAuthError }: { api: Api; onAuthError: () => voi
                   <td>{r.rig}</td>
                   <td>{r.keyframes?.length ?? ""}</td>
                   <td>{r.revision}</td>
-                  <td class="muted">{new Date(r.updated + (/[zZ+]/.test(r.updated.slice(-6)) ? "" : "Z")).toLocaleString()}</td>
-                  <td class="row" style={{ justifyContent: "flex-end" }}>
+                  <td class="muted" style={{ whiteSpace: "nowrap" }}>{new Date(r.updated + (/[zZ+]/.test(r.updated.slice(-6)) ? "" : "Z")).toLocaleString(undefined, { dateStyle: "short", timeStyle: "short" })}</td>
+                  <td class="row" style={{ justifyContent: "flex-end", flexWrap: "nowrap" }}>
                     <button class="small" onClick={() => navigate(`#/ride/${r.id}`)}>Open</button>
                     <button class="small" onClick={() => duplicate(r)}>Duplicate</button>
                     <button class="small" onClick={() => setRenaming({ id: r.id, name: r.name })}>Rename</button>

@@ -39,7 +39,7 @@ export function RigView({ api, id }: { api: Api; id: string }) {
         </div>
       </div>
       <div class="view3d">
-        <SceneView api={api} rig={rig} rigRef={id} defaultMargin={5} onScene={() => undefined}
+        <SceneView api={api} rig={rig} rigRef={id} defaultMargin={0} onScene={() => undefined}
                    ghost={{ pose, editable: true, probe, label: "Probe pose" }}
                    onGhostMove={(p) => setPose(p)} />
       </div>
