@@ -116,6 +116,26 @@ function stripNulls(v: unknown): unknown {
   return v;
 }
 
+/**
+ * What the editor needs of a document's shape before it can show it (the schema checks the
+ * rest, inline): a list of keyframes, each a pose keyframe with a `pose` list or a motion with
+ * its lists. A message naming the first problem, or null.
+ */
+export function shapeError(doc: unknown): string | null {
+  if (!doc || typeof doc !== "object" || Array.isArray(doc)) return "a ride is a mapping (format, name, keyframes, …)";
+  const k = (doc as RideDoc).keyframes;
+  if (!Array.isArray(k) || k.length === 0) return "keyframes: a non-empty list is required";
+  for (let i = 0; i < k.length; i++) {
+    const it = k[i] as unknown as Record<string, unknown>;
+    if (!it || typeof it !== "object" || Array.isArray(it)) return `keyframes[${i}]: a mapping is required`;
+    if ("motion" in it) {
+      for (const f of ["amplitude", "omega_rad_s"]) if (!Array.isArray(it[f])) return `keyframes[${i}].${f}: a list of 6 numbers is required`;
+      if (it.phase_deg !== undefined && !Array.isArray(it.phase_deg)) return `keyframes[${i}].phase_deg: a list of 6 numbers is required`;
+    } else if (!Array.isArray(it.pose)) return `keyframes[${i}].pose: a list [x, y, z, alpha, beta, gamma] is required`;
+  }
+  return null;
+}
+
 /** Canonical JSON (sorted keys): equality of documents, drafts, dirty state. */
 export function canonical(v: unknown): string {
   const sort = (x: unknown): Json => {

@@ -6,7 +6,7 @@ import { Api, ApiError, type Job } from "./api";
 import { RigModel, type RigDoc } from "./geometry";
 import { History } from "./history";
 import type { DecodedTrack } from "./mcap";
-import { canonical, clone, compact, fixesFor, isMotion, parseLoc, stripIdentity, type Fix, type InfeasibleReport, type RideDoc, type SegmentReport } from "./ride";
+import { canonical, clone, compact, fixesFor, isMotion, parseLoc, shapeError, stripIdentity, type Fix, type InfeasibleReport, type RideDoc, type SegmentReport } from "./ride";
 import { Validator, type FieldError } from "./schema";
 import type { WorkerReply } from "./trackTypes";
 
@@ -232,6 +232,7 @@ export class EditorStore extends Emitter {
     if (!this.draft) return;
     const d = this.draft;
     this.draft = null;
+    if (shapeError(d.doc)) { drafts.drop(this.id); this.emit(); return; }
     this.replaceDoc(d.doc);
   }
 

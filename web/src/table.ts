@@ -36,21 +36,24 @@ export function fmt(v: number | null | undefined): string {
   return String(v);
 }
 
+/** Six cells (a list of another length shows its first six; the schema flags the length). */
+const six = (v: unknown): string[] => Array.from({ length: 6 }, (_, k) => (Array.isArray(v) && typeof v[k] === "number" ? fmt(v[k]) : Array.isArray(v) && v[k] !== undefined ? String(v[k]) : ""));
+
 export function rowFromItem(it: Item): Row {
   if (isMotion(it)) {
     return {
       kind: "motion",
       duration: fmt(it.duration),
-      amplitude: it.amplitude.map(fmt),
-      omega: it.omega_rad_s.map(fmt),
-      phase: (it.phase_deg ?? [0, 0, 0, 0, 0, 0]).map(fmt),
+      amplitude: six(it.amplitude),
+      omega: six(it.omega_rad_s),
+      phase: six(it.phase_deg ?? [0, 0, 0, 0, 0, 0]),
       ramp: it.ramp === undefined ? "" : fmt(it.ramp),
       label: it.label ?? "",
     };
   }
   return {
     kind: "pose",
-    pose: it.pose.map(fmt),
+    pose: six(it.pose),
     t: it.t === undefined || it.t === null ? "" : fmt(it.t),
     hold: it.hold ? fmt(it.hold) : "",
     stop: !!it.stop,

@@ -17,7 +17,12 @@ self.onmessage = async (ev: MessageEvent<LoadRequest>) => {
   try {
     const zstdP = loadZstd(zstdWasmUrl);
     const genericP = foxgloveGeneric();
-    const res = await fetch(req.url, { headers: { Authorization: `Bearer ${req.key}` }, cache: "no-store" });
+    let res = await fetch(req.url, { headers: { Authorization: `Bearer ${req.key}` }, cache: "no-store" });
+    for (let attempt = 1; (res.status === 503 || res.status === 429) && attempt <= 4; attempt++) {
+      const after = Number(res.headers.get("Retry-After"));
+      await new Promise((r) => setTimeout(r, 1000 * Math.min(30, Number.isFinite(after) && after >= 0 ? after : 2 ** attempt)));
+      res = await fetch(req.url, { headers: { Authorization: `Bearer ${req.key}` }, cache: "no-store" });
+    }
     if (!res.ok) {
       let detail = `HTTP ${res.status}`;
       try { const p = await res.json(); detail = p.detail || p.title || detail; } catch { /* not json */ }

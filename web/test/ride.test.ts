@@ -153,3 +153,17 @@ describe("fixes for infeasible rides", () => {
     expect(fixesFor(BLANK_RIDE, null)).toEqual([]);
   });
 });
+
+describe("document shape", () => {
+  it("names what the editor cannot show", async () => {
+    const { shapeError } = await import("../src/ride");
+    expect(shapeError(BLANK_RIDE)).toBe(null);
+    expect(shapeError([])).toMatch(/mapping/);
+    expect(shapeError({ name: "x", keyframes: [] })).toMatch(/non-empty/);
+    expect(shapeError({ name: "x", keyframes: [{ pose: [0, 0, 1.5, 0, 0, 0] }, 3] })).toBe("keyframes[1]: a mapping is required");
+    expect(shapeError({ name: "x", keyframes: [{ pose: "up" }] })).toMatch(/^keyframes\[0\]\.pose/);
+    expect(shapeError({ name: "x", keyframes: [{ motion: "sine", amplitude: 1 }] })).toMatch(/^keyframes\[0\]\.amplitude/);
+    const row = rowFromItem({ pose: [0, 0, 1.5] });
+    expect(row.kind === "pose" && row.pose).toEqual(["0", "0", "1.5", "", "", ""]);
+  });
+});

@@ -1,7 +1,7 @@
 import { useEffect, useMemo, useRef, useState } from "preact/hooks";
 import { FeasibilityMap, Probe } from "../analysis";
 import type { Api, RigSummary } from "../api";
-import { estimateTimeline, isMotion, plannedTimeline, poseAt, type Keyframe, type RideDoc } from "../ride";
+import { estimateTimeline, isMotion, plannedTimeline, poseAt, shapeError, type Keyframe, type RideDoc } from "../ride";
 import { dumpRide, parseRide, TextError } from "../rideText";
 import { EditorStore, Playback, type LoadedTrack } from "../store";
 import { closestTime, indexAt } from "../track";
@@ -182,7 +182,13 @@ export function Editor({ api, id }: { api: Api; id: string }) {
   const importFile = async () => {
     const f = await pickFile(".yaml,.yml,.json");
     if (!f) return;
-    try { store.replaceDoc(parseRide(f.text)); toast(`Imported ${f.name} (undo with Ctrl+Z; not saved yet)`); }
+    try {
+      const d = parseRide(f.text);
+      const shape = shapeError(d);
+      if (shape) throw new Error(shape);
+      store.replaceDoc(d);
+      toast(`Imported ${f.name} (undo with Ctrl+Z; not saved yet)`);
+    }
     catch (e) { store.banner = { kind: "error", text: `${f.name}: ${e instanceof TextError && e.line ? `line ${e.line}: ` : ""}${(e as Error).message}` }; store.emit(); }
   };
   const exportFile = (fmt: "yaml" | "json") => download(`${doc.name || "ride"}.${fmt}`, dumpRide(doc, fmt), fmt === "json" ? "application/json" : "application/yaml");

@@ -1,5 +1,5 @@
 import { useEffect, useRef, useState } from "preact/hooks";
-import { canonical } from "../ride";
+import { canonical, shapeError } from "../ride";
 import { dumpRide, parseRide, TextError, type TextFormat } from "../rideText";
 import type { EditorStore } from "../store";
 
@@ -35,6 +35,8 @@ export function SourceView({ store }: { store: EditorStore }) {
     setText(v);
     try {
       const doc = parseRide(v, format);
+      const shape = shapeError(doc);
+      if (shape) { setErr({ msg: shape, line: null }); return; }
       setErr(null);
       mine.current = canonical(doc);
       store.replaceDoc(doc, "source");
