@@ -1,7 +1,7 @@
 """Jobs: state in the database, work in worker processes, artifacts content-addressed.
 
 Two kinds: "compile" (a ride revision → verified MCAP track) and "workspace" (a rig and a
-`planner.workspace.WorkspaceSpec` → the map's summary as the report, its plot as a PNG).
+`planner.tools.workspace.WorkspaceSpec` → the map's summary as the report, its plot as a PNG).
 
 The embedded default runs a `JobRunner` inside the service: a dispatcher thread claims queued
 jobs (an atomic conditional UPDATE, safe for several runners on one database) and hands them to
@@ -73,19 +73,15 @@ def _session(db_url: str):
 
 def _compile(ride_doc: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
     """A compile job's work: the verified MCAP and the report."""
-    from planner.export import track_mcap_bytes
+    from planner.export import bundle_mcap_bytes
+    from planner.model.ride import RideFile
     from planner.pipeline import compile_ride
-    from planner.rig import load_rig
-    from planner.ride import RideFile, ride_sha256
+    from planner.rigs import load_rig
 
     ride = RideFile.model_validate(ride_doc)
     compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress)
     progress("export", 0.0)
-    data = track_mcap_bytes(
-        compiled.track, rig_doc=compiled.rig.to_json_dict(), limits=compiled.limits.to_dict(),
-        ride_doc=compiled.ride.model_dump(mode="json"), ride_sha256=ride_sha256(compiled.ride),
-        verification=compiled.verification, cable_names=compiled.rig.cable_names, planning=compiled.planning,
-    )
+    data = bundle_mcap_bytes(compiled.bundle)
     summary = compiled.summary()
     return data, {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": summary["segments"],
                   "verification": compiled.verification}
@@ -93,8 +89,8 @@ def _compile(ride_doc: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
 
 def _workspace(params: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
     """A workspace job's work: the plot and the map's summary."""
-    from planner.rig import load_rig
-    from planner.workspace import WorkspaceSpec, workspace_png
+    from planner.rigs.loading import load_rig
+    from planner.tools.workspace import WorkspaceSpec, workspace_png
 
     ws = WorkspaceSpec.model_validate(params).compute(load_rig(rig_doc), progress=progress)
     progress("plot", 0.0)
@@ -114,8 +110,8 @@ def _packed_mask(feasible) -> dict:
 
 def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
     """Run, verify and store one job of either kind. Runs in a worker process; returns the final state."""
-    from planner.errors import VssError
-    from planner.export import write_atomic
+    from planner.base.errors import VssError
+    from planner.export.track_file import write_atomic
     from planner.pipeline import overall_progress
 
     with _session(db_url) as s:

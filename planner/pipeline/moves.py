@@ -1,0 +1,82 @@
+"""Planned moves (TOPP-RA, then jerk-limited, checked and retried) and PTP moves, as steps of
+the segment build."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..base.errors import InfeasibleError
+from ..trajectory.canonical import TimingFailed
+from ..trajectory.jerk import jerk_limited
+from ..trajectory.path import PosePath
+from ..trajectory.scaling import TimeScaling
+from ..trajectory.topp import time_optimal
+from .checks import _check_path_only, timed_violations
+from .context import Context, Place, Violation, report
+
+
+def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, place: Place):
+    """A verified Ruckig PTP move, or an InfeasibleError naming why."""
+    from ..trajectory.ptp import PtpInfeasible, plan_ptp
+
+    def check(path):
+        return timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
+
+    try:
+        path, _, _ = plan_ptp(ctx.rig, ctx.limits, check, p0, R0, p1, R1, limit_fraction=ctx.opts.limit_fraction, requested=requested)
+    except PtpInfeasible as exc:
+        raise InfeasibleError(
+            f"{place.name()}: {exc}",
+            report=report("ptp infeasible", segment=place.segment, keyframe=place.last, constraint="ptp", value=requested,
+                          limit=None, time_s=place.t_start, requested_duration_s=requested, min_feasible_duration_s=exc.minimum_s),
+        ) from None
+    return path
+
+
+#: What the dry pass of `_Ahead` assumes of a planned move: it takes no time.
+_NO_PLAN = (TimeScaling.identity(0.0), TimeScaling.identity(0.0), None)
+
+
+def _planned_move(ctx: Context, path: PosePath, place: Place):
+    """A planned move: the checks no timing can fix, then `_plan_move`."""
+    _check_path_only(ctx, path, place)
+    return _plan_move(ctx, path, place)
+
+
+#: Fractions of the limits a planned move is retried at when its check fails (speed and
+#: acceleration, jerk): the discrete plan can overshoot between grid points.
+RETRY_FRACTIONS = ((1.0, 1.0), (0.97, 0.9), (0.93, 0.8))
+
+
+def _plan_move(ctx: Context, path: PosePath, place: Place):
+    """TOPP-RA's optimum, then the jerk-limited timing warm-started from it, checked against
+    every limit (retried at lower fractions of the limits when the check fails)."""
+    rig, limits, opts = ctx.rig, ctx.limits, ctx.opts
+    problems: list[Violation] = []
+    optimum = None  # TOPP-RA at the ride's own fraction: what the result is compared with
+    for f_va, f_j in RETRY_FRACTIONS:
+        fraction = opts.limit_fraction * f_va
+        try:
+            opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction, n_points=opts.grid_points)
+            if optimum is None:
+                optimum = opt
+            ts, stats = jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
+                                     jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt)
+        except TimingFailed as exc:
+            raise InfeasibleError(
+                f"{place.name()} could not be timed: {exc}",
+                report=report("timing failed", segment=place.segment, keyframe=place.first, constraint="timing", value=None, limit=None,
+                              time_s=place.t_start),
+            ) from None
+        mids = 0.5 * (ts.t[1:] + ts.t[:-1])
+        problems = timed_violations(ctx, path, ts, place, tension_times=np.concatenate([ts.t, mids]))
+        if not problems:
+            return ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j}
+    p0 = problems[0]
+    cable = f" cable {p0.cable}" if p0.cable else ""
+    raise InfeasibleError(
+        f"{place.name()}: the jerk-limited timing still breaks {p0.constraint}{cable} ({p0.value:.3f} vs limit {p0.limit} at "
+        f"t = {p0.time_s:.3f} s) even planned at {opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the speed and "
+        f"acceleration limits and {opts.jerk_fraction * RETRY_FRACTIONS[-1][1]:.0%} of the jerk limit",
+        report=report("timing failed", segment=place.segment, keyframe=place.first, violations=[v.to_dict() for v in problems], **p0.to_dict()),
+    )
