@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import statistics
 import sys
@@ -57,8 +58,9 @@ def main() -> None:
                     pg = ctx.new_page()
                     pg.goto(f"{srv.url}/#/ride/{ride_id}")
                     pg.get_by_role("table", name="Keyframes").locator("tbody tr").first.wait_for()
+                    pg.wait_for_function("() => performance.getEntriesByName('vss:table').length > 0")
                     t = pg.evaluate("""() => ({fcp: (performance.getEntriesByName('first-contentful-paint')[0] || {}).startTime,
-                                              ready: performance.now()})""")
+                                              ready: performance.getEntriesByName('vss:table')[0].startTime})""")
                     fcp.append(t["fcp"])
                     ready.append(t["ready"])
                     pg.close()
@@ -89,9 +91,11 @@ def main() -> None:
         finally:
             stop_server(srv)
     dt = (f1[2] - f0[2]) / 1000
+    load = os.getloadavg()
     ms = statistics.median
-    print(f"bench_web: 180 s ride at {args.rate:g} Hz, {m['samples']} samples, track {m['bytes'] / 1e6:.1f} MB; bundle {bundle / 1e6:.2f} MB")
-    print(f"first paint of the editor: first contentful paint {ms(fcp):.0f} ms, keyframe table rendered {ms(ready):.0f} ms "
+    print(f"bench_web: 180 s ride at {args.rate:g} Hz, {m['samples']} samples, track {m['bytes'] / 1e6:.1f} MB; bundle {bundle / 1e6:.2f} MB; "
+          f"load average {load[0]:.1f} on {os.cpu_count()} cores at the end")
+    print(f"first paint of the editor: first contentful paint {ms(fcp):.0f} ms, keyframe table rendered (mark vss:table) {ms(ready):.0f} ms "
           f"(median of {args.runs}; aim < 1000 ms)")
     print(f"Compile clicked -> job succeeded (seen): {(m['verified'] - m['click']) / 1000:.2f} s (the service's compile)")
     print(f"job succeeded -> plots drawn: {(m['drawn'] - m['verified']) / 1000:.2f} s (aim < 1 s): download {m['timings']['download_ms']:.0f} ms, "
