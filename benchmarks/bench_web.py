@@ -28,6 +28,54 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 sys.path.insert(0, str(ROOT))
 
 
+def chromium_cpu_s() -> float:
+    """CPU seconds (user + system) used so far by this benchmark's Chromium processes (the ones
+    started with this module's flags): the machine's load changes wall times, not this."""
+    tick = os.sysconf("SC_CLK_TCK")
+    total = 0.0
+    for d in Path("/proc").iterdir():
+        if not d.name.isdigit():
+            continue
+        try:
+            cmd = (d / "cmdline").read_bytes()
+            if b"chromium" not in cmd or b"--disable-default-apps" not in cmd and b"--type=" not in cmd:
+                continue
+            if b"--type=" in cmd and not _ours(d):
+                continue
+            f = (d / "stat").read_text().rsplit(")", 1)[1].split()
+            total += (int(f[11]) + int(f[12])) / tick
+        except (OSError, IndexError, ValueError):
+            continue
+    return total
+
+
+_OURS: set[int] = set()
+
+
+def _ours(d: Path) -> bool:
+    """A Chromium child whose browser process is this benchmark's."""
+    try:
+        ppid = int((d / "stat").read_text().rsplit(")", 1)[1].split()[1])
+    except (OSError, ValueError, IndexError):
+        return False
+    return ppid in _OURS or _ours_browser(ppid)
+
+
+def _ours_browser(pid: int) -> bool:
+    try:
+        cmd = Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return False
+    if b"--disable-default-apps" in cmd and b"--type=" not in cmd:
+        _OURS.add(pid)
+        return True
+    try:
+        ppid = int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
+    except (OSError, ValueError, IndexError):
+        return False
+    return ppid > 1 and _ours_browser(ppid)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rate", type=float, default=1000.0)
@@ -71,11 +119,13 @@ def main() -> None:
                 pg.get_by_role("table", name="Keyframes").locator("tbody tr").first.wait_for()
                 pg.wait_for_function("() => window.__vss && window.__vss.store.revision > 0")
                 pg.evaluate("() => { window.__clickAt = performance.now(); }")
+                cpu_click = chromium_cpu_s()
                 pg.get_by_role("button", name="Compile", exact=True).click()
                 pg.wait_for_selector("[data-testid=verified], [data-testid=compile-failed]", timeout=600_000)
                 if pg.get_by_test_id("compile-failed").count():
                     sys.exit("bench_web: the compile failed: " + pg.get_by_test_id("compile-error").inner_text())
                 pg.wait_for_function("() => window.__vss.plotsDrawnAt", timeout=120_000)
+                cpu_drawn = chromium_cpu_s()
                 m = pg.evaluate("""() => { const s = window.__vss.store; const tr = s.track;
                     return {click: window.__clickAt, verified: s.compileState.verifiedAt, drawn: window.__vss.plotsDrawnAt,
                             timings: tr.timings, bytes: tr.bytes, samples: tr.track.n, plotsMs: window.__vss.plotsMs}; }""")
@@ -83,9 +133,11 @@ def main() -> None:
                 pg.locator("h2", has_text="Plots").click()
                 pg.evaluate("() => window.__vss.playback.seek(0)")
                 f0 = pg.evaluate("() => [window.__vss.playback.frames, window.__vssScene.renders, performance.now()]")
+                cpu0 = chromium_cpu_s()
                 pg.keyboard.press("Space")
                 time.sleep(args.play)
                 f1 = pg.evaluate("() => [window.__vss.playback.frames, window.__vssScene.renders, performance.now(), window.__vss.playback.time]")
+                cpu1 = chromium_cpu_s()
                 pg.keyboard.press("Space")
                 browser.close()
         finally:
@@ -100,9 +152,11 @@ def main() -> None:
     print(f"Compile clicked -> job succeeded (seen): {(m['verified'] - m['click']) / 1000:.2f} s (the service's compile)")
     print(f"job succeeded -> plots drawn: {(m['drawn'] - m['verified']) / 1000:.2f} s (aim < 1 s): download {m['timings']['download_ms']:.0f} ms, "
           f"decode {m['timings']['decode_ms']:.0f} ms, worker total {m['timings']['total_ms']:.0f} ms, plots built {m['plotsMs']:.0f} ms")
-    print(f"Compile clicked -> plots drawn: {(m['drawn'] - m['click']) / 1000:.2f} s")
+    print(f"Compile clicked -> plots drawn: {(m['drawn'] - m['click']) / 1000:.2f} s; Chromium's CPU over it {cpu_drawn - cpu_click:.2f} s "
+          f"(waiting for the job included)")
     print(f"playback at 1x over {dt:.1f} s: {(f1[0] - f0[0]) / dt:.1f} fps (3-D view {(f1[1] - f0[1]) / dt:.1f} renders/s; aim 60); "
-          f"track time advanced {f1[3]:.2f} s")
+          f"track time advanced {f1[3]:.2f} s; Chromium's CPU per frame {1000 * (cpu1 - cpu0) / max(1, f1[0] - f0[0]):.1f} ms "
+          f"(all its processes, {100 * (cpu1 - cpu0) / dt:.0f} % of one core)")
     if errors:
         print(f"console errors: {errors[:5]}")
 

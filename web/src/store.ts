@@ -81,6 +81,8 @@ export class EditorStore extends Emitter {
   compileState: CompileState = { ...IDLE };
   track: LoadedTrack | null = null;
   trackLoading: { stage: string; fraction: number } | null = null;
+  /** Compile progress and track-loading progress (the compile panel listens; the editor does not). */
+  readonly progress = new Emitter();
   rig: RigModel | null = null;
   rigError = "";
   private validator: Validator | null = null;
@@ -328,8 +330,12 @@ export class EditorStore extends Emitter {
       this.compileState = { ...this.compileState, phase: "queued", job: job0, stage: job0.stage, progress: job0.progress, doc };
       this.emit();
       const job = await this.api.waitJob(job0.id, (j) => {
-        this.compileState = { ...this.compileState, job: j, phase: j.state === "running" ? "running" : this.compileState.phase, progress: j.progress, stage: j.stage };
-        this.emit();
+        const cs = this.compileState;
+        const phase = j.state === "running" ? "running" : cs.phase;
+        if (phase === cs.phase && j.progress === cs.progress && j.stage === cs.stage) return;
+        this.compileState = { ...cs, job: j, phase, progress: j.progress, stage: j.stage };
+        // progress re-renders the compile panel only; a new phase the whole editor
+        if (phase !== cs.phase) this.emit(); else this.progress.emit();
       }, abort.signal);
       if (job.state === "succeeded") {
         this.compileState = { ...this.compileState, phase: "verified", job, progress: 1, stage: "done", summary: job.report, verifiedAt: performance.now() };
@@ -386,7 +392,7 @@ export class EditorStore extends Emitter {
     this.emit();
     w.onmessage = (ev: MessageEvent<WorkerReply>) => {
       const m = ev.data;
-      if (m.type === "progress") { this.trackLoading = { stage: m.stage, fraction: m.fraction }; this.emit(); return; }
+      if (m.type === "progress") { this.trackLoading = { stage: m.stage, fraction: m.fraction }; this.progress.emit(); return; }
       w.terminate();
       if (this.worker === w) this.worker = null;
       this.trackLoading = null;

@@ -1,9 +1,11 @@
 import type { SegmentReport } from "../ride";
 import type { EditorStore } from "../store";
+import { useEmitter } from "./hooks";
 
 const n = (v: unknown, d = 3) => (typeof v === "number" && Number.isFinite(v) ? v.toFixed(d) : "—");
 
 export function CompilePanel({ store }: { store: EditorStore }) {
+  useEmitter(store.progress);
   const cs = store.compileState;
   const tr = store.track;
   const running = cs.phase === "saving" || cs.phase === "queued" || cs.phase === "running";
