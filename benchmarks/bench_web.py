@@ -28,25 +28,32 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 sys.path.insert(0, str(ROOT))
 
 
-def chromium_cpu_s() -> float:
-    """CPU seconds (user + system) used so far by this benchmark's Chromium processes (the ones
-    started with this module's flags): the machine's load changes wall times, not this."""
+def chromium_cpu_s() -> dict[str, float]:
+    """CPU seconds (user + system) used so far by this benchmark's Chromium processes (the
+    browser started with this module's flags and its children), by process type: the machine's
+    load changes wall times, not this."""
+    import re
+
     tick = os.sysconf("SC_CLK_TCK")
-    total = 0.0
+    out: dict[str, float] = {}
     for d in Path("/proc").iterdir():
         if not d.name.isdigit():
             continue
         try:
-            cmd = (d / "cmdline").read_bytes()
-            if b"chromium" not in cmd or b"--disable-default-apps" not in cmd and b"--type=" not in cmd:
+            cmd = (d / "cmdline").read_bytes()  # children rewrite theirs as one space-separated string
+            if b"chromium" not in cmd:
                 continue
-            if b"--type=" in cmd and not _ours(d):
+            m = re.search(rb"--type=([\w-]+)", cmd)
+            if m is None and b"--disable-default-apps" not in cmd:
+                continue
+            if m is not None and not _ours(d):
                 continue
             f = (d / "stat").read_text().rsplit(")", 1)[1].split()
-            total += (int(f[11]) + int(f[12])) / tick
+            kind = m.group(1).decode() if m else "browser"
+            out[kind] = out.get(kind, 0.0) + (int(f[11]) + int(f[12])) / tick
         except (OSError, IndexError, ValueError):
             continue
-    return total
+    return out
 
 
 _OURS: set[int] = set()
@@ -66,7 +73,7 @@ def _ours_browser(pid: int) -> bool:
         cmd = Path(f"/proc/{pid}/cmdline").read_bytes()
     except OSError:
         return False
-    if b"--disable-default-apps" in cmd and b"--type=" not in cmd:
+    if b"--disable-default-apps" in cmd and b"--type=" not in cmd and b"chromium" in cmd:
         _OURS.add(pid)
         return True
     try:
@@ -152,11 +159,15 @@ def main() -> None:
     print(f"Compile clicked -> job succeeded (seen): {(m['verified'] - m['click']) / 1000:.2f} s (the service's compile)")
     print(f"job succeeded -> plots drawn: {(m['drawn'] - m['verified']) / 1000:.2f} s (aim < 1 s): download {m['timings']['download_ms']:.0f} ms, "
           f"decode {m['timings']['decode_ms']:.0f} ms, worker total {m['timings']['total_ms']:.0f} ms, plots built {m['plotsMs']:.0f} ms")
-    print(f"Compile clicked -> plots drawn: {(m['drawn'] - m['click']) / 1000:.2f} s; Chromium's CPU over it {cpu_drawn - cpu_click:.2f} s "
+    tot = lambda c: sum(c.values())  # noqa: E731
+    print(f"Compile clicked -> plots drawn: {(m['drawn'] - m['click']) / 1000:.2f} s; Chromium's CPU over it {tot(cpu_drawn) - tot(cpu_click):.2f} s "
           f"(waiting for the job included)")
     print(f"playback at 1x over {dt:.1f} s: {(f1[0] - f0[0]) / dt:.1f} fps (3-D view {(f1[1] - f0[1]) / dt:.1f} renders/s; aim 60); "
-          f"track time advanced {f1[3]:.2f} s; Chromium's CPU per frame {1000 * (cpu1 - cpu0) / max(1, f1[0] - f0[0]):.1f} ms "
-          f"(all its processes, {100 * (cpu1 - cpu0) / dt:.0f} % of one core)")
+          f"track time advanced {f1[3]:.2f} s")
+    frames = max(1, f1[0] - f0[0])
+    per = {k: 1000 * (cpu1.get(k, 0.0) - cpu0.get(k, 0.0)) / frames for k in cpu1}
+    print(f"  Chromium's CPU per frame {sum(per.values()):.1f} ms ({', '.join(f'{k} {v:.1f}' for k, v in sorted(per.items(), key=lambda kv: -kv[1]) if v >= 0.05)}); "
+          f"{100 * (tot(cpu1) - tot(cpu0)) / dt:.0f} % of one core")
     if errors:
         print(f"console errors: {errors[:5]}")
 
