@@ -37,6 +37,13 @@ def npm():
 
 
 def test_unit_tests(npm):
+    # the fixtures (a schema, two compiled tracks and their reports) come from this planner, so
+    # the front end is checked against what the planner makes now (they are not committed)
+    import sys
+
+    made = subprocess.run([sys.executable, str(WEB / "test" / "fixtures" / "make_fixtures.py")], cwd=ROOT, capture_output=True, text=True,
+                          timeout=600)
+    assert made.returncode == 0, made.stdout + made.stderr
     p = npm("vitest", "run", "--reporter=dot", timeout=600)
     assert p.returncode == 0, p.stdout[-6000:] + p.stderr[-3000:]
     assert " passed" in p.stdout and "failed" not in p.stdout.split("Tests")[-1]
