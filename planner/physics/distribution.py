@@ -177,3 +177,16 @@ def _enumerate_active_sets(G, h, tol):
             z_best[todo[anyv]] = z[np.flatnonzero(anyv), j[anyv]]
             found[todo[anyv]] = True
     return z_best, found
+
+
+def distributed_tensions(limits, S: np.ndarray, w: np.ndarray, margin: float, t_ref: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """The tensions a track carries (..., n): the bounded QP for S t = w within the margined
+    bounds [t_min + margin, t_max − margin] around `t_ref`, falling back to the plain bounds
+    where the margined ones leave none; and where any were found (...)."""
+    lo, hi = limits.tension_min_N + margin, limits.tension_max_N - margin
+    ref = np.clip(0.5 * (lo + hi) if t_ref is None else t_ref, lo, hi)
+    t, ok = tensions_bounded(S, w, lo, hi, ref)
+    if not ok.all():
+        bad = ~ok
+        t[bad], ok[bad] = tensions_bounded(S[bad], w[bad], limits.tension_min_N, limits.tension_max_N, ref)
+    return t, ok

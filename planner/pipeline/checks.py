@@ -6,7 +6,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..base.errors import InfeasibleError
+from ..base.units import G0
 from ..model.limits import Limits
+from ..physics.distribution import distributed_tensions
 from ..physics.feasibility import static_tension_margins, tension_margins_from_wrenches
 from ..physics.kinematics import lengths_from_transforms, structure_matrices_from_transforms
 from ..physics.transforms import transforms_from_rotations
@@ -90,6 +92,25 @@ def _check_path_only(ctx: Context, path: PosePath, place: Place) -> None:
                             "move or re-orient the keyframes there (interference does not depend on the timing)")
 
 
+def _check_hold(ctx: Context, i: int, R: np.ndarray, duration: float) -> None:
+    """A held pose: the rider's static G there (gravity in the rider frame) must meet the
+    envelope for as long as the hold lasts; no timing can change that."""
+    G = R.T @ np.array([0.0, 0.0, ctx.rig.gravity]) / G0
+    env = ctx.rig.file.safety.envelope
+    for n, ax in enumerate("xyz"):
+        for side in ("max", "min"):
+            for allowed, g in getattr(env[ax], side):
+                beyond = G[n] > g if side == "max" else G[n] < g
+                if beyond and duration > allowed:
+                    raise InfeasibleError(
+                        f"keyframes[{i}] is held for {duration:g} s where the rider's static G{ax} is {G[n]:.3f} g, "
+                        f"{'above' if side == 'max' else 'below'} {g:g} g, which the envelope allows for at most {allowed:g} s; "
+                        f"no timing can help: tilt the pose less, or hold it shorter",
+                        report=report("held pose outside the rider envelope", keyframe=i, constraint=f"rider G{ax}", value=float(G[n]),
+                                      limit=float(g), allowed_s=float(allowed), requested_duration_s=float(duration), timing_can_help=False),
+                    )
+
+
 def _nearest_keyframes(place: Place, path: PosePath, s: float) -> tuple[int, int]:
     """The keyframes (indices into ride.keyframes) on either side of path position s."""
     knots = getattr(path, "knots", None)
@@ -106,8 +127,9 @@ def _off_path(place: Place, path: PosePath, ps, s: np.ndarray, k: int, constrain
     a, b = _nearest_keyframes(place, path, float(s[k]))
     pose = [*ps.p[k].tolist(), *np.rad2deg(euler_zyx_from_rotations(ps.R[k])).tolist()]
     pose_txt = ", ".join(f"{v:.3f}" for v in pose)
+    where = f"during keyframes[{a}]" if a == b else f"between keyframes[{a}] and keyframes[{b}]"
     return InfeasibleError(
-        f"{place.name()} leaves the feasible workspace between keyframes[{a}] and keyframes[{b}], at "
+        f"{place.name()} leaves the feasible workspace {where}, at "
         f"{100 * s[k] / path.s_end:.0f} % of its path (pose [{pose_txt}] m, deg): {constraint} {value:.4g} {unit} < {limit:g} {unit}; "
         f"{why}. To fix: {fix}",
         report=report("path outside the feasible workspace", segment=place.segment, keyframe=a, keyframes=[a, b], constraint=constraint,
@@ -176,11 +198,9 @@ def timed_violations(ctx: Context, path: PosePath, timing, place: Place, *, tens
         problems.append(Violation("tension margin", None, float(m[k]), margin, float(place.t_start + tt[k])))
     problems += _rider_violations(ctx, t, *rider_from_sample(ps_t, sd_t, sdd_t, timing.jerk_at(t), ctx.rider), place)
     if limits.tension_rate_max_N_s and t.size > 2:  # the planner's own distribution, as the samples will have it
-        from .sampling import _tensions
-
         S1 = structure_matrices_from_transforms(rig, ps_t.T)  # at every instant: the peaks of a rate
         A1, B1, C1 = wrench_coefficients_from_path(rig, ps_t)
-        ten, _ = _tensions(limits, S1, A1 * sdd_t[:, None] + B1 * (sd_t**2)[:, None] + C1, margin, ctx.tension_reference)
+        ten, _ = distributed_tensions(limits, S1, A1 * sdd_t[:, None] + B1 * (sd_t**2)[:, None] + C1, margin, ctx.tension_reference)
         rate = np.abs(np.diff(ten, axis=0)) / (t[1] - t[0]) / TENSION_RATE_FRACTION
         k, c = np.unravel_index(int(np.argmax(rate)), rate.shape)
         if rate[k, c] > limits.tension_rate_max_N_s:
@@ -224,11 +244,13 @@ def _rider_violations(ctx: Context, t: np.ndarray, G: np.ndarray, dG: np.ndarray
 
 
 def _check_authored(ctx: Context, path: PosePath, place: Place, kind: str) -> float:
-    """An authored segment (s = t) must meet every limit as written, jerk included. Returns the
-    factor it is played slower by: 1, or with `planning.stretch_infeasible` the smallest uniform
-    stretch (within STRETCH_TOL) that meets every limit. Otherwise the error names the worst
-    violation and the minimum feasible duration of the same path: the shorter of the uniform
-    stretch and the jerk-limited optimum (when the path can be retimed freely)."""
+    """An authored segment (s = t) must meet every check the verifier makes, as written: first
+    what no timing can fix (`_check_path_only`), then `timed_violations`. Returns the factor it
+    is played slower by: 1, or with `planning.stretch_infeasible` the smallest uniform stretch
+    (within STRETCH_TOL) that meets every check. Otherwise the error names the worst violation
+    and the minimum feasible duration of the segment as authored: its keyframe times scaled by
+    that stretch (what `stretch_infeasible` would play, or the author can write), and, for a
+    keyframe run that the planner could retime freely, the planned duration beside it."""
     opts = ctx.opts
     _check_path_only(ctx, path, place)
     problems = timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
@@ -237,13 +259,14 @@ def _check_authored(ctx: Context, path: PosePath, place: Place, kind: str) -> fl
     factor = _stretch(ctx, path, place)
     if opts.stretch_infeasible and factor is not None:
         return factor
-    t_opt = minimum_duration(ctx, path)
-    if factor is not None:
-        t_opt = factor * path.s_end if t_opt is None else min(t_opt, factor * path.s_end)
+    t_min = None if factor is None else factor * path.s_end
+    t_planned = minimum_duration(ctx, path) if kind == "move" else None
     what = "the motion" if kind == "motion" else f"keyframes {place.first}–{place.last}"
     p0 = problems[0]
     cable = f" cable {p0.cable}" if p0.cable else ""
-    hint = f"; the same path needs at least {t_opt:.3f} s (asked {path.s_end:.3f} s)" if t_opt else ""
+    hint = f"; it needs at least {t_min:.3f} s (asked {path.s_end:.3f} s: scale its times by {factor:.3f})" if t_min else ""
+    if t_planned:
+        hint += f"; untimed, the planner would take {t_planned:.3f} s (remove its t values)"
     if opts.stretch_infeasible:
         hint += f"; no stretch up to {MAX_STRETCH:g}× fixes it"
     elif factor is not None:
@@ -252,8 +275,8 @@ def _check_authored(ctx: Context, path: PosePath, place: Place, kind: str) -> fl
         f"segment {place.segment} ({what}) as authored breaks {p0.constraint}{cable}: {p0.value:.3f} vs limit {p0.limit} "
         f"at t = {p0.time_s:.3f} s{hint}",
         report=report("authored timing infeasible", segment=place.segment, keyframe=place.last if kind == "move" else place.first,
-                      requested_duration_s=path.s_end, min_feasible_duration_s=t_opt, violations=[v.to_dict() for v in problems],
-                      **p0.to_dict()),
+                      keyframes=list(place.keyframes), requested_duration_s=path.s_end, min_feasible_duration_s=t_min,
+                      stretch_factor=factor, planned_duration_s=t_planned, violations=[v.to_dict() for v in problems], **p0.to_dict()),
     )
 
 

@@ -30,8 +30,8 @@ from ..model.rig import Rig
 from ..model.track import Track
 from ..rigs.loading import load_rig
 from .context import Context
-from .dose import check_dose
 from .progress import Progress, _noop
+from .ride_checks import check_dose, check_envelope_runs
 from .sampling import sample_segments
 from .segments import Segment, build_segments
 
@@ -122,7 +122,8 @@ def compile_ride(
     progress("segments", 0.0)
     threads = resolve_threads(threads)
     segments = build_segments(ride, rig, limits, progress=progress, threads=threads)
-    check_dose(ctx, segments)  # a dose over the whole ride: before sampling
+    check_envelope_runs(ctx, segments)  # what spans the whole ride: before sampling
+    check_dose(ctx, segments)
     clock["segments_and_timing"] = time.perf_counter() - t0
     t1 = time.perf_counter()
     progress("sampling", 0.0)

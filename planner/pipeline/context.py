@@ -56,7 +56,8 @@ class Place:
 
     def name(self) -> str:
         """'segment 3 (keyframes 2–5)', or with `what`: 'segment 3 (the transition to home)'."""
-        return f"segment {self.segment} ({self.what or f'keyframes {self.first}–{self.last}'})"
+        span = f"keyframes[{self.first}]" if self.first == self.last else f"keyframes {self.first}–{self.last}"
+        return f"segment {self.segment} ({self.what or span})"
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,9 @@ from .context import Context, Place, Violation, report
 
 
 def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, place: Place):
-    """A verified Ruckig PTP move, or an InfeasibleError naming why."""
+    """A Ruckig PTP move that passes every check of a timed segment, and the TOPP-RA optimum of
+    its path under the same constraints (what the ratio to optimal is measured against); or an
+    InfeasibleError naming why."""
     from ..trajectory.ptp import PtpInfeasible, plan_ptp
 
     def check(path):
@@ -30,7 +32,13 @@ def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, place: Place):
             report=report("ptp infeasible", segment=place.segment, keyframe=place.last, constraint="ptp", value=requested,
                           limit=None, time_s=place.t_start, requested_duration_s=requested, min_feasible_duration_s=exc.minimum_s),
         ) from None
-    return path
+    opts = ctx.opts
+    try:
+        optimum = time_optimal(ctx.rig, path, ctx.limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction,
+                               n_points=opts.grid_points, rider=ctx.rider).duration
+    except TimingFailed:
+        optimum = None
+    return path, optimum
 
 
 #: What the dry pass of `_Ahead` assumes of a planned move: it takes no time.

@@ -9,7 +9,7 @@ from ..base.parallel import sample_chunks, thread_map, threads_for
 from ..model.limits import Limits
 from ..model.rig import Rig
 from ..model.track import Track
-from ..physics.distribution import tensions_bounded
+from ..physics.distribution import distributed_tensions
 from ..physics.kinematics import structure_matrices_from_unit_vectors
 from ..physics.statics import required_wrenches
 from ..physics.transforms import hemisphere_aligned, quaternions_from_rotations
@@ -63,7 +63,7 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
         if limits is not None:  # the structure matrix from the same geometry
             S = structure_matrices_from_unit_vectors(u, r)
             w = required_wrenches(rig, ps.T, omega=om, acc=a, alpha=al)
-            tensions[sel], feasible[sel] = _tensions(limits, S, w, margin, t_ref)
+            tensions[sel], feasible[sel] = distributed_tensions(limits, S, w, margin, t_ref)
 
     thread_map(one, segments, threads_for(K, threads))
     if not feasible.all():
@@ -78,18 +78,6 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
         jerk[1:] = np.diff(Ldd, axis=0) * rate_hz
     return Track(rate_hz=float(rate_hz), t=t, p=out["p"], q=q, v=out["v"], omega=out["omega"], a=out["a"], alpha=out["alpha"],
                  lengths=Lk, speeds=Ld, accels=Ldd, jerks=jerk, tensions=tensions, segment=idx)
-
-
-def _tensions(limits: Limits, S: np.ndarray, w: np.ndarray, margin: float, t_ref: float | None) -> tuple[np.ndarray, np.ndarray]:
-    """The bounded QP's tensions (..., n) for S t = w within the margined bounds, falling back
-    to the plain bounds where they leave none; and where any were found (...)."""
-    lo, hi = limits.tension_min_N + margin, limits.tension_max_N - margin
-    ref = np.clip(0.5 * (lo + hi) if t_ref is None else t_ref, lo, hi)
-    t, ok = tensions_bounded(S, w, lo, hi, ref)
-    if not ok.all():
-        bad = ~ok
-        t[bad], ok[bad] = tensions_bounded(S[bad], w[bad], limits.tension_min_N, limits.tension_max_N, ref)
-    return t, ok
 
 
 def _tension_infeasible(limits: Limits, segments, t: np.ndarray, segment_of: np.ndarray, k: int):
@@ -109,7 +97,7 @@ def distribute_tensions(rig: Rig, limits: Limits, track: Track, segments, *, mar
     from ..physics.statics import wrenches_of_samples
 
     def chunk(sl: slice) -> tuple[np.ndarray, np.ndarray]:
-        return _tensions(limits, *wrenches_of_samples(rig, track, sl), margin, t_ref)
+        return distributed_tensions(limits, *wrenches_of_samples(rig, track, sl), margin, t_ref)
 
     parts = thread_map(chunk, sample_chunks(track.n_samples, threads), threads)
     t, ok = np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])

@@ -17,7 +17,7 @@ from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
 from ..trajectory.path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
 from ..trajectory.scaling import SmoothTimeScaling, TimeScaling
 from .ahead import _Ahead, _in_place
-from .checks import _check_authored, _check_keyframe
+from .checks import _check_authored, _check_hold, _check_keyframe
 from .context import Context, Place, report
 from .moves import _NO_PLAN, _planned_move, _ptp
 from .progress import Progress, _noop
@@ -114,6 +114,8 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> l
 
     def add(kind, idx, path, timing, authored, opt=None, stretch=1.0, stats=None, until=None):
         nonlocal t_now, delay
+        if kind == "hold":
+            _check_hold(ctx, idx[0], path.rotation, path.s_end)
         seg = Segment(len(segs), kind, tuple(idx), path, timing, t_now, authored, opt, stretch, stats)
         segs.append(seg)
         t_now = seg.end if until is None else until  # a wait ends exactly at its time
@@ -121,8 +123,8 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> l
 
     if ride.transitions.from_home:
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
-        path = call(_ptp, (ctx, hp, hr, pos, rot, None), (Place(len(segs), (0,), t_now, "the transition from home"),))
-        add("ptp", [0], path, TimeScaling.identity(path.s_end), False, path.s_end)
+        path, opt = call(_ptp, (ctx, hp, hr, pos, rot, None), (Place(len(segs), (0,), t_now, "the transition from home"),))
+        add("ptp", [0], path, TimeScaling.identity(path.s_end), False, opt)
     if first.hold > 0:
         add("hold", [0], StationaryPath(pos, rot, first.hold), TimeScaling.identity(first.hold), True)
     run = [0]
@@ -147,8 +149,9 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> l
             p_from = start.p[0] if start is not None else _pose(items[0])[0]
             r_from = start.R[0] if start is not None else _pose(items[0])[1]
             requested = None if it.t is None else it.t + delay - t_now
-            path = call(_ptp, (ctx, p_from, r_from, pos_i, rot_i, requested), (Place(len(segs), tuple(run), t_now, f"the PTP move into keyframes[{i}]"),))
-            add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else path.s_end)
+            path, opt = call(_ptp, (ctx, p_from, r_from, pos_i, rot_i, requested),
+                             (Place(len(segs), tuple(run), t_now, f"the PTP move into keyframes[{i}]"),))
+            add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else opt)
             pos, rot = pos_i, rot_i
             if it.hold > 0:
                 add("hold", [i], StationaryPath(pos, rot, it.hold), TimeScaling.identity(it.hold), True)
@@ -178,8 +181,8 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> l
         p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
         if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > POSE_EPS_M:
-            path = call(_ptp, (ctx, p_from, r_from, hp, hr, None), (Place(len(segs), (n_items - 1,), t_now, "the transition to home"),))
-            add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, path.s_end)
+            path, opt = call(_ptp, (ctx, p_from, r_from, hp, hr, None), (Place(len(segs), (n_items - 1,), t_now, "the transition to home"),))
+            add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, opt)
     return segs
 
 

@@ -27,12 +27,16 @@ from __future__ import annotations
 import numpy as np
 from scipy.ndimage import maximum_filter1d, minimum_filter1d
 
-#: Stop durations tried [s] (the verifier tries more; one that passes here passes there).
-STOP_TIMES_S = (0.25, 0.5, 1.0, 2.0, 4.0)
+#: Stop durations tried [s], the likeliest first (the verifier tries more; one that passes here
+#: passes there).
+STOP_TIMES_S = (1.0, 2.0, 0.5, 4.0, 0.25)
+#: The checked instants are taken in blocks this long [s] (see `stop_failures`).
+STOP_BLOCK_S = 0.01
 #: Equal phases a stop is cut into (a multiple of 4: the profile's switches at T/4 and 3T/4).
 PHASES = 16
-#: Share of the cable limits the stop's conditions are held to.
-STOP_LIMIT_FRACTION = 0.98
+#: Share of the cable limits the stop's conditions are held to (the verifier holds the stop to the
+#: limits themselves; the phases here already bound more than its finer windows do).
+STOP_LIMIT_FRACTION = 1.0
 #: A cable slower than this is at rest [m/s] (the segment's ends; no stop needed there).
 AT_REST_M_S = 1e-6
 
@@ -73,16 +77,34 @@ def _span(filter_, x: np.ndarray, start: int, stop: int, fill: float) -> np.ndar
     return filter_(pad, size=w, axis=0, origin=-(w // 2), mode="nearest")[start : start + x.shape[0]]
 
 
+def _blocks(x: np.ndarray, b: int, reduce) -> np.ndarray:
+    """x (K, ...) reduced over consecutive blocks of b rows (the last one shorter)."""
+    K = x.shape[0]
+    n = -(-K // b)
+    pad = np.concatenate([x, np.repeat(x[-1:], n * b - K, axis=0)], axis=0)
+    return reduce(pad.reshape((n, b) + x.shape[1:]), axis=1)
+
+
 def stop_failures(rate_hz: float, vel: np.ndarray, acc: np.ndarray, jerk: np.ndarray, limits, margins_static: np.ndarray,
                   margins_nominal: np.ndarray, kappa: np.ndarray) -> np.ndarray:
     """Instants (K,) bool where the platform moves and no stop of STOP_TIMES_S meets the
     conditions. vel, acc, jerk (K, n): the cables' ℓ′, ℓ″, ℓ‴ [m/s, m/s², m/s³] at instants
     1/rate_hz apart, the last at rest; margins (K,) [N] of the static and nominal wrenches;
-    kappa (K,) [N·s]."""
+    kappa (K,) [N·s].
+
+    The instants are taken in blocks of STOP_BLOCK_S: each block keeps its largest |ℓ′|, |ℓ″|,
+    |ℓ‴|, κ and least margins, and a stop from anywhere in a block is checked against the
+    blocks its phases can reach from any of the block's instants (one block more at each end),
+    so the verdict of a block holds for each of its instants."""
     V = STOP_LIMIT_FRACTION * limits.cable_speed_max_m_s
     A = STOP_LIMIT_FRACTION * limits.cable_accel_max_m_s2
     J = STOP_LIMIT_FRACTION * limits.cable_jerk_max_m_s3
-    x1, x2, x3 = np.abs(vel), np.abs(acc), np.abs(jerk)
+    K = vel.shape[0]
+    b = max(1, int(round(STOP_BLOCK_S * rate_hz)))
+    rb = rate_hz / b  # blocks per second
+    x1, x2, x3 = (_blocks(np.abs(x), b, np.max) for x in (vel, acc, jerk))
+    ms_b, mn_b = _blocks(margins_static, b, np.min), _blocks(margins_nominal, b, np.min)
+    k_b = _blocks(kappa, b, np.max)
     failed = np.any(x1 > AT_REST_M_S, axis=1)
     for T in STOP_TIMES_S:
         if not failed.any():
@@ -90,19 +112,20 @@ def stop_failures(rate_hz: float, vel: np.ndarray, acc: np.ndarray, jerk: np.nda
         spans, sd, sa, sj = _phases(T)
         ok = np.ones_like(failed)
         for p in range(PHASES):
-            i0 = int(np.floor(spans[p, 0] * rate_hz))
-            i1 = max(i0, int(np.ceil(spans[p, 1] * rate_hz)))
+            i0 = int(np.floor(spans[p, 0] * rb))  # blocks reached from the block's first to its last instant
+            i1 = int(np.ceil(spans[p, 1] * rb)) + 1
             W1, W2, W3 = (_span(maximum_filter1d, x, i0, i1, 0.0) for x in (x1, x2, x3))
             v = sd[p, 0]  # σ̇ decreases: its largest in the phase is at the start
             ok &= (np.all(W1 * v <= V, axis=1) & np.all(W2 * v**2 + W1 * sa[p] <= A, axis=1)
                    & np.all(W3 * v**3 + 3 * W2 * v * sa[p] + W1 * sj[p] <= J, axis=1))
-            ms = _span(minimum_filter1d, margins_static, i0, i1, np.inf)
-            mn = _span(minimum_filter1d, margins_nominal, i0, i1, np.inf)
-            k = _span(maximum_filter1d, kappa, i0, i1, 0.0)
+            ms = _span(minimum_filter1d, ms_b, i0, i1, np.inf)
+            mn = _span(minimum_filter1d, mn_b, i0, i1, np.inf)
+            k = _span(maximum_filter1d, k_b, i0, i1, 0.0)
             for vv in sd[p]:  # (1 − σ̇²) m_s + σ̇² m_n is linear in σ̇²: its least at an end of the phase
                 ok &= (1 - vv**2) * ms + vv**2 * mn >= sa[p] * k
         failed &= ~ok
-    return failed
+    moving = np.any(np.abs(vel) > AT_REST_M_S, axis=1)
+    return np.repeat(failed, b)[:K] & moving
 
 
 def stop_tension_terms(rig, limits, S: np.ndarray, w_nominal: np.ndarray, w_static: np.ndarray, w_velocity: np.ndarray
@@ -122,7 +145,7 @@ def stop_tension_terms(rig, limits, S: np.ndarray, w_nominal: np.ndarray, w_stat
     mn = half - np.abs(tensions_particular(S, w_nominal - mid * ones)).max(axis=-1)
     p_v = tensions_particular(S, w_velocity)
     kappa = np.abs(p_v).max(axis=-1)
-    weak = np.flatnonzero(np.minimum(ms, mn) < (4.0 / (3.0 * STOP_TIMES_S[-1])) * kappa)
+    weak = np.flatnonzero(np.minimum(ms, mn) < (4.0 / (3.0 * max(STOP_TIMES_S))) * kappa)
     if weak.size:
         Sw = S[weak]
         ms[weak] = tension_margins_from_wrenches(Sw, w_static[weak], lo, hi)

@@ -249,13 +249,26 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     P[:, 1] = np.asarray(track.tensions)[a:e]
     W_v = required_wrenches(rig, Rm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
     P[idx - a, 2] = particular_tensions(S[idx - a], W_v)
-    # per sample the exact margins [N] of the static and nominal wrenches in the box [lo, hi]
-    # and κ = max over the facets of |c·S⁺W_v|: the screen of the stop's tensions
+    # the screen of the stop's tensions per sample: the margins [N] of the static and nominal
+    # wrenches in the box [lo, hi] and κ = max over the facets of |c·S⁺W_v|. First bounds that
+    # need no facets (margin ≥ h − ‖t₀ − t_mid‖∞ with the mid-range tensions t₀ of the wrench;
+    # κ ≤ ‖S⁺W_v‖∞, since Σ|c| = 1), exact values only for the samples a screen then needs
     mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
     MX = np.full((e - a, 3), np.nan)  # (rows − 1, 3): [m_s, m_n, κ]
-    shifted = P[idx - a] + np.array([0.0, 0.0, mid])[None, :, None]  # κ = half − margin of S⁺W_v + t_mid
-    MX[idx - a] = margins(S[idx - a], shifted, lo, hi)
-    MX[:, 2] = half - MX[:, 2]
+    Si = S[idx - a]
+    for q in (0, 1):
+        MX[idx - a, q] = half - np.abs(particular_tensions(Si, np.einsum("kij,kj->ki", Si, P[idx - a, q] - mid))).max(axis=-1)
+    MX[idx - a, 2] = np.abs(P[idx - a, 2]).max(axis=-1)
+    exact = np.zeros(e - a, dtype=bool)
+
+    def make_exact(rows: np.ndarray) -> None:
+        rows = rows[~exact[rows]]
+        if rows.size:
+            shifted = P[rows] + np.array([0.0, 0.0, mid])[None, :, None]  # κ = h − margin of S⁺W_v + t_mid
+            m = margins(S[rows], shifted, lo, hi)
+            MX[rows, 0], MX[rows, 1], MX[rows, 2] = m[:, 0], m[:, 1], half - m[:, 2]
+            exact[rows] = True
+
     ten_eps = 1e-9 * max(1.0, abs(lo), abs(hi))  # far above the rounding of a three-term sum
 
     def stop_tensions_ok(ji: np.ndarray, coef: np.ndarray) -> np.ndarray:
@@ -316,9 +329,18 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             X2 = range_max_at(X2t, ia[g], ib[g])
             X3 = range_max_at(X3t, ia[g], ib[g])
             c0, c1, c2 = coef[None, :, 0], coef[None, :, 1], np.abs(coef[None, :, 2])
-            MM = np.take(MX, ji[g], axis=0)  # (g, instants, 3)
-            screened = (np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
-                        & np.all(c0 * MM[..., 0] + c1 * MM[..., 1] - c2 * MM[..., 2] >= ten_eps, axis=1))
+            kin = np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
+
+            def tension_screen(rows: np.ndarray) -> np.ndarray:
+                MM = np.take(MX, ji[rows], axis=0)  # (g, instants, 3)
+                return np.all(c0 * MM[..., 0] + c1 * MM[..., 1] - c2 * MM[..., 2] >= ten_eps, axis=1)
+
+            ten_ok = tension_screen(g)
+            redo = np.flatnonzero(kin & ~ten_ok)
+            if redo.size:  # the bounds were not enough: exact margins for the samples these stops pass
+                make_exact(np.unique(ji[g[redo]]))
+                ten_ok[redo] = tension_screen(g[redo])
+            screened = kin & ten_ok
             good = np.zeros(alive.size, dtype=bool)
             good[g[screened]] = True
             # the others cable by cable (the check itself)

@@ -36,12 +36,31 @@ def _tables(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     return np.array(triples, dtype=int), Ks, tri, sign
 
 
+def _null_spaces(S: np.ndarray) -> np.ndarray:
+    """Bases (K, 9, 3) of the null spaces of S (K, 6, 9), not orthonormal (the facet vectors are
+    normalised, and a change of basis scales all of a pose's minors alike): [−S₆⁻¹ S_r; I]
+    with S₆ the first six columns, or from an SVD where S₆ is ill-conditioned."""
+    with np.errstate(all="ignore"):
+        try:
+            E = np.linalg.solve(S[:, :, :6], S[:, :, 6:])
+        except np.linalg.LinAlgError:
+            E = np.full(S.shape[:1] + (6, 3), np.nan)
+    N = np.concatenate([-E, np.broadcast_to(np.eye(3), E.shape[:1] + (3, 3))], axis=1)
+    bad = ~np.all(np.isfinite(E), axis=(1, 2)) | (np.abs(E).max(axis=(1, 2), initial=0.0) > ILL_CONDITIONED)
+    if bad.any():
+        N[bad] = np.swapaxes(np.linalg.svd(S[bad])[2][:, 6:, :], -1, -2)
+    return N
+
+
+#: Entries of S₆⁻¹ S_r beyond this mark an ill-conditioned S₆ (the SVD is taken instead).
+ILL_CONDITIONED = 1e6
+
+
 def facet_vectors(S: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(K, 6, 9) structure matrices → (c (K, 126, 4) facet vectors on their cables, K (126, 4)
     the cables, valid (K, 126); rank-deficient facets are exactly zero and not valid)."""
     triples, Ks, tri, sign = _tables(S.shape[-1])
-    _, _, Vt = np.linalg.svd(S)
-    N = np.swapaxes(Vt[..., 6:, :], -1, -2)  # (K, 9, 3) orthonormal null-space bases
+    N = _null_spaces(S)
     x, y, z = (np.ascontiguousarray(N[..., i]) for i in range(3))
     i, j, k = triples.T
     det = (x[..., i] * (y[..., j] * z[..., k] - z[..., j] * y[..., k])

@@ -2,6 +2,8 @@ import json
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from planner.base.errors import InfeasibleError, InputError
 from planner.model.ride import ride_from_document
@@ -9,8 +11,7 @@ from planner.pipeline.compile import compile_ride
 from tests.conftest import RIDES, ROOT, ride_doc
 
 #: Stated bound on jerk-limited / TOPP-RA durations of the sample rides' planned moves (measured
-#: 1.10 chicane, 1.25 coaster, 1.34 aircraft, whose short moves are dominated by jerk ramps; 1.71
-#: for those at the machine's full limits).
+#: at planner 0.5.0 with the rig's own limits: 1.06 chicane, 1.09 coaster, 1.15 aircraft).
 JERK_RATIO_MAX = 1.8
 
 
@@ -325,3 +326,24 @@ def mcap_bytes_of(compiled) -> bytes:
     from planner.export import bundle_mcap_bytes
 
     return bundle_mcap_bytes(compiled.bundle)
+
+
+LOOSENABLE = ("cable_speed_max_m_s", "cable_accel_max_m_s2", "cable_jerk_max_m_s3", "tension_max_N", "tension_min_N")
+#: Planned durations are optimal to the jerk-limited stage's own convergence (its SLP stops
+#: once an iteration gains less than this share): the looser ride may not be longer by more.
+LOOSENING_TOL = 2e-3
+
+
+@pytest.mark.slow
+@settings(max_examples=10, deadline=None, derandomize=True)
+@given(key=st.sampled_from(LOOSENABLE), factor=st.floats(1.02, 1.6), seed=st.integers(0, 3))
+def test_loosening_any_limit_never_lengthens_a_planned_ride(rig, key, factor, seed):
+    from tests.random_rides import random_ride
+
+    doc = random_ride(rig, 500 + seed, "spline", rate_hz=50.0, n=(3, 4))
+    doc["keyframes"] = [{"pose": k["pose"]} for k in doc["keyframes"]]  # one planned segment
+    tight = compile_ride(ride_from_document(doc | {"limits": {key: getattr(rig.limits, key) / 1.6 if key != "tension_min_N" else 60.0}}), threads=1)
+    value = getattr(tight.limits, key)
+    looser = value / factor if key == "tension_min_N" else min(value * factor, getattr(rig.limits, key))
+    loose = compile_ride(ride_from_document(doc | {"limits": {key: looser}}), threads=1)
+    assert loose.duration <= tight.duration * (1 + LOOSENING_TOL) + 1.0 / tight.track.rate_hz

@@ -181,3 +181,24 @@ def test_safe_stops_are_the_shortest_plain_certificate_in_any_split(compiled_rid
                 break
         else:
             assert not whole.ok[k] and np.isinf(whole.time_s[k])
+
+
+def test_a_stop_is_certified_when_redistributing_the_tensions_holds_it(compiled_rides):
+    """Exact in its tensions: with the lower tension bound raised above some of the track's own
+    tensions (every wrench still feasible in the narrower box), a certificate that keeps the
+    track's fixed combination t_s + σ̇² (t_n − t_s) + σ̈ S⁺W_v fails at once (σ̇ = 1 gives t_n,
+    below the bound), while the stop's wrench lies in the zonotope: a controller that
+    redistributes the tensions every cycle can stop there."""
+    from planner.physics.feasibility import tension_margins_from_wrenches
+    from planner.physics.statics import wrenches_of_samples
+
+    c = compiled_rides["car_chicane"]
+    tr = c.track
+    lim = c.limits.to_dict()
+    moving = np.abs(tr.speeds).max(axis=1) > 1e-6
+    lim["tension_min_N"] = float(np.quantile(tr.tensions[moving].min(axis=1), 0.05))  # above the least tension of 5 % of the samples
+    below = moving & (tr.tensions.min(axis=1) < lim["tension_min_N"])
+    S, w = wrenches_of_samples(c.rig, tr, below)
+    assert below.sum() > 10 and tension_margins_from_wrenches(S, w, lim["tension_min_N"], lim["tension_max_N"]).min() > 20.0
+    stops = safe_stops_from_track(_arrays(c.rig), lim, tr)
+    assert stops.ok[below].all() and np.isfinite(stops.time_s[below]).all()

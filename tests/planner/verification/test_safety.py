@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from planner.base.errors import InputError, VerificationError
+from planner.base.errors import InfeasibleError, InputError
 from planner.base.units import G0
 from planner.model.ride import ride_from_document
 from planner.pipeline.compile import compile_ride
@@ -89,31 +89,81 @@ def test_msdv_of_a_sine_is_its_weighted_rms_times_root_time():
     assert msdv_from_accelerations(acc, fs)[0] == pytest.approx(expected, rel=0.03)
 
 
-def _fails(doc, name):
-    with pytest.raises(VerificationError) as e:
-        compile_ride(ride_from_document(doc))
-    bad = {c["name"]: c for c in e.value.report["checks"] if not c["ok"]}
-    assert name in bad, list(bad)
-    return bad[name], str(e.value)
+def _fails_verification(doc, name, **safety):
+    """Compile `doc` with the rig's settings, then verify its track against a rig document with
+    stricter `safety` settings: the verifier's own check `name` fails (the planner plans to, or
+    refuses against, the settings it compiles with, so a failing track has to be made this way)."""
+    from planner.verification.verify import verify_track
+
+    c = compile_ride(ride_from_document(doc))
+    rig_doc = c.bundle.rig_doc | {"safety": c.bundle.rig_doc["safety"] | safety}
+    rep = verify_track(c.track, rig_doc, c.bundle.limits)
+    bad = {ch["name"]: ch for ch in rep["checks"] if not ch["ok"]}
+    assert not rep["ok"] and name in bad, list(bad)
+    return bad[name], bad[name]["message"]
 
 
-def test_hard_braking_breaks_the_rider_envelope():
-    doc = ride_doc(keyframes=[{"pose": [-0.3, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0]}], safety={"envelope_scale": 0.6})
-    chk, msg = _fails(doc, "rider_gx")
+def test_the_verifier_names_a_rider_envelope_beyond_its_levels():
+    doc = ride_doc(keyframes=[{"pose": [-0.3, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0]}])
+    chk, msg = _fails_verification(doc, "rider_gx", envelope=_envelope({"x": {"max": [[0.0, 0.2]], "min": [[0.0, -0.2]]}}))
     assert chk["worst"] > 0 and chk["time_s"] is not None and "rider Gx" in msg and "allowed" in msg
 
 
-def test_slow_heave_at_0_2_hz_has_a_high_dose():
+def _envelope(over):
+    from planner.model.safety import SafetyFile
+
+    env = SafetyFile().model_dump(mode="json")["envelope"]
+    return env | over
+
+
+def test_a_planned_ride_stays_in_a_tightened_rider_envelope():
+    """The timing plans the rider envelope: braking hard under a 0.6 envelope compiles and stays
+    inside the sustained levels (it failed verification when only the cables were planned)."""
+    doc = ride_doc(keyframes=[{"pose": [-0.3, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0, 1.5, 0, 0, 0]}], safety={"envelope_scale": 0.6})
+    c = compile_ride(ride_from_document(doc))
+    gx = c.verification["safety"]["peak_g"]["x"]
+    assert c.bundle.verified and max(abs(gx[0]), abs(gx[1])) <= 0.6 * 0.5 + 0.02
+
+
+def test_a_high_dose_is_refused_before_sampling_with_the_segments_that_give_it():
     doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]},
                               {"motion": "sine", "duration": 60, "amplitude": [0, 0, 0.5, 0, 0, 0], "omega_rad_s": [0, 0, 1.2566, 0, 0, 0],
                                "phase_deg": [0, 0, 0, 0, 0, 0], "ramp": 3}], safety={"msdv_max_m_s15": 3.0})
-    chk, msg = _fails(doc, "msdv_z")
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride_from_document(doc))
+    rep = e.value.report
+    assert rep["kind"] == "motion-sickness dose" and rep["constraint"] == "msdv_z" and rep["value"] > 3.0
+    assert rep["contributions"][0]["segment"] == 0 and rep["contributions"][0]["share"] > 0.99 and "motion-sickness dose" in str(e.value)
+
+
+def test_the_verifiers_dose_agrees_with_the_planners():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]},
+                              {"motion": "sine", "duration": 60, "amplitude": [0, 0, 0.5, 0, 0, 0], "omega_rad_s": [0, 0, 1.2566, 0, 0, 0],
+                               "phase_deg": [0, 0, 0, 0, 0, 0], "ramp": 3}])
+    from planner.pipeline.context import Context
+    from planner.pipeline.ride_checks import dose_of_segments
+
+    c = compile_ride(ride_from_document(doc))
+    planned = dose_of_segments(Context(c.rig, c.limits, c.ride.planning), c.segments)[0]
+    verified = np.array([c.verification["safety"]["msdv_m_s15"][ax] for ax in "xyz"])
+    assert verified[2] > 3.0
+    np.testing.assert_allclose(planned, verified, rtol=0.02, atol=0.01)
+    chk, msg = _fails_verification(doc, "msdv_z", msdv_max_m_s15=3.0)
     assert chk["worst"] > 3.0 and "motion-sickness dose" in msg
 
 
-def test_cables_closer_than_the_clearance_are_named():
+def test_cables_closer_than_the_clearance_are_named_before_any_timing():
     doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 20, 10, 10]}], safety={"clearance_m": 0.62})
-    chk, msg = _fails(doc, "cable_cable_clearance")
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride_from_document(doc))
+    rep = e.value.report
+    assert rep["constraint"] == "cable_cable_clearance" and rep["value"] < 0.62 and rep["timing_can_help"] is False
+    assert rep["keyframes"] == [0, 1] and len(rep["pose"]) == 6
+
+
+def test_the_verifier_names_cables_closer_than_the_clearance():
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.2, 0.1, 1.6, 20, 10, 10]}])
+    chk, msg = _fails_verification(doc, "cable_cable_clearance", clearance_m=0.62)
     assert chk["worst"] < 0.62 and "between cables" in msg and chk["time_s"] is not None
 
 

@@ -1,0 +1,64 @@
+"""Rides nobody tuned: compile seeded random rides of every kind (tests/random_rides.py) and
+print the success rate, why the others were refused, compile times, and the distribution of
+the planned moves' durations relative to the TOPP-RA optimum of the same constraints.
+
+    python benchmarks/bench_random_rides.py [--per-kind 16] [--seed 1000] [--rate 100]
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import sys
+import time
+from pathlib import Path
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--per-kind", type=int, default=16)
+    ap.add_argument("--seed", type=int, default=1000, help="first seed (the test suite's rides are 1000 on)")
+    ap.add_argument("--rate", type=float, default=100.0, help="output rate [Hz]")
+    args = ap.parse_args()
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    import numpy as np
+
+    from planner.base.errors import VssError
+    from planner.model.ride import ride_from_document
+    from planner.pipeline import compile_ride
+    from planner.rigs import load_rig
+    from tests.random_rides import KINDS, authored_at_pace, random_ride
+
+    rig = load_rig("williams2007")
+    outcome: dict[str, collections.Counter] = {k: collections.Counter() for k in KINDS}
+    ratios: list[float] = []
+    seconds: list[float] = []
+    for kind in KINDS:
+        for seed in range(args.seed, args.seed + args.per_kind):
+            doc = authored_at_pace(rig, seed, rate_hz=args.rate) if kind == "authored" else random_ride(rig, seed, kind, rate_hz=args.rate)
+            t0 = time.perf_counter()
+            try:
+                c = compile_ride(ride_from_document(doc), threads=1)
+            except VssError as exc:
+                outcome[kind][f"{type(exc).__name__}: {getattr(exc, 'report', {}).get('kind', '')}"] += 1
+                continue
+            finally:
+                seconds.append(time.perf_counter() - t0)
+            outcome[kind]["verified"] += 1
+            ratios += [s.duration / s.optimal_duration for s in c.segments if s.kind == "move" and not s.authored and s.optimal_duration]
+    total = sum(sum(c.values()) for c in outcome.values())
+    ok = sum(c["verified"] for c in outcome.values())
+    print(f"random rides: {ok} of {total} verified ({100 * ok / total:.0f} %), at {args.rate:g} Hz, one thread")
+    for kind, c in outcome.items():
+        print(f"  {kind:9s} " + ", ".join(f"{k} {v}" for k, v in c.most_common()))
+    s = np.array(seconds)
+    print(f"compile time per ride: median {np.median(s):.2f} s, p90 {np.quantile(s, 0.9):.2f} s, max {s.max():.2f} s")
+    if ratios:
+        r = np.array(ratios)
+        q = np.quantile(r, [0.0, 0.1, 0.5, 0.9, 1.0])
+        print(f"planned moves / TOPP-RA optimum of the same constraints ({r.size} moves): min {q[0]:.3f}, p10 {q[1]:.3f}, "
+              f"median {q[2]:.3f}, p90 {q[3]:.3f}, max {q[4]:.3f}")
+
+
+if __name__ == "__main__":
+    main()

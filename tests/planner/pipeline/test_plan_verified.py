@@ -1,0 +1,132 @@
+"""The planner plans what the verifier enforces: rider envelope, onset, safe stops, dose; an
+authored segment that breaks a check fails before sampling with its minimum duration; each
+planning check is at least as strict as the verifier's check it serves."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from planner.base.errors import InfeasibleError
+from planner.model.ride import ride_from_document
+from planner.pipeline import compile_ride
+from tests.random_rides import random_ride
+
+
+def test_an_untimed_spline_ride_stays_in_the_rider_envelope(rig):
+    """Random spline ride 1 broke the rider envelope (Gy below −0.8 g) when the timing planned
+    the cables only; planned within the envelope's sustained levels it verifies."""
+    c = compile_ride(ride_from_document(random_ride(rig, 1, "spline", rate_hz=200.0)), threads=1)
+    assert c.bundle.verified
+    peak = c.verification["safety"]["peak_g"]
+    assert max(abs(v) for v in peak["y"]) <= 0.4 + 0.02 and max(abs(v) for v in peak["x"]) <= 0.5 + 0.02
+
+
+@pytest.mark.parametrize("i", [6, 11, 14])
+def test_short_moves_at_a_coarse_output_rate_verify(i):
+    """Tiny planned moves at 50 Hz failed 'acceleration matches the velocities': the jerk-limited
+    LP's s̈ chattered at the grid's own frequency (its node equations leave an alternating s̈
+    free); the total variation in its objective removes that."""
+    doc = {"format": "vss-ride/1", "name": f"tiny-{i}", "rig": "williams2007", "output_rate_hz": 50,
+           "keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.05 + 0.001 * i, 0.0, 1.5, 0, 0, 0]}]}
+    assert compile_ride(ride_from_document(doc), threads=1).bundle.verified
+
+
+FAST_AUTHORED = {"format": "vss-ride/1", "name": "fast", "output_rate_hz": 100,
+                 "keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.25, 0, 1.5, 0, 0, 0], "t": 0.62}]}
+
+
+def test_an_authored_segment_without_a_safe_stop_fails_early_with_its_minimum_duration():
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride_from_document(FAST_AUTHORED))
+    rep = e.value.report
+    assert rep["kind"] == "authored timing infeasible" and rep["segment"] == 0 and rep["keyframe"] == 1
+    assert "safe stop" in {v["constraint"] for v in rep["violations"]}
+    assert 0.62 < rep["min_feasible_duration_s"] < 0.7 and rep["stretch_factor"] == pytest.approx(rep["min_feasible_duration_s"] / 0.62)
+    assert "failed verification" not in str(e.value) and "needs at least" in str(e.value)
+    # the minimum is one: the keyframe at that time verifies; played stretched, it verifies too
+    doc = FAST_AUTHORED | {"keyframes": [FAST_AUTHORED["keyframes"][0], FAST_AUTHORED["keyframes"][1] | {"t": rep["min_feasible_duration_s"]}]}
+    assert compile_ride(ride_from_document(doc)).bundle.verified
+    stretched = compile_ride(ride_from_document(FAST_AUTHORED | {"planning": {"stretch_infeasible": True}}))
+    assert stretched.bundle.verified and stretched.segments[0].stretch == pytest.approx(rep["stretch_factor"])
+
+
+def test_a_path_that_leaves_the_static_workspace_is_named_not_mistimed(rig):
+    """Random sine ride 25 starts and ends at feasible poses, but its motion passes where the
+    platform cannot be held: named before any timing, with the pose, the margin and the
+    keyframe, and no minimum duration (none exists)."""
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride_from_document(random_ride(rig, 25, "sine", rate_hz=100.0)), threads=1)
+    rep = e.value.report
+    assert rep["kind"] == "path outside the feasible workspace" and rep["constraint"] == "static tension margin"
+    assert rep["timing_can_help"] is False and len(rep["pose"]) == 6 and rep["keyframes"] == [1, 1] and rep["value"] < rep["limit"]
+    assert "needs at least" not in str(e.value) and "no timing can help" in str(e.value)
+
+
+# ------------------------------------------------------------ planning checks ⇒ the verifier
+
+
+def _sampled(ctx, seg, rate):
+    from planner.pipeline.sampling import sample_segments
+
+    return sample_segments(ctx.rig, [seg], rate, limits=ctx.limits, margin=ctx.opts.tension_margin_N, t_ref=ctx.tension_reference)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(seed=st.integers(0, 10_000), duration=st.floats(0.45, 2.5))
+def test_the_planners_checks_are_at_least_as_strict_as_the_verifiers(rig, seed, duration):
+    """Random authored moves, from gentle to too fast: wherever the planner's own check of a
+    timed segment (rider envelope, onset, safe stop) finds nothing, the verifier's check of the
+    sampled segment passes too."""
+    from planner.physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
+    from planner.pipeline.checks import timed_violations
+    from planner.pipeline.context import Context, Place
+    from planner.pipeline.segments import Segment
+    from planner.trajectory.path import SplinePath
+    from planner.trajectory.scaling import TimeScaling
+    from planner.verification.verify import verify_track
+    from tests.random_rides import feasible_pose
+
+    rng = np.random.default_rng(seed)
+    a, b = (poses_from_poses_deg(np.array(feasible_pose(rig, rng))) for _ in range(2))
+    P = np.array([a[:3], b[:3]])
+    R = rotations_from_euler_zyx(np.array([a[3:], b[3:]]))
+    path = SplinePath(np.array([0.0, duration]), P, R, ends="rest")
+    from planner.model.ride import Planning
+
+    ctx = Context(rig, rig.limits, Planning())
+    found = {v.constraint.split()[0] + (" " + v.constraint.split()[1] if v.constraint.startswith("rider") else "") for v in
+             timed_violations(ctx, path, TimeScaling.identity(duration), Place(0, (0, 1)))}
+    seg = Segment(0, "move", (0, 1), path, TimeScaling.identity(duration), 0.0, True)
+    track = _sampled(ctx, seg, 200.0)
+    rep = verify_track(track, rig.to_json_dict(), rig.limits.to_dict())
+    failed = {c["name"] for c in rep["checks"] if not c["ok"]}
+    if not any(f.startswith("rider G") for f in found):
+        assert not failed & {"rider_gx", "rider_gy", "rider_gz"}, (found, failed)
+    if not any(f.startswith("rider onset") for f in found):
+        assert "rider_onset" not in failed, (found, failed)
+    if "safe" not in found:
+        assert "safe_stop" not in failed, (found, failed)
+
+
+def test_a_held_pose_outside_the_rider_envelope_is_named_before_timing():
+    """Rolled 30°, the rider feels 0.5 g sideways at rest: above 0.4 g for at most 2 s."""
+    doc = {"format": "vss-ride/1", "name": "tilt", "output_rate_hz": 100,
+           "keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.5, 0, 0, 30], "hold": 3.0}, {"pose": [0, 0, 1.5, 0, 0, 0]}]}
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride_from_document(doc))
+    rep = e.value.report
+    assert rep["kind"] == "held pose outside the rider envelope" and rep["keyframe"] == 1 and rep["constraint"] == "rider Gy"
+    assert rep["allowed_s"] == 2.0 and rep["requested_duration_s"] == 3.0 and rep["timing_can_help"] is False
+    # Held shorter, the run beyond 0.4 g (the hold plus the way in and out beyond 23.6°) is
+    # still 3.55 s: named across the segments, as no timing can shorten it.
+    doc["keyframes"][1]["hold"] = 1.5
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride_from_document(doc))
+    rep = e.value.report
+    assert rep["kind"] == "rider envelope across segments" and rep["keyframes"] == [0, 1, 2] and rep["value"] > 2.0
+    doc["keyframes"][1]["pose"][5] = 25.0  # 0.42 g: the way in and out beyond 0.4 g is short
+    doc["keyframes"][1]["hold"] = 0.5
+    assert compile_ride(ride_from_document(doc)).bundle.verified
