@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -142,12 +141,24 @@ def write_bundle(bundle: TrackBundle, path: str | Path) -> Path:
 
 
 def write_atomic(path: str | Path, data: bytes) -> Path:
+    """Write `data` to `path` atomically (temp file beside it, fsync, rename), creating missing
+    parent directories. The file gets mode 0666 less the umask (0644 under the usual umask),
+    like any file a program creates: a player running as another user can read it."""
+    import secrets
     import socket
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     # the temp name says who writes it (host, pid): a sweeper can tell a dead writer's leftovers
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.{socket.gethostname()}-{os.getpid()}.", dir=path.parent)
+    prefix = f".{path.name}.{socket.gethostname()}-{os.getpid()}."
+    while True:
+        tmp = path.parent / (prefix + secrets.token_hex(4))
+        try:
+            # os.open applies the umask to 0o666 (mkstemp would give 0600 whatever the umask)
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0), 0o666)
+            break
+        except FileExistsError:
+            continue
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)

@@ -118,3 +118,22 @@ def test_foxglove_typescript_reader_decodes_every_message(exported):
         assert len(ch["/vss/markers"]["first"]["markers"][0]["points"]) == 18
         assert set(out["attachments"]) == {"ride.json", "rig.json", "verification.json"}
         assert "vss" in out["metadata"]
+
+
+@pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o027, 0o640), (0o077, 0o600)])
+def test_written_files_honour_the_umask(tmp_path, umask, mode):
+    """Not mkstemp's 0600: a player running as another user (or in a container) can read the
+    track; the umask decides, as for any file a program creates."""
+    import os
+    import stat
+
+    from planner.export import write_atomic
+
+    old = os.umask(umask)
+    try:
+        p = write_atomic(tmp_path / "sub" / "t.mcap", b"x")
+        q = write_atomic(p, b"yy")  # replacing an existing file
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE(q.stat().st_mode) == mode and q.read_bytes() == b"yy"
+    assert [f.name for f in p.parent.iterdir()] == ["t.mcap"]  # no temp file left
