@@ -70,7 +70,7 @@ def cmd_plot(args) -> int:
 
         bundle = read_bundle(src)
         track, rig = bundle.track, rig_from_document(bundle.rig_doc, home_interference=False)
-        title = src.stem
+        title, names = src.stem, bundle.cable_names
     else:
         from ..model.ride import load_ride
         from ..pipeline import compile_ride
@@ -78,8 +78,8 @@ def cmd_plot(args) -> int:
         ride = load_ride(src)
         with _progress(not args.quiet) as cb:
             compiled = compile_ride(ride, progress=cb)
-        track, rig, title = compiled.track, compiled.rig, ride.name
-    files = plot_track(track, rig, args.output, title=title)
+        track, rig, title, names = compiled.track, compiled.rig, ride.name, compiled.bundle.cable_names
+    files = plot_track(track, rig, args.output, title=title, cable_names=names)
     if args.json:
         _print_json({"files": [str(f) for f in files]})
     elif not args.quiet:

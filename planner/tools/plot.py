@@ -1,4 +1,8 @@
-"""PNG plots of a track, like the paper's Figure 7a–e plus speeds, accelerations and margins."""
+"""PNG plots of a track, like the paper's Figure 7a–e plus speeds, accelerations and margins.
+
+Each axis carries one unit (the pose is two axes: position [m] and orientation [deg]); the cables
+are labelled with the track's cable names. Files are written atomically, mode 0666 less the umask.
+"""
 
 from __future__ import annotations
 
@@ -10,18 +14,23 @@ from ..model.rig import Rig
 from ..model.track import Track
 
 
-def plot_track(track: Track, rig: Rig, out_dir: str | Path, *, title: str = "", max_points: int = 2000) -> list[Path]:
+def plot_track(track: Track, rig: Rig, out_dir: str | Path, *, title: str = "", max_points: int = 2000,
+               cable_names: tuple[str, ...] | None = None) -> list[Path]:
+    """The plots of `track` in `out_dir` (created if missing); `cable_names` label the cables
+    (default the rig's)."""
+    import io
+
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from ..export.track_file import write_atomic
     from ..physics.feasibility import tension_margins_from_wrenches
     from ..physics.statics import tensions_lower_specified, tensions_nnls, tensions_particular, wrenches_of_samples
     from ..physics.transforms import euler_zyx_from_rotations, rotations_from_quaternions
 
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
     step = max(1, track.n_samples // max_points)
     k = np.arange(0, track.n_samples, step)
     t = track.t[k]
@@ -31,28 +40,39 @@ def plot_track(track: Track, rig: Rig, out_dir: str | Path, *, title: str = "", 
     n_low = rig.n_cables - 6
     low = tuple(range(6, rig.n_cables))
     files: list[Path] = []
-    cables = [f"L{i + 1}" for i in range(rig.n_cables)]
+    cables = list(cable_names or rig.cable_names)
 
-    def fig(name, ylabel, series, labels, hlines=(), subtitle=""):
-        f, ax = plt.subplots(figsize=(9, 4.8), dpi=100)
+    def draw(ax, ylabel, series, labels, hlines=()):
         for y, lab in zip(series, labels):
             ax.plot(t, y, label=lab, lw=1.2)
         for h, lab in hlines:
             ax.axhline(h, color="k", ls="--", lw=0.8)
             ax.text(t[0], h, f" {lab}", va="bottom", fontsize=8)
-        ax.set_xlabel("time [s]")
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
-        ax.set_title(f"{title}: {subtitle}" if title else subtitle)
         ax.legend(ncol=min(len(labels), 9), fontsize=8, loc="best")
+
+    def save(f, name):
         f.tight_layout()
-        p = out / f"{name}.png"
-        f.savefig(p)
+        buf = io.BytesIO()
+        f.savefig(buf, format="png", metadata={"Software": None})
         plt.close(f)
-        files.append(p)
+        files.append(write_atomic(out / f"{name}.png", buf.getvalue()))
+
+    def fig(name, ylabel, series, labels, hlines=(), subtitle=""):
+        f, ax = plt.subplots(figsize=(9, 4.8), dpi=100)
+        draw(ax, ylabel, series, labels, hlines)
+        ax.set_xlabel("time [s]")
+        ax.set_title(f"{title}: {subtitle}" if title else subtitle)
+        save(f, name)
 
     eul = np.rad2deg(euler_zyx_from_rotations(R))
-    fig("7a_pose", "m / deg", [*track.p[k].T, *eul.T], ["x [m]", "y [m]", "z [m]", "alpha [deg]", "beta [deg]", "gamma [deg]"], subtitle="Fig. 7a commanded pose")
+    f, (ax_p, ax_o) = plt.subplots(2, 1, figsize=(9, 6.4), dpi=100, sharex=True)
+    draw(ax_p, "position [m]", track.p[k].T, ["x", "y", "z"])
+    draw(ax_o, "orientation [deg]", eul.T, ["alpha", "beta", "gamma"])
+    ax_o.set_xlabel("time [s]")
+    ax_p.set_title(f"{title}: Fig. 7a commanded pose" if title else "Fig. 7a commanded pose")
+    save(f, "7a_pose")
     fig("7b_lengths", "cable length [m]", track.lengths[k].T, cables, [(lim.length_min_m, "min"), (lim.length_max_m, "max")], "Fig. 7b cable lengths")
     tp = tensions_particular(S, w)
     fig("7c_tensions_particular", "tension [N]", tp.T, cables, [(0.0, "0")], "Fig. 7c particular solution (dynamic wrench)")

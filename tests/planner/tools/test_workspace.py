@@ -197,3 +197,17 @@ def test_spec_refuses_reversed_bounds():
 
     with pytest.raises(ValidationError, match="min < max"):
         WorkspaceSpec(bounds_m=((0, 1), (1, 0), (0, 1)))
+
+
+def test_artifacts_get_the_umask_mode(ws_static, tmp_path):
+    import os
+    import stat
+
+    from planner.tools.workspace import plot_workspace
+
+    old = os.umask(0o022)
+    try:
+        files = [plot_workspace(ws_static, tmp_path / "a" / "ws.png"), ws_static.save_npz(tmp_path / "b" / "ws.npz")]
+    finally:
+        os.umask(old)
+    assert [stat.S_IMODE(f.stat().st_mode) for f in files] == [0o644, 0o644]
