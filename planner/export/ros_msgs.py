@@ -4,6 +4,10 @@ Schema text rules that both Foxglove's @foxglove/rosmsg and rosbags accept (test
 top-level definition first; each dependency after a line of exactly 80 '=' then
 ``MSG: pkg/Name`` (no ``/msg/``); '\n' line endings; builtin_interfaces/Time listed.
 
+The definitions are those of ROS 2 Humble and Jazzy (tested against rosbags' type stores of
+both distros): `visualization_msgs/msg/Marker` with `texture_resource`, `texture`,
+`uv_coordinates` and `mesh_file`, which Foxy lacked.
+
 Messages whose layout is fixed for a track (names and frame ids never change) are encoded for
 all samples at once: one template per type, numeric fields written through numpy views.
 """
@@ -11,6 +15,7 @@ all samples at once: one template per type, numeric fields written through numpy
 from __future__ import annotations
 
 import struct
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -30,12 +35,18 @@ DURATION = "int32 sec\nuint32 nanosec\n"
 MARKER = (
     "int32 ARROW=0\nint32 CUBE=1\nint32 SPHERE=2\nint32 CYLINDER=3\nint32 LINE_STRIP=4\nint32 LINE_LIST=5\n"
     "int32 CUBE_LIST=6\nint32 SPHERE_LIST=7\nint32 POINTS=8\nint32 TEXT_VIEW_FACING=9\nint32 MESH_RESOURCE=10\n"
-    "int32 TRIANGLE_LIST=11\nint32 ADD=0\nint32 MODIFY=0\nint32 DELETE=2\nint32 DELETEALL=3\n"
+    "int32 TRIANGLE_LIST=11\nint32 ARROW_STRIP=12\nint32 ADD=0\nint32 MODIFY=0\nint32 DELETE=2\nint32 DELETEALL=3\n"
     "std_msgs/Header header\nstring ns\nint32 id\nint32 type\nint32 action\ngeometry_msgs/Pose pose\n"
     "geometry_msgs/Vector3 scale\nstd_msgs/ColorRGBA color\nbuiltin_interfaces/Duration lifetime\nbool frame_locked\n"
-    "geometry_msgs/Point[] points\nstd_msgs/ColorRGBA[] colors\nstring text\nstring mesh_resource\n"
-    "bool mesh_use_embedded_materials\n"
+    "geometry_msgs/Point[] points\nstd_msgs/ColorRGBA[] colors\nstring texture_resource\nsensor_msgs/CompressedImage texture\n"
+    "UVCoordinate[] uv_coordinates\nstring text\nstring mesh_resource\nMeshFile mesh_file\nbool mesh_use_embedded_materials\n"
 )
+COMPRESSED_IMAGE = "std_msgs/Header header\nstring format\nuint8[] data\n"
+UV_COORDINATE = "float32 u\nfloat32 v\n"
+MESH_FILE = "string filename\nuint8[] data\n"
+
+#: Marker types and actions (visualization_msgs/msg/Marker constants).
+CUBE, SPHERE, LINE_STRIP, LINE_LIST, SPHERE_LIST, TEXT_VIEW_FACING = 1, 2, 4, 5, 7, 9
 
 
 def concat(top: str, deps: list[tuple[str, str]]) -> str:
@@ -65,7 +76,12 @@ SCHEMAS: dict[str, str] = {
         "Marker[] markers\n",
         [("visualization_msgs/Marker", MARKER)] + _H
         + [("geometry_msgs/Pose", POSE), ("geometry_msgs/Point", POINT), ("geometry_msgs/Quaternion", QUATERNION),
-           ("geometry_msgs/Vector3", VECTOR3), ("std_msgs/ColorRGBA", COLOR), ("builtin_interfaces/Duration", DURATION)],
+           ("geometry_msgs/Vector3", VECTOR3), ("std_msgs/ColorRGBA", COLOR), ("builtin_interfaces/Duration", DURATION),
+           ("sensor_msgs/CompressedImage", COMPRESSED_IMAGE), ("visualization_msgs/UVCoordinate", UV_COORDINATE),
+           ("visualization_msgs/MeshFile", MESH_FILE)],
+    ),
+    "geometry_msgs/msg/Vector3Stamped": concat(
+        "std_msgs/Header header\nVector3 vector\n", _H + [("geometry_msgs/Vector3", VECTOR3)]
     ),
 }
 
@@ -129,52 +145,103 @@ class CdrBuilder:
         self.string(frame_id)
 
     def vec(self, name: str, n: int) -> None:
+        """A block of n float64 (zeros), filled in later through `offsets[name]`."""
         self._align(8)
         self.offsets[name] = len(self.buf)
         self.buf += b"\x00" * (8 * n)
+
+    def block(self, values: np.ndarray, dtype: str, name: str | None = None) -> None:
+        """Consecutive fixed-size numbers (the elements of a sequence of Point or ColorRGBA)."""
+        a = np.ascontiguousarray(values, dtype=dtype)
+        self._align(a.dtype.itemsize)
+        if name:
+            self.offsets[name] = len(self.buf)
+        self.buf += a.tobytes()
 
     def bytes(self) -> bytes:
         return bytes(self.buf)
 
 
-def encode_marker_arrays(t_ns, frame_id: str, markers: list[dict], points: list[np.ndarray]) -> np.ndarray:
-    """MarkerArray messages of fixed shape: `markers` are constant fields per marker (ns, id,
-    type, scale (3,), color (4,)), `points[j]` (K, m_j, 3) the moving points of marker j."""
+IDENTITY_POSE = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+
+
+@dataclass(frozen=True, eq=False)
+class MarkerSpec:
+    """One marker of a MarkerArray stream. `points` (m, 3) [m] and `colors` (m, 4) RGBA are
+    constant, or (K, m, 3) and (K, m, 4) for K messages (moving); `pose` is position and
+    quaternion [x, y, z, qx, qy, qz, qw] in `frame_id`."""
+
+    ns: str
+    id: int
+    type: int
+    frame_id: str
+    scale: tuple[float, float, float]
+    color: tuple[float, float, float, float]
+    pose: tuple[float, ...] = IDENTITY_POSE
+    frame_locked: bool = False
+    points: np.ndarray | None = None
+    colors: np.ndarray | None = None
+    text: str = ""
+
+
+def _marker(b: CdrBuilder, j: int, m: MarkerSpec, moving: dict[str, np.ndarray]) -> None:
+    b.int32(0, f"sec{j}")
+    b.uint32(0, f"nanosec{j}")
+    b.string(m.frame_id)
+    b.string(m.ns)
+    b.int32(m.id)
+    b.int32(m.type)
+    b.int32(0)  # ADD
+    for v in m.pose:
+        b.float64(v)
+    for v in m.scale:
+        b.float64(v)
+    for v in m.color:
+        b.float32(v)
+    b.int32(0)  # lifetime 0: until replaced
+    b.uint32(0)
+    b.boolean(m.frame_locked)
+    for field, dtype, width in (("points", "<f8", 3), ("colors", "<f4", 4)):
+        a = getattr(m, field)
+        a = np.zeros((0, width)) if a is None else np.asarray(a)
+        b.uint32(a.shape[-2])
+        if a.ndim == 3:
+            moving[f"{field}{j}"] = a.reshape(a.shape[0], -1).astype(dtype)
+            b.block(np.zeros(a.shape[1:]), dtype, f"{field}{j}")
+        elif a.size:
+            b.block(a, dtype)
+    b.string("")  # texture_resource
+    b.int32(0)  # texture: sensor_msgs/CompressedImage with an empty header, format and data
+    b.uint32(0)
+    b.string("")
+    b.string("")
+    b.uint32(0)
+    b.uint32(0)  # uv_coordinates
+    b.string(m.text)
+    b.string("")  # mesh_resource
+    b.string("")  # mesh_file: filename, data
+    b.uint32(0)
+    b.boolean(False)  # mesh_use_embedded_materials
+
+
+def encode_marker_arrays(t_ns, markers: list[MarkerSpec]) -> np.ndarray:
+    """(K, n) uint8 MarkerArray messages, one per stamp of `t_ns` (K,): every marker stamped
+    with it, moving points and colours written per message."""
     b = CdrBuilder()
     b.uint32(len(markers))
+    moving: dict[str, np.ndarray] = {}
     for j, m in enumerate(markers):
-        b.int32(0, f"sec{j}")
-        b.uint32(0, f"nanosec{j}")
-        b.string(frame_id)
-        b.string(m["ns"])
-        b.int32(m["id"])
-        b.int32(m["type"])
-        b.int32(0)  # ADD
-        for v in (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0):  # identity pose
-            b.float64(v)
-        for v in m["scale"]:
-            b.float64(v)
-        for v in m["color"]:
-            b.float32(v)
-        b.int32(0)  # lifetime
-        b.uint32(0)
-        b.boolean(False)  # frame_locked
-        b.uint32(points[j].shape[1])
-        b.vec(f"points{j}", 3 * points[j].shape[1])
-        b.uint32(0)  # colors
-        b.string("")  # text
-        b.string("")  # mesh_resource
-        b.boolean(False)
+        _marker(b, j, m, moving)
     K = len(t_ns)
-    raw = np.frombuffer(b.bytes(), dtype=np.uint8)
-    out = np.tile(raw, (K, 1))
+    out = np.tile(np.frombuffer(b.bytes(), dtype=np.uint8), (K, 1))
     sec, nsec = _stamps(t_ns)
     o = b.offsets
     for j in range(len(markers)):
         out[:, o[f"sec{j}"] : o[f"sec{j}"] + 4] = sec.view(np.uint8).reshape(K, 4)
         out[:, o[f"nanosec{j}"] : o[f"nanosec{j}"] + 4] = nsec.view(np.uint8).reshape(K, 4)
-        a = np.ascontiguousarray(points[j], dtype="<f8").reshape(K, -1)
-        out[:, o[f"points{j}"] : o[f"points{j}"] + 8 * a.shape[1]] = a.view(np.uint8)
+    for name, a in moving.items():
+        raw = np.ascontiguousarray(a).view(np.uint8)
+        out[:, o[name] : o[name] + raw.shape[1]] = raw
     return out
 
 
@@ -231,6 +298,13 @@ def encode_vector_pair_stamped(t_ns, lin, ang, frame_id: str) -> np.ndarray:
     return _fill(_pair_template(frame_id, 3), len(t_ns), t_ns, {"first": lin, "second": ang})
 
 
+def encode_vector3_stamped(t_ns, v, frame_id: str) -> np.ndarray:
+    b = CdrBuilder()
+    b.header(frame_id)
+    b.vec("first", 3)
+    return _fill(b, len(t_ns), t_ns, {"first": v})
+
+
 def encode_tf(t_ns, p, q, parent: str, child: str) -> np.ndarray:
     b = CdrBuilder()
     b.uint32(1)
@@ -270,3 +344,24 @@ def decode_pose_stamped(data, frame_id: str):
 
 def decode_vector_pair_stamped(data, frame_id: str):
     return _decode_fixed(data, _pair_template(frame_id, 3), {"first": 3, "second": 3})
+
+
+def decode_joint_state_names(data: bytes) -> tuple[str, list[str]]:
+    """The frame id and the joint names of one JointState message (the start of its CDR)."""
+    def u32(off: int) -> tuple[int, int]:
+        off += (-(off - 4)) % 4
+        return struct.unpack_from("<I", data, off)[0], off + 4
+
+    def string(off: int) -> tuple[str, int]:
+        n, off = u32(off)
+        if n == 0 or off + n > len(data):
+            raise ValueError("not a JointState message")
+        return data[off : off + n - 1].decode(), off + n
+
+    frame, off = string(12)  # encapsulation header (4), stamp (8)
+    n, off = u32(off)
+    names = []
+    for _ in range(n):
+        name, off = string(off)
+        names.append(name)
+    return frame, names

@@ -18,8 +18,11 @@ from ..base.errors import InputError, VerificationError
 from ..model.bundle import TrackBundle
 from ..model.track import Track
 from .ros_msgs import (
+    LINE_LIST,
+    LINE_STRIP,
     QOS_YAML,
     SCHEMAS,
+    MarkerSpec,
     decode_joint_states,
     decode_pose_stamped,
     decode_vector_pair_stamped,
@@ -56,28 +59,32 @@ def _decimate(track: Track, rate: float) -> np.ndarray:
     return idx
 
 
-#: The two markers of /vss/markers: the nine cables (LINE_LIST) and the platform outline.
-MARKERS = (
-    {"ns": "cables", "id": 0, "type": 5, "scale": (0.02, 0.0, 0.0), "color": (1.0, 0.8, 0.1, 1.0)},
-    {"ns": "platform", "id": 1, "type": 4, "scale": (0.04, 0.0, 0.0), "color": (0.2, 0.6, 1.0, 1.0)},
-)
+def _rig(rig_doc: dict):
+    """The numeric rig of a track's rig document (no re-validation of its home pose: the track
+    is judged by its samples)."""
+    from ..model.rig import RigFile, rig_from_file
+
+    return rig_from_file(RigFile.model_validate(rig_doc))
 
 
 def _marker_messages(track: Track, rig_doc: dict, idx: np.ndarray) -> np.ndarray:
     """MarkerArray rows: cables as anchor→attachment segments, platform outline closed."""
-    from ..physics.transforms import rotations_from_quaternions
-
-    anchors = np.array([c["anchor_m"] for c in rig_doc["cables"]])
-    attach = np.array([c["attachment_m"] for c in rig_doc["cables"]])
-    R = rotations_from_quaternions(track.q[idx])
-    P = np.einsum("kij,cj->kci", R, attach) + track.p[idx][:, None, :]
     from ..model.rig import distinct_point_indices
+    from ..physics.kinematics import platform_points_from_transforms
+    from ..physics.transforms import rotations_from_quaternions, transforms_from_rotations
 
-    uniq = distinct_point_indices(attach)
+    rig = _rig(rig_doc)
+    P = platform_points_from_transforms(rig, transforms_from_rotations(rotations_from_quaternions(track.q[idx]), track.p[idx]))
+    uniq = distinct_point_indices(rig.attachments)
     K = idx.size
-    cables = np.stack([np.broadcast_to(anchors, P.shape), P], axis=2).reshape(K, -1, 3)
+    cables = np.stack([np.broadcast_to(rig.anchors, P.shape), P], axis=2).reshape(K, -1, 3)
     outline = P[:, uniq + uniq[:1], :]
-    return encode_marker_arrays(_ns(track.t[idx]), BASE_FRAME, list(MARKERS), [cables, outline])
+    markers = [
+        MarkerSpec(ns="cables", id=0, type=LINE_LIST, frame_id=BASE_FRAME, scale=(0.02, 0.0, 0.0), color=(1.0, 0.8, 0.1, 1.0), points=cables),
+        MarkerSpec(ns="platform", id=1, type=LINE_STRIP, frame_id=BASE_FRAME, scale=(0.04, 0.0, 0.0), color=(0.2, 0.6, 1.0, 1.0),
+                   points=outline),
+    ]
+    return encode_marker_arrays(_ns(track.t[idx]), markers)
 
 
 def bundle_mcap_bytes(bundle: TrackBundle) -> bytes:

@@ -89,6 +89,60 @@ def test_rosbags_reads_every_message(exported):
         assert counts["/tf"] > 0 and counts["/vss/markers"] > 0
 
 
+DISTROS = ("ROS2_HUMBLE", "ROS2_JAZZY")
+
+
+def test_schema_texts_are_the_humble_and_jazzy_definitions():
+    """Every type our schema texts define has the fields (names, types, order) of ROS 2 Humble's
+    and Jazzy's own definitions; the Jazzy type hashes (RIHS01) of our texts are Jazzy's."""
+    from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+
+    from planner.export.ros_msgs import SCHEMAS
+
+    ours = {}
+    for name, text in SCHEMAS.items():
+        ours |= get_types_from_msg(text, name)
+    mine = get_typestore(Stores.EMPTY)
+    mine.register(ours)
+    for distro in DISTROS:
+        store = get_typestore(getattr(Stores, distro))
+        for typ, (_, fields) in ours.items():
+            assert fields == store.fielddefs[typ][1], f"{typ} differs from {distro}"
+    jazzy = get_typestore(Stores.ROS2_JAZZY)
+    for name in SCHEMAS:
+        assert mine.hash_rihs01(name) == jazzy.hash_rihs01(name), name
+
+
+def _decode_with_distro_stores(path, stride: int) -> dict[str, int]:
+    """Decode the messages of every topic (every `stride`-th, and each topic's last) with the
+    Humble and Jazzy type stores, not the file's definitions: what `ros2 topic echo` or RViz2
+    on those distros do with the bytes `ros2 bag play` republishes."""
+    from rosbags.highlevel import AnyReader
+    from rosbags.typesys import Stores, get_typestore
+
+    stores = [get_typestore(getattr(Stores, d)) for d in DISTROS]
+    counts: dict[str, int] = {}
+    with AnyReader([Path(path)]) as reader:
+        last = {}
+        for con, _, raw in reader.messages():
+            n = counts[con.topic] = counts.get(con.topic, 0) + 1
+            last[con.topic] = (con.msgtype, raw)
+            if (n - 1) % stride == 0:
+                for st in stores:
+                    st.deserialize_cdr(raw, con.msgtype)
+        for msgtype, raw in last.values():
+            for st in stores:
+                st.deserialize_cdr(raw, msgtype)
+    return counts
+
+
+def test_every_topic_decodes_with_the_humble_and_jazzy_type_stores(exported):
+    """Every message of two rides, every 97th of the others (each topic's first and last included)."""
+    for name, (c, path) in exported.items():
+        counts = _decode_with_distro_stores(path, 1 if name in ("paper_5_3_sine", "car_braking") else 97)
+        assert counts["/vss/markers"] > 0 and counts["/vss/cables"] == c.track.n_samples
+
+
 def _node_ready() -> bool:
     if shutil.which("node") is None:
         pytest.skip("node is not installed")  # .ci/run installs it; a dev box may not have it
