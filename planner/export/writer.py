@@ -2,7 +2,8 @@
 
 `mcap.writer.Writer.add_message` costs ~10 µs a message in Python; a 180 s track at 1 kHz has
 ~750k of them. Here the message records are built with numpy for whole streams at once and
-cut into chunks; every other record (header, schemas, channels, chunk, indexes, statistics,
+cut into chunks at sample boundaries (all messages of one instant in one chunk: chunks never
+overlap in time); every other record (header, schemas, channels, chunk, indexes, statistics,
 metadata, attachments, summary, footer) is written with the `mcap` library's own record
 classes, in the same layout as its Writer. CRCs: chunk, attachment, data section and summary.
 Checked in the tests by two independent readers (rosbags and Foxglove's @mcap/core).
@@ -130,6 +131,9 @@ def write_mcap(
         base = ends[start - 1] if start else 0
         stop = int(np.searchsorted(ends, base + chunk_size, side="right"))
         stop = max(stop, start + 1)
+        # cut at a sample boundary: every message of one instant in one chunk, so no two
+        # chunks share a time ([start, end] ranges are disjoint, in time order)
+        stop = int(np.searchsorted(t_sorted, t_sorted[stop - 1], side="right"))
         body = b"".join(ordered[start:stop])
         offs = np.concatenate([[0], ends[start : stop - 1] - base]).astype(np.int64)
         tt = t_sorted[start:stop]

@@ -191,3 +191,16 @@ def test_written_files_honour_the_umask(tmp_path, umask, mode):
         os.umask(old)
     assert stat.S_IMODE(q.stat().st_mode) == mode and q.read_bytes() == b"yy"
     assert [f.name for f in p.parent.iterdir()] == ["t.mcap"]  # no temp file left
+
+
+def test_chunks_are_cut_at_sample_boundaries(exported):
+    """No two chunks overlap in [message_start_time, message_end_time] and no instant's
+    messages are split across chunks (`mcap info` reports no overlapping chunks)."""
+    from tests.planner.export.test_writer import assert_chunks_cut_at_samples, chunk_ranges
+
+    many = 0
+    for name, (c, path) in exported.items():
+        ranges = chunk_ranges(path)
+        assert_chunks_cut_at_samples(ranges)
+        many += len(ranges) > 1
+    assert many >= 2  # the longer rides have several chunks

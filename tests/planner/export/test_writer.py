@@ -1,0 +1,53 @@
+"""The bulk writer's chunks: cut at sample boundaries, never overlapping in time."""
+
+import numpy as np
+
+from planner.export.writer import Stream, write_mcap
+
+
+def chunk_ranges(path_or_bytes) -> list[tuple[int, int, dict[int, list[int]]]]:
+    """(message_start_time, message_end_time, {channel: [log times]}) of every chunk, in file
+    order, from the summary's chunk indexes and the message index records after each chunk."""
+    import io
+    import struct
+
+    from mcap.reader import make_reader
+
+    data = path_or_bytes if isinstance(path_or_bytes, bytes) else open(path_or_bytes, "rb").read()
+    out = []
+    for ci in sorted(make_reader(io.BytesIO(data)).get_summary().chunk_indexes, key=lambda c: c.chunk_start_offset):
+        times: dict[int, list[int]] = {}
+        for channel, off in ci.message_index_offsets.items():
+            opcode, length = struct.unpack_from("<BQ", data, off)
+            assert opcode == 0x07  # Message Index
+            ch, n = struct.unpack_from("<HI", data, off + 9)
+            assert ch == channel
+            pairs = np.frombuffer(data, dtype="<u8", count=n // 8, offset=off + 15).reshape(-1, 2)
+            times[channel] = pairs[:, 0].astype(np.int64).tolist()
+        out.append((ci.message_start_time, ci.message_end_time, times))
+    return out
+
+
+def assert_chunks_cut_at_samples(ranges) -> None:
+    for (s0, e0, t0), (s1, e1, t1) in zip(ranges, ranges[1:]):
+        assert e0 < s1, f"chunks overlap: [{s0}, {e0}] and [{s1}, {e1}]"
+    seen: dict[int, int] = {}
+    for i, (s, e, times) in enumerate(ranges):
+        for ts in times.values():
+            assert all(s <= t <= e for t in ts)
+            for t in ts:
+                assert seen.setdefault(t, i) == i, f"messages of t = {t} ns are in chunks {seen[t]} and {i}"
+
+
+def test_small_chunks_never_split_an_instant():
+    K = 500
+    t = np.arange(K, dtype=np.int64) * 1_000_000
+    rows = np.zeros((K, 37), dtype=np.uint8)
+    sparse = np.arange(0, K, 7)
+    streams = [Stream(1, t, rows), Stream(2, t, rows.copy()), Stream(3, t[sparse], [b"abc"] * sparse.size)]
+    data = write_mcap(profile="", library="t", schemas=[], channels=[(f"/c{i}", "raw", 0, {}) for i in (1, 2, 3)],
+                      streams=streams, metadata=[], attachments=[], chunk_size=700)
+    ranges = chunk_ranges(data)
+    assert len(ranges) > 20
+    assert_chunks_cut_at_samples(ranges)
+    assert sum(len(ts) for _, _, times in ranges for ts in times.values()) == 2 * K + sparse.size
