@@ -85,14 +85,6 @@ SCHEMAS: dict[str, str] = {
     ),
 }
 
-#: rosbag2 (Humble) style QoS, YAML with integer enums (Humble and Jazzy read it).
-QOS_YAML = (
-    "- history: 3\n  depth: 0\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 2147483647\n    nsec: 4294967295\n"
-    "  lifespan:\n    sec: 2147483647\n    nsec: 4294967295\n  liveliness: 1\n  liveliness_lease_duration:\n"
-    "    sec: 2147483647\n    nsec: 4294967295\n  avoid_ros_namespace_conventions: false\n"
-)
-
-
 class CdrBuilder:
     """Little-endian CDR (encapsulation 0x0001) with alignment relative to the payload start.
     Records the byte offset of every field it writes (for templates)."""

@@ -1,13 +1,15 @@
 """MCAP export of a verified track: the interface to hardware (README "MCAP contract").
 
-Deterministic: log and publish times are ride time in ns from 0, no wall clock anywhere, fixed
-chunking and compression, so the same ride and rig give byte-identical files.
+Deterministic: log and publish times are ride time in ns from 0 (or from a given fixed start
+time), no wall clock anywhere, fixed chunking and compression, so the same ride and rig give
+byte-identical files.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import struct
 from pathlib import Path
 from typing import Any
 
@@ -18,11 +20,8 @@ from ..base.errors import InputError, VerificationError
 from ..model.bundle import TrackBundle
 from ..model.track import Track
 from .ros_msgs import (
-    LINE_LIST,
-    LINE_STRIP,
-    QOS_YAML,
     SCHEMAS,
-    MarkerSpec,
+    decode_joint_state_names,
     decode_joint_states,
     decode_pose_stamped,
     decode_vector_pair_stamped,
@@ -30,21 +29,39 @@ from .ros_msgs import (
     encode_marker_arrays,
     encode_pose_stamped,
     encode_tf,
+    encode_vector3_stamped,
     encode_vector_pair_stamped,
 )
+from .scene import BASE_FRAME, PLATFORM_FRAME, RIDER_FRAME
 
 FORMAT = "vss-track/1"
-BASE_FRAME = "vss_base"
-PLATFORM_FRAME = "vss_platform"
 TOPIC_CABLES = "/vss/cables"
 TOPIC_POSE = "/vss/pose"
 TOPIC_TWIST = "/vss/twist"
 TOPIC_ACCEL = "/vss/accel"
+TOPIC_RIDER = "/vss/rider"
 TOPIC_TF = "/tf"
+TOPIC_TF_STATIC = "/tf_static"
 TOPIC_MARKERS = "/vss/markers"
+TOPIC_SCENE = "/vss/scene"
+#: Every topic of a track file and its type, in channel order.
+TOPICS = (
+    (TOPIC_CABLES, "sensor_msgs/msg/JointState"),
+    (TOPIC_POSE, "geometry_msgs/msg/PoseStamped"),
+    (TOPIC_TWIST, "geometry_msgs/msg/TwistStamped"),
+    (TOPIC_ACCEL, "geometry_msgs/msg/AccelStamped"),
+    (TOPIC_RIDER, "geometry_msgs/msg/Vector3Stamped"),
+    (TOPIC_TF, "tf2_msgs/msg/TFMessage"),
+    (TOPIC_MARKERS, "visualization_msgs/msg/MarkerArray"),
+    (TOPIC_TF_STATIC, "tf2_msgs/msg/TFMessage"),
+    (TOPIC_SCENE, "visualization_msgs/msg/MarkerArray"),
+)
+LATCHED = (TOPIC_TF_STATIC, TOPIC_SCENE)
 TF_RATE_HZ = 100.0
 MARKER_RATE_HZ = 30.0
 CHUNK_SIZE = 4 * 1024 * 1024
+#: Header stamps carry int32 seconds: the last stamp must stay below 2³¹ s.
+STAMP_MAX_NS = (2**31 - 1) * 1_000_000_000
 
 
 def _ns(t: np.ndarray) -> np.ndarray:
@@ -67,84 +84,86 @@ def _rig(rig_doc: dict):
     return rig_from_file(RigFile.model_validate(rig_doc))
 
 
-def _marker_messages(track: Track, rig_doc: dict, idx: np.ndarray) -> np.ndarray:
-    """MarkerArray rows: cables as anchor→attachment segments, platform outline closed."""
-    from ..model.rig import distinct_point_indices
-    from ..physics.kinematics import platform_points_from_transforms
-    from ..physics.transforms import rotations_from_quaternions, transforms_from_rotations
+def _check_start(start_time_ns: int, duration_ns: int) -> int:
+    if isinstance(start_time_ns, bool) or not isinstance(start_time_ns, (int, np.integer)):
+        raise InputError(f"the start time must be whole nanoseconds, got {start_time_ns!r}", location="start_time")
+    if start_time_ns < 0 or start_time_ns + duration_ns > STAMP_MAX_NS:
+        raise InputError(f"the start time must be in [0, {STAMP_MAX_NS - duration_ns}] ns (header stamps carry int32 seconds), "
+                         f"got {start_time_ns}", location="start_time")
+    return int(start_time_ns)
 
-    rig = _rig(rig_doc)
-    P = platform_points_from_transforms(rig, transforms_from_rotations(rotations_from_quaternions(track.q[idx]), track.p[idx]))
-    uniq = distinct_point_indices(rig.attachments)
-    K = idx.size
-    cables = np.stack([np.broadcast_to(rig.anchors, P.shape), P], axis=2).reshape(K, -1, 3)
-    outline = P[:, uniq + uniq[:1], :]
-    markers = [
-        MarkerSpec(ns="cables", id=0, type=LINE_LIST, frame_id=BASE_FRAME, scale=(0.02, 0.0, 0.0), color=(1.0, 0.8, 0.1, 1.0), points=cables),
-        MarkerSpec(ns="platform", id=1, type=LINE_STRIP, frame_id=BASE_FRAME, scale=(0.04, 0.0, 0.0), color=(0.2, 0.6, 1.0, 1.0),
-                   points=outline),
+
+def _streams(bundle: TrackBundle, start_ns: int):
+    """The messages of every topic of `TOPICS`: (topic, log times (K,) ns, rows)."""
+    from .scene import moving_markers, rider_g, rider_point, static_markers
+
+    track, rig = bundle.track, _rig(bundle.rig_doc)
+    t_ns = _ns(track.t) + start_ns
+    t0 = t_ns[:1]
+    itf, imk = _decimate(track, TF_RATE_HZ), _decimate(track, MARKER_RATE_HZ)
+    lim = bundle.limits
+    identity = np.array([[0.0, 0.0, 0.0, 1.0]])
+    return [
+        (TOPIC_TF_STATIC, t0, encode_tf(t0, rider_point(rig)[None], identity, PLATFORM_FRAME, RIDER_FRAME)),
+        (TOPIC_SCENE, t0, encode_marker_arrays(t0, static_markers(rig))),
+        (TOPIC_CABLES, t_ns, encode_joint_states(t_ns, list(bundle.cable_names), track.lengths, track.speeds, track.tensions)),
+        (TOPIC_POSE, t_ns, encode_pose_stamped(t_ns, track.p, track.q, BASE_FRAME)),
+        (TOPIC_TWIST, t_ns, encode_vector_pair_stamped(t_ns, track.v, track.omega, BASE_FRAME)),
+        (TOPIC_ACCEL, t_ns, encode_vector_pair_stamped(t_ns, track.a, track.alpha, BASE_FRAME)),
+        (TOPIC_RIDER, t_ns, encode_vector3_stamped(t_ns, rider_g(track, rig), RIDER_FRAME)),
+        (TOPIC_TF, t_ns[itf], encode_tf(t_ns[itf], track.p[itf], track.q[itf], BASE_FRAME, PLATFORM_FRAME)),
+        (TOPIC_MARKERS, t_ns[imk], encode_marker_arrays(t_ns[imk], moving_markers(track, rig, imk, lim["tension_min_N"], lim["tension_max_N"]))),
     ]
-    return encode_marker_arrays(_ns(track.t[idx]), markers)
 
 
-def bundle_mcap_bytes(bundle: TrackBundle) -> bytes:
-    """A verified track bundle as MCAP (ros2 profile; README "MCAP contract"). Refuses a bundle
-    that is not verified."""
+def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0) -> bytes:
+    """A verified track bundle as MCAP (ros2 profile; README "MCAP contract"). Ride time 0 is
+    `start_time_ns` on the file's clock (log, publish and header times; default 0). Refuses a
+    bundle that is not verified."""
     from ..verification.checks import summary
+    from .rosbag2 import QOS_LATCHED, QOS_STREAM, TopicRecord, channel_metadata, rosbag2_record
     from .writer import Stream, write_mcap
 
     if not bundle.verified:
         raise VerificationError("refusing to export a track that was not verified or failed verification", report=bundle.verification)
-    track, rig_doc, limits, verification = bundle.track, bundle.rig_doc, bundle.limits, bundle.verification
-    cable_names = bundle.cable_names
-    K = track.n_samples
-    t_ns = _ns(track.t)
-    topics = (
-        (TOPIC_CABLES, "sensor_msgs/msg/JointState"),
-        (TOPIC_POSE, "geometry_msgs/msg/PoseStamped"),
-        (TOPIC_TWIST, "geometry_msgs/msg/TwistStamped"),
-        (TOPIC_ACCEL, "geometry_msgs/msg/AccelStamped"),
-        (TOPIC_TF, "tf2_msgs/msg/TFMessage"),
-        (TOPIC_MARKERS, "visualization_msgs/msg/MarkerArray"),
-    )
-    schemas = [(name, "ros2msg", SCHEMAS[name].encode()) for _, name in topics]
-    qos = {"offered_qos_profiles": QOS_YAML}
-    channels = [(topic, "cdr", i + 1, qos) for i, (topic, _) in enumerate(topics)]
-    itf = _decimate(track, TF_RATE_HZ)
-    imk = _decimate(track, MARKER_RATE_HZ)
-    streams = [
-        Stream(1, t_ns, encode_joint_states(t_ns, list(cable_names), track.lengths, track.speeds, track.tensions)),
-        Stream(2, t_ns, encode_pose_stamped(t_ns, track.p, track.q, BASE_FRAME)),
-        Stream(3, t_ns, encode_vector_pair_stamped(t_ns, track.v, track.omega, BASE_FRAME)),
-        Stream(4, t_ns, encode_vector_pair_stamped(t_ns, track.a, track.alpha, BASE_FRAME)),
-        Stream(5, t_ns[itf], encode_tf(t_ns[itf], track.p[itf], track.q[itf], BASE_FRAME, PLATFORM_FRAME)),
-        Stream(6, t_ns[imk], _marker_messages(track, rig_doc, imk)),
-    ]
+    track = bundle.track
+    start = _check_start(start_time_ns, int(_ns(track.t[-1])))
+    types = list(dict.fromkeys(typ for _, typ in TOPICS))
+    schemas = [(typ, "ros2msg", SCHEMAS[typ].encode()) for typ in types]
+    qos = {topic: QOS_LATCHED if topic in LATCHED else QOS_STREAM for topic, _ in TOPICS}
+    channels = [(topic, "cdr", types.index(typ) + 1, channel_metadata(typ, qos[topic])) for topic, typ in TOPICS]
+    channel_id = {topic: i + 1 for i, (topic, _) in enumerate(TOPICS)}
+    streams = [Stream(channel_id[topic], t, rows) for topic, t, rows in _streams(bundle, start)]
     dumps = lambda o: json.dumps(o, sort_keys=True, separators=(",", ":"))  # noqa: E731
     meta = {
         "format": FORMAT,
-        "rig": dumps(rig_doc),
-        "limits": dumps(limits),
+        "rig": dumps(bundle.rig_doc),
+        "limits": dumps(bundle.limits),
         "ride_sha256": bundle.ride_sha256,
         "planner_version": __version__,
         "output_rate_hz": repr(float(track.rate_hz)),
-        "verification": dumps(summary(verification)),
+        "verification": dumps(summary(bundle.verification)),
         "duration_s": repr(track.duration),
-        "samples": str(K),
-        "cable_names": json.dumps(list(cable_names)),
+        "samples": str(track.n_samples),
+        "cable_names": json.dumps(list(bundle.cable_names)),
         "planning": dumps(bundle.planning),
+        "start_time_ns": str(start),
     }
+    counts = {s.channel_id: len(s.log_time) for s in streams}
+    topics = [TopicRecord(topic, typ, qos[topic], counts[channel_id[topic]]) for topic, typ in TOPICS]
+    end = max(int(s.log_time[-1]) for s in streams)
     attachments = [
         (name, "application/json", json.dumps(doc, sort_keys=True, indent=2).encode())
-        for name, doc in (("ride.json", bundle.ride_doc), ("rig.json", rig_doc), ("verification.json", verification))
+        for name, doc in (("ride.json", bundle.ride_doc), ("rig.json", bundle.rig_doc), ("verification.json", bundle.verification))
     ]
-    return write_mcap(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels,
-                      streams=streams, metadata=[("vss", meta)], attachments=attachments, chunk_size=CHUNK_SIZE)
+    return write_mcap(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels, streams=streams,
+                      metadata=[("vss", meta), ("rosbag2", rosbag2_record(topics, start_ns=start, end_ns=end, custom_data=meta))],
+                      attachments=attachments, chunk_size=CHUNK_SIZE)
 
 
-def write_bundle(bundle: TrackBundle, path: str | Path) -> Path:
+def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0) -> Path:
     """Write a verified track bundle's MCAP atomically (temp file, fsync, rename)."""
-    return write_atomic(path, bundle_mcap_bytes(bundle))
+    return write_atomic(path, bundle_mcap_bytes(bundle, start_time_ns=start_time_ns))
 
 
 def write_atomic(path: str | Path, data: bytes) -> Path:
@@ -179,25 +198,18 @@ def write_atomic(path: str | Path, data: bytes) -> Path:
     return path
 
 
-def read_bundle(path: str | Path) -> TrackBundle:
-    """The track bundle in a track file, using only what is inside it: the samples, the `vss`
-    metadata (rig, limits, planning, ride hash) and the ride and verification attachments
-    (when a tool dropped those, the ride document is empty and the verification the metadata's
-    summary)."""
+def _records(p: Path) -> tuple[str | None, dict[str, list[bytes]], dict[str, dict[str, str]], dict[str, bytes]]:
+    """One streaming pass (every CRC checked: chunks and the whole data section): the profile,
+    the messages of the sampled topics, the metadata records and the attachments."""
     from mcap.exceptions import McapError
     from mcap.records import Attachment, Channel, Header, Message, Metadata
     from mcap.stream_reader import StreamReader
 
-    p = Path(path)
-    if not p.is_file():
-        raise InputError(f"no file {str(p)!r}", location="file")
-    wanted = (TOPIC_CABLES, TOPIC_POSE, TOPIC_TWIST, TOPIC_ACCEL)
-    raw: dict[str, list[bytes]] = {t: [] for t in wanted}
-    meta: dict[str, str] = {}
+    raw: dict[str, list[bytes]] = {t: [] for t in (TOPIC_CABLES, TOPIC_POSE, TOPIC_TWIST, TOPIC_ACCEL)}
+    meta: dict[str, dict[str, str]] = {}
     attached: dict[str, bytes] = {}
     profile = None
     try:
-        # one streaming pass validates every CRC (chunks and the whole data section)
         with open(p, "rb") as f:
             topic_of: dict[int, str] = {}
             for rec in StreamReader(f, validate_crcs=True).records:
@@ -209,48 +221,112 @@ def read_bundle(path: str | Path) -> TrackBundle:
                     t = topic_of.get(rec.channel_id)
                     if t in raw:
                         raw[t].append(rec.data)
-                elif isinstance(rec, Metadata) and rec.name == "vss":
-                    meta = dict(rec.metadata)
+                elif isinstance(rec, Metadata):
+                    meta[rec.name] = dict(rec.metadata)
                 elif isinstance(rec, Attachment):
                     attached[rec.name] = rec.data
-    except (McapError, OSError, ValueError, EOFError) as exc:
-        raise InputError(f"{p}: unreadable or corrupt MCAP: {exc}", location="file") from None
-    except Exception as exc:  # the mcap reader raises plain exceptions for some corruptions
-        raise InputError(f"{p}: unreadable or corrupt MCAP: {type(exc).__name__}: {exc}", location="file") from None
+    except OSError as exc:
+        raise InputError(f"{p}: cannot read: {exc.strerror or exc}", location="file") from None
+    except Exception as exc:  # McapError, EOFError, struct and decompression errors: the mcap reader raises all kinds
+        raise InputError(f"{p}: unreadable or corrupt MCAP: {_describe(exc)}", location="file") from None
+    return profile, raw, meta, attached
+
+
+def _describe(exc: BaseException) -> str:
+    """What went wrong, never an empty string (several of the mcap reader's errors have no message)."""
+    from mcap.exceptions import EndOfFile, InvalidMagic
+
+    if isinstance(exc, (EndOfFile, EOFError)):
+        return "the file ends early (truncated?)"
+    if isinstance(exc, InvalidMagic):
+        return "not an MCAP file (bad magic bytes)"
+    if isinstance(exc, struct.error):
+        return f"a record is cut short or damaged ({exc})"
+    text = str(exc).strip()
+    return f"{type(exc).__name__}: {text}" if text else f"{type(exc).__name__} (a record is damaged)"
+
+
+def _vss_metadata(meta: dict[str, dict[str, str]]) -> dict[str, str]:
+    """The `vss` record, or its mirror in the `rosbag2` record's custom_data, or {}."""
+    if meta.get("vss", {}).get("format") == FORMAT:
+        return meta["vss"]
+    try:
+        import yaml
+
+        custom = yaml.safe_load(meta["rosbag2"]["serialized_metadata"]).get("custom_data") or {}
+    except Exception:
+        return {}
+    return custom if custom.get("format") == FORMAT else {}
+
+
+def _rate(stamps: np.ndarray) -> float:
+    """The sample rate of uniformly spaced stamps [Hz] (to 1 µHz)."""
+    if stamps.size < 2:
+        raise InputError("a track needs at least two samples to know its rate", location="file")
+    return round((stamps.size - 1) * 1e9 / float(stamps[-1] - stamps[0]), 6)
+
+
+def read_bundle(path: str | Path, *, rig_doc: dict | None = None, limits: dict | None = None) -> TrackBundle:
+    """The track bundle in a track file, using only what is inside it: the samples, the `vss`
+    metadata (rig, limits, planning, ride hash, start time) and the ride and verification
+    attachments (when a tool dropped those, the ride document is empty and the verification
+    the metadata's summary). `rig_doc` replaces the file's rig and limits (the rig's own, or
+    `limits`); a file whose `vss` metadata is gone (rosbag2 tools drop it, and the attachments)
+    needs `rig_doc`: its rate, cable names and start time then come from the messages."""
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(f"no file {str(p)!r}" + (" (it is a directory)" if p.is_dir() else ""), location="file")
+    if p.stat().st_size == 0:
+        raise InputError(f"{p}: empty file, not an MCAP track", location="file")
+    profile, raw, records, attached = _records(p)
     if profile != "ros2":
         raise InputError(f"{p}: profile {profile!r} is not ros2", location="file")
-    if meta.get("format") != FORMAT:
-        raise InputError(f"{p}: not a VSS track (metadata 'vss' with format {FORMAT} missing)", location="file")
-    names = json.loads(meta["cable_names"])
-    js = decode_joint_states(raw[TOPIC_CABLES], names)
-    ps = decode_pose_stamped(raw[TOPIC_POSE], BASE_FRAME)
-    tw = decode_vector_pair_stamped(raw[TOPIC_TWIST], BASE_FRAME)
-    ac = decode_vector_pair_stamped(raw[TOPIC_ACCEL], BASE_FRAME)
+    meta = _vss_metadata(records)
+    if not meta and rig_doc is None:
+        raise InputError(f"{p}: no 'vss' metadata with format {FORMAT} (rosbag2 tools drop it and the attachments): give the "
+                         "rig it was made for (vss verify --rig NAME|FILE, and --limits FILE if the ride changed the rig's limits)",
+                         location="file")
+    if not raw[TOPIC_CABLES]:
+        raise InputError(f"{p}: no {TOPIC_CABLES} messages", location="file")
+    try:
+        names = json.loads(meta["cable_names"]) if meta else decode_joint_state_names(raw[TOPIC_CABLES][0])[1]
+        js = decode_joint_states(raw[TOPIC_CABLES], names)
+        ps = decode_pose_stamped(raw[TOPIC_POSE], BASE_FRAME)
+        tw = decode_vector_pair_stamped(raw[TOPIC_TWIST], BASE_FRAME)
+        ac = decode_vector_pair_stamped(raw[TOPIC_ACCEL], BASE_FRAME)
+    except (ValueError, struct.error, IndexError) as exc:
+        raise InputError(f"{p}: the messages are not a VSS track's ({_describe(exc)})", location="file") from None
     K = js["position"].shape[0]
     if not (ps["first"].shape[0] == tw["first"].shape[0] == ac["first"].shape[0] == K):
         raise InputError(f"{p}: topics have different sample counts", location="file")
-    if not (np.array_equal(js["stamp_ns"], ps["stamp_ns"]) and np.array_equal(js["stamp_ns"], tw["stamp_ns"])):
+    stamps = js["stamp_ns"]
+    if not (np.array_equal(stamps, ps["stamp_ns"]) and np.array_equal(stamps, tw["stamp_ns"]) and np.array_equal(stamps, ac["stamp_ns"])):
         raise InputError(f"{p}: topics are not sampled at the same instants", location="file")
-    rate = float(meta["output_rate_hz"])
+    start = int(meta.get("start_time_ns", 0)) if meta else int(stamps[0])
+    rate = float(meta["output_rate_hz"]) if meta else _rate(stamps)
     L = js["position"]
     acc = np.gradient(js["velocity"], 1.0 / rate, axis=0) if K > 2 else np.zeros_like(L)
-    jerk = np.zeros_like(L)
     track = Track(
-        rate_hz=rate, t=js["stamp_ns"] / 1e9, p=ps["first"], q=ps["second"], v=tw["first"], omega=tw["second"],
-        a=ac["first"], alpha=ac["second"], lengths=L, speeds=js["velocity"], accels=acc, jerks=jerk, tensions=js["effort"],
+        rate_hz=rate, t=(stamps - start) / 1e9, p=ps["first"], q=ps["second"], v=tw["first"], omega=tw["second"],
+        a=ac["first"], alpha=ac["second"], lengths=L, speeds=js["velocity"], accels=acc, jerks=np.zeros_like(L), tensions=js["effort"],
     )
     doc = lambda name: json.loads(attached[name]) if name in attached else None  # noqa: E731
+    if limits is None:
+        limits = dict(rig_doc["limits"]) if rig_doc is not None else json.loads(meta["limits"])
+    rig_doc = rig_doc if rig_doc is not None else json.loads(meta["rig"])
     return TrackBundle(
-        track=track, rig_doc=json.loads(meta["rig"]), limits=json.loads(meta["limits"]), ride_doc=doc("ride.json") or {},
-        ride_sha256=meta.get("ride_sha256", ""), planning=json.loads(meta.get("planning", "{}")),
-        verification=doc("verification.json") or json.loads(meta.get("verification", "{}")), cable_names=tuple(names),
+        track=track, rig_doc=rig_doc, limits=limits, ride_doc=doc("ride.json") or {}, ride_sha256=meta.get("ride_sha256", ""),
+        planning=json.loads(meta.get("planning", "{}")), verification=doc("verification.json") or json.loads(meta.get("verification", "{}")),
+        cable_names=tuple(names),
     )
 
 
-def verify_mcap(path: str | Path) -> dict[str, Any]:
-    """Re-verify a file from its own contents (the report of `verify_bundle`, with the file
-    and the ride hash)."""
+def verify_mcap(path: str | Path, *, rig_doc: dict | None = None, limits: dict | None = None) -> dict[str, Any]:
+    """Re-verify a file from its own contents (the report of `verify_bundle`, with the file and
+    the ride hash); `rig_doc` and `limits` replace the file's (see `read_bundle`)."""
     from ..verification.verify import verify_bundle
 
-    bundle = read_bundle(path)
-    return verify_bundle(bundle) | {"file": str(path), "ride_sha256": bundle.ride_sha256}
+    bundle = read_bundle(path, rig_doc=rig_doc, limits=limits)
+    against = {"rig": "file" if rig_doc is None else "given",
+               "limits": "given" if limits is not None else ("file" if rig_doc is None else "the given rig's")}
+    return verify_bundle(bundle) | {"file": str(path), "ride_sha256": bundle.ride_sha256, "checked_against": against}

@@ -86,7 +86,8 @@ def test_rosbags_reads_every_message(exported):
                     assert list(msg.name) == [f"cable_{i}" for i in range(1, 10)]
         K = c.track.n_samples
         assert counts["/vss/cables"] == counts["/vss/pose"] == counts["/vss/twist"] == counts["/vss/accel"] == K
-        assert counts["/tf"] > 0 and counts["/vss/markers"] > 0
+        assert counts["/tf"] > 0 and counts["/vss/markers"] > 0 and counts["/vss/rider"] == K
+        assert counts["/tf_static"] == counts["/vss/scene"] == 1
 
 
 DISTROS = ("ROS2_HUMBLE", "ROS2_JAZZY")
@@ -168,10 +169,14 @@ def test_foxglove_typescript_reader_decodes_every_message(exported):
         np.testing.assert_allclose(first["effort"], c.track.tensions[0], rtol=0, atol=0)
         last_pose = ch["/vss/pose"]["last"]["pose"]["position"]
         np.testing.assert_allclose([last_pose["x"], last_pose["y"], last_pose["z"]], c.track.p[-1])
-        assert ch["/vss/markers"]["first"]["markers"][0]["ns"] == "cables"
-        assert len(ch["/vss/markers"]["first"]["markers"][0]["points"]) == 18
+        first = ch["/vss/markers"]["first"]["markers"]
+        assert [m["ns"] for m in first] == ["cables", "platform", "cockpit"]
+        assert len(first[0]["points"]) == len(first[0]["colors"]) == 18 and first[2]["frame_locked"] is True
+        assert ch["/vss/rider"]["count"] == K and ch["/vss/rider"]["schema"] == "geometry_msgs/msg/Vector3Stamped"
+        assert ch["/tf_static"]["count"] == ch["/vss/scene"]["count"] == 1
+        assert ch["/tf_static"]["first"]["transforms"][0]["child_frame_id"] == "vss_rider"
         assert set(out["attachments"]) == {"ride.json", "rig.json", "verification.json"}
-        assert "vss" in out["metadata"]
+        assert {"vss", "rosbag2"} <= set(out["metadata"]) and "serialized_metadata" in out["metadata"]["rosbag2"]
 
 
 @pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o027, 0o640), (0o077, 0o600)])
