@@ -91,19 +91,118 @@ def _loc(parts: tuple) -> str:
     return out
 
 
-def format_pydantic_errors(exc: Any, prefix: str = "") -> InputError:
-    """One `InputError` from a pydantic `ValidationError`, naming every offending field
-    (``keyframes[3].pose``)."""
+def format_pydantic_errors(exc: Any, prefix: str = "", *, model: Any = None, text: str | None = None,
+                           source: str | None = None) -> InputError:
+    """One `InputError` from a pydantic `ValidationError` listing every offending field
+    (``keyframes[3].pose``), in its message and in `errors`. With `model` (the validated pydantic
+    class) an unknown key gets a "did you mean" among the keys allowed there; with the document's
+    `text` (and `source`, its file name) every error carries its `line` and `column` and the
+    message starts with ``source:line:column``."""
     items = []
     for err in exc.errors():
-        loc = _loc(tuple(err.get("loc", ())))
+        raw = tuple(err.get("loc", ()))
+        loc = _loc(raw)
         msg = str(err.get("msg", "invalid")).removeprefix("Value error, ")
         m = re.match(r"^([A-Za-z_][\w\[\]\.]*): (.*)$", msg, re.S)
         if m and "[" in m.group(1):  # a model validator naming its own field: keyframes[3].t: ...
             loc = f"{loc}.{m.group(1)}" if loc else m.group(1)
             msg = m.group(2)
-        loc = f"{prefix}.{loc}" if prefix and loc else (prefix or loc)
-        items.append({"loc": loc, "msg": msg})
-    first = items[0] if items else {"loc": prefix, "msg": "invalid"}
-    more = f" (and {len(items) - 1} more)" if len(items) > 1 else ""
-    return InputError(f"{first['msg']}{more}", location=first["loc"] or None, errors=items)
+            raw = raw + tuple(int(x) if x.isdigit() else x for x in re.findall(r"[A-Za-z_]\w*|\d+", m.group(1)))
+        if err.get("type") == "extra_forbidden" and model is not None and raw:
+            msg += _suggestion(model, raw)
+        item: dict[str, Any] = {"loc": f"{prefix}.{loc}" if prefix and loc else (prefix or loc), "msg": msg}
+        if text is not None:
+            from .locations import locate
+
+            where = locate(text, raw, skip=frozenset(_UNION_TAGS))
+            if where is not None:
+                item["line"], item["column"] = where
+                if source:
+                    item["file"] = source
+        items.append(item)
+    if not items:
+        items = [{"loc": prefix, "msg": "invalid"}]
+    items.sort(key=lambda e: (e.get("line", 0), e.get("column", 0)))  # in file order when known (stable otherwise)
+    if len(items) == 1:
+        return InputError(error_line(items[0]), errors=items)
+    rest = "; ".join(error_line(e) for e in items[1:])
+    return InputError(f"{error_line(items[0])} (and {len(items) - 1} more: {rest})", errors=items)
+
+
+def error_line(e: dict) -> str:
+    """One error of an `InputError`'s `errors` as a line: ``file:line:column: loc: msg``."""
+    where = ":".join(str(e[k]) for k in ("file", "line", "column") if e.get(k) is not None)
+    body = f"{e['loc']}: {e['msg']}" if e.get("loc") else e["msg"]
+    return f"{where}: {body}" if where else body
+
+
+def _suggestion(model: Any, loc: tuple) -> str:
+    """' (did you mean 'hold'?)' for an unknown key at `loc`, else the keys allowed there."""
+    import difflib
+
+    fields = _fields_at(model, loc[:-1])
+    if not fields:
+        return ""
+    close = difflib.get_close_matches(str(loc[-1]), fields, n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else f" (keys here: {', '.join(fields)})"
+
+
+def _fields_at(model: Any, loc: tuple) -> list[str] | None:
+    """The field names of the pydantic model found at `loc` inside `model`, or None."""
+    tp = model
+    for part in loc:
+        tp = _descend(tp, part)
+        if tp is None:
+            return None
+    tp = _model_in(tp)
+    return list(tp.model_fields) if tp is not None else None
+
+
+def _strip(tp: Any) -> tuple[Any, tuple]:
+    from typing import Annotated, get_args, get_origin
+
+    meta: tuple = ()
+    while get_origin(tp) is Annotated:
+        tp, *extra = get_args(tp)
+        meta += tuple(extra)
+    return tp, meta
+
+
+def _members(tp: Any) -> list[tuple[Any, tuple]]:
+    import types
+    from typing import Union, get_args, get_origin
+
+    tp, meta = _strip(tp)
+    if get_origin(tp) in (Union, types.UnionType):
+        return [m for a in get_args(tp) if a is not type(None) for m in _members(a)]
+    return [(tp, meta)]
+
+
+def _model_in(tp: Any) -> Any:
+    from pydantic import BaseModel
+
+    models = [m for m, _ in _members(tp) if isinstance(m, type) and issubclass(m, BaseModel)]
+    return models[0] if len(models) == 1 else None
+
+
+def _descend(tp: Any, part: Any) -> Any:
+    from typing import get_args, get_origin
+
+    from pydantic import BaseModel
+
+    members = _members(tp)
+    if isinstance(part, str):
+        for m, meta in members:  # a union member's tag (pydantic puts it into the location)
+            if any(getattr(x, "tag", None) == part for x in meta):
+                return m
+        for m, _ in members:
+            if isinstance(m, type) and issubclass(m, BaseModel) and part in m.model_fields:
+                return m.model_fields[part].annotation
+            if get_origin(m) is dict:
+                return get_args(m)[1]
+        return None
+    for m, _ in members:
+        args = get_args(m)
+        if get_origin(m) in (list, tuple, set, frozenset) and args:
+            return args[0] if len(args) == 1 or args[-1] is Ellipsis else (args[part] if part < len(args) else None)
+    return None

@@ -14,7 +14,7 @@ from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
-from ..base.documents import parse_document
+from ..base.documents import parse_document, read_text
 from ..base.errors import InputError, format_pydantic_errors
 from .limits import LimitsOverride
 from .safety import SafetyOverride
@@ -142,20 +142,20 @@ def ride_json_schema() -> dict[str, Any]:
 
 
 def ride_from_document(doc: str | dict, *, source: str = "ride") -> RideFile:
-    data = parse_document(doc, source=source) if isinstance(doc, str) else doc
+    """A validated ride from YAML/JSON text or a mapping; every error is listed, with its line
+    in the text (when given text) and a "did you mean" for a misspelt key."""
+    text = doc if isinstance(doc, str) else None
+    data = parse_document(doc, source=source) if text is not None else doc
     if not isinstance(data, dict):
         raise InputError(f"{source} must be a mapping with the keys of a ride file")
     try:
         return RideFile.model_validate(data)
     except ValidationError as exc:
-        raise format_pydantic_errors(exc) from None
+        raise format_pydantic_errors(exc, model=RideFile, text=text, source=source if text is not None else None) from None
 
 
 def load_ride(path: str | Path) -> RideFile:
-    p = Path(path)
-    if not p.is_file():
-        raise InputError(f"no ride file {str(p)!r}", location="ride")
-    return ride_from_document(p.read_text(), source=str(p))
+    return ride_from_document(read_text(path, what="ride file"), source=str(path))
 
 
 def ride_canonical_json(ride: RideFile) -> str:

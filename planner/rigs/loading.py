@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 from pydantic import ValidationError
 
-from ..base.documents import parse_document
+from ..base.documents import parse_document, read_text
 from ..base.errors import InputError, format_pydantic_errors
 from ..base.units import RANK_TOL
 from ..model.rig import Rig, RigFile, rig_from_file
@@ -88,20 +88,21 @@ def load_rig(spec: str | Path | dict | RigFile | Rig) -> Rig:
     if s in BUILTIN_RIGS:
         return _builtin(s)
     path = Path(s)
-    if not path.is_file():
+    if not path.is_file() and not path.is_dir():
         raise InputError(f"no built-in rig or rig file named {s!r} (built-ins: {', '.join(BUILTIN_RIGS)})", location="rig")
-    return rig_from_document(path.read_text(), source=str(path))
+    return rig_from_document(read_text(path, what="rig file"), source=str(path))
 
 
 def rig_from_document(doc: str | dict, *, source: str = "rig", home_interference: bool = True) -> Rig:
     """A rig from a document (YAML/JSON text or a mapping). `home_interference=False` for the
     rig a track carries: it may hold a ride's tightened clearance, and the track is judged by
     its own samples."""
-    data = parse_document(doc, source=source) if isinstance(doc, str) else doc
+    text = doc if isinstance(doc, str) else None
+    data = parse_document(doc, source=source) if text is not None else doc
     if not isinstance(data, dict):
         raise InputError(f"{source} must be a mapping with the keys of a rig file")
     try:
         rf = RigFile.model_validate(data)
     except ValidationError as exc:
-        raise format_pydantic_errors(exc) from None
+        raise format_pydantic_errors(exc, model=RigFile, text=text, source=source if text is not None else None) from None
     return validated_rig(rf, home_interference=home_interference)
