@@ -226,9 +226,9 @@ def _records(p: Path) -> tuple[str | None, dict[str, list[bytes]], dict[str, dic
                 elif isinstance(rec, Attachment):
                     attached[rec.name] = rec.data
     except OSError as exc:
-        raise InputError(f"{p}: cannot read: {exc.strerror or exc}", location="file") from None
+        raise InputError(f"{p}: cannot read: {exc.strerror or exc}") from None
     except Exception as exc:  # McapError, EOFError, struct and decompression errors: the mcap reader raises all kinds
-        raise InputError(f"{p}: unreadable or corrupt MCAP: {_describe(exc)}", location="file") from None
+        raise InputError(f"{p}: unreadable or corrupt MCAP: {_describe(exc)}") from None
     return profile, raw, meta, attached
 
 
@@ -262,7 +262,7 @@ def _vss_metadata(meta: dict[str, dict[str, str]]) -> dict[str, str]:
 def _rate(stamps: np.ndarray) -> float:
     """The sample rate of uniformly spaced stamps [Hz] (to 1 µHz)."""
     if stamps.size < 2:
-        raise InputError("a track needs at least two samples to know its rate", location="file")
+        raise InputError("a track needs at least two samples to know its rate")
     return round((stamps.size - 1) * 1e9 / float(stamps[-1] - stamps[0]), 6)
 
 
@@ -275,19 +275,18 @@ def read_bundle(path: str | Path, *, rig_doc: dict | None = None, limits: dict |
     needs `rig_doc`: its rate, cable names and start time then come from the messages."""
     p = Path(path)
     if not p.is_file():
-        raise InputError(f"no file {str(p)!r}" + (" (it is a directory)" if p.is_dir() else ""), location="file")
+        raise InputError(f"{p} is a directory, not a track file" if p.is_dir() else f"no file {str(p)!r}")
     if p.stat().st_size == 0:
-        raise InputError(f"{p}: empty file, not an MCAP track", location="file")
+        raise InputError(f"{p}: empty file, not an MCAP track")
     profile, raw, records, attached = _records(p)
     if profile != "ros2":
-        raise InputError(f"{p}: profile {profile!r} is not ros2", location="file")
+        raise InputError(f"{p}: profile {profile!r} is not ros2")
     meta = _vss_metadata(records)
     if not meta and rig_doc is None:
         raise InputError(f"{p}: no 'vss' metadata with format {FORMAT} (rosbag2 tools drop it and the attachments): give the "
-                         "rig it was made for (vss verify --rig NAME|FILE, and --limits FILE if the ride changed the rig's limits)",
-                         location="file")
+                         "rig it was made for (vss verify --rig NAME|FILE, and --limits FILE if the ride changed the rig's limits)")
     if not raw[TOPIC_CABLES]:
-        raise InputError(f"{p}: no {TOPIC_CABLES} messages", location="file")
+        raise InputError(f"{p}: no {TOPIC_CABLES} messages")
     try:
         names = json.loads(meta["cable_names"]) if meta else decode_joint_state_names(raw[TOPIC_CABLES][0])[1]
         js = decode_joint_states(raw[TOPIC_CABLES], names)
@@ -295,13 +294,13 @@ def read_bundle(path: str | Path, *, rig_doc: dict | None = None, limits: dict |
         tw = decode_vector_pair_stamped(raw[TOPIC_TWIST], BASE_FRAME)
         ac = decode_vector_pair_stamped(raw[TOPIC_ACCEL], BASE_FRAME)
     except (ValueError, struct.error, IndexError) as exc:
-        raise InputError(f"{p}: the messages are not a VSS track's ({_describe(exc)})", location="file") from None
+        raise InputError(f"{p}: the messages are not a VSS track's ({_describe(exc)})") from None
     K = js["position"].shape[0]
     if not (ps["first"].shape[0] == tw["first"].shape[0] == ac["first"].shape[0] == K):
-        raise InputError(f"{p}: topics have different sample counts", location="file")
+        raise InputError(f"{p}: topics have different sample counts")
     stamps = js["stamp_ns"]
     if not (np.array_equal(stamps, ps["stamp_ns"]) and np.array_equal(stamps, tw["stamp_ns"]) and np.array_equal(stamps, ac["stamp_ns"])):
-        raise InputError(f"{p}: topics are not sampled at the same instants", location="file")
+        raise InputError(f"{p}: topics are not sampled at the same instants")
     start = int(meta.get("start_time_ns", 0)) if meta else int(stamps[0])
     rate = float(meta["output_rate_hz"]) if meta else _rate(stamps)
     L = js["position"]
