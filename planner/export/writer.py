@@ -46,6 +46,72 @@ def _records_fixed(s: Stream) -> np.ndarray:
     return rec
 
 
+class _Records:
+    """The message records of all streams in time order, without a Python object per message.
+
+    Messages are sorted by (time, stream). An instant's records are the rows of the streams
+    present at it, in stream order; instants with the same set of streams (the full-rate
+    streams alone, or with /tf, ...) are one 2-D array, the streams' rows side by side. A
+    range of instants is then a few slices of those arrays: a handful per sparse message, not
+    one per message. Streams with two messages at one instant or rows of varying size take
+    the plain path (one bytes object per message)."""
+
+    def __init__(self, parts: list, which: np.ndarray, order: np.ndarray, t_sorted: np.ndarray):
+        parts = [_as_rows(p) for p in parts]
+        sizes = np.concatenate([np.full(p.shape[0], p.shape[1], dtype=np.int64) if isinstance(p, np.ndarray)
+                                else np.array([len(r) for r in p], dtype=np.int64) for p in parts])
+        self.ends = np.cumsum(sizes[order])  # end of each sorted record in the sorted sequence
+        w = which[order]
+        self.inst = np.concatenate([[0], np.cumsum(np.diff(t_sorted) != 0)]).astype(np.int64) if len(order) else np.zeros(0, np.int64)
+        unique_per_stream = all(isinstance(p, np.ndarray) for p in parts) and len(parts) < 63 and all(
+            np.all(np.diff(t_sorted[w == j]) > 0) for j in range(len(parts)))
+        if not unique_per_stream:
+            self.rows = [list(map(bytes, p)) if isinstance(p, np.ndarray) else p for p in parts]
+            self.which, self.index = w.tolist(), np.concatenate([np.arange(len(p)) for p in parts])[order].tolist()
+            self.runs = None
+            return
+        n_inst = int(self.inst[-1]) + 1 if len(order) else 0
+        firsts = np.flatnonzero(np.diff(self.inst, prepend=-1))
+        sig = np.bitwise_or.reduceat(np.left_shift(1, w.astype(np.int64)), firsts) if len(order) else np.zeros(0, np.int64)
+        row_of = []
+        for j, p in enumerate(parts):
+            r = np.full(n_inst, -1, dtype=np.int64)
+            r[self.inst[w == j]] = np.arange(p.shape[0])
+            row_of.append(r)
+        self.groups: dict[int, np.ndarray] = {}
+        pos_in_group = np.empty(n_inst, dtype=np.int64)
+        for s in np.unique(sig).tolist():
+            members = np.flatnonzero(sig == s)
+            pos_in_group[members] = np.arange(members.size)
+            self.groups[s] = np.hstack([parts[j][row_of[j][members]] for j in range(len(parts)) if s >> j & 1])
+        # runs of consecutive instants with the same streams: (first instant, signature, row)
+        change = np.flatnonzero(np.diff(sig, prepend=-1))
+        self.runs = (change, sig[change], pos_in_group[change])
+
+    def body(self, a: int, b: int) -> bytes:
+        """The records of sorted positions a..b-1 (whole instants) concatenated."""
+        if self.runs is None:
+            return b"".join(self.rows[j][i] for j, i in zip(self.which[a:b], self.index[a:b]))
+        ua, ub = int(self.inst[a]), int(self.inst[b - 1]) + 1
+        first, sigs, rows = self.runs
+        out = []
+        k = int(np.searchsorted(first, ua, side="right")) - 1
+        while k < len(first) and first[k] < ub:
+            run_end = int(first[k + 1]) if k + 1 < len(first) else ub
+            lo, hi = max(ua, int(first[k])), min(ub, run_end)
+            r0 = int(rows[k]) + lo - int(first[k])
+            out.append(self.groups[int(sigs[k])][r0 : r0 + hi - lo].tobytes())
+            k += 1
+        return b"".join(out)
+
+
+def _as_rows(p):
+    """A stream's records as a (K, n) array when they all have one size (else the list)."""
+    if isinstance(p, np.ndarray) or not p or len({len(r) for r in p}) != 1:
+        return p
+    return np.frombuffer(b"".join(p), dtype=np.uint8).reshape(len(p), -1)
+
+
 def _record_var(channel_id: int, seq: int, t: int, data: bytes) -> bytes:
     return struct.pack("<BQHIQQ", 0x05, 2 + 4 + 8 + 8 + len(data), channel_id, seq, t, t) + data
 
@@ -109,24 +175,16 @@ def write_mcap(
             parts.append([_record_var(s.channel_id, i, int(t), d) for i, (t, d) in enumerate(zip(s.log_time.tolist(), s.data))])
     times = np.concatenate([s.log_time for s in streams]).astype(np.int64)
     which = np.concatenate([np.full(len(s.log_time), j) for j, s in enumerate(streams)])
-    index = np.concatenate([np.arange(len(s.log_time)) for s in streams])
     order = np.lexsort((which, times))
-    sizes_by_stream = [
-        np.full(p.shape[0], p.shape[1], dtype=np.int64) if isinstance(p, np.ndarray) else np.array([len(b) for b in p], dtype=np.int64)
-        for p in parts
-    ]
-    sizes = np.concatenate(sizes_by_stream)[order]
-    rows = [list(map(bytes, p)) if isinstance(p, np.ndarray) else p for p in parts]
-    w_list, i_list = which[order].tolist(), index[order].tolist()
-    ordered = [rows[w][i] for w, i in zip(w_list, i_list)]
-    ends = np.cumsum(sizes)
     t_sorted = times[order]
+    recs = _Records(parts, which, order, t_sorted)
+    ends = recs.ends
     ch_sorted = np.array([streams[w].channel_id for w in range(len(streams))])[which[order]]
 
     stats_counts = {s.channel_id: len(s.log_time) for s in streams}
     chunk_indexes = []
     start = 0
-    n = len(ordered)
+    n = len(order)
     while start < n:
         base = ends[start - 1] if start else 0
         stop = int(np.searchsorted(ends, base + chunk_size, side="right"))
@@ -134,7 +192,7 @@ def write_mcap(
         # cut at a sample boundary: every message of one instant in one chunk, so no two
         # chunks share a time ([start, end] ranges are disjoint, in time order)
         stop = int(np.searchsorted(t_sorted, t_sorted[stop - 1], side="right"))
-        body = b"".join(ordered[start:stop])
+        body = recs.body(start, stop)
         offs = np.concatenate([[0], ends[start : stop - 1] - base]).astype(np.int64)
         tt = t_sorted[start:stop]
         cc = ch_sorted[start:stop]

@@ -1,6 +1,7 @@
 """The bulk writer's chunks: cut at sample boundaries, never overlapping in time."""
 
 import numpy as np
+import pytest
 
 from planner.export.writer import Stream, write_mcap
 
@@ -51,3 +52,30 @@ def test_small_chunks_never_split_an_instant():
     assert len(ranges) > 20
     assert_chunks_cut_at_samples(ranges)
     assert sum(len(ts) for _, _, times in ranges for ts in times.values()) == 2 * K + sparse.size
+
+
+@pytest.mark.parametrize("plain", [False, True])
+def test_every_message_comes_back_in_time_then_stream_order(plain):
+    """Both ways of laying out the records (grouped instants, and one object per message when
+    a stream repeats an instant or its rows vary in size) give every message, in order."""
+    import io
+
+    from mcap.reader import make_reader
+
+    rng = np.random.default_rng(5)
+    K = 300
+    t = np.arange(K, dtype=np.int64) * 1_000_000
+    sparse = np.sort(rng.choice(K, 40, replace=False))
+    streams = [Stream(1, t[:1], rng.integers(0, 255, (1, 9), dtype=np.uint8)),
+               Stream(2, t, rng.integers(0, 255, (K, 21), dtype=np.uint8)),
+               Stream(3, t, rng.integers(0, 255, (K, 5), dtype=np.uint8)),
+               Stream(4, t[sparse], [bytes(rng.integers(0, 255, 7, dtype=np.uint8)) for _ in sparse])]
+    if plain:
+        streams.append(Stream(5, np.repeat(t[::50], 2), [bytes([i]) * (1 + i % 3) for i in range(2 * len(t[::50]))]))
+    data = write_mcap(profile="", library="t", schemas=[], channels=[(f"/c{i}", "raw", 0, {}) for i in range(1, len(streams) + 1)],
+                      streams=streams, metadata=[], attachments=[], chunk_size=2000)
+    expect = sorted(((int(tt), j, bytes(d)) for j, s in enumerate(streams) for tt, d in zip(s.log_time, s.data)),
+                    key=lambda e: (e[0], e[1]))
+    got = [(m.log_time, m.channel_id - 1, m.data) for _, _, m in make_reader(io.BytesIO(data)).iter_messages(log_time_order=False)]
+    assert got == expect
+    assert_chunks_cut_at_samples(chunk_ranges(data))
