@@ -123,10 +123,12 @@ def format_pydantic_errors(exc: Any, prefix: str = "", *, model: Any = None, tex
     if not items:
         items = [{"loc": prefix, "msg": "invalid"}]
     items.sort(key=lambda e: (e.get("line", 0), e.get("column", 0)))  # in file order when known (stable otherwise)
-    if len(items) == 1:
-        return InputError(error_line(items[0]), errors=items)
-    rest = "; ".join(error_line(e) for e in items[1:])
-    return InputError(f"{error_line(items[0])} (and {len(items) - 1} more: {rest})", errors=items)
+    message = error_line(items[0])
+    if len(items) > 1:
+        message += f" (and {len(items) - 1} more: {'; '.join(error_line(e) for e in items[1:])})"
+    err = InputError(message, errors=items)
+    err.location = items[0]["loc"] or None  # the first offending field (the message already names it)
+    return err
 
 
 def error_line(e: dict) -> str:

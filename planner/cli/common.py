@@ -129,11 +129,14 @@ def start_time_ns(text: str | None) -> int:
         return 0
     try:
         ns = Decimal(text) * 1_000_000_000
-        if ns != ns.to_integral_value() or not ns.is_finite():
-            raise InputError(f"--start-time {text}: at most nine decimals (nanoseconds)")
-        return int(ns)
     except InvalidOperation:
-        pass
+        ns = None
+    if ns is not None:
+        if not ns.is_finite():
+            raise InputError(f"--start-time {text}: not a time")
+        if ns != ns.to_integral_value():
+            raise InputError(f"--start-time {text}: at most nine decimals (nanoseconds)")
+        return _start_in_range(int(ns), text)
     try:
         dt = datetime.fromisoformat(text)
     except ValueError:
@@ -141,7 +144,17 @@ def start_time_ns(text: str | None) -> int:
                          "e.g. 2026-01-01T12:00:00Z") from None
     if dt.tzinfo is None:
         raise InputError(f"--start-time {text}: add the time zone (Z or ±HH:MM): a time without one is not one instant")
-    return (dt - datetime(1970, 1, 1, tzinfo=timezone.utc)) // timedelta(microseconds=1) * 1000
+    return _start_in_range((dt - datetime(1970, 1, 1, tzinfo=timezone.utc)) // timedelta(microseconds=1) * 1000, text)
+
+
+def _start_in_range(ns: int, text: str) -> int:
+    from ..base.errors import InputError
+    from ..export.track_file import STAMP_MAX_NS
+
+    if not 0 <= ns < STAMP_MAX_NS:
+        raise InputError(f"--start-time {text}: the start time must be from 1970-01-01 UTC to 2038-01-19 (header stamps "
+                         "carry int32 seconds)")
+    return ns
 
 
 def print_error(exc: BaseException) -> None:

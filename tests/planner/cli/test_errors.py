@@ -119,7 +119,7 @@ def test_start_time_options(small, tmp_path):
     assert a.read_bytes() == b.read_bytes()
     assert "time zone" in no_traceback(vss("compile", ride, "-o", a, "--start-time", "2026-01-01T00:00:00"), 2).stderr
     assert "nanoseconds" in no_traceback(vss("compile", ride, "-o", a, "--start-time", "1.0000000001"), 2).stderr
-    assert "start time" in no_traceback(vss("compile", ride, "-o", a, "--start-time", "-5"), 2).stderr
+    assert "from 1970" in no_traceback(vss("compile", ride, "-o", a, "--start-time", "-5"), 2).stderr
     assert json.loads(no_traceback(vss("verify", a, "--json"), 0).stdout)["ok"]
 
 
@@ -149,3 +149,21 @@ def test_piped_output_is_not_wrapped(small):
     lines = p.stdout.splitlines()
     assert len(lines) == len(checks) + 1 and lines[-1] == "verified"
     assert max(map(len, lines)) > 120
+
+
+@pytest.mark.parametrize("text, ns", [("1767225600", 1767225600 * 10**9), ("1.000000001", 1_000_000_001),
+                                      ("2026-01-01T00:00:00Z", 1767225600 * 10**9), ("2026-01-01T01:00:00+01:00", 1767225600 * 10**9)])
+def test_start_time_parsing(text, ns):
+    from planner.cli.common import start_time_ns
+
+    assert start_time_ns(text) == ns
+
+
+@pytest.mark.parametrize("text, words", [("-5", "from 1970"), ("1e400", "2038"), ("nan", "not a time"), ("x", "ISO 8601"),
+                                         ("1.0000000001", "nine decimals"), ("2026-01-01T00:00:00", "time zone")])
+def test_bad_start_times(text, words):
+    from planner.base.errors import InputError
+    from planner.cli.common import start_time_ns
+
+    with pytest.raises(InputError, match=words):
+        start_time_ns(text)
