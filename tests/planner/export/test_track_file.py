@@ -86,7 +86,62 @@ def test_rosbags_reads_every_message(exported):
                     assert list(msg.name) == [f"cable_{i}" for i in range(1, 10)]
         K = c.track.n_samples
         assert counts["/vss/cables"] == counts["/vss/pose"] == counts["/vss/twist"] == counts["/vss/accel"] == K
-        assert counts["/tf"] > 0 and counts["/vss/markers"] > 0
+        assert counts["/tf"] > 0 and counts["/vss/markers"] > 0 and counts["/vss/rider"] == K
+        assert counts["/tf_static"] == counts["/vss/scene"] == 1
+
+
+DISTROS = ("ROS2_HUMBLE", "ROS2_JAZZY")
+
+
+def test_schema_texts_are_the_humble_and_jazzy_definitions():
+    """Every type our schema texts define has the fields (names, types, order) of ROS 2 Humble's
+    and Jazzy's own definitions; the Jazzy type hashes (RIHS01) of our texts are Jazzy's."""
+    from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+
+    from planner.export.ros_msgs import SCHEMAS
+
+    ours = {}
+    for name, text in SCHEMAS.items():
+        ours |= get_types_from_msg(text, name)
+    mine = get_typestore(Stores.EMPTY)
+    mine.register(ours)
+    for distro in DISTROS:
+        store = get_typestore(getattr(Stores, distro))
+        for typ, (_, fields) in ours.items():
+            assert fields == store.fielddefs[typ][1], f"{typ} differs from {distro}"
+    jazzy = get_typestore(Stores.ROS2_JAZZY)
+    for name in SCHEMAS:
+        assert mine.hash_rihs01(name) == jazzy.hash_rihs01(name), name
+
+
+def _decode_with_distro_stores(path, stride: int) -> dict[str, int]:
+    """Decode the messages of every topic (every `stride`-th, and each topic's last) with the
+    Humble and Jazzy type stores, not the file's definitions: what `ros2 topic echo` or RViz2
+    on those distros do with the bytes `ros2 bag play` republishes."""
+    from rosbags.highlevel import AnyReader
+    from rosbags.typesys import Stores, get_typestore
+
+    stores = [get_typestore(getattr(Stores, d)) for d in DISTROS]
+    counts: dict[str, int] = {}
+    with AnyReader([Path(path)]) as reader:
+        last = {}
+        for con, _, raw in reader.messages():
+            n = counts[con.topic] = counts.get(con.topic, 0) + 1
+            last[con.topic] = (con.msgtype, raw)
+            if (n - 1) % stride == 0:
+                for st in stores:
+                    st.deserialize_cdr(raw, con.msgtype)
+        for msgtype, raw in last.values():
+            for st in stores:
+                st.deserialize_cdr(raw, msgtype)
+    return counts
+
+
+def test_every_topic_decodes_with_the_humble_and_jazzy_type_stores(exported):
+    """Every message of two rides, every 97th of the others (each topic's first and last included)."""
+    for name, (c, path) in exported.items():
+        counts = _decode_with_distro_stores(path, 1 if name in ("paper_5_3_sine", "car_braking") else 97)
+        assert counts["/vss/markers"] > 0 and counts["/vss/cables"] == c.track.n_samples
 
 
 def _node_ready() -> bool:
@@ -114,7 +169,43 @@ def test_foxglove_typescript_reader_decodes_every_message(exported):
         np.testing.assert_allclose(first["effort"], c.track.tensions[0], rtol=0, atol=0)
         last_pose = ch["/vss/pose"]["last"]["pose"]["position"]
         np.testing.assert_allclose([last_pose["x"], last_pose["y"], last_pose["z"]], c.track.p[-1])
-        assert ch["/vss/markers"]["first"]["markers"][0]["ns"] == "cables"
-        assert len(ch["/vss/markers"]["first"]["markers"][0]["points"]) == 18
+        first = ch["/vss/markers"]["first"]["markers"]
+        assert [m["ns"] for m in first] == ["cables", "platform", "cockpit"]
+        assert len(first[0]["points"]) == len(first[0]["colors"]) == 18 and first[2]["frame_locked"] is True
+        assert ch["/vss/rider"]["count"] == K and ch["/vss/rider"]["schema"] == "geometry_msgs/msg/Vector3Stamped"
+        assert ch["/tf_static"]["count"] == ch["/vss/scene"]["count"] == 1
+        assert ch["/tf_static"]["first"]["transforms"][0]["child_frame_id"] == "vss_rider"
         assert set(out["attachments"]) == {"ride.json", "rig.json", "verification.json"}
-        assert "vss" in out["metadata"]
+        assert {"vss", "rosbag2"} <= set(out["metadata"]) and "serialized_metadata" in out["metadata"]["rosbag2"]
+
+
+@pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o027, 0o640), (0o077, 0o600)])
+def test_written_files_honour_the_umask(tmp_path, umask, mode):
+    """Not mkstemp's 0600: a player running as another user (or in a container) can read the
+    track; the umask decides, as for any file a program creates."""
+    import os
+    import stat
+
+    from planner.export import write_atomic
+
+    old = os.umask(umask)
+    try:
+        p = write_atomic(tmp_path / "sub" / "t.mcap", b"x")
+        q = write_atomic(p, b"yy")  # replacing an existing file
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE(q.stat().st_mode) == mode and q.read_bytes() == b"yy"
+    assert [f.name for f in p.parent.iterdir()] == ["t.mcap"]  # no temp file left
+
+
+def test_chunks_are_cut_at_sample_boundaries(exported):
+    """No two chunks overlap in [message_start_time, message_end_time] and no instant's
+    messages are split across chunks (`mcap info` reports no overlapping chunks)."""
+    from tests.planner.export.test_writer import assert_chunks_cut_at_samples, chunk_ranges
+
+    many = 0
+    for name, (c, path) in exported.items():
+        ranges = chunk_ranges(path)
+        assert_chunks_cut_at_samples(ranges)
+        many += len(ranges) > 1
+    assert many >= 2  # the longer rides have several chunks
