@@ -12,23 +12,45 @@ import json
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
 from ..base.documents import parse_document
 from ..base.errors import InputError, format_pydantic_errors
 from .limits import LimitsOverride
 from .safety import SafetyOverride
 
-Pose6 = Annotated[list[float], Field(min_length=6, max_length=6)]
-Vec6 = Annotated[list[float], Field(min_length=6, max_length=6)]
-
 MAX_ITEMS = 2000
 MAX_RATE_HZ = 10_000.0
 MAX_DURATION_S = 3600.0
+MAX_DESCRIPTION_CHARS = 10_000
+#: Physical ranges of ride numbers (every number is also finite): positions [m], angles [deg],
+#: angular frequencies [rad/s], tensions [N]; far beyond any VSS rig, short of overflow.
+POSITION_MAX_M = 100.0
+ANGLE_MAX_DEG = 360.0
+OMEGA_MAX_RAD_S = 1000.0
+TENSION_MAX_N = 1.0e7
+#: Largest `planning.grid_points`. The jerk-limited stage solves sequential LPs on this grid
+#: (3 variables per point, a constraint row per point and cable): its cost grows faster than
+#: linearly, about 3 s per segment at 300 points, 13 s at 600 and 42 s at 1000 on one core (README "Cost model").
+GRID_POINTS_MAX = 1000
+
+
+def _positions_in_range(v: list[float]) -> list[float]:
+    """x, y, z of a pose-like list are metres: within ±POSITION_MAX_M (angles are bounded by the type)."""
+    for i, x in enumerate(v[:3]):
+        if abs(x) > POSITION_MAX_M:
+            raise ValueError(f"[{i}] = {x} m is outside ±{POSITION_MAX_M:g} m")
+    return v
+
+
+_Coord = Annotated[float, Field(ge=-ANGLE_MAX_DEG, le=ANGLE_MAX_DEG)]
+Pose6 = Annotated[list[_Coord], Field(min_length=6, max_length=6), AfterValidator(_positions_in_range)]
+Vec6 = Annotated[list[_Coord], Field(min_length=6, max_length=6), AfterValidator(_positions_in_range)]
+Omega6 = Annotated[list[Annotated[float, Field(ge=-OMEGA_MAX_RAD_S, le=OMEGA_MAX_RAD_S)]], Field(min_length=6, max_length=6)]
 
 
 class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
 
 class Keyframe(_Frozen):
@@ -57,9 +79,10 @@ class SineMotion(_Frozen):
     motion: Literal["sine"]
     duration: float = Field(gt=0, le=MAX_DURATION_S, description="[s]")
     amplitude: Vec6 = Field(description="[x, y, z, alpha, beta, gamma]: metres and degrees")
-    omega_rad_s: Vec6 = Field(description="angular frequency per coordinate [rad/s]")
-    phase_deg: Vec6 = Field(default_factory=lambda: [0.0] * 6, description="phase per coordinate [deg]")
-    ramp: float = Field(default=1.0, gt=0, description="fade-in and fade-out time [s]")
+    omega_rad_s: Omega6 = Field(description="angular frequency per coordinate [rad/s]")
+    phase_deg: Annotated[list[_Coord], Field(min_length=6, max_length=6)] = Field(
+        default_factory=lambda: [0.0] * 6, description="phase per coordinate [deg]")
+    ramp: float = Field(default=1.0, gt=0, le=MAX_DURATION_S / 2, description="fade-in and fade-out time [s]")
     label: str | None = Field(default=None, max_length=200)
 
     @model_validator(mode="after")
@@ -81,14 +104,20 @@ Item = Annotated[Union[Annotated[Keyframe, Tag("keyframe")], Annotated[SineMotio
 class Planning(_Frozen):
     """Planner options (all optional)."""
 
-    tension_margin_N: float = Field(default=5.0, ge=0, description="safety margin kept from t_min and t_max [N]")
+    tension_margin_N: float = Field(default=5.0, ge=0, le=TENSION_MAX_N, description="safety margin kept from t_min and t_max [N]")
     tension_reference_N: float | None = Field(
-        default=None, description="reference tension of the bounded distribution [N]; default t_min + 10 % of the range"
+        default=None, gt=0, le=TENSION_MAX_N,
+        description="reference tension of the bounded distribution [N], within the rig's tension range; default t_min + 10 % of the range",
     )
     limit_fraction: float = Field(
         default=0.99, gt=0.5, le=1.0, description="plan speeds and accelerations to this fraction of the limits"
     )
-    grid_points: int | None = Field(default=None, ge=20, le=20000, description="timing grid points per segment")
+    grid_points: int | None = Field(
+        default=None, ge=20, le=GRID_POINTS_MAX,
+        description=f"timing grid points per segment (default from the path length: 150-1500 for the time-optimal stage, "
+        f"100-600 for the jerk-limited one); at most {GRID_POINTS_MAX}: the jerk-limited stage's cost grows faster than linearly "
+        "with it (README, cost model)",
+    )
     jerk_fraction: float = Field(
         default=0.97, gt=0.5, le=1.0, description="plan cable jerk to this fraction of its limit"
     )
@@ -109,8 +138,8 @@ class Transitions(_Frozen):
 class RideFile(_Frozen):
     format: Literal["vss-ride/1"] = "vss-ride/1"
     name: str = Field(min_length=1, max_length=200)
-    description: str = ""
-    rig: str = Field(default="williams2007", description="built-in rig name or rig file path")
+    description: str = Field(default="", max_length=MAX_DESCRIPTION_CHARS)
+    rig: str = Field(default="williams2007", max_length=1000, description="built-in rig name or rig file path")
     output_rate_hz: float = Field(default=1000.0, gt=0, le=MAX_RATE_HZ)
     limits: LimitsOverride = Field(default_factory=LimitsOverride)
     safety: SafetyOverride = Field(default_factory=SafetyOverride, description="tighter rider/interference settings than the rig's")

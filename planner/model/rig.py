@@ -14,18 +14,29 @@ from dataclasses import dataclass, field, replace
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from ..base.units import GRAVITY_M_S2, POINT_TOL_M
-from .limits import Limits, LimitsFile
+from .limits import Limits, LimitsFile, LimitsOverride, check_widest
+from .ride import ANGLE_MAX_DEG, POSITION_MAX_M, Pose6
 from .safety import SafetyFile
 
-Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
-Pose6 = Annotated[list[float], Field(min_length=6, max_length=6)]
+#: The cable count planning supports: the VSS family's nine (six upper, three lower). The
+#: redundancy-resolution and feasibility code assume three redundant cables; other counts are
+#: refused where a rig is read (general n is a later step, for the whole pipeline at once).
+N_CABLES = 9
+#: Physical ranges of rig numbers (every number is also finite).
+MASS_MAX_KG = 1.0e5
+INERTIA_MAX_KG_M2 = 1.0e6
+GRAVITY_MAX_M_S2 = 100.0
+FORCE_MAX_N = 1.0e7
+
+Vec3 = Annotated[list[Annotated[float, Field(ge=-POSITION_MAX_M, le=POSITION_MAX_M)]], Field(min_length=3, max_length=3)]
+Row3 = Annotated[list[Annotated[float, Field(ge=-INERTIA_MAX_KG_M2, le=INERTIA_MAX_KG_M2)]], Field(min_length=3, max_length=3)]
 
 
 class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
 
 class CableFile(_Frozen):
@@ -33,7 +44,7 @@ class CableFile(_Frozen):
 
     anchor_m: Vec3 = Field(description="fixed anchor (winch exit) point in {B} [m]")
     attachment_m: Vec3 = Field(description="attachment point on the platform in {P} [m]")
-    name: str | None = Field(default=None, description="optional label, default cable_<n>")
+    name: str | None = Field(default=None, max_length=100, description="optional label, default cable_<n>")
 
 
 class RigFile(_Frozen):
@@ -41,21 +52,38 @@ class RigFile(_Frozen):
 
     format: Literal["vss-rig/1"] = "vss-rig/1"
     name: str = Field(min_length=1, max_length=100)
-    description: str = ""
-    cables: list[CableFile] = Field(min_length=6, max_length=32)
-    mass_kg: float = Field(gt=0, description="platform + cockpit + rider mass [kg]")
+    description: str = Field(default="", max_length=10_000)
+    cables: list[CableFile] = Field(
+        min_length=1, max_length=64, json_schema_extra={"minItems": N_CABLES, "maxItems": N_CABLES},
+        description=f"exactly {N_CABLES} cables (the VSS family: six upper, three lower); order = cable number",
+    )
+    mass_kg: float = Field(gt=0, le=MASS_MAX_KG, description="platform + cockpit + rider mass [kg]")
     cg_m: Vec3 = Field(description="centre of gravity in {P} [m]")
-    inertia_kg_m2: Annotated[list[Vec3], Field(min_length=3, max_length=3)] = Field(
+    inertia_kg_m2: Annotated[list[Row3], Field(min_length=3, max_length=3)] = Field(
         description="inertia tensor about the CG, {P} axes [kg m²]"
     )
-    gravity_m_s2: float = Field(default=GRAVITY_M_S2, gt=0)
-    offload_force_N: float = Field(default=0.0, ge=0, description="constant upward gravity-offload force at the CG [N]")
+    gravity_m_s2: float = Field(default=GRAVITY_M_S2, gt=0, le=GRAVITY_MAX_M_S2)
+    offload_force_N: float = Field(default=0.0, ge=0, le=FORCE_MAX_N, description="constant upward gravity-offload force at the CG [N]")
     limits: LimitsFile
-    home_pose: Pose6 = Field(description="[x, y, z, alpha, beta, gamma]: metres and degrees, Z-Y-X")
+    ride_limits_widest: LimitsOverride | None = Field(
+        default=None, exclude_if=lambda v: v is None,
+        description="the loosest value a ride's `limits` may ask for, per key (default: the limits themselves: rides may "
+        "only tighten them). Only for hardware that is rated beyond its everyday limits.",
+    )
+    home_pose: Pose6 = Field(description=f"[x, y, z, alpha, beta, gamma]: metres (±{POSITION_MAX_M:g}) and degrees (±{ANGLE_MAX_DEG:g}), Z-Y-X")
     safety: SafetyFile = Field(default_factory=SafetyFile, description="rider envelope, motion-sickness dose, interference")
+
+    @field_validator("cables")
+    @classmethod
+    def _nine(cls, v: list[CableFile]) -> list[CableFile]:
+        if len(v) != N_CABLES:
+            raise ValueError(f"planning supports the VSS family's {N_CABLES} cables (six upper, three lower); "
+                             f"this rig has {len(v)}")
+        return v
 
     @model_validator(mode="after")
     def _geometry(self) -> RigFile:
+        check_widest(self.limits, self.ride_limits_widest)
         inertia = np.array(self.inertia_kg_m2, dtype=float)
         if not np.allclose(inertia, inertia.T, rtol=1e-9, atol=1e-9):
             raise ValueError("inertia_kg_m2 must be symmetric")

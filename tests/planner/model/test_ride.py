@@ -43,6 +43,23 @@ def test_sample_rides_parse(path):
         ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.6, 0, 0, 0], "t": 3}, {"pose": [0, 0, 1.7, 0, 0, 0], "t": 2}]},
          "keyframes", "must not decrease"),
         ({"keyframes": []}, "keyframes", "at least 1"),
+        # every number is finite and within a physical range (issue 16)
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [float("nan"), 0, 1.6, 0, 0, 0]}]}, "keyframes[1].pose[0]", "finite"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1e308, 0, 0, 0]}]}, "keyframes[1].pose", "less than or equal"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 150, 0, 0, 0]}]}, "keyframes[1].pose", "outside ±100 m"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"motion": "sine", "duration": 4, "amplitude": [0, 0, float("inf"), 0, 0, 0],
+                                                         "omega_rad_s": [0, 0, 1, 0, 0, 0]}]}, "keyframes[1].amplitude[2]", "finite"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"motion": "sine", "duration": 4, "amplitude": [0, 0, 0.1, 0, 0, 0],
+                                                         "omega_rad_s": [0, 0, float("nan"), 0, 0, 0]}]}, "keyframes[1].omega_rad_s[2]", "finite"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.6, 0, 0, 0], "t": float("nan")}]}, "keyframes[1].t", "finite"),
+        ({"limits": {"tension_min_N": float("nan")}}, "limits.tension_min_N", "finite"),
+        ({"limits": {"tension_min_N": -5}}, "limits.tension_min_N", "greater than 0"),
+        ({"limits": {"cable_speed_max_m_s": float("inf")}}, "limits.cable_speed_max_m_s", "finite"),
+        ({"planning": {"tension_reference_N": float("nan")}}, "planning.tension_reference_N", "finite"),
+        ({"planning": {"tension_margin_N": float("inf")}}, "planning.tension_margin_N", "finite"),
+        ({"planning": {"grid_points": 2000}}, "planning.grid_points", "less than or equal to 1000"),
+        ({"safety": {"clearance_m": float("nan")}}, "safety.clearance_m", "finite"),
+        ({"description": "x" * 10_001}, "description", "at most 10000"),
     ],
 )
 def test_bad_rides_name_the_field(over, loc, words):
