@@ -33,6 +33,58 @@ from .sampling import sample_segments
 from .segments import Segment, build_segments
 
 
+#: What a compile holds in memory per track sample (arrays of the track, tensions, verification
+#: temporaries, the MCAP bytes), and what it needs besides (imports, solvers) [bytes];
+#: measured by benchmarks/bench_service.py (README "Cost model").
+BYTES_PER_SAMPLE = 7_800
+BASE_BYTES = 400 * 2**20
+
+
+@dataclass(frozen=True)
+class Budget:
+    """Bounds on one compile's cost, checked after the segments are timed and before any
+    sampling: the planned duration [s], the samples (duration × rate) and the estimated
+    memory [MB] (`BASE_BYTES + BYTES_PER_SAMPLE` per sample). None: unbounded."""
+
+    max_duration_s: float | None = None
+    max_samples: int | None = None
+    max_memory_mb: float | None = None
+
+    @staticmethod
+    def memory_mb(samples: int) -> float:
+        return (BASE_BYTES + BYTES_PER_SAMPLE * samples) / 2**20
+
+    def check(self, duration_s: float, rate_hz: float) -> None:
+        """Raise `BudgetError` if a track of `duration_s` at `rate_hz` exceeds a bound."""
+        samples = int(duration_s * rate_hz) + 2
+        errors = []
+        if self.max_duration_s is not None and duration_s > self.max_duration_s:
+            errors.append({"loc": "keyframes", "msg": f"the planned track lasts {duration_s:.1f} s, over the limit of {self.max_duration_s:g} s"})
+        if self.max_samples is not None and samples > self.max_samples:
+            errors.append({"loc": "output_rate_hz", "msg": f"the planned track has {samples} samples ({duration_s:.1f} s at {rate_hz:g} Hz), "
+                                                           f"over the limit of {self.max_samples}"})
+        mem = self.memory_mb(samples)
+        if self.max_memory_mb is not None and mem > self.max_memory_mb:
+            errors.append({"loc": "output_rate_hz", "msg": f"compiling {samples} samples needs about {mem:.0f} MB, over the limit of "
+                                                           f"{self.max_memory_mb:g} MB"})
+        if errors:
+            raise BudgetError(errors, duration_s=duration_s, samples=samples, memory_mb=mem)
+
+
+class BudgetError(InputError):
+    """The planned track exceeds a `Budget` bound (raised before sampling)."""
+
+    def __init__(self, errors: list[dict], *, duration_s: float, samples: int, memory_mb: float):
+        self.duration_s, self.samples, self.memory_mb = duration_s, samples, memory_mb
+        msg = "; ".join(e["msg"] for e in errors)
+        super().__init__(msg, location=errors[0]["loc"], errors=errors)
+        self.args = (msg,)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"error": "BudgetExceeded", "message": str(self), "errors": self.errors,
+                "planned_duration_s": self.duration_s, "samples": self.samples, "memory_mb": round(self.memory_mb, 1)}
+
+
 @dataclass(frozen=True, eq=False)
 class CompiledRide:
     ride: RideFile
@@ -70,18 +122,21 @@ def compile_ride(
     progress: Progress | None = None,
     verify: bool = True,
     threads: int | None = None,
+    budget: Budget | None = None,
 ) -> CompiledRide:
     """Ride → verified track. Raises `InputError`, `InfeasibleError` or `VerificationError`.
 
     `threads` (default: `planner.parallel.default_threads()`) plan the segments side by side
-    and share the sampling, tensions and verification; the result is the same for any number."""
+    and share the sampling, tensions and verification; the result is the same for any number.
+    `budget` bounds the planned track before it is sampled (`BudgetError`, an InputError).
+    The ride's `limits` may only tighten the rig's (`Limits.for_ride`)."""
     import time
 
     progress = progress or _noop
     clock: dict[str, float] = {}
     t0 = time.perf_counter()
     base_rig = rig if rig is not None else load_rig(ride.rig)
-    limits = base_rig.limits.with_overrides(ride.limits)
+    limits = base_rig.limits.for_ride(ride.limits, widest=base_rig.file.ride_limits_widest)
     rig = base_rig if limits is base_rig.limits else base_rig.with_limits(limits)
     if ride.safety.model_dump(exclude_none=True):
         from ..model.safety import effective_safety
@@ -103,10 +158,15 @@ def compile_ride(
     }
     if 2 * opts.tension_margin_N >= limits.tension_max_N - limits.tension_min_N:
         raise InputError("the tension margin leaves no tension range", location="planning.tension_margin_N")
+    if not limits.tension_min_N <= t_ref <= limits.tension_max_N:
+        raise InputError(f"{t_ref} N is outside the tension range [{limits.tension_min_N}, {limits.tension_max_N}] N",
+                         location="planning.tension_reference_N")
     progress("segments", 0.0)
     threads = resolve_threads(threads)
     segments = build_segments(ride, rig, limits, progress=progress, threads=threads)
     clock["segments_and_timing"] = time.perf_counter() - t0
+    if budget is not None:
+        budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)
     t1 = time.perf_counter()
     progress("sampling", 0.0)
     track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref)

@@ -127,9 +127,14 @@ def test_loosening_a_limit_never_lengthens_a_ride(compiled_rides, key):
     looser = value / 1.3 if key == "tension_min_N" else value * 1.3
     doc = c.ride.model_dump(mode="json")
     doc["limits"] = doc["limits"] | {key: looser}
-    # the faster ride may leave the default rider envelope: that is not what is tested here
-    wide = c.rig.file.safety.model_copy(update={"max_ride_envelope_scale": 3.0})
-    rig = c.rig.with_safety(effective_safety(wide, SafetyOverride(envelope_scale=3.0))[0])
+    # a ride may loosen a limit only as far as the rig file allows (ride_limits_widest); the
+    # faster ride may leave the default rider envelope: that is not what is tested here
+    from planner.rigs.loading import load_rig
+
+    base = load_rig(c.ride.rig).to_json_dict() | {"ride_limits_widest": {key: looser}}
+    base_rig = load_rig(base)
+    wide = base_rig.file.safety.model_copy(update={"max_ride_envelope_scale": 3.0})
+    rig = base_rig.with_safety(effective_safety(wide, SafetyOverride(envelope_scale=3.0))[0])
     loose = compile_ride(ride_from_document(doc), rig=rig)
     assert loose.track.duration <= c.track.duration
     assert loose.verification["ok"]
