@@ -47,6 +47,8 @@ REASONS = ("tension", "length", "cable_cable", "cable_body", "floor", "ceiling")
 
 Angle = Annotated[float, Field(ge=-180.0, le=180.0)]
 Points = Annotated[int, Field(ge=1, le=GRID_MAX)]
+#: A grid coordinate [m]: within the ride model's position range.
+Coord = Annotated[float, Field(ge=-100.0, le=100.0)]
 
 
 class WorkspaceSpec(BaseModel):
@@ -59,7 +61,7 @@ class WorkspaceSpec(BaseModel):
     angular_accel_rad_s2: float = Field(default=0.0, ge=0, le=100, description="… and every |α_i| ≤ this [rad/s²]")
     margin_N: float = Field(default=0.0, ge=0, le=1e5, description="required tension margin [N]")
     grid: Points | tuple[Points, Points, Points] = Field(default=50, description="points per axis (or per x, y, z axis)")
-    bounds_m: tuple[tuple[float, float], tuple[float, float], tuple[float, float]] | None = Field(
+    bounds_m: tuple[tuple[Coord, Coord], tuple[Coord, Coord], tuple[Coord, Coord]] | None = Field(
         default=None, description="[[xmin, xmax], [ymin, ymax], [zmin, zmax]] [m] (default: the anchors' bounding box)")
 
     @field_validator("bounds_m")

@@ -160,7 +160,8 @@ def test_default_bounds_are_the_anchor_box(rig):
 
 @pytest.mark.parametrize("kw, where", [({"grid": 0}, "grid"), ({"grid": (4, 4, 0)}, "grid"), ({"orientation_deg": (0, 0, 400)}, "orientation_deg[2]"),
                                        ({"accel_m_s2": -1}, "accel_m_s2"), ({"margin_N": float("nan")}, "margin_N"),
-                                       ({"bounds": [[1, 0], [0, 1], [0, 1]]}, "bounds_m")])
+                                       ({"bounds": [[1, 0], [0, 1], [0, 1]]}, "bounds_m"),
+                                       ({"bounds": [[-1e308, 1e308], [0, 1], [0, 1]]}, "bounds_m[0][0]")])
 def test_bad_input_is_named(rig, kw, where):
     with pytest.raises(InputError) as e:
         workspace_map(rig, **kw)
