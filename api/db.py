@@ -7,7 +7,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from sqlalchemy import JSON, DateTime, Float, ForeignKey, Integer, String, Text, UniqueConstraint, create_engine, event
+from sqlalchemy import JSON, DateTime, Float, ForeignKey, Index, Integer, String, Text, UniqueConstraint, create_engine, event, text
 from sqlalchemy.engine import Engine
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, sessionmaker
 
@@ -42,6 +42,7 @@ class ApiKey(Base):
 
 class RigRow(Base):
     __tablename__ = "rigs"
+    __table_args__ = (UniqueConstraint("tenant_id", "name", name="uq_rigs_tenant_name"),)
     id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
     tenant_id: Mapped[str] = mapped_column(ForeignKey("tenants.id"), index=True)
     name: Mapped[str] = mapped_column(String(200))
@@ -70,8 +71,16 @@ class RideRevision(Base):
     created: Mapped[datetime] = mapped_column(default=now)
 
 
+#: A job in these states still has its computation ahead or under way.
+ACTIVE = ("queued", "running")
+_ONE_LEADER = "follows IS NULL AND state IN ('queued', 'running')"
+
+
 class JobRow(Base):
     __tablename__ = "jobs"
+    #: one computation per input: at most one active job that follows no other per tenant and key
+    __table_args__ = (Index("uq_jobs_one_leader", "tenant_id", "cache_key", unique=True,
+                            sqlite_where=text(_ONE_LEADER), postgresql_where=text(_ONE_LEADER)),)
     id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
     tenant_id: Mapped[str] = mapped_column(ForeignKey("tenants.id"), index=True)
     #: "compile" (a ride revision → verified MCAP) or "workspace" (a rig → workspace map and plot)
@@ -96,6 +105,12 @@ class JobRow(Base):
     created: Mapped[datetime] = mapped_column(default=now)
     updated: Mapped[datetime] = mapped_column(default=now)
     note: Mapped[str | None] = mapped_column(Text, nullable=True)
+    #: the job whose computation this one shares (same tenant and input): it takes that job's outcome
+    follows: Mapped[str | None] = mapped_column(String(32), index=True, nullable=True)
+    #: the claim of the running computation: worker updates match it, so a stale worker changes nothing
+    run_token: Mapped[str | None] = mapped_column(String(32), index=True, nullable=True)
+    #: last sign of life of the running computation (a thread in its worker process)
+    heartbeat: Mapped[datetime | None] = mapped_column(nullable=True)
 
 
 def make_engine(url: str) -> Engine:
