@@ -41,7 +41,12 @@ def cmd_serve(args) -> int:
         over["workers"] = args.workers
     settings = Settings(**over)
     print(f"vss: serving on http://{args.host}:{args.port} (database {settings.db_url.split('://')[0]}, data {settings.data_dir})", flush=True)
-    uvicorn.run(create_app(settings), host=args.host, port=args.port, log_level=args.log_level, proxy_headers=True)
+    # h11 bounds what it buffers of a request head (httptools does not): the header limit holds
+    # before a byte reaches the application; proxies' X-Forwarded-* only from VSS_FORWARDED_ALLOW_IPS
+    uvicorn.run(create_app(settings), host=args.host, port=args.port, log_level=args.log_level, http="h11",
+                h11_max_incomplete_event_size=2 * settings.max_header_bytes,
+                proxy_headers=settings.forwarded_allow_ips is not None, forwarded_allow_ips=settings.forwarded_allow_ips or "",
+                timeout_keep_alive=5)
     return 0
 
 
@@ -51,7 +56,7 @@ def cmd_worker(args) -> int:
     import time
 
     from .db import migrate
-    from .jobs import JobRunner
+    from .jobs import JobLimits, JobRunner
     from .settings import Settings
 
     settings = Settings(**({"workers": args.workers} if args.workers else {}))
@@ -67,7 +72,7 @@ def cmd_worker(args) -> int:
         return 0
     settings.artifact_dir.mkdir(parents=True, exist_ok=True)
     runner = JobRunner(settings.db_url, settings.artifact_dir, workers=max(1, settings.workers), lease_s=settings.job_lease_s,
-                       max_attempts=settings.job_max_attempts)
+                       max_attempts=settings.job_max_attempts, limits=JobLimits.from_settings(settings))
     stop = []
     signal.signal(signal.SIGTERM, lambda *a: stop.append(1))
     runner.start()

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import time
+from dataclasses import asdict
 
-from sqlalchemy import text, update
+from sqlalchemy import select, text
 
-from .db import JobRow, make_engine, now, sessions
-from .jobs import run_job, sweep_temp_files, worker_id
+from .db import ACTIVE, JobRow, make_engine, sessions
+from .jobs import STOP_GRACE_S, JobLimits, WorkerProcess, claim, settle_followers, stop_overdue, sweep_temp_files, worker_id
 from .settings import Settings
 
 log = logging.getLogger("vss.queue")
@@ -35,6 +37,7 @@ def make_app(settings: Settings):
 
     app = procrastinate.App(connector=procrastinate.PsycopgConnector(conninfo=_conninfo(settings.db_url)))
     Session = None
+    limits = JobLimits.from_settings(settings)
 
     @app.task(name=TASK, queue=QUEUE)
     def compile_task(job_id: str) -> None:
@@ -44,26 +47,66 @@ def make_app(settings: Settings):
         owner = worker_id()
         with Session() as s:
             job = s.get(JobRow, job_id)
-            if job is None or job.state not in ("queued", "running"):
+            if job is None:
+                return
+            if job.state not in ACTIVE and job.run_token:  # cancelled, its computation handed to a follower
+                job = s.scalar(select(JobRow).where(JobRow.run_token == job.run_token, JobRow.state.in_(ACTIVE)))
+            if job is None or job.state not in ACTIVE or job.follows is not None:
                 return
             retried = job.state == "running"
             if job.attempts >= settings.job_max_attempts:
                 job.state, job.stage = "failed", "failed"
                 job.error = {"error": "WorkerLost", "message": f"gave up after {job.attempts} attempts: its worker went silent"}
+                s.flush()
+                settle_followers(s, job)
                 s.commit()
                 return
-            res = s.execute(
-                update(JobRow).where(JobRow.id == job_id, JobRow.state.in_(("queued", "running")))
-                .values(state="running", worker=owner, stage="starting", attempts=JobRow.attempts + 1, updated=now(),
-                        **({"note": "retried: its worker went silent"} if retried else {}))
-            )
+            token = claim(s, job.id, owner, states=ACTIVE, **({"note": "retried: its worker went silent"} if retried else {}))
             s.commit()
-            if res.rowcount != 1:
+            if token is None:
                 return
-        run_job(job_id, settings.db_url, str(settings.artifact_dir), owner)
+            job_id = job.id
+        worker = _worker()
+        worker.submit(job_id, token, (settings.db_url, str(settings.artifact_dir), asdict(limits)))
+        stopping = None
+        while (state := worker.poll()) is None:
+            with Session() as s:
+                overdue = stop_overdue(s, token, worker.since, limits)
+                s.commit()
+            stopping = (stopping or time.monotonic()) if overdue else None
+            if stopping is not None and time.monotonic() - stopping > 2 * STOP_GRACE_S:
+                worker.kill()
+                worker.start()
+                return
+            worker.conn.poll(0.5)
+        if state == "died":
+            with Session() as s:
+                job = s.scalar(select(JobRow).where(JobRow.run_token == token, JobRow.state == "running"))
+                if job is not None:
+                    job.state, job.stage, job.run_token, job.worker = "queued", "queued", None, None
+                    job.note = "retried: its worker process died"
+                    if job.attempts >= settings.job_max_attempts:
+                        job.state, job.stage = "failed", "failed"
+                        job.error = {"error": "WorkerLost", "message": f"gave up after {job.attempts} attempts: its worker process died"}
+                        s.flush()
+                        settle_followers(s, job)
+                    s.commit()
+                    if job.state == "queued":
+                        compile_task.defer(job_id=job.id)
 
     app.vss_compile = compile_task  # type: ignore[attr-defined]
     return app
+
+
+_WORKER: WorkerProcess | None = None
+
+
+def _worker() -> WorkerProcess:
+    """This process's worker process (a procrastinate worker runs one task at a time here)."""
+    global _WORKER
+    if _WORKER is None:
+        _WORKER = WorkerProcess()
+    return _WORKER
 
 
 def apply_schema(settings: Settings) -> None:
