@@ -7,13 +7,12 @@ from contextlib import asynccontextmanager
 from pathlib import Path
 
 from fastapi import FastAPI
-from fastapi.middleware.cors import CORSMiddleware
 
 from planner import __version__
 
-from . import problems
+from . import http, openapi, problems
 from .db import make_engine, migrate, sessions
-from .jobs import JobRunner
+from .jobs import JobLimits, JobRunner
 from .settings import Settings
 
 log = logging.getLogger("vss.api")
@@ -84,10 +83,16 @@ def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> Fa
         runner = None
         if run_jobs and settings.job_backend == "local":
             runner = JobRunner(settings.db_url, settings.artifact_dir, workers=settings.workers,
-                               lease_s=settings.job_lease_s, max_attempts=settings.job_max_attempts)
+                               lease_s=settings.job_lease_s, max_attempts=settings.job_max_attempts,
+                               limits=JobLimits.from_settings(settings))
             runner.start()
         app.state.runner = runner
+        from .compute import AnalysisPool
+
+        app.state.analysis = AnalysisPool(settings.analysis_workers, settings.analysis_queue)
+        app.state.analysis.start()
         yield
+        app.state.analysis.stop()
         if runner:
             runner.stop()
         if app.state.queue is not None:
@@ -99,16 +104,40 @@ def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> Fa
         version=__version__,
         summary="Rides, compile jobs and verified MCAP tracks for the nine-cable Vehicle Simulation System.",
         lifespan=lifespan,
+        docs_url=None,
+        redoc_url=None,
+        generate_unique_id_function=openapi.operation_id,
+        redirect_slashes=False,
     )
     app.state.settings = settings
     app.state.key_cache = {}
     problems.install(app)
+    openapi.install(app)
     from .routers import analysis, jobs, meta, rides, rigs
 
     for r in (meta.router, rigs.router, rides.router, jobs.router, analysis.router):
         app.include_router(r)
+    _mount_docs(app)
+    # innermost first: the body limit sees the request last, the response headers wrap everything
+    app.add_middleware(http.BodyLimit, limit=settings.max_body_bytes)
     if settings.cors_origins:
-        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"], allow_headers=["*"],
-                           expose_headers=["ETag", "Location", "Content-Length", "Content-Range"])
-    app.add_middleware(problems.BodySizeLimit, limit=settings.max_body_bytes)
+        app.add_middleware(http.ProblemCORS, allow_origins=settings.cors_origins, allow_methods=["*"], allow_headers=["*"],
+                           expose_headers=["ETag", "Location", "Content-Length", "Content-Range", "Retry-After"])
+    app.add_middleware(http.Head)
+    app.add_middleware(http.HeaderLimit, limit=settings.max_header_bytes)
+    app.add_middleware(http.ResponseHeaders)
     return app
+
+
+def _mount_docs(app: FastAPI) -> None:
+    """Swagger UI's files from the installed package (no CDN: the service works offline)."""
+    from starlette.staticfiles import StaticFiles
+
+    from .routers.meta import DOCS_STATIC
+
+    try:
+        import swagger_ui_bundle
+    except ImportError:  # the docs page then lacks its scripts; the API is unaffected
+        log.warning("swagger-ui-bundle is not installed: /docs has no scripts")
+        return
+    app.mount(DOCS_STATIC, StaticFiles(directory=swagger_ui_bundle.swagger_ui_path), name="docs-static")

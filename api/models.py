@@ -3,25 +3,55 @@
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
 from planner.model.ride import RideFile
 from planner.model.rig import RigFile
 
+#: Largest |coordinate| of an analysis pose or length [m], |angle| [deg], tension [N].
+POSE_M, POSE_DEG, TENSION_N = 1000.0, 720.0, 1.0e7
+
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+
 
 class _Out(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid")
 
 
+class _Open(BaseModel):
+    """A report: the documented fields, and whatever else the planner adds."""
+
+    model_config = ConfigDict(frozen=True, extra="allow")
+
+
+class FieldError(_Open):
+    loc: str | None = Field(default=None, description="the offending field, e.g. keyframes[3].pose")
+    msg: str
+
+
+class Problem(_Open):
+    """RFC 9457 problem details: every error of the service, as `application/problem+json`."""
+
+    type: str = Field(default="about:blank")
+    title: str
+    status: int = Field(ge=100, le=599)
+    detail: str = ""
+    instance: str | None = Field(default=None, description="the request path")
+    errors: list[FieldError] | None = Field(default=None, description="each offending field (422)")
+
+
 class RideOut(RideFile):
-    """The ride document as stored, plus its identity."""
+    """The ride document as stored, plus its identity. A stored ride that today's stricter
+    validation refuses (non-finite numbers, limits looser than its rig's) is still served as
+    stored, with `problems` saying why it cannot be compiled; a new revision fixes it."""
 
     id: str
     revision: int = Field(ge=1)
     created: datetime
     updated: datetime
+    problems: list[FieldError] | None = Field(default=None, exclude_if=lambda v: v is None, description="why the stored document cannot be compiled (None: it can)")
 
 
 class RidePage(_Out):
@@ -29,12 +59,13 @@ class RidePage(_Out):
     total: int
     limit: int
     offset: int
-    next_offset: int | None
+    next_offset: int | None = Field(description="offset of the next page (a page also ends before VSS_MAX_PAGE_BYTES)")
 
 
 class RigOut(RigFile):
     id: str
     builtin: bool
+    problems: list[FieldError] | None = Field(default=None, exclude_if=lambda v: v is None, description="why a stored rig cannot be used today (None: it can)")
 
 
 class RigSummary(_Out):
@@ -42,6 +73,73 @@ class RigSummary(_Out):
     name: str
     builtin: bool
     cables: int
+
+
+class VerificationCheck(_Open):
+    name: str
+    ok: bool
+    worst: float | None = None
+    limit: float | None = None
+    margin: float | None = None
+    unit: str | None = None
+    time_s: float | None = None
+    cable: int | str | None = None
+    message: str
+
+
+class VerificationReport(_Open):
+    """The independent verification of a track (also in its MCAP file)."""
+
+    ok: bool
+    samples: int
+    duration_s: float
+    checks: list[VerificationCheck]
+    safe_stop: dict[str, Any] | None = None
+    safety: dict[str, Any] | None = None
+
+
+class SegmentSummary(_Open):
+    segment: int
+    kind: str
+    keyframes: list[int]
+    start_s: float
+    duration_s: float
+    timing: str
+    optimal_duration_s: float | None = None
+    ratio_to_optimal: float | None = None
+    stretch_factor: float = 1.0
+
+
+class CompileReport(_Open):
+    """A succeeded compile: the track's duration, samples, segments and verification."""
+
+    duration_s: float
+    samples: int
+    segments: list[SegmentSummary]
+    verification: VerificationReport
+
+
+class WorkspaceReport(_Open):
+    """A succeeded workspace map: `vss workspace --json`."""
+
+    rig: str
+    grid: list[int]
+    volume_m3: float
+    wrench_feasible_volume_m3: float
+    feasible_points: int
+    points: int
+    failing_points: dict[str, int]
+
+
+class JobError(_Open):
+    """Why a job failed: `error` is InputError, InfeasibleError, VerificationError, BudgetExceeded,
+    TimeLimit, MemoryLimit, QuotaExceeded, WorkerLost or InternalError."""
+
+    error: str
+    message: str
+    errors: list[FieldError] | None = None
+    report: dict[str, Any] | None = Field(default=None, description="infeasibility: segment, keyframe, constraint, value, limit, time_s, "
+                                          "min_feasible_duration_s; verification: the report")
 
 
 class JobOut(_Out):
@@ -57,35 +155,41 @@ class JobOut(_Out):
     created: datetime
     updated: datetime
     reused_from: str | None = None
+    follows: str | None = Field(default=None, description="the job whose computation (same input) this one shares and takes the outcome of")
     note: str | None = None
-    error: dict[str, Any] | None = Field(default=None, description="infeasibility or failure report")
-    report: dict[str, Any] | None = Field(default=None, description="verification report of the track, or the workspace summary")
+    error: JobError | None = Field(default=None, description="infeasibility or failure report")
+    report: CompileReport | WorkspaceReport | None = Field(default=None, description="compile: the track's report; workspace: the map's summary")
     track_url: str | None = None
     track_sha256: str | None = None
     track_bytes: int | None = None
     plot_url: str | None = Field(default=None, description="the workspace plot (PNG) of a succeeded workspace job")
 
 
-class PoseRequest(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-    rig: str = Field(default="williams2007", description="built-in rig name or a custom rig id")
-    pose: list[float] = Field(min_length=6, max_length=6, description="[x, y, z, alpha, beta, gamma]: metres and degrees")
+class _Request(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
-class FkRequest(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-    rig: str = "williams2007"
-    lengths: list[float] = Field(min_length=1, max_length=64)
+Pose = Annotated[list[Annotated[float, Field(ge=-POSE_DEG, le=POSE_DEG)]], Field(min_length=6, max_length=6)]
+
+
+class PoseRequest(_Request):
+    rig: str = Field(default="williams2007", max_length=200, description="built-in rig name or a custom rig id")
+    pose: Pose = Field(description="[x, y, z, alpha, beta, gamma]: metres and degrees")
+
+
+class FkRequest(_Request):
+    rig: str = Field(default="williams2007", max_length=200)
+    lengths: list[Annotated[float, Field(ge=0, le=POSE_M)]] = Field(min_length=1, max_length=64, description="cable lengths [m]")
 
 
 class TensionsRequest(PoseRequest):
     method: Literal["particular", "nnls", "lower", "qp"] = "qp"
-    lower: list[float] | None = Field(default=None, max_length=64)
-    reference_N: float | None = None
+    lower: list[Annotated[float, Field(ge=0, le=TENSION_N)]] | None = Field(default=None, max_length=64, description="[N]")
+    reference_N: float | None = Field(default=None, gt=0, le=TENSION_N, description="reference tension of the qp method [N]")
 
 
 class FeasibilityRequest(PoseRequest):
-    margin_N: float = Field(default=0.0, ge=0)
+    margin_N: float = Field(default=0.0, ge=0, le=TENSION_N)
 
 
 class IkOut(_Out):
@@ -110,3 +214,12 @@ class FeasibilityOut(BaseModel):
     model_config = ConfigDict(frozen=True, extra="allow")
     feasible: bool
     tension_margin_N: float
+
+
+class Health(_Out):
+    status: str
+
+
+class Readiness(_Out):
+    status: str
+    database: str

@@ -21,11 +21,26 @@ class Problem(Exception):
 
 
 def problem_response(status: int, title: str, detail: str, instance: str, *, errors=None, headers=None, **extra) -> JSONResponse:
-    body: dict[str, Any] = {"type": "about:blank", "title": title, "status": status, "detail": detail, "instance": instance}
+    body: dict[str, Any] = {"type": "about:blank", "title": title, "status": status, "detail": detail}
+    if instance:
+        body["instance"] = instance
     if errors:
         body["errors"] = errors
     body.update({k: v for k, v in extra.items() if v is not None})
-    return JSONResponse(body, status_code=status, media_type=PROBLEM, headers=headers)
+    return JSONResponse(json_safe(body), status_code=status, media_type=PROBLEM, headers=headers)
+
+
+def json_safe(obj: Any) -> Any:
+    """`obj` with every non-finite float (which JSON cannot carry) as None."""
+    import math
+
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_safe(v) for v in obj]
+    return obj
 
 
 def install(app: FastAPI) -> None:
@@ -37,10 +52,22 @@ def install(app: FastAPI) -> None:
     async def _validation(request: Request, exc: RequestValidationError):
         from planner.base.errors import _loc
 
+        raw = exc.errors()
+        if raw and all(tuple(e.get("loc", ())) == ("header", "if-match") and e.get("type") == "missing" for e in raw):
+            return problem_response(428, "Precondition required", "send If-Match with the ride's ETag (from GET): "
+                                    "changing or deleting a ride without it could overwrite someone else's revision",
+                                    request.url.path, errors=[{"loc": "If-Match", "msg": "required"}])
         errors = [{"loc": _loc(tuple(e.get("loc", ()))[1:] if e.get("loc", ("",))[0] == "body" else tuple(e.get("loc", ()))),
-                   "msg": str(e.get("msg", "")).removeprefix("Value error, ")} for e in exc.errors()]
+                   "msg": str(e.get("msg", "")).removeprefix("Value error, ")} for e in raw]
         detail = f"{errors[0]['loc']}: {errors[0]['msg']}" if errors else "invalid request"
         return problem_response(422, "Invalid request", detail, request.url.path, errors=errors)
+
+    @app.exception_handler(Exception)
+    async def _bug(request: Request, exc: Exception):  # a bug: a problem without details, the traceback in the log
+        import logging
+
+        logging.getLogger("vss.api").error("unhandled error on %s %s", request.method, request.url.path, exc_info=exc)
+        return problem_response(500, "Internal server error", "an unexpected error; it has been logged", request.url.path)
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException):
@@ -54,41 +81,3 @@ def install(app: FastAPI) -> None:
         if isinstance(exc, (InfeasibleError, VerificationError)):
             return problem_response(422, "Infeasible", str(exc), request.url.path, report=exc.report)
         return problem_response(400, "Planner error", str(exc), request.url.path)
-
-
-class BodySizeLimit:
-    """ASGI middleware: 413 for bodies over `limit` bytes (declared or streamed)."""
-
-    def __init__(self, app, limit: int):
-        self.app, self.limit = app, limit
-
-    async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
-            return await self.app(scope, receive, send)
-        headers = dict(scope.get("headers") or [])
-        cl = headers.get(b"content-length")
-        if cl is not None and cl.isdigit() and int(cl) > self.limit:
-            return await self._reject(scope, send)
-        seen = 0
-
-        async def guarded():
-            nonlocal seen
-            msg = await receive()
-            if msg["type"] == "http.request":
-                seen += len(msg.get("body", b""))
-                if seen > self.limit:
-                    raise _TooLarge()
-            return msg
-
-        try:
-            await self.app(scope, guarded, send)
-        except _TooLarge:
-            await self._reject(scope, send)
-
-    async def _reject(self, scope, send):
-        resp = problem_response(413, "Request body too large", f"the body exceeds {self.limit} bytes", scope.get("path", ""))
-        await resp(scope, None, send)
-
-
-class _TooLarge(Exception):
-    pass

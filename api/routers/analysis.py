@@ -1,49 +1,53 @@
-"""Snapshot analysis (synchronous, small): the CLI's ik, fk, tensions and feasibility over HTTP."""
+"""Snapshot analysis (small, synchronous): the CLI's ik, fk, tensions and feasibility over HTTP,
+computed in the analysis worker processes (`api.compute`), never on the event loop."""
 
 from __future__ import annotations
 
 from fastapi import APIRouter, Request
 from starlette.concurrency import run_in_threadpool
 
-from planner.rigs.loading import load_rig
-from planner.tools import analysis
+from planner.rigs.loading import BUILTIN_RIGS
 
 from ..deps import PrincipalDep
 from ..models import FeasibilityOut, FeasibilityRequest, FkOut, FkRequest, IkOut, PoseRequest, TensionsOut, TensionsRequest
+from ..openapi import errors
 from .common import rig_doc_for
 
 router = APIRouter(prefix="/v1/analysis", tags=["analysis"])
+_ERRORS = errors(422, 503)
 
 
-async def _rig(request: Request, who, ref: str):
-    """Built-in rigs come from the in-process cache; a custom rig is read in the threadpool."""
-    from planner.rigs.loading import BUILTIN_RIGS
+async def _run(request: Request, who, ref: str, op: str, *args):
+    """Built-in rigs go by name; a custom rig's document is read (in the threadpool) and sent."""
+    rig = ref
+    if ref not in BUILTIN_RIGS:
+        def custom():
+            with request.app.state.Session() as s:
+                return rig_doc_for(s, who, ref)
 
-    if ref in BUILTIN_RIGS:
-        return load_rig(ref)
-
-    def custom():
-        with request.app.state.Session() as s:
-            return load_rig(rig_doc_for(s, who, ref))
-
-    return await run_in_threadpool(custom)
+        rig = await run_in_threadpool(custom)
+    return await request.app.state.analysis.run(op, rig, *args)
 
 
-@router.post("/ik", response_model=IkOut)
-async def ik(req: PoseRequest, request: Request, who: PrincipalDep):
-    return analysis.ik(await _rig(request, who, req.rig), req.pose)
+@router.post("/ik", response_model=IkOut, responses=_ERRORS)
+async def compute_ik(req: PoseRequest, request: Request, who: PrincipalDep):
+    """Cable lengths and platform points of a pose."""
+    return await _run(request, who, req.rig, "ik", req.pose)
 
 
-@router.post("/fk", response_model=FkOut)
-async def fk(req: FkRequest, request: Request, who: PrincipalDep):
-    return analysis.fk(await _rig(request, who, req.rig), req.lengths)
+@router.post("/fk", response_model=FkOut, responses=_ERRORS)
+async def compute_fk(req: FkRequest, request: Request, who: PrincipalDep):
+    """The pose of nine cable lengths (least squares; 422 when none fits within 1 mm)."""
+    return await _run(request, who, req.rig, "fk", req.lengths)
 
 
-@router.post("/tensions", response_model=TensionsOut)
-async def tensions(req: TensionsRequest, request: Request, who: PrincipalDep):
-    return analysis.tensions(await _rig(request, who, req.rig), req.pose, req.method, req.lower, req.reference_N)
+@router.post("/tensions", response_model=TensionsOut, responses=_ERRORS)
+async def compute_tensions(req: TensionsRequest, request: Request, who: PrincipalDep):
+    """Static tensions at a pose (the paper's methods, or the bounded QP)."""
+    return await _run(request, who, req.rig, "tensions", req.pose, req.method, req.lower, req.reference_N)
 
 
-@router.post("/feasibility", response_model=FeasibilityOut)
-async def feasibility(req: FeasibilityRequest, request: Request, who: PrincipalDep):
-    return analysis.feasibility(await _rig(request, who, req.rig), req.pose, req.margin_N)
+@router.post("/feasibility", response_model=FeasibilityOut, responses=_ERRORS)
+async def compute_feasibility(req: FeasibilityRequest, request: Request, who: PrincipalDep):
+    """Exact static wrench feasibility of a pose with a tension margin."""
+    return await _run(request, who, req.rig, "feasibility", req.pose, req.margin_N)

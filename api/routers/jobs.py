@@ -2,32 +2,41 @@
 
 from __future__ import annotations
 
+import re
 from typing import Annotated
 
-from fastapi import APIRouter, Body, Header, Query, Request, Response
-from fastapi.responses import FileResponse
-from sqlalchemy import select, update
+from fastapi import APIRouter, Body, Query, Request, Response
+from fastapi.responses import StreamingResponse
+from sqlalchemy import func, select
+from sqlalchemy.exc import IntegrityError
 
 from planner.tools.workspace import WorkspaceSpec
 
-from ..db import JobRow, now
+from ..db import ACTIVE, JobRow
 from ..deps import PrincipalDep, SessionDep, SettingsDep
-from ..jobs import FINAL, artifact_path, cache_key
+from ..http import none_match
+from ..jobs import FINAL, artifact_path, cache_key, cancel, collect_artifacts, delete_jobs, tenant_artifact_bytes
 from ..models import JobOut
-from ..problems import Problem
-from .common import rig_doc_for
-from .rides import current_doc, get_ride_row
+from ..openapi import binary, errors, headers
+from ..problems import Problem, problem_response
+from .common import current_doc, get_ride_row, rig_doc_for, stored_problems
 
 router = APIRouter(tags=["jobs"])
 
 
-def job_out(job: JobRow) -> JobOut:
+def job_out(session, job: JobRow) -> JobOut:
+    """The job as served; a job that follows another's computation shows that one's progress."""
     ok = job.state == "succeeded" and job.artifact_sha256
     track = ok and job.kind == "compile"
+    state, progress, stage = job.state, job.progress, job.stage
+    if job.follows and job.state in ACTIVE:
+        lead = session.get(JobRow, job.follows)
+        if lead is not None and lead.state in ACTIVE:
+            state, progress, stage = lead.state, lead.progress, f"{lead.stage} (shared with job {lead.id})"
     return JobOut(
-        id=job.id, kind=job.kind, ride_id=job.ride_id, revision=job.revision, params=job.params, state=job.state,
-        progress=job.progress, stage=job.stage, attempts=job.attempts, created=job.created, updated=job.updated,
-        reused_from=job.reused_from, note=job.note, error=job.error, report=job.report,
+        id=job.id, kind=job.kind, ride_id=job.ride_id, revision=job.revision, params=job.params, state=state,
+        progress=progress, stage=stage, attempts=job.attempts, created=job.created, updated=job.updated,
+        reused_from=job.reused_from, follows=job.follows, note=job.note, error=job.error, report=job.report,
         track_url=f"/v1/jobs/{job.id}/track.mcap" if track else None, track_sha256=job.artifact_sha256 if track else None,
         track_bytes=job.artifact_size if track else None,
         plot_url=f"/v1/jobs/{job.id}/workspace.png" if ok and job.kind == "workspace" else None,
@@ -41,20 +50,28 @@ def _job(session, who, job_id: str) -> JobRow:
     return job
 
 
-@router.post("/v1/rides/{ride_id}/compile", status_code=202, response_model=JobOut)
-def compile_ride_job(ride_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep, response: Response):
+_SUBMITTED = {202: {"description": "the job (queued, shared with an equal one, or reused)",
+                    "headers": headers(Location="the job's URL (poll it)")}, **errors(404, 409, 422, 429)}
+
+
+@router.post("/v1/rides/{ride_id}/compile", status_code=202, response_model=JobOut, responses=_SUBMITTED)
+def compile_ride(ride_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep, response: Response):
     """Queue a compile of the ride's current revision. The same revision, rig and planner version
-    reuse the earlier verified artifact instead of recompiling."""
+    reuse the earlier verified artifact, or share the computation already under way."""
     row = get_ride_row(session, who, ride_id)
     doc = current_doc(session, row)
     rig_doc = rig_doc_for(session, who, doc["rig"])
+    problems = stored_problems(doc, rig_doc)
+    if problems:
+        raise Problem(422, "Ride cannot be compiled", f"{problems[0]['loc']}: {problems[0]['msg']} (store a new revision to fix it)",
+                      errors=problems)
     return _submit(request, session, who, settings, response, kind="compile", rig_doc=rig_doc, doc=doc,
                    ride_id=row.id, revision=row.revision, ride_doc=doc)
 
 
-@router.post("/v1/rigs/{rig_id}/workspace", status_code=202, response_model=JobOut)
-def workspace_job(rig_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep, response: Response,
-                  body: Annotated[WorkspaceSpec | None, Body()] = None):
+@router.post("/v1/rigs/{rig_id}/workspace", status_code=202, response_model=JobOut, responses=_SUBMITTED)
+def create_workspace_job(rig_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep, response: Response,
+                         body: Annotated[WorkspaceSpec | None, Body()] = None):
     """Queue a workspace map of a rig (built-in name, or one of your rigs by id or name): the
     wrench-feasible, interference-free positions at one orientation on a grid. The job's
     report is the map's summary (volume, fractions, reasons), its plot a PNG at `plot_url`."""
@@ -71,75 +88,121 @@ def workspace_job(rig_id: str, request: Request, session: SessionDep, who: Princ
 
 
 def _submit(request, session, who, settings, response, *, kind: str, rig_doc: dict, doc: dict, **fields) -> JobOut:
-    """Record a job (or reuse the artifact of an earlier one with the same input, rig and
-    planner version) and queue it."""
+    """Record a job: reuse the artifact of an earlier one with the same input, rig and planner
+    version; else follow the active job with that input; else queue a new computation (within
+    the tenant's quotas)."""
     key = cache_key(doc, rig_doc, kind)
-    prev = session.scalar(
-        select(JobRow).where(JobRow.tenant_id == who.tenant_id, JobRow.cache_key == key, JobRow.state == "succeeded")
-        .order_by(JobRow.created)
-    )
     base = dict(tenant_id=who.tenant_id, kind=kind, cache_key=key, rig_doc=rig_doc, **fields)
-    if prev is not None and prev.artifact_sha256 and artifact_path(settings.artifact_dir, prev.artifact_sha256, kind).is_file():
-        job = JobRow(**base, state="succeeded", progress=1.0, stage="done", artifact_sha256=prev.artifact_sha256,
-                     artifact_size=prev.artifact_size, report=prev.report, reused_from=prev.reused_from or prev.id)
+    for _ in range(3):
+        prev = session.scalar(
+            select(JobRow).where(JobRow.tenant_id == who.tenant_id, JobRow.cache_key == key, JobRow.state == "succeeded")
+            .order_by(JobRow.created).limit(1)
+        )
+        if prev is not None and prev.artifact_sha256 and artifact_path(settings.artifact_dir, prev.artifact_sha256, kind).is_file():
+            job = JobRow(**base, state="succeeded", progress=1.0, stage="done", artifact_sha256=prev.artifact_sha256,
+                         artifact_size=prev.artifact_size, report=prev.report, reused_from=prev.reused_from or prev.id)
+        else:
+            lead = session.scalar(select(JobRow).where(JobRow.tenant_id == who.tenant_id, JobRow.cache_key == key,
+                                                       JobRow.follows.is_(None), JobRow.state.in_(ACTIVE)).limit(1))
+            if lead is not None:
+                job = JobRow(**base, follows=lead.id, stage="queued")
+            else:
+                _check_quotas(session, who, settings)
+                job = JobRow(**base)
+        session.add(job)
+        try:
+            session.commit()
+            break
+        except IntegrityError:  # another request queued the same computation meanwhile: follow it
+            session.rollback()
     else:
-        job = JobRow(**base)
-    session.add(job)
-    session.commit()
+        raise Problem(503, "Busy", "the job could not be recorded; retry", headers={"Retry-After": "1"})
     queue = getattr(request.app.state, "queue", None)
-    if queue is not None and job.state == "queued":
+    if queue is not None and job.state == "queued" and job.follows is None:
         queue.vss_compile.defer(job_id=job.id)
     response.headers["Location"] = f"/v1/jobs/{job.id}"
-    return job_out(job)
+    return job_out(session, job)
+
+
+def _check_quotas(session, who, settings) -> None:
+    active = session.scalar(select(func.count()).select_from(JobRow).where(
+        JobRow.tenant_id == who.tenant_id, JobRow.follows.is_(None), JobRow.state.in_(ACTIVE)))
+    if active >= settings.max_queued_jobs:
+        raise Problem(429, "Too many queued jobs", f"{active} of your computations are queued or running, the most the service "
+                      f"accepts per tenant ({settings.max_queued_jobs}); wait for some to finish", headers={"Retry-After": "10"},
+                      quota=settings.max_queued_jobs)
+    used = tenant_artifact_bytes(session, who.tenant_id)
+    if used >= settings.max_artifact_bytes:
+        raise Problem(409, "Storage quota exceeded", f"your stored tracks and plots take {used} bytes, the quota is "
+                      f"{settings.max_artifact_bytes}; delete rides or jobs to free space", quota=settings.max_artifact_bytes, used=used)
 
 
 @router.get("/v1/jobs", response_model=list[JobOut])
-def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: str | None = None,
+def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: Annotated[str | None, Query(max_length=64)] = None,
               kind: Annotated[str | None, Query(pattern="^(compile|workspace)$")] = None,
               limit: Annotated[int, Query(ge=1, le=500)] = 100, offset: Annotated[int, Query(ge=0, le=2**31 - 1)] = 0):
+    """The tenant's jobs, oldest first."""
     q = select(JobRow).where(JobRow.tenant_id == who.tenant_id)
     if ride_id:
         q = q.where(JobRow.ride_id == ride_id)
     if kind:
         q = q.where(JobRow.kind == kind)
-    return [job_out(j) for j in session.scalars(q.order_by(JobRow.created, JobRow.id).limit(limit).offset(offset))]
+    return [job_out(session, j) for j in session.scalars(q.order_by(JobRow.created, JobRow.id).limit(limit).offset(offset))]
 
 
-@router.get("/v1/jobs/{job_id}", response_model=JobOut)
+@router.get("/v1/jobs/{job_id}", response_model=JobOut, responses=errors(404))
 def get_job(job_id: str, session: SessionDep, who: PrincipalDep):
-    return job_out(_job(session, who, job_id))
+    """State, progress and stage; the report of a succeeded job, the reason of a failed one."""
+    return job_out(session, _job(session, who, job_id))
 
 
-@router.delete("/v1/jobs/{job_id}", response_model=JobOut)
-def cancel_job(job_id: str, session: SessionDep, who: PrincipalDep):
-    """Cancel a queued or running job (a running job stops at its next progress report)."""
+@router.delete("/v1/jobs/{job_id}", response_model=JobOut, responses={
+    200: {"description": "the job, cancelled"}, 204: {"description": "the finished job was deleted"}, **errors(404)})
+def delete_job(job_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep):
+    """Cancel a queued or running job (200; its computation stops within seconds, unless another
+    job waits for it: that one takes it over), or delete a finished job (204; its artifact is
+    removed once no other job references it)."""
     job = _job(session, who, job_id)
     if job.state in FINAL:
-        raise Problem(409, "Conflict", f"job {job_id} is already {job.state}")
-    session.execute(update(JobRow).where(JobRow.id == job.id, JobRow.state.in_(("queued", "running")))
-                    .values(state="cancelled", stage="cancelled", updated=now()))
+        shas, _ = delete_jobs(session, [job])
+        session.commit()
+        collect_artifacts(session, settings.artifact_dir, shas)
+        return Response(status_code=204)
+    heir = cancel(session, job)
     session.commit()
+    queue = getattr(request.app.state, "queue", None)
+    if heir is not None and queue is not None:
+        queue.vss_compile.defer(job_id=heir.id)
     session.refresh(job)
-    return job_out(job)
+    return job_out(session, job)
 
 
-@router.get("/v1/jobs/{job_id}/track.mcap", response_class=FileResponse,
-            responses={200: {"content": {"application/octet-stream": {}}}, 206: {"description": "partial content (Range)"}})
-def download_track(job_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep,
-                   if_none_match: Annotated[str | None, Header()] = None):
-    """The verified MCAP: Content-Length, ETag = its sha256, Range requests. Only verified tracks exist."""
+_ARTIFACT_HEADERS = headers(ETag="the artifact's sha256, quoted", Content_Length="bytes of the body",
+                            Accept_Ranges="bytes", Content_Disposition="attachment with a file name")
+
+
+def _download(media_type: str, what: str) -> dict:
+    return {200: {**binary(media_type, what), "headers": _ARTIFACT_HEADERS},
+            206: {**binary(media_type, "the requested range (Range)"),
+                  "headers": {**_ARTIFACT_HEADERS, **headers(Content_Range="bytes FIRST-LAST/SIZE")}},
+            304: {"description": "not modified (If-None-Match)", "headers": headers(ETag="the artifact's sha256, quoted")},
+            **errors(404, 409, 410, 416)}
+
+
+@router.get("/v1/jobs/{job_id}/track.mcap", response_class=Response, responses=_download("application/octet-stream", "the verified MCAP track"))
+def download_track(job_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep):
+    """The verified MCAP: Content-Length, ETag = its sha256, Range (one range), If-None-Match,
+    If-Range. Only verified tracks exist."""
     job = _succeeded(session, who, job_id, "compile", "track", "; only verified tracks are served")
     name = f"{(job.ride_doc or {}).get('name', 'track')}-r{job.revision}.mcap"
-    return _artifact(job, settings, if_none_match, "application/octet-stream", name)
+    return _artifact(request, job, settings, "application/octet-stream", name)
 
 
-@router.get("/v1/jobs/{job_id}/workspace.png", response_class=FileResponse,
-            responses={200: {"content": {"image/png": {}}}, 206: {"description": "partial content (Range)"}})
-def download_workspace_plot(job_id: str, session: SessionDep, who: PrincipalDep, settings: SettingsDep,
-                            if_none_match: Annotated[str | None, Header()] = None):
+@router.get("/v1/jobs/{job_id}/workspace.png", response_class=Response, responses=_download("image/png", "the workspace plot"))
+def download_workspace_plot(job_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep):
     """The plot of a succeeded workspace job (ETag = its sha256)."""
     job = _succeeded(session, who, job_id, "workspace", "workspace plot")
-    return _artifact(job, settings, if_none_match, "image/png", f"workspace-{job.id[:8]}.png")
+    return _artifact(request, job, settings, "image/png", f"workspace-{job.id[:8]}.png")
 
 
 def _succeeded(session, who, job_id: str, kind: str, what: str, why: str = "") -> JobRow:
@@ -152,11 +215,75 @@ def _succeeded(session, who, job_id: str, kind: str, what: str, why: str = "") -
     return job
 
 
-def _artifact(job: JobRow, settings, if_none_match: str | None, media_type: str, filename: str):
+def safe_filename(name: str) -> str:
+    """A download name without path separators or anything a shell or header would misread."""
+    name = re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("._") or "download"
+    return name[:150]
+
+
+#: Bytes per read of a download.
+CHUNK = 256 * 1024
+
+
+def _artifact(request: Request, job: JobRow, settings, media_type: str, filename: str):
     path = artifact_path(settings.artifact_dir, job.artifact_sha256, job.kind)
-    if not path.is_file():
-        raise Problem(410, "Gone", f"the artifact of job {job.id} is no longer in the store")
+    try:
+        size = path.stat().st_size
+    except OSError:
+        raise Problem(410, "Gone", f"the artifact of job {job.id} is no longer in the store") from None
     tag = f'"{job.artifact_sha256}"'
-    if if_none_match and tag in [t.strip() for t in if_none_match.split(",")]:
-        return Response(status_code=304, headers={"ETag": tag})
-    return FileResponse(path, media_type=media_type, filename=filename, headers={"ETag": tag})
+    base = {"ETag": tag, "Accept-Ranges": "bytes", "Content-Disposition": f'attachment; filename="{safe_filename(filename)}"',
+            "Cache-Control": "private, max-age=86400"}
+    if none_match(request.headers.get("if-none-match"), tag):
+        return Response(status_code=304, headers={"ETag": tag, "Cache-Control": base["Cache-Control"]})
+    first, last, status = 0, size - 1, 200
+    spec = request.headers.get("range")
+    if_range = request.headers.get("if-range")
+    if spec and (if_range is None or if_range.strip() == tag):
+        rng = _parse_range(spec, size)
+        if rng == "unsatisfiable":
+            return problem_response(416, "Range not satisfiable", f"the artifact has {size} bytes; {spec!r} selects none of them",
+                                    request.url.path, headers={"Content-Range": f"bytes */{size}", "ETag": tag})
+        if rng is not None:
+            first, last, status = rng[0], rng[1], 206
+            base["Content-Range"] = f"bytes {first}-{last}/{size}"
+    length = max(0, last - first + 1)
+    base["Content-Length"] = str(length)
+    if request.scope.get("vss.head"):
+        return Response(status_code=status, headers=base, media_type=media_type)
+
+    def chunks():
+        with open(path, "rb") as f:
+            f.seek(first)
+            left = length
+            while left > 0:
+                data = f.read(min(CHUNK, left))
+                if not data:
+                    return
+                left -= len(data)
+                yield data
+
+    return StreamingResponse(chunks(), status_code=status, headers=base, media_type=media_type)
+
+
+def _parse_range(spec: str, size: int):
+    """One `bytes=` range → (first, last); None to ignore the header (another unit, several
+    ranges, malformed: RFC 9110 §14.2 lets a server serve the whole representation);
+    "unsatisfiable" when it selects no byte."""
+    m = re.fullmatch(r"\s*bytes\s*=\s*(\d*)\s*-\s*(\d*)\s*", spec)
+    if m is None or (not m.group(1) and not m.group(2)) or len(spec) > 200:
+        return None
+    a, b = m.group(1), m.group(2)
+    if not a:  # suffix: the last b bytes
+        n = int(b)
+        if n == 0 or size == 0:
+            return "unsatisfiable"
+        return max(0, size - n), size - 1
+    first = int(a)
+    last = size - 1 if not b else min(int(b), size - 1)
+    if b and int(b) < first:
+        return None
+    if first >= size:
+        return "unsatisfiable"
+    return first, last
+

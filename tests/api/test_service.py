@@ -42,7 +42,7 @@ def test_create_compile_poll_download_verify(server, tmp_path):
     r = c.post(f"/v1/rides/{ride['id']}/compile")
     assert r.status_code == 202
     job = wait_job(c, r.headers["location"].rsplit("/", 1)[-1])
-    assert job["state"] == "succeeded", job
+    assert job["state"] == "succeeded", job["error"]
     assert all(0 <= p <= 1 for _, p in job["_seen"]) and job["progress"] == 1.0
     assert job["report"]["verification"]["ok"] is True
     r = c.get(job["track_url"])
@@ -104,7 +104,8 @@ def test_tenant_isolation(server):
     for path in (f"/v1/rides/{rid}", f"/v1/jobs/{job}", f"/v1/jobs/{job}/track.mcap", f"/v1/rides/{rid}/revisions/1"):
         assert b.get(path).status_code == 404, path
     assert b.post(f"/v1/rides/{rid}/compile").status_code == 404
-    assert b.put(f"/v1/rides/{rid}", json=SMALL_RIDE).status_code == 404
+    assert b.put(f"/v1/rides/{rid}", json=SMALL_RIDE, headers={"If-Match": "*"}).status_code == 404
+    assert b.delete(f"/v1/rides/{rid}", headers={"If-Match": "*"}).status_code == 404
     assert b.delete(f"/v1/jobs/{job}").status_code == 404
     assert rid not in {i["id"] for i in b.get("/v1/rides").json()["items"]}
     assert job not in {j["id"] for j in b.get("/v1/jobs").json()}
@@ -167,7 +168,8 @@ def test_cancel(server):
     r = c.delete(f"/v1/jobs/{jid}")
     assert r.status_code == 200 and r.json()["state"] == "cancelled"
     assert wait_job(c, jid)["state"] == "cancelled"
-    assert c.delete(f"/v1/jobs/{jid}").status_code == 409
+    assert c.delete(f"/v1/jobs/{jid}").status_code == 204  # a finished job is deleted
+    assert c.get(f"/v1/jobs/{jid}").status_code == 404 and c.delete(f"/v1/jobs/{jid}").status_code == 404
 
 
 def test_analysis_matches_the_paper(server):
@@ -205,7 +207,7 @@ def test_workspace_job(server, tmp_path):
     assert r.status_code == 202, r.text
     assert r.json()["kind"] == "workspace" and r.json()["ride_id"] is None
     job = wait_job(c, r.headers["location"].rsplit("/", 1)[-1])
-    assert job["state"] == "succeeded", job
+    assert job["state"] == "succeeded", job["error"]
     assert job["params"]["grid"] == 12 and job["track_url"] is None and job["plot_url"] == f"/v1/jobs/{job['id']}/workspace.png"
     rep = job["report"]
     assert rep["grid"] == [12, 12, 12] and rep["accel_m_s2"] == 1.0 and 0 < rep["volume_m3"] <= rep["wrench_feasible_volume_m3"]
