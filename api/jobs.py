@@ -52,7 +52,7 @@ FINAL = ("succeeded", "failed", "cancelled")
 #: File extension of each job kind's artifact.
 ARTIFACT_EXT = {"compile": "mcap", "workspace": "png"}
 #: After the guard asks a computation to stop, how long it may take before its process exits [s].
-STOP_GRACE_S = 5.0
+STOP_GRACE_S = 3.0
 
 
 def artifact_path(artifact_dir: Path, sha: str, kind: str = "compile") -> Path:
@@ -258,13 +258,26 @@ def _rss_mb() -> float:
         return 0.0
 
 
-#: The job the worker's main thread computes (the guard's signal handler stops only that).
+#: The job the worker's main thread computes: "stop" (why it must stop), "storing" (its result
+#: is being stored: let it finish), "db" (in a database call: an exception there could leave a
+#: transaction open, holding the job's row; the call's end raises instead).
 _ACTIVE: dict[str, object] = {}
 
 
 def _on_stop_signal(signum, frame) -> None:
-    if _ACTIVE.get("stop") and not _ACTIVE.get("storing"):
+    if _ACTIVE.get("running") and _ACTIVE.get("stop") and not _ACTIVE.get("storing") and not _ACTIVE.get("db"):
         raise Stopped(str(_ACTIVE["stop"]))
+
+
+class _uninterrupted:
+    """A database call of the worker's main thread: the stop signal waits for its end."""
+
+    def __enter__(self):
+        _ACTIVE["db"] = int(_ACTIVE.get("db", 0)) + 1
+
+    def __exit__(self, *exc):
+        _ACTIVE["db"] = int(_ACTIVE.get("db", 1)) - 1
+        return False
 
 
 class _Guard(threading.Thread):
@@ -286,7 +299,7 @@ class _Guard(threading.Thread):
                 log.exception("job guard")
                 continue
             if why is not None:
-                self._stop(why)
+                self._halt(why)
                 return
 
     def _check(self) -> str | None:
@@ -300,29 +313,55 @@ class _Guard(threading.Thread):
             self._fail("MemoryLimit", f"stopped at {rss:.0f} MB: the memory limit of a compile is {lim.max_memory_mb:g} MB (VSS_MAX_COMPILE_MEMORY_MB)")
             return "failed"
         with _session(self.db_url) as s:
-            res = s.execute(update(JobRow).where(JobRow.run_token == self.token, JobRow.state == "running").values(heartbeat=now()))
+            n = update_run(s, self.token, heartbeat=now())
             s.commit()
-        return "cancelled" if res.rowcount == 0 else None
+        return "cancelled" if n == 0 else None
 
     def _fail(self, error: str, message: str) -> None:
         with _session(self.db_url) as s:
             finish_run(s, self.token, state="failed", stage="failed", error={"error": error, "message": message})
             s.commit()
 
-    def _stop(self, why: str) -> None:
+    def _halt(self, why: str) -> None:
         _ACTIVE["stop"] = why
         if self.main is not None:
             signal.pthread_kill(self.main, signal.SIGUSR1)
+            _raise_in_helper_threads(self.main)
         if not self.done.wait(STOP_GRACE_S) and not _ACTIVE.get("storing"):
             log.error("job computation did not stop within %.0f s (%s): exiting its worker process", STOP_GRACE_S, why)
             os._exit(3)
 
 
+def update_run(s, token: str, **values) -> int:
+    """UPDATE the running job of claim `token` (rows touched: 0 when the claim no longer runs).
+    A computation handed over to a follower at this moment is missed by a statement that
+    began before the hand-over committed (PostgreSQL re-checks only the rows it saw), so no
+    match is tried once more, in a new transaction, before it counts."""
+    for attempt in range(2):
+        res = s.execute(update(JobRow).where(JobRow.run_token == token, JobRow.state == "running").values(**values))
+        if res.rowcount or attempt:
+            return res.rowcount
+        s.commit()
+    return 0
+
+
+def _raise_in_helper_threads(main: int) -> None:
+    """Stopped in the computation's helper threads (the planner's thread pools), at their next
+    bytecode: a main thread waiting for them then stops too. The guard, the parent watch and
+    the main thread (signalled) are left alone."""
+    import ctypes
+
+    mine = {main, threading.get_ident()}
+    for t in threading.enumerate():
+        if t.ident is None or t.ident in mine or t.name in ("vss-parent-watch", "vss-job-guard"):
+            continue
+        ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(t.ident), ctypes.py_object(Stopped))
+
+
 def finish_run(s, token: str, **values) -> JobRow | None:
     """Give the running job of claim `token` its final values and its followers the outcome.
     Returns the job, or None when the claim is no longer running (cancelled, failed, retried)."""
-    res = s.execute(update(JobRow).where(JobRow.run_token == token, JobRow.state == "running").values(updated=now(), **values))
-    if res.rowcount == 0:
+    if update_run(s, token, updated=now(), **values) == 0:
         return None
     job = s.scalar(select(JobRow).where(JobRow.run_token == token, JobRow.state == values.get("state", "running")))
     if job is not None:
@@ -339,9 +378,10 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
     from planner.pipeline.compile import Budget
 
     lim = JobLimits(**(limits or {}))
-    with _session(db_url) as s:
-        job = s.get(JobRow, job_id)
-        if job is None or job.state != "running" or job.run_token != token:
+    _ACTIVE.clear()
+    with _session(db_url) as s:  # by its claim: a job cancelled meanwhile may have handed it to a follower
+        job = s.scalar(select(JobRow).where(JobRow.run_token == token, JobRow.state == "running"))
+        if job is None:
             return "skipped"
         kind, ride_doc, rig_doc, params, tenant = job.kind, job.ride_doc, job.rig_doc, job.params, job.tenant_id
     overall = overall_progress if kind == "compile" else (lambda stage, fraction: 0.95 * fraction if stage == "workspace" else 0.95)
@@ -353,21 +393,20 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
             return
         last[0] = t
         p = min(0.99, overall(stage, fraction))  # 1.0 only once the artifact is stored
-        with _session(db_url) as s:
-            res = s.execute(update(JobRow).where(JobRow.run_token == token, JobRow.state == "running")
-                            .values(progress=p, stage=stage, updated=now(), heartbeat=now()))
+        with _uninterrupted(), _session(db_url) as s:
+            n = update_run(s, token, progress=p, stage=stage, updated=now(), heartbeat=now())
             s.commit()
-        if res.rowcount == 0:
-            raise Stopped("cancelled")
+        if n == 0 or _ACTIVE.get("stop"):
+            raise Stopped(str(_ACTIVE.get("stop") or "cancelled"))
 
     def finish(**values) -> str:
-        with _session(db_url) as s:
+        with _uninterrupted(), _session(db_url) as s:
             job = finish_run(s, token, **values)
             s.commit()
         return values["state"] if job is not None else "cancelled"
 
     guard = _Guard(token, db_url, lim)
-    _ACTIVE.clear()
+    _ACTIVE["running"] = True
     guard.start()
     try:
         if kind == "workspace":
@@ -378,7 +417,7 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
         _ACTIVE["storing"] = True  # from here on the guard lets the store finish (its limits still fail the job)
         sha = hashlib.sha256(data).hexdigest()
         if lim.max_artifact_bytes is not None:
-            with _session(db_url) as s:
+            with _uninterrupted(), _session(db_url) as s:
                 used = tenant_artifact_bytes(s, tenant)
                 known = s.scalar(select(func.count()).select_from(JobRow).where(JobRow.tenant_id == tenant, JobRow.artifact_sha256 == sha))
             if not known and used + len(data) > lim.max_artifact_bytes:
@@ -399,6 +438,7 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
         return finish(state="failed", stage="failed", error={"error": "InternalError", "message": f"{type(exc).__name__}: {exc}"})
     finally:
         guard.done.set()
+        guard.join(timeout=STOP_GRACE_S + 1)  # no stop signal may arrive once the job is over
         _ACTIVE.clear()
 
 
@@ -425,11 +465,23 @@ def _init_worker() -> None:
 def _worker_main(conn) -> None:
     """A worker process: run the jobs the runner sends, one at a time, until told to exit."""
     _init_worker()
+    try:  # warm: a job (and a process started anew after a stop) should not wait for the imports
+        import planner.export.track_file  # noqa: F401
+        import planner.pipeline.compile  # noqa: F401
+        import planner.tools.workspace  # noqa: F401
+        from planner.rigs.loading import load_rig
+
+        load_rig("williams2007")
+    except Exception:  # noqa: BLE001  (the job will meet the same error and report it)
+        pass
+    conn.send("ready")
     while True:
         try:
             msg = conn.recv()
         except (EOFError, OSError):
             return
+        except Stopped:  # a late stop signal of the last job
+            continue
         if msg is None:
             return
         try:
@@ -462,10 +514,24 @@ class WorkerProcess:
         self.proc.start()
         child.close()
         self.job = None
+        self.ready = False
 
     @property
     def busy(self) -> bool:
         return self.job is not None
+
+    def check_ready(self, timeout: float = 0.0) -> bool:
+        """Whether the process has started and imported what jobs need (a job handed to it
+        before would wait without a heartbeat). A process that died is started anew."""
+        if self.ready:
+            return True
+        try:
+            if self.conn.poll(timeout) and self.conn.recv() == "ready":
+                self.ready = True
+        except (EOFError, OSError):
+            self.kill()
+            self.start()
+        return self.ready
 
     def submit(self, job_id: str, token: str, args: tuple) -> None:
         self.conn.send((job_id, token, *args))
@@ -505,17 +571,6 @@ class WorkerProcess:
         if self.proc is not None:
             self.proc.join(timeout=0.5 if self.busy else 2)
         self.kill()
-
-    def wait(self, timeout: float | None = None, stop: threading.Event | None = None) -> str:
-        """Block until the job ends (for a caller that runs one job at a time)."""
-        deadline = None if timeout is None else time.monotonic() + timeout
-        while True:
-            state = self.poll()
-            if state is not None:
-                return state
-            if (stop is not None and stop.is_set()) or (deadline is not None and time.monotonic() > deadline):
-                return "running"
-            self.conn.poll(0.2)
 
 
 def claim(s, job_id: str, owner: str, *, states=("queued",), **extra) -> str | None:
@@ -624,7 +679,7 @@ class JobRunner:
                         collect_artifacts(s, self.artifact_dir, older_than_s=self.lease_s)
                     last_recover = time.monotonic()
                 for slot in self._slots:
-                    if not slot.busy and not self._claim_one(slot):
+                    if not slot.busy and slot.check_ready() and not self._claim_one(slot):
                         break
             except Exception:  # keep dispatching; the database may be briefly unavailable
                 log.exception("job runner loop")

@@ -45,6 +45,9 @@ def make_app(settings: Settings):
         if Session is None:
             Session = sessions(make_engine(settings.db_url))
         owner = worker_id()
+        worker = _worker()
+        while not worker.check_ready(timeout=1.0):  # warm before the claim: a claimed job heartbeats from the start
+            pass
         with Session() as s:
             job = s.get(JobRow, job_id)
             if job is None:
@@ -66,7 +69,6 @@ def make_app(settings: Settings):
             if token is None:
                 return
             job_id = job.id
-        worker = _worker()
         worker.submit(job_id, token, (settings.db_url, str(settings.artifact_dir), asdict(limits)))
         stopping = None
         while (state := worker.poll()) is None:

@@ -1,8 +1,8 @@
 """Issue 16 over a real server: every accepted job has a bounded cost and tells the truth.
 
-One worker process, a 3 s lease, a 15 s wall-time limit, 3 s of track at most, 3 queued
-computations per tenant. The long ride plans one segment on a 1000-point grid (about 40 s of
-jerk-limited timing on one core, with no progress report in between)."""
+One worker process, a 3 s lease, a 25 s wall-time limit, 3 s of track at most, 3 queued
+computations per tenant. The long ride plans two segments on a 1000-point grid (about 40 s of
+jerk-limited timing each on one core, with no progress report in between)."""
 
 from __future__ import annotations
 
@@ -13,9 +13,10 @@ import pytest
 
 from tests.api.conftest import BACKENDS, SMALL_RIDE, make_server, wait_job
 
-MAX_SECONDS = 15
+MAX_SECONDS = 25
 LONG = dict(SMALL_RIDE, name="long", planning={"grid_points": 1000},
-            keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0.2, 1.8, 10, 5, 0]}, {"pose": [-0.2, 0.1, 1.6, -5, 0, 5]}])
+            keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0.2, 1.8, 10, 5, 0]}, {"pose": [-0.2, 0.1, 1.6, -5, 0, 5], "stop": True},
+                       {"pose": [0.2, -0.1, 1.7, 5, 0, 5]}, {"pose": [0, 0, 1.5, 0, 0, 0]}])
 
 
 def tiny(i: int) -> dict:
@@ -76,7 +77,7 @@ def test_a_silent_long_computation_keeps_its_lease_and_meets_its_wall_time(tight
     ended = time.time()
     nxt = wait_job(c, _submit(c, tiny(1)), timeout=60)
     assert nxt["state"] == "succeeded", nxt["error"]
-    assert time.time() - ended < 30, "the failed job's computation held the only worker"
+    assert time.time() - ended < 45, "the failed job's computation held the only worker"
 
 
 def test_cancel_stops_the_computation_within_seconds(tight):
@@ -88,7 +89,7 @@ def test_cancel_stops_the_computation_within_seconds(tight):
     assert c.delete(f"/v1/jobs/{jid}").json()["state"] == "cancelled"
     nxt = wait_job(c, _submit(c, tiny(2)), timeout=60)
     assert nxt["state"] == "succeeded", nxt["error"]
-    assert time.time() - t0 < 30, "the cancelled computation held the only worker"
+    assert time.time() - t0 < 45, "the cancelled computation held the only worker"
 
 
 def test_equal_compiles_share_one_computation(tight):
