@@ -104,6 +104,7 @@ def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> Fa
         version=__version__,
         summary="Rides, compile jobs and verified MCAP tracks for the nine-cable Vehicle Simulation System.",
         lifespan=lifespan,
+        license_info={"name": "Proprietary", "identifier": "LicenseRef-Proprietary"},
         docs_url=None,
         redoc_url=None,
         generate_unique_id_function=openapi.operation_id,

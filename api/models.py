@@ -5,10 +5,11 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, RootModel
 
 from planner.model.ride import RideFile
 from planner.model.rig import RigFile
+from planner.tools.workspace import WorkspaceSpec
 
 #: Largest |coordinate| of an analysis pose or length [m], |angle| [deg], tension [N].
 POSE_M, POSE_DEG, TENSION_N = 1000.0, 720.0, 1.0e7
@@ -87,6 +88,14 @@ class VerificationCheck(_Open):
     message: str
 
 
+class SafeStopSummary(_Open):
+    """The longest safe stop of the track: its time, distance and where."""
+
+
+class SafetySummary(_Open):
+    """Rider and machine safety of the track: peak G per axis, MSDV per axis, least distances."""
+
+
 class VerificationReport(_Open):
     """The independent verification of a track (also in its MCAP file)."""
 
@@ -94,8 +103,23 @@ class VerificationReport(_Open):
     samples: int
     duration_s: float
     checks: list[VerificationCheck]
-    safe_stop: dict[str, Any] | None = None
-    safety: dict[str, Any] | None = None
+    safe_stop: SafeStopSummary | None = None
+    safety: SafetySummary | None = None
+
+
+class InfeasibilityReport(_Open):
+    """Where a ride breaks a limit: the segment, keyframe, constraint, cable, value, limit, time
+    and, where it applies, the minimum feasible duration."""
+
+    kind: str
+    segment: int | None = None
+    keyframe: int | None = None
+    constraint: str | None = None
+    cable: int | str | None = None
+    value: Any = None
+    limit: Any = None
+    time_s: float | None = None
+    min_feasible_duration_s: float | None = None
 
 
 class SegmentSummary(_Open):
@@ -138,8 +162,8 @@ class JobError(_Open):
     error: str
     message: str
     errors: list[FieldError] | None = None
-    report: dict[str, Any] | None = Field(default=None, description="infeasibility: segment, keyframe, constraint, value, limit, time_s, "
-                                          "min_feasible_duration_s; verification: the report")
+    report: VerificationReport | InfeasibilityReport | None = Field(default=None, description="VerificationError: the verification "
+                                                                    "report; InfeasibleError: where the ride breaks a limit")
 
 
 class JobOut(_Out):
@@ -147,7 +171,7 @@ class JobOut(_Out):
     kind: Literal["compile", "workspace"] = Field(default="compile", description="compile: ride → track; workspace: rig → workspace map")
     ride_id: str | None = Field(default=None, description="the compiled ride (compile jobs)")
     revision: int | None = Field(default=None, description="the compiled ride revision (compile jobs)")
-    params: dict[str, Any] | None = Field(default=None, description="the workspace request (workspace jobs)")
+    params: WorkspaceSpec | None = Field(default=None, description="the workspace request (workspace jobs)")
     state: Literal["queued", "running", "succeeded", "failed", "cancelled"]
     progress: float = Field(ge=0, le=1)
     stage: str
@@ -214,6 +238,10 @@ class FeasibilityOut(BaseModel):
     model_config = ConfigDict(frozen=True, extra="allow")
     feasible: bool
     tension_margin_N: float
+
+
+class JsonSchema(RootModel[dict[str, Any]]):
+    """A JSON Schema (draft 2020-12) document."""
 
 
 class Health(_Out):

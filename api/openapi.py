@@ -66,7 +66,7 @@ def install(app: FastAPI) -> None:
         if app.openapi_schema:
             return app.openapi_schema
         doc = get_openapi(title=app.title, version=app.version, summary=app.summary, description=app.description,
-                          routes=app.routes, servers=[{"url": "/", "description": "this service"}])
+                          routes=app.routes, servers=[{"url": "/", "description": "this service"}], license_info=app.license_info)
         comps = doc.setdefault("components", {}).setdefault("schemas", {})
         comps.setdefault("Problem", Problem.model_json_schema(ref_template="#/components/schemas/{model}"))
         for name, sub in Problem.model_json_schema(ref_template="#/components/schemas/{model}").get("$defs", {}).items():
@@ -84,6 +84,7 @@ def install(app: FastAPI) -> None:
                 else:
                     resp.setdefault("401", {"description": STATUS[401]})
                 if "requestBody" in op:
+                    resp.setdefault("400", {"description": "The body is not JSON (or not UTF-8)"})
                     resp.setdefault("413", {"description": STATUS[413]})
                     resp.setdefault("422", {"description": STATUS[422]})
                 resp.setdefault("431", {"description": STATUS[431]})
@@ -97,6 +98,7 @@ def install(app: FastAPI) -> None:
                         content = r.get("content", {})
                         if any(k != "application/json" for k in content):  # a binary download: only its own media type
                             content.pop("application/json", None)
+        _add_links(doc)
         for unused in ("HTTPValidationError", "ValidationError"):
             if not _referenced(doc, unused):
                 comps.pop(unused, None)
@@ -104,6 +106,24 @@ def install(app: FastAPI) -> None:
         return doc
 
     app.openapi = openapi  # type: ignore[method-assign]
+
+
+#: OpenAPI links: the id a creation answers with is the path parameter of these operations
+#: (a generated client and a fuzzer can follow them).
+LINKS = {
+    ("/v1/rides", "post", "201"): ("ride_id", ["get_ride", "update_ride", "delete_ride", "get_ride_revision", "compile_ride"]),
+    ("/v1/rides/{ride_id}/compile", "post", "202"): ("job_id", ["get_job", "delete_job", "download_track"]),
+    ("/v1/rigs/{rig_id}/workspace", "post", "202"): ("job_id", ["get_job", "download_workspace_plot"]),
+    ("/v1/rigs", "post", "201"): ("rig_id", ["get_rig", "create_workspace_job"]),
+}
+
+
+def _add_links(doc: dict) -> None:
+    for (path, method, status), (param, targets) in LINKS.items():
+        resp = doc.get("paths", {}).get(path, {}).get(method, {}).get("responses", {}).get(status)
+        if resp is None:
+            continue
+        resp["links"] = {t: {"operationId": t, "parameters": {param: "$response.body#/id"}} for t in targets}
 
 
 def _referenced(doc: dict, name: str) -> bool:

@@ -11,7 +11,7 @@ from starlette.concurrency import run_in_threadpool
 from planner.model.ride import ride_json_schema
 from planner.model.rig import rig_json_schema
 
-from ..models import Health, Readiness
+from ..models import Health, JsonSchema, Readiness
 from ..openapi import errors
 from ..problems import Problem
 
@@ -41,14 +41,14 @@ async def get_readiness(request: Request):
     return {"status": "ready", "database": request.app.state.engine.dialect.name}
 
 
-@router.get("/v1/schemas/ride")
-def get_ride_schema() -> dict:
+@router.get("/v1/schemas/ride", response_model=JsonSchema)
+def get_ride_schema():
     """JSON Schema of ride documents (`vss schema ride`)."""
     return ride_json_schema()
 
 
-@router.get("/v1/schemas/rig")
-def get_rig_schema() -> dict:
+@router.get("/v1/schemas/rig", response_model=JsonSchema)
+def get_rig_schema():
     """JSON Schema of rig documents (`vss schema rig`)."""
     return rig_json_schema()
 

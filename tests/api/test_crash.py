@@ -21,7 +21,7 @@ TINY = {"format": "vss-ride/1", "rig": "williams2007", "output_rate_hz": 50,
 @pytest.mark.slow
 @pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
 def test_kill_9_server_and_worker_with_100_queued(tmp_path, backend):
-    srv, cleanup = make_server(tmp_path, backend, VSS_WORKERS=1, VSS_JOB_LEASE_S=3)
+    srv, cleanup = make_server(tmp_path, backend, VSS_WORKERS=1, VSS_JOB_LEASE_S=3, VSS_MAX_QUEUED_JOBS=200)
     try:
         srv.start()
         c = srv.client()

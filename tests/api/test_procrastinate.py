@@ -17,7 +17,8 @@ from tests.api.test_crash import TINY
 
 @pytest.mark.slow
 def test_procrastinate_workers_survive_kill_9(tmp_path):
-    srv, cleanup = make_server(tmp_path, "postgresql", VSS_JOB_BACKEND="procrastinate", VSS_WORKERS=0, VSS_JOB_LEASE_S=3)
+    srv, cleanup = make_server(tmp_path, "postgresql", VSS_JOB_BACKEND="procrastinate", VSS_WORKERS=0, VSS_JOB_LEASE_S=3,
+                               VSS_MAX_QUEUED_JOBS=200)
     workers = []
     try:
         srv.start()
