@@ -27,8 +27,10 @@ venv: $(STAMP)
 serve: $(STAMP)
 	$(VSS) serve --host $(HOST) --port $(PORT)
 
+# the load tests run on their own, after the rest (their latency would not mean much beside it)
 test: $(STAMP)
-	$(PY) -m pytest -n 2 $(PYTEST_ARGS)
+	$(PY) -m pytest -n 2 -m "not load" $(PYTEST_ARGS)
+	$(PY) -m pytest -p no:xdist -m load $(PYTEST_ARGS)
 
 test-fast: $(STAMP)
 	$(PY) -m pytest -x -q -m "not slow" $(PYTEST_ARGS)
@@ -37,6 +39,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_statics.py
 	$(PY) benchmarks/bench_compile.py
 	$(PY) benchmarks/bench_workspace.py
+	$(PY) benchmarks/bench_service.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
