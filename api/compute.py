@@ -21,7 +21,7 @@ ANALYSIS_TIMEOUT_S = 30.0
 def _init() -> None:
     import signal
 
-    from .jobs import _init_worker
+    from .workers import _init_worker
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     _init_worker()

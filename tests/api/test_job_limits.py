@@ -13,6 +13,7 @@ import pytest
 
 from tests.api.conftest import BACKENDS, SMALL_RIDE, make_server, wait_job
 
+pytestmark = pytest.mark.slow  # long computations on purpose (the container's fast suite leaves them out)
 MAX_SECONDS = 25
 LONG = dict(SMALL_RIDE, name="long", planning={"grid_points": 1000},
             keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0.2, 1.8, 10, 5, 0]}, {"pose": [-0.2, 0.1, 1.6, -5, 0, 5], "stop": True},

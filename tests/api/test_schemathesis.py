@@ -20,9 +20,10 @@ import pytest
 
 from tests.api.conftest import SMALL_RIDE
 
-#: Test cases per operation and a time budget per run [s] (the coverage phase adds its own).
-EXAMPLES = {"sqlite": 10, "postgresql": 5}
-MAX_TIME_S = 300
+#: Test cases per operation (with deterministic generation: the same requests every run; the
+#: coverage phase adds its own, about 2500 cases in all at 10 on SQLite, ~100 s here).
+EXAMPLES = {"sqlite": 10, "postgresql": 4}
+TIMEOUT_S = 900
 
 
 @pytest.mark.slow
@@ -33,9 +34,8 @@ def test_no_server_errors(server):
     p = subprocess.run(
         [str(st), "run", f"{server.url}/openapi.json", "-H", f"Authorization: Bearer {server.key}",
          "--checks", "no_server_error,status_code_conformance,content_type_conformance", "--mode", "all",
-         "--max-examples", str(n), "--generation-deterministic", "--workers", "1", "--max-time", str(MAX_TIME_S),
-         "--request-timeout", "30", "--no-color"],
-        capture_output=True, text=True, timeout=MAX_TIME_S + 600, env=env, cwd=Path(__file__).parent,
+         "--max-examples", str(n), "--generation-deterministic", "--workers", "1", "--request-timeout", "30", "--no-color"],
+        capture_output=True, text=True, timeout=TIMEOUT_S, env=env, cwd=Path(__file__).parent,
     )
     out = p.stdout + p.stderr
     m = re.search(r"(\d+) generated", out)

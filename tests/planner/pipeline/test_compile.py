@@ -131,7 +131,11 @@ def test_loosening_a_limit_never_lengthens_a_ride(compiled_rides, key):
     # faster ride may leave the default rider envelope: that is not what is tested here
     from planner.rigs.loading import load_rig
 
-    base = load_rig(c.ride.rig).to_json_dict() | {"ride_limits_widest": {key: looser}}
+    from planner.model.limits import loosened
+
+    base = load_rig(c.ride.rig).to_json_dict()
+    if loosened(key, looser, base["limits"][key]):  # looser than the machine itself: the rig must allow it
+        base["ride_limits_widest"] = {key: looser}
     base_rig = load_rig(base)
     wide = base_rig.file.safety.model_copy(update={"max_ride_envelope_scale": 3.0})
     rig = base_rig.with_safety(effective_safety(wide, SafetyOverride(envelope_scale=3.0))[0])
