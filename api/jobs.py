@@ -4,12 +4,28 @@ Two kinds: "compile" (a ride revision → verified MCAP track) and "workspace" (
 `planner.tools.workspace.WorkspaceSpec` → the map's summary as the report, its plot as a PNG).
 
 The embedded default runs a `JobRunner` inside the service: a dispatcher thread claims queued
-jobs (an atomic conditional UPDATE, safe for several runners on one database) and hands them to
-a local process pool. `vss worker` runs the same runner without HTTP, on any host that shares
-the database and the artifact directory. A running job reports progress (a heartbeat); one
-whose runner died (kill -9) goes silent and is requeued after `job_lease_s`, up to
-`job_max_attempts`, then failed with a reason. Artifacts are written atomically (temp file,
-fsync, rename) under their sha256, so no partial file can ever be served.
+jobs (an atomic conditional UPDATE, safe for several runners on one database) and hands each to
+one of its `WorkerProcess`es. `vss worker` runs the same runner without HTTP, on any host that
+shares the database and the artifact directory.
+
+A claim gives the job a fresh `run_token`; every write of the computation matches it, so a
+worker whose job was cancelled, failed or retried elsewhere changes nothing and stops. While a
+job runs, a thread in its worker process (`_Guard`) heartbeats every `heartbeat_s` whatever
+the computation does, and stops the computation (a signal to the worker's main thread, then
+the process's exit after `STOP_GRACE_S`) when the job is no longer its own (cancelled,
+deleted), when it exceeds the wall-time limit or when the process exceeds the memory limit;
+those fail the job with the reason. A job whose heartbeat is older than `job_lease_s` (its
+runner or host died: kill -9) is requeued, up to `job_max_attempts`, then failed with a reason.
+A limit may fail a job; it never changes a result.
+
+One computation per input: a job submitted while another active job of the same tenant has
+the same input (ride revision or workspace request, rig, planner version) *follows* it and
+takes its outcome; cancelling the computing job hands the computation to its oldest follower.
+Artifacts are written atomically (temp file, fsync, rename) under their sha256, so no partial
+file can ever be served, and removed once no job references them.
+
+Here: the work of each kind, `run_job` and the dispatcher; the statements on the jobs table
+are `api.job_state`, the worker processes and their guard `api.workers`.
 """
 
 from __future__ import annotations
@@ -22,56 +38,28 @@ import re
 import socket
 import threading
 import time
-from concurrent.futures import Future, ProcessPoolExecutor
+from dataclasses import asdict
 from datetime import timedelta
 from pathlib import Path
 
-from sqlalchemy import select, update
+from sqlalchemy import func, select
 
 from .db import JobRow, make_engine, now, sessions
+from .job_state import (ARTIFACT_EXT, _session, artifact_path, cache_key, cancel, claim, collect_artifacts, delete_jobs,  # noqa: F401
+                        finish_run, hand_over, settle_followers, tenant_artifact_bytes, update_run)
+from .workers import (STOP_GRACE_S, JobLimits, Stopped, WorkerProcess, _ACTIVE, _Guard, _init_worker, _uninterrupted,  # noqa: F401
+                      heartbeat_interval, stop_overdue)
 
 log = logging.getLogger("vss.jobs")
 STATES = ("queued", "running", "succeeded", "failed", "cancelled")
 FINAL = ("succeeded", "failed", "cancelled")
 
 
-#: File extension of each job kind's artifact.
-ARTIFACT_EXT = {"compile": "mcap", "workspace": "png"}
-
-
-def artifact_path(artifact_dir: Path, sha: str, kind: str = "compile") -> Path:
-    return Path(artifact_dir) / sha[:2] / f"{sha}.{ARTIFACT_EXT[kind]}"
-
-
-def cache_key(doc: dict, rig_doc: dict, kind: str = "compile") -> str:
-    """Same input document (ride, or workspace request), rig and planner version → same key."""
-    from planner import __version__
-
-    blob = json.dumps({"ride" if kind == "compile" else kind: doc, "rig": rig_doc, "planner": __version__},
-                      sort_keys=True, separators=(",", ":"))
-    return hashlib.sha256(blob.encode()).hexdigest()
-
-
 def worker_id() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-class Cancelled(Exception):
-    pass
-
-
-# ------------------------------------------------------------------ inside a worker process
-
-_ENGINES: dict[str, object] = {}
-
-
-def _session(db_url: str):
-    if db_url not in _ENGINES:
-        _ENGINES[db_url] = sessions(make_engine(db_url))
-    return _ENGINES[db_url]()
-
-
-def _compile(ride_doc: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
+def _compile(ride_doc: dict, rig_doc: dict, progress, budget=None) -> tuple[bytes, dict]:
     """A compile job's work: the verified MCAP and the report."""
     from planner.export import bundle_mcap_bytes
     from planner.model.ride import RideFile
@@ -79,7 +67,7 @@ def _compile(ride_doc: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
     from planner.rigs import load_rig
 
     ride = RideFile.model_validate(ride_doc)
-    compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress)
+    compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress, budget=budget)
     progress("export", 0.0)
     data = bundle_mcap_bytes(compiled.bundle)
     summary = compiled.summary()
@@ -108,17 +96,21 @@ def _packed_mask(feasible) -> dict:
             "data": base64.b64encode(np.packbits(np.asarray(feasible, dtype=bool).ravel())).decode("ascii")}
 
 
-def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
-    """Run, verify and store one job of either kind. Runs in a worker process; returns the final state."""
+def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dict | None = None) -> str:
+    """Run, verify and store one job of either kind under claim `token`. Runs in a worker
+    process; returns the final state."""
     from planner.base.errors import VssError
     from planner.export.track_file import write_atomic
     from planner.pipeline import overall_progress
+    from planner.pipeline.compile import Budget
 
-    with _session(db_url) as s:
-        job = s.get(JobRow, job_id)
-        if job is None or job.state != "running" or job.worker != owner:
+    lim = JobLimits(**(limits or {}))
+    _ACTIVE.clear()
+    with _session(db_url) as s:  # by its claim: a job cancelled meanwhile may have handed it to a follower
+        job = s.scalar(select(JobRow).where(JobRow.run_token == token, JobRow.state == "running"))
+        if job is None:
             return "skipped"
-        kind, ride_doc, rig_doc, params = job.kind, job.ride_doc, job.rig_doc, job.params
+        kind, ride_doc, rig_doc, params, tenant = job.kind, job.ride_doc, job.rig_doc, job.params, job.tenant_id
     overall = overall_progress if kind == "compile" else (lambda stage, fraction: 0.95 * fraction if stage == "workspace" else 0.95)
     last = [0.0]
 
@@ -128,78 +120,70 @@ def run_job(job_id: str, db_url: str, artifact_dir: str, owner: str) -> str:
             return
         last[0] = t
         p = min(0.99, overall(stage, fraction))  # 1.0 only once the artifact is stored
-        with _session(db_url) as s:
-            res = s.execute(
-                update(JobRow).where(JobRow.id == job_id, JobRow.state == "running", JobRow.worker == owner)
-                .values(progress=p, stage=stage, updated=now())
-            )
+        with _uninterrupted(), _session(db_url) as s:
+            n = update_run(s, token, progress=p, stage=stage, updated=now(), heartbeat=now())
             s.commit()
-            if res.rowcount == 0:
-                raise Cancelled()
+        if n == 0 or _ACTIVE.get("stop"):
+            raise Stopped(str(_ACTIVE.get("stop") or "cancelled"))
 
-    def finish(**values) -> None:
-        with _session(db_url) as s:
-            s.execute(update(JobRow).where(JobRow.id == job_id, JobRow.state == "running", JobRow.worker == owner)
-                      .values(updated=now(), **values))
+    def finish(**values) -> str:
+        with _uninterrupted(), _session(db_url) as s:
+            job = finish_run(s, token, **values)
             s.commit()
+        return values["state"] if job is not None else "cancelled"
 
+    guard = _Guard(token, db_url, lim)
+    _ACTIVE["running"] = True
+    guard.start()
     try:
         if kind == "workspace":
             data, report = _workspace(params or {}, rig_doc, progress)
         else:
-            data, report = _compile(ride_doc, rig_doc, progress)
+            budget = Budget(max_duration_s=lim.max_duration_s, max_samples=lim.max_samples, max_memory_mb=lim.max_memory_mb)
+            data, report = _compile(ride_doc, rig_doc, progress, budget)
+        _ACTIVE["storing"] = True  # from here on the guard lets the store finish (its limits still fail the job)
         sha = hashlib.sha256(data).hexdigest()
+        if lim.max_artifact_bytes is not None:
+            with _uninterrupted(), _session(db_url) as s:
+                used = tenant_artifact_bytes(s, tenant)
+                known = s.scalar(select(func.count()).select_from(JobRow).where(JobRow.tenant_id == tenant, JobRow.artifact_sha256 == sha))
+            if not known and used + len(data) > lim.max_artifact_bytes:
+                return finish(state="failed", stage="failed", error={
+                    "error": "QuotaExceeded", "message": f"the artifact of {len(data)} bytes would take the tenant's stored artifacts to "
+                    f"{used + len(data)} bytes, over the quota of {lim.max_artifact_bytes} (VSS_MAX_ARTIFACT_BYTES): delete rides or jobs"})
         path = artifact_path(Path(artifact_dir), sha, kind)
         if not path.is_file():
             write_atomic(path, data)
-        finish(state="succeeded", progress=1.0, stage="done", artifact_sha256=sha, artifact_size=len(data),
-               report=json.loads(json.dumps(report, default=float)))
-        return "succeeded"
-    except Cancelled:
-        return "cancelled"
+        return finish(state="succeeded", progress=1.0, stage="done", artifact_sha256=sha, artifact_size=len(data),
+                      report=json.loads(json.dumps(report, default=float)))
+    except Stopped as exc:
+        return exc.state
     except VssError as exc:
-        finish(state="failed", stage="failed", error=json.loads(json.dumps(exc.to_dict(), default=str)))
-        return "failed"
+        return finish(state="failed", stage="failed", error=json.loads(json.dumps(exc.to_dict(), default=str)))
     except Exception as exc:  # a bug, not bad input: fail the job with the reason, keep the worker
         log.exception("job %s crashed", job_id)
-        finish(state="failed", stage="failed", error={"error": "InternalError", "message": f"{type(exc).__name__}: {exc}"})
-        return "failed"
-
-
-#: How often a worker process checks that its runner is still there [s].
-PARENT_POLL_S = 1.0
-
-
-def _init_worker() -> None:
-    """In each worker process: ignore ^C (the runner stops the pool) and exit when the runner
-    is gone (killed, or exited without reaping its pool): an orphan would hold its memory for
-    ever, and its job is requeued by the next runner anyway."""
-    import signal
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    parent = os.getppid()
-
-    def watch() -> None:
-        while os.getppid() == parent:
-            time.sleep(PARENT_POLL_S)
-        os._exit(0)
-
-    threading.Thread(target=watch, name="vss-parent-watch", daemon=True).start()
+        return finish(state="failed", stage="failed", error={"error": "InternalError", "message": f"{type(exc).__name__}: {exc}"})
+    finally:
+        guard.done.set()
+        guard.join(timeout=STOP_GRACE_S + 1)  # no stop signal may arrive once the job is over
+        _ACTIVE.clear()
 
 
 # -------------------------------------------------------------------------- the dispatcher
 
 
 class JobRunner:
-    """Claims queued jobs and runs them in a local process pool."""
+    """Claims queued jobs and runs them in its worker processes."""
 
-    def __init__(self, db_url: str, artifact_dir: Path, *, workers: int, lease_s: float, max_attempts: int, poll_s: float = 0.2):
+    def __init__(self, db_url: str, artifact_dir: Path, *, workers: int, lease_s: float, max_attempts: int, poll_s: float = 0.2,
+                 limits: JobLimits | None = None):
         self.db_url, self.artifact_dir = db_url, Path(artifact_dir)
         self.workers, self.lease_s, self.max_attempts, self.poll_s = workers, lease_s, max_attempts, poll_s
+        self.limits = limits or JobLimits(heartbeat_s=heartbeat_interval(lease_s))
         self.Session = sessions(make_engine(db_url))
         self.owner = worker_id()
-        self._pool: ProcessPoolExecutor | None = None
-        self._inflight: dict[str, Future] = {}
+        self._slots: list[WorkerProcess] = []
+        self._stopping: dict[str, float] = {}  # claim token → when its computation was seen to be no longer wanted
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
 
@@ -215,28 +199,23 @@ class JobRunner:
         self._stop.set()
         if self._thread:
             self._thread.join(timeout=5)
-        if self._pool:
-            self._pool.shutdown(wait=False, cancel_futures=True)
-
-    def _pool_get(self) -> ProcessPoolExecutor:
-        if self._pool is None:
-            import multiprocessing as mp
-
-            self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=mp.get_context("spawn"), initializer=_init_worker)
-        return self._pool
+        for w in self._slots:
+            w.close()
 
     # recovery
     def recover(self) -> int:
-        """Requeue jobs whose runner is gone: this host's dead pids now, others after the lease."""
+        """Requeue jobs whose runner is gone: this host's dead pids now, others after the lease
+        without a heartbeat."""
         host = socket.gethostname()
         n = 0
         with self.Session() as s:
             for job in s.scalars(select(JobRow).where(JobRow.state == "running")):
                 h, _, pid = (job.worker or "").partition(":")
                 dead_here = h == host and pid.isdigit() and not _alive(int(pid))
-                stale = job.updated is not None and _aware(job.updated) < now() - timedelta(seconds=self.lease_s)
+                seen = job.heartbeat or job.updated
+                stale = seen is not None and _aware(seen) < now() - timedelta(seconds=self.lease_s)
                 if dead_here or stale:
-                    n += self._requeue(s, job, "its worker stopped" if dead_here else "its worker went silent")
+                    n += self._requeue(s, job, "its worker stopped" if dead_here else f"its worker sent no heartbeat for {self.lease_s:g} s")
             s.commit()
         return n
 
@@ -247,10 +226,13 @@ class JobRunner:
         if job.attempts >= self.max_attempts:
             job.state, job.stage = "failed", "failed"
             job.error = {"error": "WorkerLost", "message": f"gave up after {job.attempts} attempts: {why}"}
+            job.updated = now()
+            s.flush()
+            settle_followers(s, job)
         else:
-            job.state, job.stage, job.worker, job.progress = "queued", "queued", None, 0.0
+            job.state, job.stage, job.worker, job.progress, job.run_token = "queued", "queued", None, 0.0, None
             job.note = f"retried: {why}"
-        job.updated = now()
+            job.updated = now()
         return 1
 
     # the loop
@@ -258,46 +240,66 @@ class JobRunner:
         last_recover = 0.0
         while not self._stop.is_set():
             try:
+                if not self._slots:
+                    self._slots = [WorkerProcess() for _ in range(self.workers)]
                 self._reap()
                 if time.monotonic() - last_recover > max(1.0, self.lease_s / 4):
                     self.recover()
                     self.sweep_temp_files()
+                    with self.Session() as s:
+                        collect_artifacts(s, self.artifact_dir, older_than_s=self.lease_s)
                     last_recover = time.monotonic()
-                while len(self._inflight) < self.workers and self._claim_one():
-                    pass
+                for slot in self._slots:
+                    if not slot.busy and slot.check_ready() and not self._claim_one(slot):
+                        break
             except Exception:  # keep dispatching; the database may be briefly unavailable
                 log.exception("job runner loop")
             self._stop.wait(self.poll_s)
 
-    def _claim_one(self) -> bool:
+    def _claim_one(self, slot: WorkerProcess) -> bool:
         with self.Session() as s:
-            cand = s.scalars(select(JobRow.id).where(JobRow.state == "queued").order_by(JobRow.created).limit(5)).all()
+            cand = s.scalars(select(JobRow.id).where(JobRow.state == "queued", JobRow.follows.is_(None))
+                             .order_by(JobRow.created).limit(5)).all()
             for job_id in cand:
-                res = s.execute(
-                    update(JobRow).where(JobRow.id == job_id, JobRow.state == "queued")
-                    .values(state="running", worker=self.owner, stage="starting", attempts=JobRow.attempts + 1, updated=now())
-                )
+                token = claim(s, job_id, self.owner)
                 s.commit()
-                if res.rowcount == 1:
-                    fut = self._pool_get().submit(run_job, job_id, self.db_url, str(self.artifact_dir), self.owner)
-                    self._inflight[job_id] = fut
+                if token is not None:
+                    slot.submit(job_id, token, (self.db_url, str(self.artifact_dir), asdict(self.limits)))
                     return True
         return False
 
     def _reap(self) -> None:
-        for job_id, fut in list(self._inflight.items()):
-            if not fut.done():
+        for slot in self._slots:
+            if not slot.busy:
                 continue
-            del self._inflight[job_id]
-            exc = fut.exception()
-            if exc is not None:  # the worker process died (BrokenProcessPool): requeue, new pool
-                log.error("worker for job %s died: %s", job_id, exc)
-                self._pool = None
+            job_id, token = slot.job
+            state = slot.poll()
+            if state is None:
+                self._watch(slot, token)
+                continue
+            self._stopping.pop(token, None)
+            if state == "died":  # the process died (killed, out of memory, or it exited a computation that would not stop)
+                log.error("worker process for job %s died", job_id)
                 with self.Session() as s:
-                    job = s.get(JobRow, job_id)
-                    if job is not None and job.state == "running":
-                        self._requeue(s, job, f"its worker process died ({type(exc).__name__})")
+                    job = s.scalar(select(JobRow).where(JobRow.run_token == token, JobRow.state == "running"))
+                    if job is not None:
+                        self._requeue(s, job, "its worker process died")
                     s.commit()
+
+    def _watch(self, slot: WorkerProcess, token: str) -> None:
+        """A computation its guard could not stop (or whose process no longer answers) is killed."""
+        with self.Session() as s:
+            overdue = stop_overdue(s, token, slot.since, self.limits)
+            s.commit()
+        if not overdue:
+            self._stopping.pop(token, None)
+            return
+        first = self._stopping.setdefault(token, time.monotonic())
+        if time.monotonic() - first > 2 * STOP_GRACE_S:
+            log.error("killing the worker process of claim %s: its computation did not stop", token)
+            slot.kill()
+            slot.start()
+            self._stopping.pop(token, None)
 
 
 def sweep_temp_files(artifact_dir: Path, lease_s: float) -> int:
