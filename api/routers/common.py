@@ -78,14 +78,6 @@ def check_ride_limits(ride: RideFile, settings: Settings) -> None:
         raise Problem(422, "Ride exceeds service limits", errs[0]["msg"], errors=errs)
 
 
-def validate_ride(doc: dict) -> RideFile:
-    try:
-        return RideFile.model_validate(doc)
-    except ValidationError as exc:
-        e = format_pydantic_errors(exc)
-        raise Problem(422, "Invalid ride", str(e), errors=e.errors) from None
-
-
 def ride_rig_errors(ride: RideFile, rig_doc: dict) -> list[dict]:
     """What the ride asks of its rig that the rig does not allow (limits looser than the rig's,
     safety settings looser than its safety section): [{loc, msg}], empty when none."""

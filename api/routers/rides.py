@@ -21,7 +21,7 @@ from ..models import RideOut, RidePage
 from ..openapi import errors, headers
 from ..problems import Problem, json_safe
 from .common import (check_ride_against_rig, check_ride_limits, current_doc, get_ride_row, require_match, rig_doc_for,
-                     stored_problems, validate_ride)
+                     stored_problems)
 
 router = APIRouter(prefix="/v1/rides", tags=["rides"])
 _TIME = TypeAdapter(datetime)
@@ -59,8 +59,9 @@ def ride_body(row: RideRow, doc: dict, revision: int, created, updated, rigs: _R
     return {**json_safe(doc), **ident, "problems": problems}
 
 
-def _prepare(session, who, settings, body: dict) -> tuple[RideFile, dict]:
-    ride = validate_ride(body)
+def _prepare(session, who, settings, ride: RideFile) -> tuple[RideFile, dict]:
+    """The ride FastAPI validated from the body, checked against the service's limits and its
+    rig, and the document to store (validated once: the body model is the ride)."""
     check_ride_limits(ride, settings)
     check_ride_against_rig(ride, rig_doc_for(session, who, ride.rig))
     return ride, ride.model_dump(mode="json")
@@ -74,7 +75,7 @@ _RIDE_HEADERS = headers(ETag="the ride's entity tag (its id and revision): send 
 def create_ride(body: Annotated[RideFile, Body()], session: SessionDep, who: PrincipalDep, settings: SettingsDep, response: Response):
     """Store a new ride (revision 1). The ride must validate, stay within the service limits and
     only tighten its rig's limits."""
-    ride, doc = _prepare(session, who, settings, body.model_dump(mode="json"))
+    ride, doc = _prepare(session, who, settings, body)
     row = RideRow(tenant_id=who.tenant_id, revision=1)
     session.add(row)
     session.flush()
@@ -138,7 +139,7 @@ def update_ride(ride_id: str, body: Annotated[RideFile, Body()], session: Sessio
     """A new immutable revision of the ride, if `If-Match` names its current ETag (412 otherwise)."""
     row = get_ride_row(session, who, ride_id)
     require_match(if_match, etag(row), f"ride {ride_id}", current_revision=row.revision)
-    ride, doc = _prepare(session, who, settings, body.model_dump(mode="json"))
+    ride, doc = _prepare(session, who, settings, body)
     old = row.revision
     # compare-and-set on the revision: a concurrent writer makes this update touch no row
     res = session.execute(update(RideRow).where(RideRow.id == row.id, RideRow.revision == old).values(revision=old + 1, updated=now()))

@@ -296,3 +296,36 @@ def test_docs_work_offline(server):
 def test_descriptions_are_capped(server):
     r = server.client().post("/v1/rides", json=dict(SMALL_RIDE, description="x" * 10_001))
     assert r.status_code == 422 and r.json()["errors"][0]["loc"] == "description"
+
+
+def test_forwarded_headers_are_not_trusted_by_default(tmp_path):
+    """X-Forwarded-For from any peer used to set the client address (logs, rate keys): only the
+    proxies of VSS_FORWARDED_ALLOW_IPS are trusted, none by default."""
+    import subprocess
+    import sys
+    import time
+
+    from tests.api.conftest import ROOT, make_server
+
+    srv, cleanup = make_server(tmp_path, "sqlite", VSS_WORKERS=0)
+    log = tmp_path / "access.log"
+    proc = subprocess.Popen([sys.executable, "-m", "planner.cli", "serve", "--port", str(srv.port), "--log-level", "info"],
+                            env=srv.env, stdout=open(log, "w"), stderr=subprocess.STDOUT, cwd=ROOT, start_new_session=True)
+    try:
+        deadline = time.time() + 60
+        while True:
+            try:
+                if httpx.get(f"{srv.url}/healthz", timeout=1).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            assert time.time() < deadline and proc.poll() is None, log.read_text()
+            time.sleep(0.2)
+        assert httpx.get(f"{srv.url}/readyz", headers={"X-Forwarded-For": "203.0.113.7"}).status_code == 200
+        time.sleep(0.5)
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+        cleanup()
+    lines = [line for line in log.read_text().splitlines() if "/readyz" in line]
+    assert lines and "127.0.0.1" in lines[-1] and "203.0.113.7" not in lines[-1], lines
