@@ -51,10 +51,16 @@ def _planned_move(ctx: Context, path: PosePath, place: Place):
     return _plan_move(ctx, path, place)
 
 
-#: Fractions of the limits a planned move is retried at when its check fails (speed and
-#: acceleration, jerk): the discrete plan can overshoot between grid points, and a stop from
-#: every instant needs headroom (slower always helps: every term of a stop shrinks with speed).
-RETRY_FRACTIONS = ((1.0, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), (0.7, 0.5), (0.5, 0.3))
+#: The share of the speed and acceleration limits the jerk-limited timing of a planned move uses
+#: at first: a stop from any instant slows the clock along the path, and its deceleration adds
+#: ℓ′σ̈ to the cable acceleration ℓ″σ̇² the move already uses, so the move leaves this headroom
+#: (measured: at 100 % every move of the 180 s benchmark ride failed its stop check, at 97 % none).
+STOP_RESERVE = 0.97
+#: Fractions of the limits a planned move is timed at (speed and acceleration, jerk), the next
+#: one when the check of the one before fails: the discrete plan can overshoot between grid
+#: points, and a stop may need more headroom (slower always helps: every term of a stop shrinks
+#: with speed). The first reuses TOPP-RA's optimum at the ride's own fraction as its warm start.
+RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), (0.7, 0.5), (0.5, 0.3))
 
 
 def _plan_move(ctx: Context, path: PosePath, place: Place):
@@ -63,12 +69,14 @@ def _plan_move(ctx: Context, path: PosePath, place: Place):
     rig, limits, opts = ctx.rig, ctx.limits, ctx.opts
     problems: list[Violation] = []
     optimum = None  # TOPP-RA at the ride's own fraction: what the result is compared with
-    for f_va, f_j in RETRY_FRACTIONS:
+    for attempt, (f_va, f_j) in enumerate(RETRY_FRACTIONS):
         fraction = opts.limit_fraction * f_va
         try:
-            opt = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction, n_points=opts.grid_points, rider=ctx.rider)
             if optimum is None:
-                optimum = opt
+                optimum = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction,
+                                       n_points=opts.grid_points, rider=ctx.rider)
+            opt = optimum if attempt == 0 else time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
+                                                            n_points=opts.grid_points, rider=ctx.rider)
             ts, stats = jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
                                      jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt, rider=ctx.rider,
                                      tension_reference=ctx.tension_reference)
