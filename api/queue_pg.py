@@ -58,10 +58,7 @@ def make_app(settings: Settings):
                 return
             retried = job.state == "running"
             if job.attempts >= settings.job_max_attempts:
-                job.state, job.stage = "failed", "failed"
-                job.error = {"error": "WorkerLost", "message": f"gave up after {job.attempts} attempts: its worker went silent"}
-                s.flush()
-                settle_followers(s, job)
+                _give_up(s, job, "its worker went silent")
                 s.commit()
                 return
             token = claim(s, job.id, owner, states=ACTIVE, **({"note": "retried: its worker went silent"} if retried else {}))
@@ -88,10 +85,7 @@ def make_app(settings: Settings):
                     job.state, job.stage, job.run_token, job.worker = "queued", "queued", None, None
                     job.note = "retried: its worker process died"
                     if job.attempts >= settings.job_max_attempts:
-                        job.state, job.stage = "failed", "failed"
-                        job.error = {"error": "WorkerLost", "message": f"gave up after {job.attempts} attempts: its worker process died"}
-                        s.flush()
-                        settle_followers(s, job)
+                        _give_up(s, job, "its worker process died")
                     s.commit()
                     if job.state == "queued":
                         compile_task.defer(job_id=job.id)
@@ -145,3 +139,11 @@ async def run_worker(settings: Settings, concurrency: int = 1) -> None:
                                        stalled_worker_timeout=settings.job_lease_s, install_signal_handlers=True)
         finally:
             sweeper.cancel()
+
+
+def _give_up(s, job, why: str) -> None:
+    """Fail `job` after its last attempt, saying why, and settle the jobs that follow it."""
+    job.state, job.stage = "failed", "failed"
+    job.error = {"error": "WorkerLost", "message": f"gave up after {job.attempts} attempts: {why}"}
+    s.flush()
+    settle_followers(s, job)
