@@ -71,7 +71,7 @@ def new_ride(web, doc: dict) -> str:
 
 def sample(web, name: str) -> dict:
     with web.client() as c:
-        items = c.get("/v1/rides", params={"limit": 200}).json()["items"]
+        items = c.get("/v1/rides", params={"limit": 100}).json()["items"]
     doc = next(r for r in items if r["name"] == name)
     return {k: v for k, v in doc.items() if k not in ("id", "revision", "created", "updated")}
 

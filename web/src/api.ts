@@ -133,7 +133,7 @@ export class Api {
     const out: RideSummary[] = [];
     let offset: number | null = 0;
     while (offset !== null && out.length < 10000) {
-      const r: Reply<{ items: RideSummary[]; next_offset: number | null }> = await this.get(`/v1/rides?limit=200&offset=${offset}`);
+      const r: Reply<{ items: RideSummary[]; next_offset: number | null }> = await this.get(`/v1/rides?limit=100&offset=${offset}`);
       out.push(...r.data.items);
       offset = r.data.next_offset ?? null;
     }
