@@ -25,7 +25,6 @@ the samples may add.
 from __future__ import annotations
 
 import numpy as np
-from scipy.ndimage import maximum_filter1d, minimum_filter1d
 
 #: Stop durations tried [s], the likeliest first (the verifier tries more; one that passes here
 #: passes there).
@@ -69,12 +68,28 @@ def _phases(T: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     return np.stack([d[:-1], d[1:]], axis=1), np.stack([v[:-1], v[1:]], axis=1), acc, jerk
 
 
-def _span(filter_, x: np.ndarray, start: int, stop: int, fill: float) -> np.ndarray:
-    """For every k the extreme of x[k + start : k + stop + 1] along axis 0 (past the end:
-    `fill`, the rest the segment ends in)."""
-    w = stop - start + 1
-    pad = np.concatenate([x, np.full((stop + 1,) + x.shape[1:], fill)], axis=0)
-    return filter_(pad, size=w, axis=0, origin=-(w // 2), mode="nearest")[start : start + x.shape[0]]
+class _Spans:
+    """Extremes of x (K, ...) along axis 0 over windows x[k + start : k + stop + 1] for every k
+    (past the end: `fill`, the rest the segment ends in), for any 0 ≤ start ≤ stop ≤ `longest`:
+    a range-extreme table of x (levels of power-of-two windows, built once) read at two
+    overlapping windows per k. Exact (no arithmetic), so the same as a sliding-window filter."""
+
+    def __init__(self, x: np.ndarray, ufunc: np.ufunc, fill: float, longest: int):
+        pad = np.concatenate([x, np.full((longest + 1,) + x.shape[1:], fill)], axis=0)
+        levels = [pad]
+        while (1 << len(levels)) <= longest + 1:
+            prev, step = levels[-1], 1 << (len(levels) - 1)
+            nxt = prev.copy()
+            nxt[:-step] = ufunc(prev[:-step], prev[step:])
+            levels.append(nxt)
+        self.levels, self.ufunc, self.K, self.longest = levels, ufunc, x.shape[0], longest
+
+    def __call__(self, start: int, stop: int) -> np.ndarray:
+        assert 0 <= start <= stop <= self.longest
+        lev = (stop - start + 1).bit_length() - 1
+        table, K = self.levels[lev], self.K
+        second = stop - (1 << lev) + 1
+        return self.ufunc(table[start : start + K], table[second : second + K])
 
 
 def _blocks(x: np.ndarray, b: int, reduce) -> np.ndarray:
@@ -106,21 +121,27 @@ def stop_failures(rate_hz: float, vel: np.ndarray, acc: np.ndarray, jerk: np.nda
     ms_b, mn_b = _blocks(margins_static, b, np.min), _blocks(margins_nominal, b, np.min)
     k_b = _blocks(kappa, b, np.max)
     failed = np.any(x1 > AT_REST_M_S, axis=1)
+    phases = {T: _phases(T) for T in STOP_TIMES_S}
+    # blocks reached from a block's first to its last instant, per stop and phase
+    reach = {T: [(int(np.floor(spans[p, 0] * rb)), int(np.ceil(spans[p, 1] * rb)) + 1) for p in range(PHASES)]
+             for T, (spans, *_) in phases.items()}
+    longest = max(i1 for r in reach.values() for _, i1 in r)
+    tables: list[_Spans] | None = None
     for T in STOP_TIMES_S:
         if not failed.any():
             break
-        spans, sd, sa, sj = _phases(T)
+        if tables is None:
+            tables = [_Spans(x, np.maximum, 0.0, longest) for x in (x1, x2, x3, k_b)]
+            tables += [_Spans(x, np.minimum, np.inf, longest) for x in (ms_b, mn_b)]
+        t1, t2, t3, t_k, t_ms, t_mn = tables
+        _, sd, sa, sj = phases[T]
         ok = np.ones_like(failed)
-        for p in range(PHASES):
-            i0 = int(np.floor(spans[p, 0] * rb))  # blocks reached from the block's first to its last instant
-            i1 = int(np.ceil(spans[p, 1] * rb)) + 1
-            W1, W2, W3 = (_span(maximum_filter1d, x, i0, i1, 0.0) for x in (x1, x2, x3))
+        for p, (i0, i1) in enumerate(reach[T]):
+            W1, W2, W3 = t1(i0, i1), t2(i0, i1), t3(i0, i1)
             v = sd[p, 0]  # σ̇ decreases: its largest in the phase is at the start
             ok &= (np.all(W1 * v <= V, axis=1) & np.all(W2 * v**2 + W1 * sa[p] <= A, axis=1)
                    & np.all(W3 * v**3 + 3 * W2 * v * sa[p] + W1 * sj[p] <= J, axis=1))
-            ms = _span(minimum_filter1d, ms_b, i0, i1, np.inf)
-            mn = _span(minimum_filter1d, mn_b, i0, i1, np.inf)
-            k = _span(maximum_filter1d, k_b, i0, i1, 0.0)
+            ms, mn, k = t_ms(i0, i1), t_mn(i0, i1), t_k(i0, i1)
             for vv in sd[p]:  # (1 − σ̇²) m_s + σ̇² m_n is linear in σ̇²: its least at an end of the phase
                 ok &= (1 - vv**2) * ms + vv**2 * mn >= sa[p] * k
         failed &= ~ok

@@ -101,8 +101,9 @@ class _Cache:
 
 
 def _toppra():
-    import toppra  # noqa: F401  (heavy: imported only when timing is needed)
-    import toppra.constraint as tc
+    from .toppra_import import import_toppra
+
+    tc = import_toppra().constraint  # (heavy: imported only when timing is needed)
     from toppra.interpolator import AbstractGeometricPath
 
     return tc, AbstractGeometricPath

@@ -29,7 +29,9 @@ def time_optimal(
     """The time-optimal rest-to-rest scaling of `path` under cable speed, acceleration and
     tension (with dynamics) limits, and with `rider` the rider envelope's sustained levels.
     Raises `TimingFailed`."""
-    import toppra.algorithm as ta
+    from .toppra_import import import_toppra
+
+    ta = import_toppra().algorithm
 
     logging.getLogger("toppra").setLevel(logging.ERROR)
     cable_path = make_cable_path(rig, path)
