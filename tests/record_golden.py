@@ -24,7 +24,7 @@ def main() -> None:
     from planner.pipeline import compile_ride
 
     out = {"planner_version": __version__,
-           "recorded_with": {p: md.version(p) for p in ("numpy", "scipy", "toppra", "casadi", "ruckig", "mcap", "zstandard")},
+           "recorded_with": {p: md.version(p) for p in ("numpy", "scipy", "toppra", "casadi", "highspy", "ruckig", "mcap", "zstandard")},
            "sha256": {}}
     for path in sorted((ROOT / "rides").glob("*.yaml")):
         out["sha256"][path.stem] = hashlib.sha256(bundle_mcap_bytes(compile_ride(load_ride(path)).bundle)).hexdigest()

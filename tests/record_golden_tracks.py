@@ -16,7 +16,7 @@ from importlib.metadata import version
 from tests.conftest import RIDES, ROOT
 
 PATH = ROOT / "tests" / "data" / "golden_tracks.json"
-PACKAGES = ("numpy", "scipy", "toppra", "casadi", "ruckig", "mcap", "zstandard")
+PACKAGES = ("numpy", "scipy", "toppra", "casadi", "highspy", "ruckig", "mcap", "zstandard")
 
 
 def main() -> None:

@@ -86,7 +86,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
 
     from ..trajectory.jerk import load_lp_solver
 
-    load_lp_solver()  # (loading a CasADi plugin from two threads at once is not known to be safe)
+    load_lp_solver()  # (before the threads: loading a solver from two at once is not known to be safe)
     pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
     ctx = Context(rig, limits, ride.planning)  # one for both passes: the steps are keyed by its identity
     try:

@@ -1,5 +1,7 @@
 """The jerk-limited stage: a third-order time scaling by sequential linear programs (HiGHS
-through CasADi's `conic`), warm-started from TOPP-RA's optimum, on a `ThirdOrderProblem`."""
+through `highspy`, kept warm between the solves of one problem: `lp_highs`; CasADi's `conic`
+and scipy's `linprog` solve the same LPs as oracles), warm-started from TOPP-RA's optimum, on
+a `ThirdOrderProblem`."""
 
 from __future__ import annotations
 
@@ -132,6 +134,7 @@ class _ThirdOrderLP:
         self.rate_c = prob.r_c[iv, jv]
         self.rate_iv = iv
         self._casadi = None
+        self._highs = None
         self._rate_base, self._mid_base = self.rate_scale.copy(), self.mid_ub.copy()
 
     def set_scales(self, r_scale: np.ndarray | None, m_scale: np.ndarray | None) -> None:
@@ -155,6 +158,12 @@ class _ThirdOrderLP:
             ubx[k] = 0.0
             lbx[n1 + k] = ubx[n1 + k] = 0.0
         g = np.concatenate([c, np.zeros(n1), np.full(N, TV_WEIGHT)])
+        if self.solver == "highs":
+            if self._highs is None:
+                from .lp_highs import WarmLP
+
+                self._highs = WarmLP(self.A)
+            return self._highs.solve(g, lba, uba, lbx, ubx)
         if self.solver == "scipy":
             return _solve_lp_scipy(self.A, g, lba, uba, lbx, ubx, self.m_eq)
         return self._solve_casadi(g, lba, uba, lbx, ubx)
@@ -198,11 +207,15 @@ def _casadi_guard():
 
 
 @functools.cache
-def load_lp_solver() -> None:
-    """Load CasADi's HiGHS plugin now (its first use would); once per process."""
-    import casadi as ca
+def load_lp_solver(solver: str = "highs") -> None:
+    """Load the LP solver now (its first use would); once per process. For CasADi, its HiGHS
+    plugin (loading a plugin from two threads at once is not known to be safe)."""
+    if solver == "highs":
+        import highspy  # noqa: F401
+    elif solver == "casadi":
+        import casadi as ca
 
-    ca.conic("load_highs", "highs", {"a": ca.Sparsity.dense(1, 1), "h": ca.Sparsity(1, 1)})
+        ca.conic("load_highs", "highs", {"a": ca.Sparsity.dense(1, 1), "h": ca.Sparsity(1, 1)})
 
 
 def _solve_lp_scipy(A, g, lba, uba, lbx, ubx, m_eq):
@@ -249,7 +262,7 @@ WARM_ITER = 1
 
 
 def third_order_timing(
-    prob: ThirdOrderProblem, x_start: np.ndarray, *, solver: str = "casadi", x_warm: np.ndarray | None = None, max_iter: int | None = None,
+    prob: ThirdOrderProblem, x_start: np.ndarray, *, solver: str = "highs", x_warm: np.ndarray | None = None, max_iter: int | None = None,
     lp: _ThirdOrderLP | None = None, r_scale: np.ndarray | None = None, m_scale: np.ndarray | None = None,
 ) -> tuple[SmoothTimeScaling, dict]:
     """Jerk-limited (third-order) rest-to-rest timing by sequential linear programming.
@@ -320,7 +333,7 @@ REFINE_ROUNDS = 4
 
 def jerk_limited(
     rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
-    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = "casadi", rider: RiderLimits | None = None,
+    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = "highs", rider: RiderLimits | None = None,
     tension_reference: float | None = None,
 ) -> tuple[SmoothTimeScaling, dict]:
     """The jerk-limited rest-to-rest scaling of `path` (cable speed, acceleration and jerk,

@@ -89,14 +89,51 @@ def _problem_and_start():
     return prob, np.interp(grid, opt.s, opt.sd**2)
 
 
-def test_casadi_lp_matches_scipy_linprog_oracle():
+@pytest.mark.parametrize("solver", ["highs", "casadi"])
+def test_lp_matches_scipy_linprog_oracle(solver):
     prob, x0 = _problem_and_start()
     cap = np.minimum(prob.x_max, x0)
     sd_ref = np.sqrt(np.maximum(cap[:-1], cap[1:]))
     c = -np.ones(cap.size)
-    zs = [_ThirdOrderLP(prob, solver, 1.05 * cap).solve(c, cap, sd_ref) for solver in ("casadi", "scipy")]
+    zs = [_ThirdOrderLP(prob, s, 1.05 * cap).solve(c, cap, sd_ref) for s in (solver, "scipy")]
     assert all(z is not None for z in zs)
     assert c @ zs[0][: cap.size] == pytest.approx(c @ zs[1][: cap.size], rel=1e-7)
+
+
+def test_warm_started_highs_lp_has_the_optima_of_cold_solves():
+    """`lp_highs.WarmLP` keeps one HiGHS model and its basis across solves with new costs and
+    bounds: each optimum equals a fresh (cold) solve's and scipy's, an infeasible LP in the
+    sequence answers None and the next solve recovers; the same sequence gives the same bytes."""
+    prob, x0 = _problem_and_start()
+    cap0 = np.minimum(prob.x_max, x0)
+    warm, again = _ThirdOrderLP(prob, "highs", 1.05 * cap0), _ThirdOrderLP(prob, "highs", 1.05 * cap0)
+    rng = np.random.default_rng(3)
+    for i in range(6):
+        cap = cap0 * rng.uniform(0.6, 1.0, cap0.size)
+        sd_ref = np.sqrt(np.maximum(cap[:-1], cap[1:]))
+        c = -rng.uniform(0.5, 1.0, cap0.size)
+        if i == 3:  # rate bounds no profile can meet with the ends at rest: infeasible
+            warm.set_scales(np.full(cap0.size - 1, -1.0), None)
+            assert warm.solve(c, cap, sd_ref) is None
+            warm.set_scales(None, None)
+            again.set_scales(np.full(cap0.size - 1, -1.0), None)
+            assert again.solve(c, cap, sd_ref) is None
+            again.set_scales(None, None)
+            continue
+        z_warm = warm.solve(c, cap, sd_ref)
+        z_cold = _ThirdOrderLP(prob, "highs", 1.05 * cap0).solve(c, cap, sd_ref)
+        z_ref = _ThirdOrderLP(prob, "scipy", 1.05 * cap0).solve(c, cap, sd_ref)
+        assert c @ z_warm[: cap.size] == pytest.approx(c @ z_cold[: cap.size], rel=1e-7)
+        assert c @ z_warm[: cap.size] == pytest.approx(c @ z_ref[: cap.size], rel=1e-7)
+        assert np.array_equal(z_warm, again.solve(c, cap, sd_ref))
+    assert warm._highs.solves == 6
+
+
+def test_jerk_limited_timing_is_the_same_with_highs_and_casadi():
+    prob, x0 = _problem_and_start()
+    (a, sa), (b, sb) = (third_order_timing(prob, x0, solver=s) for s in ("highs", "casadi"))
+    assert a.duration == pytest.approx(b.duration, rel=1e-6)
+    assert sa["iterations"] == sb["iterations"]
 
 
 def test_pruned_rows_never_bind_in_the_full_lp():
@@ -115,7 +152,7 @@ def test_pruned_rows_never_bind_in_the_full_lp():
 def test_every_iterate_is_feasible_for_the_exact_rate_rows():
     # the conservative linearisation: |√x · G| ≤ r_max holds with the true ṡ, not only ṡ_ref
     prob, x0 = _problem_and_start()
-    sc, stats = third_order_timing(prob, x0, solver="casadi")
+    sc, stats = third_order_timing(prob, x0)
     x, u, ds = sc.sd**2, sc.sdd, np.diff(prob.s)
     ends = np.zeros(ds.size)
     ends[[0, -1]] = 1
