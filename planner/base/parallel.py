@@ -74,6 +74,31 @@ def thread_map(fn: Callable[[T], R], items: Iterable[T], threads: int) -> list[R
         pool.shutdown(wait=True, cancel_futures=True)
 
 
+def map_ahead(fn: Callable[[T], R], items: Iterable[T], threads: int, ahead: int | None = None) -> Iterator[R]:
+    """fn(x) for x in items, in order, lazily: in `threads` threads with at most `ahead`
+    (default 2 × threads) results computed before they are taken (bounded memory for large
+    results). An error is raised where its item's result is taken; when the consumer stops,
+    items not started are dropped and no thread outlives the generator."""
+    if threads <= 1:
+        yield from map(fn, items)
+        return
+    from collections import deque
+
+    ahead = max(1, ahead or 2 * threads)
+    it = iter(items)
+    pool = ThreadPoolExecutor(threads, thread_name_prefix="vss")
+    try:
+        pending = deque(pool.submit(fn, x) for _, x in zip(range(ahead), it))
+        while pending:
+            result = pending.popleft().result()
+            for x in it:
+                pending.append(pool.submit(fn, x))
+                break
+            yield result
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
 def sample_chunks(K: int, threads: int) -> list[slice]:
     """Contiguous slices covering range(K): one, or `threads` from PARALLEL_MIN_SAMPLES samples."""
     n = threads_for(K, threads)

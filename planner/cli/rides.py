@@ -28,7 +28,7 @@ def cmd_compile(args) -> int:
         with _progress(not args.quiet) as cb:
             compiled = compile_ride(ride, progress=cb, threads=args.threads)
             cb("export", 0.0)
-            out = write_bundle(compiled.bundle, output, start_time_ns=start)
+            out = write_bundle(compiled.bundle, output, start_time_ns=start, threads=args.threads)
     except VssError as exc:
         if report_path:
             _write_report(report_path, exc.to_dict())

@@ -116,10 +116,10 @@ def _streams(bundle: TrackBundle, start_ns: int):
     ]
 
 
-def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0) -> bytes:
+def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0, threads: int | None = None) -> bytes:
     """A verified track bundle as MCAP (ros2 profile; README "MCAP contract"). Ride time 0 is
     `start_time_ns` on the file's clock (log, publish and header times; default 0). Refuses a
-    bundle that is not verified."""
+    bundle that is not verified. Chunks are compressed in `threads` threads (the same bytes)."""
     from ..verification.checks import summary
     from .rosbag2 import QOS_LATCHED, QOS_STREAM, TopicRecord, channel_metadata, rosbag2_record
     from .writer import Stream, write_mcap
@@ -158,12 +158,12 @@ def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0) -> bytes:
     ]
     return write_mcap(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels, streams=streams,
                       metadata=[("vss", meta), ("rosbag2", rosbag2_record(topics, start_ns=start, end_ns=end, custom_data=meta))],
-                      attachments=attachments, chunk_size=CHUNK_SIZE)
+                      attachments=attachments, chunk_size=CHUNK_SIZE, threads=threads)
 
 
-def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0) -> Path:
+def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0, threads: int | None = None) -> Path:
     """Write a verified track bundle's MCAP atomically (temp file, fsync, rename)."""
-    return write_atomic(path, bundle_mcap_bytes(bundle, start_time_ns=start_time_ns))
+    return write_atomic(path, bundle_mcap_bytes(bundle, start_time_ns=start_time_ns, threads=threads))
 
 
 def write_atomic(path: str | Path, data: bytes) -> Path:

@@ -127,9 +127,14 @@ def write_mcap(
     attachments: list[tuple[str, str, bytes]],
     chunk_size: int = 4 * 1024 * 1024,
     zstd_level: int = 1,
+    threads: int | None = None,
 ) -> bytes:
-    """The whole file as bytes. Schema ids and channel ids are 1-based in list order."""
+    """The whole file as bytes. Schema ids and channel ids are 1-based in list order. Chunks
+    are compressed in `threads` threads (default: `planner.base.parallel.default_threads()`);
+    the bytes are the same for any number."""
     import zstandard
+
+    from ..base.parallel import map_ahead, resolve
     from mcap.data_stream import RecordBuilder
     from mcap.opcode import Opcode
     from mcap.records import (
@@ -148,6 +153,7 @@ def write_mcap(
         SummaryOffset,
     )
 
+    threads = resolve(threads)
     out = io.BytesIO()
     rb = RecordBuilder()
     crc = zlib.crc32(MAGIC)
@@ -183,6 +189,7 @@ def write_mcap(
 
     stats_counts = {s.channel_id: len(s.log_time) for s in streams}
     chunk_indexes = []
+    bounds = []  # (start, stop) sorted positions of each chunk
     start = 0
     n = len(order)
     while start < n:
@@ -192,13 +199,22 @@ def write_mcap(
         # cut at a sample boundary: every message of one instant in one chunk, so no two
         # chunks share a time ([start, end] ranges are disjoint, in time order)
         stop = int(np.searchsorted(t_sorted, t_sorted[stop - 1], side="right"))
-        body = recs.body(start, stop)
+        bounds.append((start, stop))
+        start = stop
+
+    def compressed(bound: tuple[int, int]) -> tuple[bytes, int, int]:
+        body = recs.body(*bound)
+        return zstandard.ZstdCompressor(level=zstd_level).compress(body), zlib.crc32(body), len(body)
+
+    # chunks are compressed independently (side by side in threads: zstd and crc32 release the
+    # GIL), a few ahead of the writing, and written in order: the same bytes for any number
+    for (start, stop), (comp, body_crc, body_len) in zip(bounds, map_ahead(compressed, bounds, threads)):
+        base = ends[start - 1] if start else 0
         offs = np.concatenate([[0], ends[start : stop - 1] - base]).astype(np.int64)
         tt = t_sorted[start:stop]
         cc = ch_sorted[start:stop]
-        comp = zstandard.ZstdCompressor(level=zstd_level).compress(body)
         chunk = Chunk(compression="zstd", data=comp, message_start_time=int(tt.min()), message_end_time=int(tt.max()),
-                      uncompressed_crc=zlib.crc32(body), uncompressed_size=len(body))
+                      uncompressed_crc=body_crc, uncompressed_size=body_len)
         flush()
         chunk_start = out.tell()
         chunk.write(rb)
@@ -224,8 +240,7 @@ def write_mcap(
         chunk_indexes.append(ChunkIndex(message_start_time=chunk.message_start_time, message_end_time=chunk.message_end_time,
                                         chunk_start_offset=chunk_start, chunk_length=chunk_len, message_index_offsets=mi_offsets,
                                         message_index_length=len(blob), compression="zstd", compressed_size=len(comp),
-                                        uncompressed_size=len(body)))
-        start = stop
+                                        uncompressed_size=body_len))
 
     meta_idx = []
     for name, md in metadata:

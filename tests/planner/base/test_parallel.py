@@ -2,7 +2,11 @@
 
 import threadpoolctl
 
-from planner.base.parallel import blas_single_threaded
+import threading
+
+import pytest
+
+from planner.base.parallel import blas_single_threaded, map_ahead
 
 
 def _blas_threads() -> list[int]:
@@ -47,3 +51,24 @@ def test_a_compile_runs_with_one_blas_thread(monkeypatch):
         pl.compile_ride(ride_from_document(ride_doc()), threads=2)
         assert set(_blas_threads()) == {2}
     assert seen and set(seen[0]) == {1}
+
+
+@pytest.mark.parametrize("threads", [1, 2, 3])
+def test_map_ahead_keeps_order_bounds_the_work_ahead_and_raises_in_place(threads):
+    started: list[int] = []
+    lock = threading.Lock()
+
+    def fn(x):
+        with lock:
+            started.append(x)
+        if x == 7:
+            raise ValueError(x)
+        return x * x
+
+    gen = map_ahead(fn, range(20), threads, ahead=2)
+    got = [next(gen) for _ in range(5)]
+    assert got == [0, 1, 4, 9, 16]
+    assert len(started) <= 5 + 2  # at most `ahead` results beyond those taken
+    with pytest.raises(ValueError):
+        list(gen)
+    assert list(map_ahead(fn, range(5), threads)) == [0, 1, 4, 9, 16]

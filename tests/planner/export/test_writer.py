@@ -47,7 +47,10 @@ def test_small_chunks_never_split_an_instant():
     sparse = np.arange(0, K, 7)
     streams = [Stream(1, t, rows), Stream(2, t, rows.copy()), Stream(3, t[sparse], [b"abc"] * sparse.size)]
     data = write_mcap(profile="", library="t", schemas=[], channels=[(f"/c{i}", "raw", 0, {}) for i in (1, 2, 3)],
-                      streams=streams, metadata=[], attachments=[], chunk_size=700)
+                      streams=streams, metadata=[], attachments=[], chunk_size=700, threads=1)
+    for threads in (2, 3):  # chunks compressed side by side: the same bytes
+        assert write_mcap(profile="", library="t", schemas=[], channels=[(f"/c{i}", "raw", 0, {}) for i in (1, 2, 3)],
+                          streams=streams, metadata=[], attachments=[], chunk_size=700, threads=threads) == data
     ranges = chunk_ranges(data)
     assert len(ranges) > 20
     assert_chunks_cut_at_samples(ranges)
