@@ -54,6 +54,8 @@ BLOCK_INSTANTS = 12
 MOVING_M_S = 1e-6
 #: Rounding allowed when nominal times become sample indices [samples].
 INDEX_SLACK = 1e-9
+#: Stops whose tensions are checked against the facets at once (bounds the temporaries).
+TENSION_BLOCK = 2048
 
 
 def stop_instants(T: float) -> np.ndarray:
@@ -273,7 +275,11 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
 
     def stop_tensions_ok(ji: np.ndarray, coef: np.ndarray) -> np.ndarray:
         """Exactly: is the stop's wrench (1 − σ̇²) w_s + σ̇² w_n + σ̈ W_v, at the nominal sample
-        ji (g, instants) of each instant, in the zonotope of [lo, hi]? coef (instants, 3)."""
+        ji (g, instants) of each instant, in the zonotope of [lo, hi]? coef (instants, 3).
+        In blocks of TENSION_BLOCK stops (the facets of a sample are ~12 KB)."""
+        return np.concatenate([stop_tensions_block(ji[i : i + TENSION_BLOCK], coef) for i in range(0, ji.shape[0], TENSION_BLOCK)])
+
+    def stop_tensions_block(ji: np.ndarray, coef: np.ndarray) -> np.ndarray:
         u, inv = np.unique(ji, return_inverse=True)
         c, Ks, valid = facet_vectors(S[u])
         E = facet_values(c, Ks, P[u] - np.array([mid, mid, 0.0])[None, :, None])  # (u, 3, 126)

@@ -44,6 +44,12 @@ ACCEL_CONSISTENCY_REL = 1e-3
 TIME_TOL_S = 1e-9
 #: Ranges of safe stops per verification thread (a few, so the threads' work evens out).
 STOP_PARTS_PER_THREAD = 2
+#: Per-sample checks with large temporaries (FK, equilibrium, interference) run over ranges of
+#: at most RANGE_SAMPLES samples, and a range of safe stops has at most STOP_RANGE_SAMPLES
+#: moving samples: the memory of a long track's verification stays bounded (the report is the
+#: same for any ranges: tested).
+RANGE_SAMPLES = 32768
+STOP_RANGE_SAMPLES = 16384
 #: Below this |vector part| a relative rotation is taken to first order [rad / 2].
 SMALL_ANGLE_RAD = 1e-12
 
@@ -101,13 +107,23 @@ class _Samples:
         return self.t.size
 
 
+def sample_ranges(K: int, size: int | None = None) -> list[slice]:
+    """Contiguous slices of at most `size` (default RANGE_SAMPLES) samples covering range(K)."""
+    size = size or RANGE_SAMPLES
+    return [slice(a, min(K, a + size)) for a in range(0, max(K, 1), size)]
+
+
+def _fk_errors(rig: RigArrays, L: np.ndarray, P: np.ndarray) -> np.ndarray:
+    T_fk = transforms_from_lengths(rig, L)
+    P_fk = np.swapaxes(T_fk[:, :3, :3] @ rig.attach.T, -1, -2) + T_fk[:, None, :3, 3]
+    return norms(P_fk - P).max(axis=-1)
+
+
 def _fk_checks(rig: RigArrays, s: _Samples) -> CheckList:
     """FK of the sampled lengths (the verifier's own, `rigid_body.transforms_from_lengths`)
-    must reproduce the platform points P."""
+    must reproduce the platform points P (per sample: by ranges)."""
     chk = CheckList(s.t)
-    T_fk = transforms_from_lengths(rig, s.L)
-    P_fk = np.swapaxes(T_fk[:, :3, :3] @ rig.attach.T, -1, -2) + T_fk[:, None, :3, 3]
-    e = norms(P_fk - s.P).max(axis=-1)
+    e = np.concatenate([_fk_errors(rig, s.L[r], s.P[r]) for r in sample_ranges(s.K)])
     k = int(np.argmax(e))
     chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
     return chk
@@ -188,13 +204,12 @@ def _rest_and_tension_checks(s: _Samples, limits: dict, chk: CheckList) -> None:
         chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
 
 
-def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList) -> None:
-    """Dynamic equilibrium with the verifier's own Newton–Euler:
-    S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω]."""
-    R, a, al, om, ten = s.R, s.a, s.al, s.om, s.ten
-    u = s.d / s.L_ik[..., None]
+def _equilibrium_errors(s: _Samples, rig: RigArrays, w: slice) -> np.ndarray:
+    """‖S t − w‖ / max(‖w‖, 1) of the samples in range w."""
+    R, a, al, om, ten = s.R[w], s.a[w], s.al[w], s.om[w], s.ten[w]
+    u = s.d[w] / s.L_ik[w][..., None]
     S_f = (ten[:, None, :] @ u)[:, 0, :]
-    S_n = (ten[:, None, :] @ np.cross(s.r, u))[:, 0, :]
+    S_n = (ten[:, None, :] @ np.cross(s.r[w], u))[:, 0, :]
     rc = R @ rig.cg
     a_cg = accelerations_of_points(a, al, om, rc)
     f = rig.mass * a_cg - rig.mass * np.array([0.0, 0.0, -rig.gravity]) - np.array([0.0, 0.0, rig.offload])
@@ -202,7 +217,13 @@ def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList) -> None:
     n_req = np.cross(rc, f) + (IB @ al[..., None])[..., 0] + np.cross(om, (IB @ om[..., None])[..., 0])
     res = np.sqrt(dot(S_f - f, S_f - f) + dot(S_n - n_req, S_n - n_req))
     scale = np.sqrt(dot(f, f) + dot(n_req, n_req))
-    rel_e = res / np.maximum(scale, 1.0)
+    return res / np.maximum(scale, 1.0)
+
+
+def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList) -> None:
+    """Dynamic equilibrium with the verifier's own Newton–Euler:
+    S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω] (per sample: by ranges)."""
+    rel_e = np.concatenate([_equilibrium_errors(s, rig, w) for w in sample_ranges(s.K)])
     k = int(np.argmax(rel_e))
     chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
 
@@ -257,11 +278,11 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     n_threads = threads_for(K, threads)
     plan = SafeStopPlan.from_track(rig, limits, track)
     # the ranges of safe stops last: they are the smallest items, so the threads end together
-    stop_parts = plan.parts(STOP_PARTS_PER_THREAD * n_threads if n_threads > 1 else 1)
+    stop_parts = plan.parts(max(STOP_PARTS_PER_THREAD * n_threads if n_threads > 1 else 1, -(-plan.moving.size // STOP_RANGE_SAMPLES)))
     parts = (
         functools.partial(_plain_checks, s, rig, limits),
         lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=s.p, P=P, d=d, L=s.L_ik, omega=s.om,  # rider, dose, interference
-                              a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity),
+                              a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity, ranges=sample_ranges(K)),
         functools.partial(_fk_checks, rig, s),
         *(functools.partial(plan.solve, part) for part in stop_parts),
     )

@@ -91,6 +91,30 @@ def test_threaded_verification_gives_the_same_report(good, monkeypatch):
         "floor_clearance", "ceiling_clearance", "safe_stop"]
 
 
+@pytest.mark.parametrize("threads", [1, 2])
+def test_verification_by_ranges_gives_the_same_report(good, monkeypatch, threads):
+    """FK, equilibrium and interference run over ranges of samples, safe stops over ranges of
+    moving samples, and the facet checks of the stops in blocks (bounded memory on long
+    tracks): the report is the same, to the bit, for any ranges, passing or failing."""
+    import json
+
+    import planner.verification.safestop as safestop
+    import planner.verification.verify as verify
+
+    track, rig_doc, limits = good
+    broken = _tamper(track, "tensions", lambda a: a.__setitem__((900, 2), 5.0))
+    tracks = (track, broken, track.replace(tensions=track.tensions * (1 + 1e-3)))
+    whole = [json.dumps(verify_track(tr, rig_doc, limits, threads=threads), sort_keys=True) for tr in tracks]
+    assert track.n_samples > 2000
+    monkeypatch.setattr(verify, "RANGE_SAMPLES", 997)  # not a multiple of COHERENCE_STRIDE
+    monkeypatch.setattr(verify, "STOP_RANGE_SAMPLES", 613)
+    monkeypatch.setattr(safestop, "TENSION_BLOCK", 37)
+    assert len(verify.sample_ranges(track.n_samples)) > 2
+    ranged = [json.dumps(verify_track(tr, rig_doc, limits, threads=threads), sort_keys=True) for tr in tracks]
+    assert ranged == whole
+    assert not json.loads(ranged[1])["ok"] and not json.loads(ranged[2])["ok"]
+
+
 def test_threaded_verification_raises_in_the_serial_order_and_leaves_no_thread(good, monkeypatch):
     """A malformed limits document breaks a plain check and the safe stops; the error is the
     same with one thread and with two, and no verification thread outlives the call."""
