@@ -107,13 +107,16 @@ def warp_states(T: float | np.ndarray, f: np.ndarray) -> tuple[np.ndarray, ...]:
 def sparse_table(x: np.ndarray, longest: int) -> np.ndarray:
     """Range-maximum table along axis 0 for windows of up to `longest` rows: level L holds
     max(x[i : i + 2^L]) (clipped at the end); (levels, *x.shape)."""
-    out = [x]
-    while (1 << len(out)) <= min(longest, x.shape[0]):
-        prev, step = out[-1], 1 << (len(out) - 1)
-        nxt = prev.copy()
-        nxt[:-step] = np.maximum(prev[:-step], prev[step:])
-        out.append(nxt)
-    return np.stack(out)
+    levels = 1
+    while (1 << levels) <= min(longest, x.shape[0]):
+        levels += 1
+    out = np.empty((levels,) + x.shape, dtype=x.dtype)  # filled in place (no list to stack)
+    out[0] = x
+    for lev in range(1, levels):
+        prev, nxt, step = out[lev - 1], out[lev], 1 << (lev - 1)
+        nxt[-step:] = prev[-step:]
+        np.maximum(prev[:-step], prev[step:], out=nxt[:-step])
+    return out
 
 
 def window_rows(lo: np.ndarray, hi: np.ndarray, rows: int) -> tuple[np.ndarray, np.ndarray]:

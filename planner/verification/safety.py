@@ -120,7 +120,7 @@ def msdv_from_accelerations(acc: np.ndarray, rate_hz: float) -> np.ndarray:
 def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anchors, attach, gravity, ranges=None) -> dict:
     """Add the rider, dose and interference checks to a verification `chk` (`planner.verification.verify`'s
     check list); returns the per-axis figures for the report. P (K, n, 3) are the platform
-    attachment points in {B}, d = anchors − P and L = |d| (what verification already has).
+    attachment points in {B}, d = anchors − P (None: computed by range) and L = |d|.
     `ranges` (slices covering the samples) bound the interference's temporaries: its least
     distances and their places are exact in each range, so over all of them too."""
     G = rider_g_from_samples(R, omega, a, alpha, sf.rider_point_m, gravity)
@@ -144,7 +144,7 @@ def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anc
         out["msdv_m_s15"][ax] = float(ms[i])
         chk.add(f"msdv_{ax}", ms[i], sf.msdv_max_m_s15, "m/s^1.5", what=f"ISO 2631-1 motion-sickness dose value, {ax} axis (Wf)")
     # interference: cable–cable, cable–body, body–floor/ceiling
-    parts = [interference_distances(sf, anchors, attach, R[r], p[r], P=P[r], d=d[r], L=L[r]) for r in (ranges or [slice(None)])]
+    parts = [interference_distances(sf, anchors, attach, R[r], p[r], P=P[r], d=None if d is None else d[r], L=L[r]) for r in (ranges or [slice(None)])]
     gap = {key: np.concatenate([g[key] for g in parts]) if isinstance(v, np.ndarray) else v for key, v in parts[0].items()}
     if gap["pairs"]:
         I, J = np.array(gap["pairs"]).T

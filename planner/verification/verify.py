@@ -49,7 +49,7 @@ STOP_PARTS_PER_THREAD = 2
 #: moving samples: the memory of a long track's verification stays bounded (the report is the
 #: same for any ranges: tested).
 RANGE_SAMPLES = 32768
-STOP_RANGE_SAMPLES = 16384
+STOP_RANGE_SAMPLES = 8192
 #: Below this |vector part| a relative rotation is taken to first order [rad / 2].
 SMALL_ANGLE_RAD = 1e-12
 
@@ -81,8 +81,9 @@ def _relative_rotvecs(q1: np.ndarray, q0: np.ndarray) -> np.ndarray:
 class _Samples:
     """A track's arrays as the checks read them, and what several checks compute from them once:
     t (K,) [s], rate [Hz], h = 1/rate [s]; p, v, a (K, 3) of P, q (K, 4), omega, alpha (K, 3), in {B};
-    L, Ld, ten (K, n): sampled lengths, speeds, tensions; R (K, 3, 3) from q; r (K, n, 3) the
-    rotated attachments, P = r + p the attachment points, d = anchors − P, L_ik = |d|."""
+    L, Ld, ten (K, n): sampled lengths, speeds, tensions; R (K, 3, 3) from q; P = r + p the
+    attachment points (r (K, n, 3) the rotated attachments), L_ik = |d| with d = anchors − P
+    (r and d by range: `rotated`, `cables`)."""
 
     t: np.ndarray
     rate: float
@@ -97,14 +98,26 @@ class _Samples:
     Ld: np.ndarray
     ten: np.ndarray
     R: np.ndarray
-    r: np.ndarray
     P: np.ndarray
-    d: np.ndarray
     L_ik: np.ndarray
+    attach: np.ndarray
+    anchors: np.ndarray
 
     @property
     def K(self) -> int:
         return self.t.size
+
+    def rotated(self, w: slice) -> np.ndarray:
+        """r (k, n, 3) of the samples in range w (computed as for P)."""
+        return _rotated(self.R[w], self.attach)
+
+    def cables(self, w: slice) -> np.ndarray:
+        """d = anchors − P (k, n, 3) of the samples in range w."""
+        return self.anchors[None] - self.P[w]
+
+
+def _rotated(R: np.ndarray, attach: np.ndarray) -> np.ndarray:
+    return np.swapaxes(R @ attach.T, -1, -2)
 
 
 def sample_ranges(K: int, size: int | None = None) -> list[slice]:
@@ -207,9 +220,9 @@ def _rest_and_tension_checks(s: _Samples, limits: dict, chk: CheckList) -> None:
 def _equilibrium_errors(s: _Samples, rig: RigArrays, w: slice) -> np.ndarray:
     """‖S t − w‖ / max(‖w‖, 1) of the samples in range w."""
     R, a, al, om, ten = s.R[w], s.a[w], s.al[w], s.om[w], s.ten[w]
-    u = s.d[w] / s.L_ik[w][..., None]
+    u = s.cables(w) / s.L_ik[w][..., None]
     S_f = (ten[:, None, :] @ u)[:, 0, :]
-    S_n = (ten[:, None, :] @ np.cross(s.r[w], u))[:, 0, :]
+    S_n = (ten[:, None, :] @ np.cross(s.rotated(w), u))[:, 0, :]
     rc = R @ rig.cg
     a_cg = accelerations_of_points(a, al, om, rc)
     f = rig.mass * a_cg - rig.mass * np.array([0.0, 0.0, -rig.gravity]) - np.array([0.0, 0.0, rig.offload])
@@ -262,11 +275,10 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     dt_err = np.abs(t - np.arange(K) * h)
     chk.add("time_base", dt_err.max(), TIME_TOL_S, "s", k=int(np.argmax(dt_err)), what=f"uniform samples at {rate:g} Hz from 0")
     R = _rot(arrays["q"])
-    r = np.swapaxes(R @ rig.attach.T, -1, -2)  # (K, n, 3)
-    P = r + arrays["p"][:, None, :]
-    d = rig.anchors[None] - P
+    P = _rotated(R, rig.attach) + arrays["p"][:, None, :]  # (K, n, 3)
+    L_ik = norms(rig.anchors[None] - P)
     s = _Samples(t=t, rate=rate, h=h, p=arrays["p"], q=arrays["q"], v=arrays["v"], om=arrays["omega"], a=arrays["a"], al=arrays["alpha"],
-                 L=arrays["lengths"], Ld=arrays["speeds"], ten=arrays["tensions"], R=R, r=r, P=P, d=d, L_ik=norms(d))
+                 L=arrays["lengths"], Ld=arrays["speeds"], ten=arrays["tensions"], R=R, P=P, L_ik=L_ik, attach=rig.attach, anchors=rig.anchors)
     e = np.abs(s.L_ik - s.L)
     k, c = _argmax2(e)
     chk.add("ik_lengths", e[k, c - 1], IK_TOL_M, "m", k=k, cable=c, what="lengths match the pose (IK)")
@@ -281,7 +293,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     stop_parts = plan.parts(max(STOP_PARTS_PER_THREAD * n_threads if n_threads > 1 else 1, -(-plan.moving.size // STOP_RANGE_SAMPLES)))
     parts = (
         functools.partial(_plain_checks, s, rig, limits),
-        lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=s.p, P=P, d=d, L=s.L_ik, omega=s.om,  # rider, dose, interference
+        lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=s.p, P=P, d=None, L=s.L_ik, omega=s.om,  # rider, dose, interference
                               a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity, ranges=sample_ranges(K)),
         functools.partial(_fk_checks, rig, s),
         *(functools.partial(plan.solve, part) for part in stop_parts),
