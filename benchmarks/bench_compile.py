@@ -17,7 +17,8 @@ import resource
 import time
 
 
-def make_ride(rate_hz: float = 1000.0, seed: int = 7) -> dict:
+def make_ride(rate_hz: float = 1000.0, seed: int = 7, duration_s: float = 180.0) -> dict:
+    """The benchmark ride: rounds of 9 s (default 20: 180 s), alternately authored and planned."""
     import numpy as np
 
     rng = np.random.default_rng(seed)
@@ -29,9 +30,10 @@ def make_ride(rate_hz: float = 1000.0, seed: int = 7) -> dict:
 
     kfs: list[dict] = [{"pose": [0.0, 0.0, 1.5, 0.0, 0.0, 0.0]}]
     period = 9.0
-    for r in range(20):
+    rounds = max(2, int(round(duration_s / period)))
+    for r in range(rounds):
         start = r * period
-        n = 3 if r < 19 else 2
+        n = 3 if r < rounds - 1 else 2
         authored = r % 2 == 0
         for j in range(1, n + 1):
             kf = {"pose": pose()}
@@ -44,7 +46,7 @@ def make_ride(rate_hz: float = 1000.0, seed: int = 7) -> dict:
                     kf["t"] = start + period  # arrival time: wait here until then
                     kf["stop"] = True
             kfs.append(kf)
-    return {"format": "vss-ride/1", "name": "bench_180s", "rig": "williams2007", "output_rate_hz": rate_hz,
+    return {"format": "vss-ride/1", "name": f"bench_{rounds * period:g}s", "rig": "williams2007", "output_rate_hz": rate_hz,
             "limits": {"cable_accel_max_m_s2": 4.0}, "keyframes": kfs}
 
 

@@ -19,11 +19,14 @@ def cmd_compile(args) -> int:
     from ..export import write_bundle
     from ..model.ride import load_ride
     from ..pipeline import compile_ride
+    from .batch import is_batch, run_batch
 
+    start = start_time_ns(args.start_time)
+    if is_batch(args):
+        return run_batch(args, start)
     output = output_file(args.output, "-o", "track.mcap")
     report_path = output_file(args.report, "--report", "report.json") if args.report else None
-    start = start_time_ns(args.start_time)
-    ride = load_ride(args.ride)
+    ride = load_ride(args.ride[0])
     try:
         with _progress(not args.quiet) as cb:
             compiled = compile_ride(ride, progress=cb, threads=args.threads)
@@ -129,19 +132,27 @@ def register(sub) -> None:
     p = add_command(sub, "compile", "ride file → verified MCAP track (exit 0 only when verified)",
                     ["vss compile rides/car_chicane.yaml -o out/car_chicane.mcap --report out/report.json",
                      "vss compile ride.yaml -o track.mcap --start-time 2026-01-01T00:00:00Z   # stamps from a fixed instant",
-                     "vss compile ride.yaml -o track.mcap --quiet --json"],
+                     "vss compile ride.yaml -o track.mcap --quiet --json",
+                     "vss compile rides/*.yaml -o out/            # a batch: out/<ride stem>.mcap, in parallel processes"],
                     "An infeasible ride exits 3 and writes no track (with --report, a JSON report naming the segment, "
-                    "keyframe, cable, constraint, value, limit and time). Missing directories of -o and --report are created.")
-    p.add_argument("ride", help="ride file (YAML or JSON)")
-    p.add_argument("-o", "--output", required=True, metavar="MCAP", help="the track file to write")
-    p.add_argument("--report", metavar="JSON", help="write the verification (or infeasibility) report as JSON here")
+                    "keyframe, cable, constraint, value, limit and time). Missing directories of -o and --report are created. "
+                    "Several rides, or -o ending in '/', compile as a batch: each ride to OUTDIR/<stem>.mcap (reports "
+                    "to --report DIR/<stem>.json), in --jobs processes; a line per ride, a summary line, exit 0 only if "
+                    "every ride verified (else the largest code of the failed rides).")
+    p.add_argument("ride", nargs="+", help="ride file(s) (YAML or JSON)")
+    p.add_argument("-o", "--output", required=True, metavar="MCAP|DIR", help="the track file to write (a directory for a batch)")
+    p.add_argument("--report", metavar="JSON|DIR", help="write the verification (or infeasibility) report as JSON here "
+                                                          "(a directory for a batch)")
+    p.add_argument("--jobs", "-j", type=int, default=None, metavar="N",
+                   help="a batch's worker processes (default: one per core, at most one per ride)")
     p.add_argument("--start-time", metavar="T", default=None,
                    help="ride time 0 on the file's clock: seconds since 1970-01-01 UTC or an ISO 8601 time with a zone "
                         "(default 0; for players that read time 0 as 'no time yet'; the file stays deterministic)")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
     p.add_argument("--json", action="store_true", help="summary as JSON on stdout")
     p.add_argument("--threads", type=int, default=None, metavar="N",
-                   help="threads to plan and verify with (default $VSS_THREADS, else 2; the track is the same for any N)")
+                   help="threads to plan and verify with (default $VSS_THREADS, else 2; in a batch, the cores per "
+                        "process; the track is the same for any N)")
     p.set_defaults(func=cmd_compile)
 
     p = add_command(sub, "verify", "re-verify an MCAP track from its own contents (exit 3 if it fails)",
