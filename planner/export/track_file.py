@@ -11,7 +11,7 @@ import json
 import os
 import struct
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO, Callable
 
 import numpy as np
 
@@ -120,9 +120,16 @@ def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0, threads: i
     """A verified track bundle as MCAP (ros2 profile; README "MCAP contract"). Ride time 0 is
     `start_time_ns` on the file's clock (log, publish and header times; default 0). Refuses a
     bundle that is not verified. Chunks are compressed in `threads` threads (the same bytes)."""
+    from .writer import write_mcap
+
+    return write_mcap(**_mcap_arguments(bundle, start_time_ns, threads))
+
+
+def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None) -> dict:
+    """What `write_mcap` writes for a bundle (after refusing one that is not verified)."""
     from ..verification.checks import summary
     from .rosbag2 import QOS_LATCHED, QOS_STREAM, TopicRecord, channel_metadata, rosbag2_record
-    from .writer import Stream, write_mcap
+    from .writer import Stream
 
     if not bundle.verified:
         raise VerificationError("refusing to export a track that was not verified or failed verification", report=bundle.verification)
@@ -156,19 +163,23 @@ def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0, threads: i
         (name, "application/json", json.dumps(doc, sort_keys=True, indent=2).encode())
         for name, doc in (("ride.json", bundle.ride_doc), ("rig.json", bundle.rig_doc), ("verification.json", bundle.verification))
     ]
-    return write_mcap(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels, streams=streams,
-                      metadata=[("vss", meta), ("rosbag2", rosbag2_record(topics, start_ns=start, end_ns=end, custom_data=meta))],
-                      attachments=attachments, chunk_size=CHUNK_SIZE, threads=threads)
+    return dict(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels, streams=streams,
+                metadata=[("vss", meta), ("rosbag2", rosbag2_record(topics, start_ns=start, end_ns=end, custom_data=meta))],
+                attachments=attachments, chunk_size=CHUNK_SIZE, threads=threads)
 
 
 def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0, threads: int | None = None) -> Path:
-    """Write a verified track bundle's MCAP atomically (temp file, fsync, rename)."""
-    return write_atomic(path, bundle_mcap_bytes(bundle, start_time_ns=start_time_ns, threads=threads))
+    """Write a verified track bundle's MCAP atomically (temp file, fsync, rename), streamed to
+    the file (the same bytes as `bundle_mcap_bytes`, never all in memory)."""
+    from .writer import write_mcap
+
+    arguments = _mcap_arguments(bundle, start_time_ns, threads)  # (refuses before any file is made)
+    return write_atomic(path, lambda f: write_mcap(**arguments, out=f))
 
 
-def write_atomic(path: str | Path, data: bytes) -> Path:
-    """Write `data` to `path` atomically (temp file beside it, fsync, rename), creating missing
-    parent directories. The file gets mode 0666 less the umask (0644 under the usual umask),
+def write_atomic(path: str | Path, data: bytes | Callable[[BinaryIO], object]) -> Path:
+    """Write `data` (bytes, or a function that writes them to a binary file) to `path`
+    atomically (temp file beside it, fsync, rename), creating missing parent directories. The file gets mode 0666 less the umask (0644 under the usual umask),
     like any file a program creates: a player running as another user can read it."""
     import secrets
     import socket
@@ -187,7 +198,10 @@ def write_atomic(path: str | Path, data: bytes) -> Path:
             continue
     try:
         with os.fdopen(fd, "wb") as f:
-            f.write(data)
+            if callable(data):  # a writer of the contents
+                data(f)
+            else:
+                f.write(data)
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)

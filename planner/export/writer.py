@@ -15,6 +15,7 @@ import io
 import struct
 import zlib
 from dataclasses import dataclass
+from typing import BinaryIO
 
 import numpy as np
 
@@ -143,10 +144,12 @@ def write_mcap(
     chunk_size: int = 4 * 1024 * 1024,
     zstd_level: int = 1,
     threads: int | None = None,
-) -> bytes:
-    """The whole file as bytes. Schema ids and channel ids are 1-based in list order. Chunks
-    are compressed in `threads` threads (default: `planner.base.parallel.default_threads()`);
-    the bytes are the same for any number."""
+    out: BinaryIO | None = None,
+) -> bytes | None:
+    """The whole file as bytes, or written to the binary file `out` from its current position
+    (then None: the file is never held in memory). Schema ids and channel ids are 1-based in
+    list order. Chunks are compressed in `threads` threads (default:
+    `planner.base.parallel.default_threads()`); the bytes are the same for any number."""
     import zstandard
 
     from ..base.parallel import map_ahead, resolve
@@ -169,7 +172,8 @@ def write_mcap(
     )
 
     threads = resolve(threads)
-    out = io.BytesIO()
+    as_bytes = out is None
+    out = io.BytesIO() if as_bytes else _Counting(out)
     rb = RecordBuilder()
     crc = zlib.crc32(MAGIC)
     out.write(MAGIC)
@@ -300,4 +304,20 @@ def write_mcap(
     Footer(summary_start=summary_start, summary_offset_start=summary_offset_start, summary_crc=scrc).write(fb)
     out.write(fb.end())
     out.write(MAGIC)
-    return out.getvalue()
+    return out.getvalue() if as_bytes else None
+
+
+class _Counting:
+    """A binary file's writes with `tell` counted from where writing began (offsets in the
+    file are from its start: the file is written from position 0)."""
+
+    def __init__(self, f: BinaryIO):
+        self._f, self._pos = f, 0
+
+    def write(self, data) -> int:
+        self._f.write(data)
+        self._pos += len(data)
+        return len(data)
+
+    def tell(self) -> int:
+        return self._pos
