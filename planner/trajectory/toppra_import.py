@@ -16,11 +16,22 @@ import sys
 import threading
 import types
 
-_LOCK = threading.Lock()
+_LOCK = threading.RLock()
+#: The placeholders in sys.modules while toppra is imported (by name).
+_PLACED: dict[str, types.ModuleType] = {}
+
+
+def _take_out_placeholders() -> None:
+    for name, placeholder in list(_PLACED.items()):
+        if sys.modules.get(name) is placeholder:
+            del sys.modules[name]
+    _PLACED.clear()
 
 
 class _Deferred(types.ModuleType):
-    """A placeholder module: its first attribute access imports the real module `name`."""
+    """A placeholder module: its first attribute access imports the real module `name` (if
+    that happens while the placeholders are still in sys.modules, from another thread or
+    from toppra's own import, they are taken out first: the real package is imported)."""
 
     def __init__(self, name: str):
         super().__init__(name)
@@ -29,9 +40,23 @@ class _Deferred(types.ModuleType):
     def __getattr__(self, attr: str):
         real = self.__dict__["_deferred_real"]
         if real is None:
-            real = importlib.import_module(self.__name__)
+            with _LOCK:
+                _take_out_placeholders()
+                real = importlib.import_module(self.__name__)
             self.__dict__["_deferred_real"] = real
         return getattr(real, attr)
+
+
+def _put_placeholders() -> None:
+    """matplotlib and matplotlib.pyplot as placeholders, unless matplotlib is imported."""
+    if "matplotlib" in sys.modules:
+        return
+    top = _Deferred("matplotlib")
+    top.__path__ = []  # a package (so `import matplotlib.pyplot` resolves the submodule here)
+    pyplot = _Deferred("matplotlib.pyplot")
+    top.__dict__["pyplot"] = pyplot  # `import matplotlib.pyplot as plt` reads this attribute
+    _PLACED.update({"matplotlib": top, "matplotlib.pyplot": pyplot})
+    sys.modules.update(_PLACED)
 
 
 def import_toppra() -> types.ModuleType:
@@ -41,20 +66,12 @@ def import_toppra() -> types.ModuleType:
     if mod is not None and "toppra" in sys.modules:
         return sys.modules["toppra"]
     with _LOCK:
-        placed: dict[str, _Deferred] = {}
-        if "matplotlib" not in sys.modules:
-            top = placed["matplotlib"] = _Deferred("matplotlib")
-            top.__path__ = []  # a package (so `import matplotlib.pyplot` resolves the submodule here)
-            pyplot = placed["matplotlib.pyplot"] = _Deferred("matplotlib.pyplot")
-            top.__dict__["pyplot"] = pyplot  # `import matplotlib.pyplot as plt` reads this attribute
-            sys.modules.update(placed)
+        _put_placeholders()
         try:
             import toppra
             import toppra.algorithm  # noqa: F401
             import toppra.constraint  # noqa: F401
             import toppra.interpolator  # noqa: F401
         finally:
-            for name, placeholder in placed.items():
-                if sys.modules.get(name) is placeholder:
-                    del sys.modules[name]
+            _take_out_placeholders()
     return toppra

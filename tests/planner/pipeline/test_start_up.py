@@ -1,4 +1,4 @@
-"""The stop check's window extremes (`planner.pipeline.stops._Spans`) are exactly the sliding
+"""Start-up and the stop windows. The stop check's window extremes (`planner.pipeline.stops._Spans`) are exactly the sliding
 filters they replace (scipy.ndimage's, which the planner no longer imports at start-up)."""
 
 from __future__ import annotations
@@ -38,3 +38,32 @@ def test_planner_start_up_imports_neither_ndimage_nor_matplotlib():
             "print(sorted(m for m in sys.modules if m.startswith(('matplotlib', 'scipy.ndimage'))))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == "[]"
+
+
+def test_toppra_placeholders_give_the_real_matplotlib_even_inside_the_import_window():
+    """toppra's `plt` resolves to the real pyplot afterwards; a placeholder used while the
+    placeholders are still in sys.modules (another thread's `import matplotlib` then) takes
+    them out and imports the real package instead of recursing."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from planner.trajectory import toppra_import as ti\n"
+        "ti._put_placeholders()\n"
+        "import matplotlib\n"
+        "assert isinstance(matplotlib, ti._Deferred)\n"
+        "assert matplotlib.__version__ and not isinstance(sys.modules['matplotlib'], ti._Deferred)\n"
+        "ti.import_toppra()\n"
+        "import toppra.algorithm.algorithm as a\n"
+        "import matplotlib.pyplot as real\n"
+        "assert a.plt is real or a.plt.figure is real.figure\n"
+        "print('ok')\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.stdout.strip() == "ok", out.stderr
+    code = ("from planner.trajectory.toppra_import import import_toppra; import sys; t = import_toppra(); "
+            "import toppra.algorithm.algorithm as a; assert 'matplotlib' not in sys.modules; "
+            "import matplotlib.pyplot as real; assert a.plt.figure is real.figure; print('ok')")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.stdout.strip() == "ok", out.stderr
