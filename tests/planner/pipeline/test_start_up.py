@@ -1,5 +1,6 @@
-"""Start-up and the stop windows. The stop check's window extremes (`planner.pipeline.stops._Spans`) are exactly the sliding
-filters they replace (scipy.ndimage's, which the planner no longer imports at start-up)."""
+"""Start-up: the stop check's window extremes (`planner.pipeline.stops._Spans`) are exactly
+the sliding filters they replace (scipy.ndimage's, which the planner no longer imports), and
+toppra is imported without matplotlib (`planner.trajectory.toppra_import`)."""
 
 from __future__ import annotations
 
