@@ -59,8 +59,9 @@ def main() -> None:
     args = ap.parse_args()
 
     t_import = time.perf_counter()
-    import toppra  # noqa: F401  (counted as import time, not compile time)
+    from planner.trajectory.toppra_import import import_toppra
 
+    import_toppra()  # (counted as import time, not compile time; without matplotlib, as the planner does)
     from planner.export import write_bundle
     from planner.model.ride import ride_from_document
     from planner.pipeline.compile import compile_ride
