@@ -54,6 +54,8 @@ BLOCK_INSTANTS = 12
 MOVING_M_S = 1e-6
 #: Rounding allowed when nominal times become sample indices [samples].
 INDEX_SLACK = 1e-9
+#: Stops whose tensions are checked against the facets at once (bounds the temporaries).
+TENSION_BLOCK = 2048
 
 
 def stop_instants(T: float) -> np.ndarray:
@@ -105,13 +107,16 @@ def warp_states(T: float | np.ndarray, f: np.ndarray) -> tuple[np.ndarray, ...]:
 def sparse_table(x: np.ndarray, longest: int) -> np.ndarray:
     """Range-maximum table along axis 0 for windows of up to `longest` rows: level L holds
     max(x[i : i + 2^L]) (clipped at the end); (levels, *x.shape)."""
-    out = [x]
-    while (1 << len(out)) <= min(longest, x.shape[0]):
-        prev, step = out[-1], 1 << (len(out) - 1)
-        nxt = prev.copy()
-        nxt[:-step] = np.maximum(prev[:-step], prev[step:])
-        out.append(nxt)
-    return np.stack(out)
+    levels = 1
+    while (1 << levels) <= min(longest, x.shape[0]):
+        levels += 1
+    out = np.empty((levels,) + x.shape, dtype=x.dtype)  # filled in place (no list to stack)
+    out[0] = x
+    for lev in range(1, levels):
+        prev, nxt, step = out[lev - 1], out[lev], 1 << (lev - 1)
+        nxt[-step:] = prev[-step:]
+        np.maximum(prev[:-step], prev[step:], out=nxt[:-step])
+    return out
 
 
 def window_rows(lo: np.ndarray, hi: np.ndarray, rows: int) -> tuple[np.ndarray, np.ndarray]:
@@ -273,7 +278,11 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
 
     def stop_tensions_ok(ji: np.ndarray, coef: np.ndarray) -> np.ndarray:
         """Exactly: is the stop's wrench (1 − σ̇²) w_s + σ̇² w_n + σ̈ W_v, at the nominal sample
-        ji (g, instants) of each instant, in the zonotope of [lo, hi]? coef (instants, 3)."""
+        ji (g, instants) of each instant, in the zonotope of [lo, hi]? coef (instants, 3).
+        In blocks of TENSION_BLOCK stops (the facets of a sample are ~12 KB)."""
+        return np.concatenate([stop_tensions_block(ji[i : i + TENSION_BLOCK], coef) for i in range(0, ji.shape[0], TENSION_BLOCK)])
+
+    def stop_tensions_block(ji: np.ndarray, coef: np.ndarray) -> np.ndarray:
         u, inv = np.unique(ji, return_inverse=True)
         c, Ks, valid = facet_vectors(S[u])
         E = facet_values(c, Ks, P[u] - np.array([mid, mid, 0.0])[None, :, None])  # (u, 3, 126)
