@@ -8,7 +8,7 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from planner.base.errors import InputError, format_pydantic_errors
-from planner.model.ride import Keyframe, RideFile, SineMotion
+from planner.model.ride import MOTIONS, Keyframe, RideFile
 from planner.model.rig import RigFile
 from planner.rigs.loading import BUILTIN_RIGS, load_rig
 
@@ -66,7 +66,7 @@ def check_ride_limits(ride: RideFile, settings: Settings) -> None:
             extra += it.hold
             if it.t is not None:
                 authored = max(authored, it.t)
-        elif isinstance(it, SineMotion):
+        elif isinstance(it, tuple(MOTIONS.values())):
             extra += it.duration
     least = authored + extra
     if least > settings.max_ride_duration_s:

@@ -74,20 +74,23 @@ class VerificationError(VssError):
 
 
 #: Union tags pydantic puts into error locations; users never wrote them.
-_UNION_TAGS = {"keyframe", "motion"}
+_UNION_TAGS = {"keyframe", "motion", "sine", "samples"}
 
 
-def _loc(parts: tuple) -> str:
+def _loc(parts: tuple, *, tag_is_key: bool = False) -> str:
+    """`keyframes[3].pose` from pydantic's location, without the union members' tags (which
+    follow an index, or another tag); with `tag_is_key` (an invalid tag) the last part is kept."""
     out = ""
-    prev_index = False
-    for p in parts:
+    after = False  # after an index or a skipped tag
+    for n, p in enumerate(parts):
         if isinstance(p, int):
             out += f"[{p}]"
-            prev_index = True
+            after = True
             continue
-        if not (p in _UNION_TAGS and prev_index) and str(p).isidentifier():  # not a union member's type tag
+        tag = p in _UNION_TAGS and after and not (tag_is_key and n == len(parts) - 1)
+        if not tag and str(p).isidentifier():
             out += f".{p}" if out else str(p)
-        prev_index = False
+        after = tag
     return out
 
 
@@ -101,7 +104,7 @@ def format_pydantic_errors(exc: Any, prefix: str = "", *, model: Any = None, tex
     items = []
     for err in exc.errors():
         raw = tuple(err.get("loc", ()))
-        loc = _loc(raw)
+        loc = _loc(raw, tag_is_key=err.get("type") == "union_tag_invalid")
         msg = str(err.get("msg", "invalid")).removeprefix("Value error, ")
         m = re.match(r"^([A-Za-z_][\w\[\]\.]*): (.*)$", msg, re.S)
         if m and "[" in m.group(1):  # a model validator naming its own field: keyframes[3].t: ...
@@ -175,8 +178,8 @@ def _members(tp: Any) -> list[tuple[Any, tuple]]:
     from typing import Union, get_args, get_origin
 
     tp, meta = _strip(tp)
-    if get_origin(tp) in (Union, types.UnionType):
-        return [m for a in get_args(tp) if a is not type(None) for m in _members(a)]
+    if get_origin(tp) in (Union, types.UnionType):  # (a union's tag applies to each of its members)
+        return [(m, meta + mm) for a in get_args(tp) if a is not type(None) for m, mm in _members(a)]
     return [(tp, meta)]
 
 
@@ -188,14 +191,18 @@ def _model_in(tp: Any) -> Any:
 
 
 def _descend(tp: Any, part: Any) -> Any:
-    from typing import get_args, get_origin
+    from typing import Literal, Union, get_args, get_origin
 
     from pydantic import BaseModel
 
     members = _members(tp)
     if isinstance(part, str):
-        for m, meta in members:  # a union member's tag (pydantic puts it into the location)
-            if any(getattr(x, "tag", None) == part for x in meta):
+        tagged = [m for m, meta in members if any(getattr(x, "tag", None) == part for x in meta)]
+        if tagged:  # a union member's tag (pydantic puts it into the location)
+            return tagged[0] if len(tagged) == 1 else Union[tuple(tagged)]
+        for m, _ in members:  # a discriminated union's tag: the member whose Literal field has it
+            if isinstance(m, type) and issubclass(m, BaseModel) and part not in m.model_fields and any(
+                    get_origin(f.annotation) is Literal and part in get_args(f.annotation) for f in m.model_fields.values()):
                 return m
         for m, _ in members:
             if isinstance(m, type) and issubclass(m, BaseModel) and part in m.model_fields:

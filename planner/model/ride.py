@@ -23,6 +23,10 @@ MAX_ITEMS = 2000
 MAX_RATE_HZ = 10_000.0
 MAX_DURATION_S = 3600.0
 MAX_DESCRIPTION_CHARS = 10_000
+#: A sampled motion (`motion: samples`): at most this many poses (an hour at 50 Hz; the service's
+#: body limit, 2 MB by default, holds about 40 000 poses written to 0.1 mm and 0.001°) and this rate.
+MAX_POSE_SAMPLES = 180_000
+MAX_SAMPLES_RATE_HZ = 1000.0
 #: Physical ranges of ride numbers (every number is also finite): positions [m], angles [deg],
 #: angular frequencies [rad/s], tensions [N]; far beyond any VSS rig, short of overflow.
 POSITION_MAX_M = 100.0
@@ -92,13 +96,48 @@ class SineMotion(_Frozen):
         return self
 
 
+class SamplesMotion(_Frozen):
+    """Canned motion: a sampled pose track about the pose where it starts (e.g. a motion cue).
+
+    pose(k / rate_hz) = start + poses[k] on the six pose coordinates, k = 0 … n − 1; poses[0] is
+    zero (the motion starts where the ride is) and the motion lasts (n − 1) / rate_hz seconds,
+    authored timing. The planner passes a quintic spline (C⁴, orientation on SO(3)) through the
+    samples, at rest at both ends: a track that starts or ends moving is brought to rest there
+    within one sample interval (a cue fades in and out). The ride continues from the last pose.
+    """
+
+    motion: Literal["samples"]
+    rate_hz: float = Field(gt=0, le=MAX_SAMPLES_RATE_HZ, description="samples per second [Hz]")
+    poses: Annotated[list[Vec6], Field(min_length=2, max_length=MAX_POSE_SAMPLES)] = Field(
+        description="[x, y, z, alpha, beta, gamma] offsets from the start pose, one per sample: metres and degrees")
+    label: str | None = Field(default=None, max_length=200)
+
+    @property
+    def duration(self) -> float:
+        """(n − 1) / rate_hz [s]."""
+        return (len(self.poses) - 1) / self.rate_hz
+
+    @model_validator(mode="after")
+    def _starts_here(self) -> SamplesMotion:
+        if any(v != 0 for v in self.poses[0]):
+            raise ValueError(f"poses[0] must be zeros: the motion starts at the pose where it starts (got {self.poses[0]})")
+        if self.duration > MAX_DURATION_S:
+            raise ValueError(f"{len(self.poses)} poses at {self.rate_hz:g} Hz last {self.duration:g} s, over {MAX_DURATION_S:g} s")
+        return self
+
+
+#: The canned motions, by their `motion` tag.
+MOTIONS = {"sine": SineMotion, "samples": SamplesMotion}
+Motion = Annotated[Union[SineMotion, SamplesMotion], Field(discriminator="motion")]
+
+
 def _item_kind(v: Any) -> str:
     if isinstance(v, dict):
         return "motion" if "motion" in v else "keyframe"
-    return "motion" if isinstance(v, SineMotion) else "keyframe"
+    return "motion" if isinstance(v, tuple(MOTIONS.values())) else "keyframe"
 
 
-Item = Annotated[Union[Annotated[Keyframe, Tag("keyframe")], Annotated[SineMotion, Tag("motion")]], Discriminator(_item_kind)]
+Item = Annotated[Union[Annotated[Keyframe, Tag("keyframe")], Annotated[Motion, Tag("motion")]], Discriminator(_item_kind)]
 
 
 class Planning(_Frozen):

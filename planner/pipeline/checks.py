@@ -69,7 +69,8 @@ def _check_path_only(ctx: Context, path: PosePath, place: Place) -> None:
     from ..verification.interference import interference_distances  # (the geometry; the track is verified anew)
 
     rig, limits, margin = ctx.rig, ctx.limits, ctx.opts.tension_margin_N
-    s = np.linspace(0.0, path.s_end, max(PATH_CHECK_MIN, PATH_CHECK_PER_PIECE * path.pieces) + 1)
+    n = getattr(path, "path_points", None) or PATH_CHECK_PER_PIECE * path.pieces  # (a sampled path says how many)
+    s = np.linspace(0.0, path.s_end, max(PATH_CHECK_MIN, n) + 1)
     ps = path.evaluate(s)
     L, _, _ = cable_derivatives_from_path(rig, ps)
     _length_range(limits, L, place, where=lambda k: {"path_fraction": float(s[k] / path.s_end)})

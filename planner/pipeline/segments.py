@@ -11,10 +11,10 @@ import numpy as np
 from ..base.errors import InfeasibleError, InputError
 from ..base.units import POSE_EPS_M, TIME_EPS_S
 from ..model.limits import Limits
-from ..model.ride import Keyframe, RideFile, SineMotion
+from ..model.ride import MOTIONS, Keyframe, RideFile, SamplesMotion, SineMotion
 from ..model.rig import Rig
 from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
-from ..trajectory.path import PosePath, SinePath, SplinePath, StationaryPath, chord_knots
+from ..trajectory.path import PosePath, SampledPath, SinePath, SplinePath, StationaryPath, chord_knots
 from ..trajectory.scaling import SmoothTimeScaling, TimeScaling
 from .ahead import _Ahead, _in_place
 from .checks import _check_authored, _check_hold, _check_keyframe
@@ -70,7 +70,7 @@ def _is_stop(items, i: int) -> bool:
     it = items[i]
     last = i == len(items) - 1
     nxt = None if last else items[i + 1]
-    nxt_rest = isinstance(nxt, SineMotion) or (isinstance(nxt, Keyframe) and nxt.interpolation == "ptp")
+    nxt_rest = isinstance(nxt, tuple(MOTIONS.values())) or (isinstance(nxt, Keyframe) and nxt.interpolation == "ptp")
     return last or it.hold > 0 or it.stop or nxt_rest or it.interpolation == "ptp"
 
 
@@ -141,6 +141,14 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> l
             add("motion", [i], path, _authored_timing(path, k), True, stretch=k)
             run = [i]  # the pose after the motion is its start pose
             continue
+        if isinstance(it, SamplesMotion):
+            path = _samples_path(it, pos, rot)
+            k = call(_check_authored, (ctx, path), (Place(len(segs), (i,), t_now), "motion"), guess=1.0)
+            add("motion", [i], path, _authored_timing(path, k), True, stretch=k)
+            end = path.evaluate(np.array([path.s_end]))
+            pos, rot = end.p[0], end.R[0]  # the ride continues from the motion's last pose
+            run = [i]
+            continue
         pos_i, rot_i = _pose(it)
         _check_keyframe(ctx, i, pos_i, rot_i)
         run.append(i)
@@ -190,6 +198,14 @@ def _euler_of(R: np.ndarray) -> np.ndarray:
     from ..physics.transforms import euler_zyx_from_rotations
 
     return euler_zyx_from_rotations(R)
+
+
+def _samples_path(it: SamplesMotion, pos: np.ndarray, rot: np.ndarray) -> SampledPath:
+    """The sampled motion as an authored path (s = t): a quintic spline at rest at both ends
+    through start + poses[k] (pose coordinates, degrees converted) at t = k / rate_hz."""
+    start = np.concatenate([pos, _euler_of(rot)])
+    q = start + poses_from_poses_deg(np.array(it.poses, dtype=float))
+    return SampledPath(it.rate_hz, q[:, :3], rotations_from_euler_zyx(q[:, 3:]))
 
 
 def _authored_timing(path: PosePath, factor: float) -> TimeScaling:

@@ -150,6 +150,25 @@ class SplinePath(PosePath):
         )
 
 
+class SampledPath(SplinePath):
+    """A sampled pose track (`planner.model.ride.SamplesMotion`) timed s = t: the quintic spline
+    at rest at both ends through the samples at t_k = k / rate. Its smooth pieces are the sample
+    intervals, short and alike, so the checks that no timing can fix resolve it with
+    CHECK_POINTS_PER_SAMPLE positions per interval (`path_points`) rather than per keyframe piece.
+
+    The spline interpolates: quantisation noise ε in the samples shows as jerk ≈ 30 ε rate³
+    (0.1 µm at 100 Hz: 3 m/s³), so write the poses to that precision."""
+
+    CHECK_POINTS_PER_SAMPLE = 4
+
+    def __init__(self, rate_hz: float, positions: np.ndarray, rotations: np.ndarray):
+        n = len(positions)
+        super().__init__(np.arange(n) / float(rate_hz), positions, rotations, ends="rest")
+        self.rate_hz = float(rate_hz)
+        self.path_points = self.CHECK_POINTS_PER_SAMPLE * (n - 1)
+        self.key = ("samples",) + self.key[1:]
+
+
 def chord_knots(positions: np.ndarray, rotations: np.ndarray) -> np.ndarray:
     """Cumulative chord length [m] of poses: |Δp| + ρ |Δθ| with ρ = ROTATION_LENGTH_M_PER_RAD."""
     dp = np.linalg.norm(np.diff(positions, axis=0), axis=-1)

@@ -76,3 +76,38 @@ def test_schema_and_hash():
     b = ride_from_document(ride_doc())
     c = ride_from_document(ride_doc(name="other"))
     assert ride_sha256(a) == ride_sha256(b) != ride_sha256(c)
+
+
+# ---------------------------------------------------------------- motion: samples (issue 19)
+def _samples(**over):
+    return {"motion": "samples", "rate_hz": 100, "poses": [[0] * 6, [0.001, 0, 0, 0, 0.01, 0], [0.002, 0, 0, 0, 0.02, 0]], **over}
+
+
+@pytest.mark.parametrize(
+    "item, loc, words",
+    [
+        (_samples(rate_hz=0), "keyframes[1].rate_hz", "greater than 0"),
+        (_samples(rate_hz=5000), "keyframes[1].rate_hz", "less than or equal"),
+        (_samples(poses=[[0] * 6]), "keyframes[1].poses", "at least 2"),
+        (_samples(poses=[[0] * 6, [0, 0, float("nan"), 0, 0, 0]]), "keyframes[1].poses[1][2]", "finite"),
+        (_samples(poses=[[0] * 6, [0, 0, 0.1]]), "keyframes[1].poses[1]", "at least 6"),
+        (_samples(poses=[[0.1, 0, 0, 0, 0, 0], [0] * 6]), "keyframes[1]", "poses[0] must be zeros"),
+        (_samples(poses=[[0] * 6, [0] * 6], rate_hz=1e-4), "keyframes[1]", "over 3600 s"),
+        (_samples(speed=2), "keyframes[1].speed", "Extra inputs"),
+        ({"motion": "spiral"}, "keyframes[1].motion", "'sine', 'samples'"),
+        ({"motion": "sine", "duraton": 2, "amplitude": [0] * 6, "omega_rad_s": [0] * 6}, "keyframes[1].duration", "Field required"),
+    ],
+)
+def test_bad_samples_name_the_field(item, loc, words):
+    with pytest.raises(InputError) as ei:
+        ride_from_document(ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, item]))
+    assert words in str(ei.value)
+    assert str(ei.value).startswith(loc), str(ei.value)
+
+
+def test_samples_motion_is_one_item_with_its_duration():
+    poses = [[0.0] * 6] + [[1e-4 * k, 0, 0, 0, 0, 0] for k in range(1, 6001)]
+    r = ride_from_document(ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, _samples(poses=poses)]))
+    m = r.keyframes[1]
+    assert len(r.keyframes) == 2 and m.motion == "samples" and m.duration == pytest.approx(60.0)
+    assert ride_json_schema()["$defs"]["SamplesMotion"]["properties"]["motion"]["const"] == "samples"

@@ -67,3 +67,21 @@ def test_sine_path_derivatives_on_every_axis(amp, omega, phase):
     p = SinePath([0, 0, 1.6, 0, 0, 0], amp, omega, phase, 6.0, 1.0)
     s = np.concatenate([np.linspace(0.01, 5.99, 120), [1.0 - 1e-4, 1.0 + 1e-4, 5.0 - 1e-4, 5.0 + 1e-4]])
     _fd_check(p, s, tol=1e-5)
+
+
+def test_sampled_path_passes_through_its_samples_at_rest_at_both_ends():
+    from planner.trajectory.path import SampledPath
+
+    t = np.arange(201) / 50.0
+    q = np.zeros((t.size, 6))
+    q[:, 0] = 0.1 * np.sin(np.pi * t / 4) ** 2
+    q[:, 2] = 1.5 + 0.05 * np.sin(np.pi * t / 4) ** 3
+    q[:, 4] = np.deg2rad(5) * np.sin(np.pi * t / 4) ** 2
+    path = SampledPath(50.0, q[:, :3], rotations_from_euler_zyx(q[:, 3:]))
+    ps = path.evaluate(t)
+    assert path.s_end == 4.0 and path.pieces == 200 and path.path_points == 800
+    np.testing.assert_allclose(ps.p, q[:, :3], atol=1e-12)
+    np.testing.assert_allclose(ps.R, rotations_from_euler_zyx(q[:, 3:]), atol=1e-12)
+    for k in (0, -1):
+        assert np.abs(ps.dp[k]).max() < 1e-9 and np.abs(ps.ddp[k]).max() < 1e-9 and np.abs(ps.w[k]).max() < 1e-9
+    _fd_check(path, np.linspace(0.05, 3.95, 17))
