@@ -80,6 +80,12 @@ SCHEMAS: dict[str, str] = {
            ("sensor_msgs/CompressedImage", COMPRESSED_IMAGE), ("visualization_msgs/UVCoordinate", UV_COORDINATE),
            ("visualization_msgs/MeshFile", MESH_FILE)],
     ),
+    "sensor_msgs/msg/Imu": concat(
+        "std_msgs/Header header\n\ngeometry_msgs/Quaternion orientation\nfloat64[9] orientation_covariance\n\n"
+        "geometry_msgs/Vector3 angular_velocity\nfloat64[9] angular_velocity_covariance\n\n"
+        "geometry_msgs/Vector3 linear_acceleration\nfloat64[9] linear_acceleration_covariance\n",
+        _H + [("geometry_msgs/Quaternion", QUATERNION), ("geometry_msgs/Vector3", VECTOR3)],
+    ),
     "geometry_msgs/msg/Vector3Stamped": concat(
         "std_msgs/Header header\nVector3 vector\n", _H + [("geometry_msgs/Vector3", VECTOR3)]
     ),
@@ -295,6 +301,23 @@ def encode_vector3_stamped(t_ns, v, frame_id: str) -> np.ndarray:
     b.header(frame_id)
     b.vec("first", 3)
     return _fill(b, len(t_ns), t_ns, {"first": v})
+
+
+def encode_imu(t_ns, q, omega, lin, frame_id: str) -> np.ndarray:
+    """sensor_msgs/Imu: orientation q (K, 4) [x y z w] (None: unknown, orientation_covariance[0]
+    = −1 as REP 145 says), angular velocity and linear acceleration (specific force) (K, 3);
+    the other covariances zero (unknown)."""
+    K = len(t_ns)
+    b = CdrBuilder()
+    b.header(frame_id)
+    b.vec("all", 37)
+    x = np.zeros((K, 37))
+    if q is None:
+        x[:, 3], x[:, 4] = 1.0, -1.0
+    else:
+        x[:, :4] = q
+    x[:, 13:16], x[:, 25:28] = omega, lin
+    return _fill(b, K, t_ns, {"all": x})
 
 
 def encode_tf(t_ns, p, q, parent: str, child: str) -> np.ndarray:
