@@ -25,6 +25,7 @@ from .ros_msgs import (
     decode_joint_states,
     decode_pose_stamped,
     decode_vector_pair_stamped,
+    encode_imu,
     encode_joint_states,
     encode_marker_arrays,
     encode_pose_stamped,
@@ -56,6 +57,11 @@ TOPICS = (
     (TOPIC_TF_STATIC, "tf2_msgs/msg/TFMessage"),
     (TOPIC_SCENE, "visualization_msgs/msg/MarkerArray"),
 )
+#: The topics a cued ride adds (`TrackBundle.cue`): the vehicle reference and the delivered
+#: rider cue, both in the rider frame.
+TOPIC_CUE_VEHICLE = "/vss/cue/vehicle"
+TOPIC_CUE_RIDER = "/vss/cue/rider"
+CUE_TOPICS = ((TOPIC_CUE_VEHICLE, "sensor_msgs/msg/Imu"), (TOPIC_CUE_RIDER, "sensor_msgs/msg/Imu"))
 LATCHED = (TOPIC_TF_STATIC, TOPIC_SCENE)
 TF_RATE_HZ = 100.0
 MARKER_RATE_HZ = 30.0
@@ -93,8 +99,20 @@ def _check_start(start_time_ns: int, duration_ns: int) -> int:
     return int(start_time_ns)
 
 
+def _topics(bundle: TrackBundle) -> tuple[tuple[str, str], ...]:
+    return TOPICS + CUE_TOPICS if bundle.cue is not None else TOPICS
+
+
+def _cue_streams(bundle: TrackBundle, t_ns: np.ndarray) -> list:
+    cue = bundle.cue
+    if cue is None:
+        return []
+    return [(TOPIC_CUE_VEHICLE, t_ns, encode_imu(t_ns, cue.vehicle_q, cue.vehicle_w, cue.vehicle_f, RIDER_FRAME)),
+            (TOPIC_CUE_RIDER, t_ns, encode_imu(t_ns, bundle.track.q, cue.rider_w, cue.rider_f, RIDER_FRAME))]
+
+
 def _streams(bundle: TrackBundle, start_ns: int):
-    """The messages of every topic of `TOPICS`: (topic, log times (K,) ns, rows)."""
+    """The messages of every topic of `_topics(bundle)`: (topic, log times (K,) ns, rows)."""
     from .scene import moving_markers, rider_g, rider_point, static_markers
 
     track, rig = bundle.track, _rig(bundle.rig_doc)
@@ -113,7 +131,7 @@ def _streams(bundle: TrackBundle, start_ns: int):
         (TOPIC_RIDER, t_ns, encode_vector3_stamped(t_ns, rider_g(track, rig), RIDER_FRAME)),
         (TOPIC_TF, t_ns[itf], encode_tf(t_ns[itf], track.p[itf], track.q[itf], BASE_FRAME, PLATFORM_FRAME)),
         (TOPIC_MARKERS, t_ns[imk], encode_marker_arrays(t_ns[imk], moving_markers(track, rig, imk, lim["tension_min_N"], lim["tension_max_N"]))),
-    ]
+    ] + _cue_streams(bundle, t_ns)
 
 
 def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0) -> bytes:
@@ -128,11 +146,12 @@ def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0) -> bytes:
         raise VerificationError("refusing to export a track that was not verified or failed verification", report=bundle.verification)
     track = bundle.track
     start = _check_start(start_time_ns, int(_ns(track.t[-1])))
-    types = list(dict.fromkeys(typ for _, typ in TOPICS))
+    all_topics = _topics(bundle)
+    types = list(dict.fromkeys(typ for _, typ in all_topics))
     schemas = [(typ, "ros2msg", SCHEMAS[typ].encode()) for typ in types]
-    qos = {topic: QOS_LATCHED if topic in LATCHED else QOS_STREAM for topic, _ in TOPICS}
-    channels = [(topic, "cdr", types.index(typ) + 1, channel_metadata(typ, qos[topic])) for topic, typ in TOPICS]
-    channel_id = {topic: i + 1 for i, (topic, _) in enumerate(TOPICS)}
+    qos = {topic: QOS_LATCHED if topic in LATCHED else QOS_STREAM for topic, _ in all_topics}
+    channels = [(topic, "cdr", types.index(typ) + 1, channel_metadata(typ, qos[topic])) for topic, typ in all_topics]
+    channel_id = {topic: i + 1 for i, (topic, _) in enumerate(all_topics)}
     streams = [Stream(channel_id[topic], t, rows) for topic, t, rows in _streams(bundle, start)]
     dumps = lambda o: json.dumps(o, sort_keys=True, separators=(",", ":"))  # noqa: E731
     meta = {
@@ -150,15 +169,19 @@ def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0) -> bytes:
         "start_time_ns": str(start),
     }
     counts = {s.channel_id: len(s.log_time) for s in streams}
-    topics = [TopicRecord(topic, typ, qos[topic], counts[channel_id[topic]]) for topic, typ in TOPICS]
+    topics = [TopicRecord(topic, typ, qos[topic], counts[channel_id[topic]]) for topic, typ in all_topics]
     end = max(int(s.log_time[-1]) for s in streams)
     attachments = [
         (name, "application/json", json.dumps(doc, sort_keys=True, indent=2).encode())
         for name, doc in (("ride.json", bundle.ride_doc), ("rig.json", bundle.rig_doc), ("verification.json", bundle.verification))
     ]
+    metadata = [("vss", meta), ("rosbag2", rosbag2_record(topics, start_ns=start, end_ns=end, custom_data=meta))]
+    if bundle.cue is not None:  # cued rides only: every other file keeps its bytes
+        cue = bundle.cue
+        metadata.append(("vss_cue", {"method": cue.method, "params": dumps(cue.params), "scorecard": dumps(cue.scorecard)}))
+        attachments.append(("cue_scorecard.json", "application/json", json.dumps(cue.scorecard, sort_keys=True, indent=2).encode()))
     return write_mcap(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels, streams=streams,
-                      metadata=[("vss", meta), ("rosbag2", rosbag2_record(topics, start_ns=start, end_ns=end, custom_data=meta))],
-                      attachments=attachments, chunk_size=CHUNK_SIZE)
+                      metadata=metadata, attachments=attachments, chunk_size=CHUNK_SIZE)
 
 
 def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0) -> Path:

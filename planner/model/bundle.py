@@ -14,12 +14,30 @@ from .track import Track
 
 
 @dataclass(frozen=True, eq=False)
+class CueTrack:
+    """A motion cue beside its track (`planner.cueing`), at the track's sample times, in the rider
+    frame: the vehicle's specific force and angular velocity (the reference), the rider's (what
+    the track delivers at the rider point), (K, 3) [m/s², rad/s]; the vehicle's attitude as
+    quaternions (K, 4) [x y z w] or None; the method, its parameters and the scorecard (JSON-able)."""
+
+    vehicle_f: Any
+    vehicle_w: Any
+    vehicle_q: Any
+    rider_f: Any
+    rider_w: Any
+    method: str
+    params: dict[str, Any]
+    scorecard: dict[str, Any]
+
+
+@dataclass(frozen=True, eq=False)
 class TrackBundle:
     """track: the sampled track; rig_doc: the rig document it was planned for (a ride's
     tightened safety settings included); limits: the limits actually used (the keys of the
     rig file's `limits`); ride_doc and ride_sha256: the ride document and the hash of its
     canonical JSON; planning: the planning options used; verification: the verification
-    report (empty until verified); cable_names: the cables' names in order."""
+    report (empty until verified); cable_names: the cables' names in order; cue: a motion cue's
+    reference and scorecard (cued rides only)."""
 
     track: Track
     rig_doc: dict[str, Any]
@@ -29,6 +47,7 @@ class TrackBundle:
     planning: dict[str, Any] = field(default_factory=dict)
     verification: dict[str, Any] = field(default_factory=dict)
     cable_names: tuple[str, ...] = ()
+    cue: CueTrack | None = None
 
     @property
     def verified(self) -> bool:

@@ -244,6 +244,13 @@ def _rider_violations(ctx: Context, t: np.ndarray, G: np.ndarray, dG: np.ndarray
     return out
 
 
+def authored_violations(ctx: Context, path: PosePath, place: Place) -> list[Violation]:
+    """What `_check_authored` finds in an authored path, without looking for a stretch: raises
+    for what no timing can fix, returns the violations of the timed checks (empty: it passes)."""
+    _check_path_only(ctx, path, place)
+    return timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
+
+
 def _check_authored(ctx: Context, path: PosePath, place: Place, kind: str) -> float:
     """An authored segment (s = t) must meet every check the verifier makes, as written: first
     what no timing can fix (`_check_path_only`), then `timed_violations`. Returns the factor it

@@ -128,6 +128,7 @@ class CompiledRide:
             "segments": [s.describe() for s in self.segments],
             "verification": {"ok": self.bundle.verified, "checks": self.verification.get("checks", [])},
             "planning": self.planning,
+            **({"cue": self.bundle.cue.scorecard} if self.bundle.cue is not None else {}),
         }
 
 

@@ -142,7 +142,7 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> l
             run = [i]  # the pose after the motion is its start pose
             continue
         if isinstance(it, SamplesMotion):
-            path = _samples_path(it, pos, rot)
+            path = samples_path(it, pos, rot)
             k = call(_check_authored, (ctx, path), (Place(len(segs), (i,), t_now), "motion"), guess=1.0)
             add("motion", [i], path, _authored_timing(path, k), True, stretch=k)
             end = path.evaluate(np.array([path.s_end]))
@@ -200,7 +200,7 @@ def _euler_of(R: np.ndarray) -> np.ndarray:
     return euler_zyx_from_rotations(R)
 
 
-def _samples_path(it: SamplesMotion, pos: np.ndarray, rot: np.ndarray) -> SampledPath:
+def samples_path(it: SamplesMotion, pos: np.ndarray, rot: np.ndarray) -> SampledPath:
     """The sampled motion as an authored path (s = t): a quintic spline at rest at both ends
     through start + poses[k] (pose coordinates, degrees converted) at t = k / rate_hz."""
     start = np.concatenate([pos, _euler_of(rot)])
