@@ -20,6 +20,7 @@ EXAMPLES = """examples:
   vss plot out/car_chicane.mcap -o out/plots                   # PNG plots of a ride or track
   vss ik --pose 0.2 0.6 1.5 15 10 5                            # pose → cable lengths
   vss workspace --orientation 0 0 0 --grid 50                  # workspace volume and plot
+  vss cue rides/telemetry/car_lap.csv -o out/car_lap_cue.yaml  # vehicle telemetry → a cued ride
   vss COMMAND --help                                           # a command's options and examples
   eval "$(vss completion bash)"                                # shell completion (bash or zsh)
 
@@ -44,11 +45,13 @@ def _register_commands(sub) -> None:
     from importlib.metadata import entry_points
 
     from .completion import register as completion_command
+    from .cue import register as cue_command
     from .rides import register as ride_commands
     from .snapshots import register as snapshot_commands
 
     snapshot_commands(sub)
     ride_commands(sub)
+    cue_command(sub)
     completion_command(sub)
     for ep in sorted(entry_points(group="vss.commands"), key=lambda e: e.name):
         ep.load()(sub)

@@ -11,7 +11,7 @@ from planner.cli import build_parser
 from planner.cli.completion import bash_script, zsh_script
 
 #: The planner's own commands (the service adds serve, worker and keys through an entry point).
-PLANNER_COMMANDS = ("ik", "fk", "tensions", "feasibility", "workspace", "rigs", "schema", "compile", "verify", "plot", "completion")
+PLANNER_COMMANDS = ("ik", "fk", "tensions", "feasibility", "workspace", "rigs", "schema", "compile", "verify", "plot", "cue", "completion")
 
 
 def _subparsers(parser):
