@@ -19,9 +19,6 @@ def cmd_cue(args) -> int:
     card_out = output_file(args.scorecard, "--scorecard", "scorecard.json") if args.scorecard else None
     plot_out = output_file(args.plot, "--plot", "cue.png") if args.plot else None
     start = start_time_ns(args.start_time)
-    if args.method == "mpc":
-        raise InputError("the MPC cueing method is not in this planner version yet (issue 19); use --method washout",
-                         location="--method")
     src = Path(args.telemetry)
     if src.suffix.lower() == ".mcap":
         tel = telemetry_from_mcap(src, topic=args.topic)
@@ -56,6 +53,10 @@ def cmd_cue(args) -> int:
             r = "—" if s["correlation"] is None else f"{s['correlation']:.2f}"
             c.print(f"  f{ax}: RMSE {s['rmse']:.3f} m/s², r {r}, false cues {s['false_cues']['count']} "
                     f"({s['false_cues']['seconds']:.2f} s), MSDV {s['msdv_m_s15']['rider']:.2f} m/s^1.5")
+        if "mpc" in card:
+            m = card["mpc"]
+            c.print(f"  MPC: {m['steps']} steps of {m['step_s'] * 1e3:.0f} ms, solve median {m['solve_s_median'] * 1e3:.1f} ms, "
+                    f"p99 {m['solve_s_p99'] * 1e3:.1f} ms ({'real-time' if m['realtime'] else 'not real-time'})")
     return 0
 
 
@@ -63,12 +64,14 @@ def register(sub) -> None:
     p = add_command(sub, "cue", "vehicle telemetry (CSV or MCAP Imu) → a ride the VSS can fly, verified, with a cueing scorecard",
                     ["vss cue rides/telemetry/car_lap.csv -o out/car_lap_cue.yaml --compile out/car_lap_cue.mcap --scorecard out/card.json",
                      "vss cue flight.mcap --topic /imu -o cue.yaml --json"],
-                    "The classical washout (README 'Motion cueing'), scaled into the rig's workspace and scaled down until the "
+                    "The classical washout or model-predictive cueing (README 'Motion cueing'), inside the rig's workspace and "
+                    "scaled down until the "
                     "planner's checks and the independent verification pass: a cued run never fails for infeasibility. Cue time "
                     "is vehicle time (nothing is stretched). The ride has one `motion: samples` item.")
     p.add_argument("telemetry", help="telemetry: .csv (documented columns) or .mcap (sensor_msgs/msg/Imu)")
     p.add_argument("-o", "--output", required=True, metavar="RIDE", help="the ride file to write (.yaml, or .json)")
-    p.add_argument("--method", choices=("washout", "mpc"), default="washout", help="cueing method (default washout)")
+    p.add_argument("--method", choices=("washout", "mpc"), default="washout",
+                   help="cueing method: washout (classical, Reid & Nahon) or mpc (receding-horizon QP, CasADi); default washout")
     p.add_argument("--topic", default=None, help="the Imu topic of an MCAP (default: its only Imu topic)")
     p.add_argument("--compile", default=None, metavar="MCAP", help="also write the verified track, with /vss/cue/vehicle and /vss/cue/rider")
     p.add_argument("--scorecard", default=None, metavar="JSON", help="write the scorecard as JSON here")

@@ -3,8 +3,8 @@
 `cue_ride(telemetry, ...)`:
 
 1. resample the telemetry to `rate_hz` (default 100 Hz) on its own time base from 0;
-2. the cueing method (`washout`, `planner.cueing.washout`) gives pose offsets about the neutral
-   pose (the rig's home pose unless given);
+2. the cueing method (`washout`, `planner.cueing.washout`, or `mpc`, `planner.cueing.mpc`)
+   gives pose offsets about the neutral pose (the rig's home pose unless given);
 3. **by construction inside the workspace**: each pose coordinate's excursion is scaled into
    `box_fraction` of the feasible box about the neutral pose (`planner.cueing.workspace_box`);
 4. the ride (`vss-ride/1`: the neutral pose, then one `motion: samples` item, authored timing,
@@ -32,6 +32,7 @@ from ..base.errors import InfeasibleError
 from ..model.bundle import CueTrack
 from ..model.ride import RideFile, ride_from_document
 from .telemetry import Telemetry
+from .mpc import MpcParams
 from .washout import WashoutParams, washout
 
 #: Decimals the samples are written with, metres and degrees (README: the spline interpolates,
@@ -48,7 +49,7 @@ SCALE_FLOOR = 0.02
 class CueOptions:
     """How a run is cued: method, sample rate of the ride's poses [Hz], the track's output rate
     [Hz], the neutral pose [x, y, z m, alpha, beta, gamma deg] (None: the rig's home pose), the
-    share of the feasible box a cue may use [1], the rig, and the washout parameters."""
+    share of the feasible box a cue may use [1], the rig, and the washout and MPC parameters."""
 
     method: str = "washout"
     rate_hz: float = 100.0
@@ -57,6 +58,10 @@ class CueOptions:
     box_fraction: float = 0.8
     rig: str = "williams2007"
     washout: WashoutParams = field(default_factory=WashoutParams)
+    mpc: MpcParams = field(default_factory=MpcParams)
+
+    def method_params(self) -> dict:
+        return (self.washout if self.method == "washout" else self.mpc).to_dict()
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,13 +80,25 @@ class CueResult:
         return self.compiled.bundle.cue.scorecard
 
 
-def offsets_for(tel: Telemetry, opts: CueOptions) -> np.ndarray:
-    """(N, 6) pose offsets [m, deg] of the cueing method at the telemetry's uniform rate."""
-    if opts.method != "washout":
-        from ..base.errors import InputError
+#: The cueing methods.
+METHODS = ("washout", "mpc")
 
-        raise InputError(f"unknown cueing method {opts.method!r} (this planner has: washout)", location="method")
-    return washout(tel, opts.washout).offsets_deg()
+
+def offsets_for(tel: Telemetry, opts: CueOptions, rig, box: np.ndarray) -> tuple[np.ndarray, dict]:
+    """(N, 6) pose offsets [m, deg] of the cueing method at the telemetry's uniform rate, and
+    the method's statistics (MPC: per-step solve times)."""
+    if opts.method == "washout":
+        return washout(tel, opts.washout).offsets_deg(), {}
+    if opts.method == "mpc":
+        from ..trajectory.rider import RiderLimits
+        from .mpc import mpc_cue
+
+        ch, stats = mpc_cue(tel, box=box, box_fraction=opts.box_fraction, rider=RiderLimits.from_safety(rig.file.safety, rig.gravity),
+                            params=opts.mpc)
+        return ch.offsets_deg(), stats
+    from ..base.errors import InputError
+
+    raise InputError(f"unknown cueing method {opts.method!r} (this planner has: {', '.join(METHODS)})", location="method")
 
 
 def boxed(offsets: np.ndarray, box: np.ndarray, fraction: float) -> np.ndarray:
@@ -141,7 +158,8 @@ def cue_ride(tel: Telemetry, *, name: str = "cue", options: CueOptions = CueOpti
 
     margin = RideFile.model_fields["planning"].default_factory().tension_margin_N
     box = workspace_box(rig, np.concatenate([neutral[:3], np.deg2rad(neutral[3:])]), margin=margin)
-    base = boxed(offsets_for(u, options), box, options.box_fraction)
+    raw, stats = offsets_for(u, options, rig, box)
+    base = boxed(raw, box, options.box_fraction)
     scale, tries = 1.0, []
     desc = f"Motion cue ({options.method}) of {tel.source or 'telemetry'}, {u.duration:.2f} s at {options.rate_hz:g} Hz"
     while True:
@@ -166,12 +184,12 @@ def cue_ride(tel: Telemetry, *, name: str = "cue", options: CueOptions = CueOpti
             continue
         tries.append({"scale": s, "ok": True})
         break
-    cue = cue_track(compiled, tel, neutral, options, scale=s, tries=tries, box=box)
+    cue = cue_track(compiled, tel, neutral, options, scale=s, tries=tries, box=box, stats=stats)
     compiled = replace(compiled, bundle=replace(compiled.bundle, cue=cue))
     return CueResult(ride=ride, compiled=compiled, scale=s, tries=tuple(tries), box=box)
 
 
-def cue_track(compiled, tel: Telemetry, neutral_deg, options: CueOptions, *, scale: float, tries, box) -> CueTrack:
+def cue_track(compiled, tel: Telemetry, neutral_deg, options: CueOptions, *, scale: float, tries, box, stats=None) -> CueTrack:
     """The vehicle and rider signals at the track's times and the scorecard."""
     from ..base.units import G0
     from ..export.scene import rider_g
@@ -195,5 +213,8 @@ def cue_track(compiled, tel: Telemetry, neutral_deg, options: CueOptions, *, sca
     card["tries"] = [{k: v for k, v in x.items() if k != "message"} for x in tries]
     card["box_half_extents"] = {"position_m": box[:3].tolist(), "angle_deg": np.rad2deg(box[3:]).tolist()}
     card["duration_s"] = float(t[-1])
-    params = {"method": options.method, "rate_hz": options.rate_hz, "box_fraction": options.box_fraction, **options.washout.to_dict()}
+    card["method"] = options.method
+    if stats:
+        card[options.method] = stats
+    params = {"method": options.method, "rate_hz": options.rate_hz, "box_fraction": options.box_fraction, **options.method_params()}
     return CueTrack(vehicle_f=vf, vehicle_w=vw, vehicle_q=vq, rider_f=rf, rider_w=rw, method=options.method, params=params, scorecard=card)

@@ -109,23 +109,44 @@ def sample_cues():
     return {"car_lap": telemetry_from_csv(tel / "car_lap.csv"), "aircraft": telemetry_from_mcap(tel / "aircraft.mcap")}
 
 
+RUNS = [("car_lap", "washout"), ("aircraft", "washout"), ("car_lap", "mpc"), ("aircraft", "mpc")]
+
+
+def _key(name, method):
+    return name if method == "washout" else f"{name}_{method}"
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["car_lap", "aircraft"])
-def test_sample_runs_verify_and_keep_their_scorecards(name):
-    res = cue_ride(sample_cues()[name], name=name)
+@pytest.mark.parametrize("name, method", RUNS)
+def test_sample_runs_verify_and_keep_their_scorecards(name, method):
+    res = cue_ride(sample_cues()[name], name=name, options=CueOptions(method=method))
     assert res.compiled.bundle.verified
-    got, want = _flat(res.scorecard), _flat(json.loads(PINNED.read_text())[name])
+    got, want = _flat(res.scorecard), _flat(json.loads(PINNED.read_text())[_key(name, method)])
     assert got.keys() == want.keys()
     for k, v in want.items():
         if v is None or got[k] is None:
             assert v == got[k], k
             continue
-        assert abs(got[k] - v) <= TOL[k.rsplit(".", 1)[-1]], f"{name} {k}: {got[k]} (pinned {v})"
+        assert abs(got[k] - v) <= TOL[k.rsplit(".", 1)[-1]], f"{name} {method} {k}: {got[k]} (pinned {v})"
+
+
+@pytest.mark.parametrize("name", ["car_lap", "aircraft"])
+def test_mpc_has_the_lower_specific_force_error_on_the_sample_runs(name):
+    """On the pinned scorecards (which the slow test holds to fresh runs): the MPC's specific-force
+    RMSE is lower than the washout's on every axis (on x, the braking and launching, by 30 % at least)."""
+    pinned = json.loads(PINNED.read_text())
+    w, m = pinned[name]["specific_force"], pinned[f"{name}_mpc"]["specific_force"]
+    for ax in "xyz":
+        assert m[ax]["rmse"] < (0.7 if ax == "x" else 0.95) * w[ax]["rmse"], ax
+    assert pinned[f"{name}_mpc"]["mpc"]["failures"] == 0
 
 
 def record() -> None:
     """Pin the sample runs' scorecards anew: `python -m tests.planner.cueing.test_cue`."""
-    doc = {name: cue_ride(tel, name=name).scorecard for name, tel in sample_cues().items()}
+    tels = sample_cues()
+    doc = {_key(name, method): cue_ride(tels[name], name=name, options=CueOptions(method=method)).scorecard for name, method in RUNS}
+    for card in doc.values():  # (solve times are the machine's: not pinned)
+        card.get("mpc", {}).update({k: None for k in ("solve_s_median", "solve_s_p99", "solve_s_max", "realtime")})
     PINNED.write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n")
     print(f"wrote {PINNED.relative_to(ROOT)}")
 

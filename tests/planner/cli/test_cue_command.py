@@ -42,13 +42,22 @@ def test_cue_writes_a_ride_a_verified_track_a_scorecard_and_a_plot(tmp_path):
     assert p.returncode == 0, p.stderr
 
 
+def test_cue_with_mpc(tmp_path):
+    p = vss("cue", str(_csv(tmp_path / "run.csv")), "-o", str(tmp_path / "r.json"), "--method", "mpc", "--output-rate", "200", "--json")
+    assert p.returncode == 0, p.stderr
+    s = json.loads(p.stdout)
+    assert s["scorecard"]["method"] == "mpc" and s["scorecard"]["mpc"]["failures"] == 0
+    assert s["scorecard"]["specific_force"]["x"]["correlation"] > 0.9
+    assert load_ride(tmp_path / "r.json").keyframes[1].motion == "samples"
+
+
 def test_cue_errors_exit_2_with_one_line(tmp_path):
     bad = tmp_path / "bad.csv"
     bad.write_text("t_s,fx_m_s2,fy_m_s2,fz_m_s2\n0,0,0,9.81\n")
     p = vss("cue", str(bad), "-o", str(tmp_path / "r.yaml"))
     assert p.returncode == 2 and "missing columns: the angular velocity" in p.stderr and "Traceback" not in p.stderr
-    p = vss("cue", str(_csv(tmp_path / "ok.csv")), "-o", str(tmp_path / "r.yaml"), "--method", "mpc")
-    assert p.returncode == 2 and "MPC" in p.stderr
+    p = vss("cue", str(_csv(tmp_path / "ok.csv")), "-o", str(tmp_path / "r.yaml"), "--method", "lqr")
+    assert p.returncode == 2 and "invalid choice: 'lqr'" in p.stderr
     p = vss("cue", str(tmp_path / "ok.csv"), "-o", str(tmp_path / "r.yaml"), "--topic", "/imu")
     assert p.returncode == 2 and "--topic" in p.stderr
     assert not (tmp_path / "r.yaml").exists()
