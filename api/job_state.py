@@ -15,7 +15,7 @@ from sqlalchemy import delete, func, select, update
 from .db import ACTIVE, JobRow, make_engine, now, sessions
 
 #: File extension of each job kind's artifact.
-ARTIFACT_EXT = {"compile": "mcap", "workspace": "png"}
+ARTIFACT_EXT = {"compile": "mcap", "workspace": "png", "cue": "mcap"}
 
 
 def artifact_path(artifact_dir: Path, sha: str, kind: str = "compile") -> Path:

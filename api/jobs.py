@@ -1,7 +1,8 @@
 """Jobs: state in the database, work in worker processes, artifacts content-addressed.
 
-Two kinds: "compile" (a ride revision → verified MCAP track) and "workspace" (a rig and a
-`planner.tools.workspace.WorkspaceSpec` → the map's summary as the report, its plot as a PNG).
+Three kinds: "compile" (a ride revision → verified MCAP track), "workspace" (a rig and a
+`planner.tools.workspace.WorkspaceSpec` → the map's summary as the report, its plot as a PNG)
+and "cue" (vehicle telemetry → a cued ride, stored as a new ride, and its verified track).
 
 The embedded default runs a `JobRunner` inside the service: a dispatcher thread claims queued
 jobs (an atomic conditional UPDATE, safe for several runners on one database) and hands each to
@@ -75,6 +76,60 @@ def _compile(ride_doc: dict, rig_doc: dict, progress, budget=None) -> tuple[byte
                   "verification": compiled.verification}
 
 
+def read_telemetry(params: dict):
+    """The `planner.cueing.Telemetry` of a cue request (`api.models.CueRequest` as a dict); an
+    InputError naming the line or message and the column if it cannot be read."""
+    import base64
+    import binascii
+
+    from planner.base.errors import InputError
+    from planner.cueing.telemetry import telemetry_from_csv_text
+    from planner.cueing.telemetry_mcap import telemetry_from_mcap_bytes
+
+    if params["format"] == "csv":
+        if params.get("topic"):
+            raise InputError("topic names a topic of an MCAP; this telemetry is CSV", location="topic")
+        return telemetry_from_csv_text(params["telemetry"], source="telemetry")
+    try:
+        data = base64.b64decode(params["telemetry"], validate=True)
+    except (binascii.Error, ValueError):
+        raise InputError("format mcap: telemetry must be the MCAP file in base64", location="telemetry") from None
+    return telemetry_from_mcap_bytes(data, topic=params.get("topic"), source="telemetry")
+
+
+def _cue(params: dict, rig_doc: dict, progress, budget=None) -> tuple[bytes, dict]:
+    """A cue job's work: the verified MCAP of the cued ride, and the report (the compile's, the
+    scorecard, the ride document to store)."""
+    from planner.cueing import CueOptions, cue_ride
+    from planner.export import bundle_mcap_bytes
+    from planner.rigs import load_rig
+
+    tel = read_telemetry(params)
+    opts = CueOptions(method=params["method"], output_rate_hz=params["output_rate_hz"], rig=rig_doc.get("name", "williams2007"))
+    res = cue_ride(tel, name=params["name"], options=opts, progress=progress, rig=load_rig(rig_doc))
+    progress("export", 0.0)
+    compiled = res.compiled
+    data = bundle_mcap_bytes(compiled.bundle)
+    ride = res.ride.model_dump(mode="json") | {"rig": params["rig"]}
+    return data, {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": compiled.summary()["segments"],
+                  "verification": compiled.verification, "scorecard": res.scorecard, "ride": ride}
+
+
+def _store_ride(db_url: str, tenant: str, doc: dict) -> str:
+    """Store a cued ride as a new ride of the tenant (revision 1); its id."""
+    from planner.model.ride import RideFile, ride_sha256
+
+    from .db import RideRevision, RideRow
+
+    with _uninterrupted(), _session(db_url) as s:
+        row = RideRow(tenant_id=tenant, revision=1)
+        s.add(row)
+        s.flush()
+        s.add(RideRevision(ride_id=row.id, revision=1, doc=doc, sha256=ride_sha256(RideFile.model_validate(doc))))
+        s.commit()
+        return row.id
+
+
 def _workspace(params: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
     """A workspace job's work: the plot and the map's summary."""
     from planner.rigs.loading import load_rig
@@ -111,7 +166,7 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
         if job is None:
             return "skipped"
         kind, ride_doc, rig_doc, params, tenant = job.kind, job.ride_doc, job.rig_doc, job.params, job.tenant_id
-    overall = overall_progress if kind == "compile" else (lambda stage, fraction: 0.95 * fraction if stage == "workspace" else 0.95)
+    overall = overall_progress if kind in ("compile", "cue") else (lambda stage, fraction: 0.95 * fraction if stage == "workspace" else 0.95)
     last = [0.0]
 
     def progress(stage: str, fraction: float) -> None:
@@ -138,6 +193,8 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
     try:
         if kind == "workspace":
             data, report = _workspace(params or {}, rig_doc, progress)
+        elif kind == "cue":
+            data, report = _cue(params or {}, rig_doc, progress)
         else:
             budget = Budget(max_duration_s=lim.max_duration_s, max_samples=lim.max_samples, max_memory_mb=lim.max_memory_mb)
             data, report = _compile(ride_doc, rig_doc, progress, budget)
@@ -154,8 +211,11 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
         path = artifact_path(Path(artifact_dir), sha, kind)
         if not path.is_file():
             write_atomic(path, data)
+        extra = {}
+        if kind == "cue":  # the cued ride becomes a ride of the tenant
+            extra = {"ride_id": _store_ride(db_url, tenant, report["ride"]), "revision": 1}
         return finish(state="succeeded", progress=1.0, stage="done", artifact_sha256=sha, artifact_size=len(data),
-                      report=json.loads(json.dumps(report, default=float)))
+                      report=json.loads(json.dumps(report, default=float)), **extra)
     except Stopped as exc:
         return exc.state
     except VssError as exc:

@@ -166,12 +166,40 @@ class JobError(_Open):
                                                                     "report; InfeasibleError: where the ride breaks a limit")
 
 
+class CueRequest(BaseModel):
+    """A motion-cueing job: vehicle telemetry (README "Motion cueing") → a ride stored as a new
+    ride and its verified track."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+    name: str = Field(min_length=1, max_length=200, description="the new ride's name")
+    format: Literal["csv", "mcap"] = Field(description="csv: `telemetry` is the CSV text; mcap: `telemetry` is the file, base64")
+    telemetry: str = Field(min_length=1, description="the telemetry (within the request body limit, VSS_MAX_BODY_BYTES)")
+    topic: str | None = Field(default=None, max_length=300, description="the Imu topic of an MCAP (default: its only one)")
+    method: Literal["washout", "mpc"] = Field(default="washout", description="cueing method")
+    rig: str = Field(default="williams2007", max_length=200, description="built-in rig name or a custom rig id")
+    output_rate_hz: float = Field(default=1000.0, gt=0, le=10_000, description="the track's output rate [Hz]")
+
+
+class CueParams(BaseModel):
+    """A cue job's request as served (without the telemetry)."""
+
+    model_config = ConfigDict(frozen=True, extra="ignore")
+    name: str
+    format: Literal["csv", "mcap"]
+    topic: str | None = None
+    method: Literal["washout", "mpc"]
+    rig: str
+    output_rate_hz: float
+
+
 class JobOut(_Out):
     id: str
-    kind: Literal["compile", "workspace"] = Field(default="compile", description="compile: ride → track; workspace: rig → workspace map")
-    ride_id: str | None = Field(default=None, description="the compiled ride (compile jobs)")
+    kind: Literal["compile", "workspace", "cue"] = Field(
+        default="compile", description="compile: ride → track; workspace: rig → workspace map; cue: telemetry → a new ride and its track")
+    ride_id: str | None = Field(default=None, description="the compiled ride (compile jobs), the ride made (cue jobs)")
     revision: int | None = Field(default=None, description="the compiled ride revision (compile jobs)")
-    params: WorkspaceSpec | None = Field(default=None, description="the workspace request (workspace jobs)")
+    params: WorkspaceSpec | CueParams | None = Field(default=None, description="the workspace request (workspace jobs), the cue request "
+                                                     "without its telemetry (cue jobs)")
     state: Literal["queued", "running", "succeeded", "failed", "cancelled"]
     progress: float = Field(ge=0, le=1)
     stage: str

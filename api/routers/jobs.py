@@ -15,8 +15,8 @@ from planner.tools.workspace import WorkspaceSpec
 from ..db import ACTIVE, JobRow
 from ..deps import PrincipalDep, SessionDep, SettingsDep
 from ..http import none_match
-from ..jobs import FINAL, artifact_path, cache_key, cancel, collect_artifacts, delete_jobs, tenant_artifact_bytes
-from ..models import JobOut
+from ..jobs import FINAL, artifact_path, read_telemetry, cache_key, cancel, collect_artifacts, delete_jobs, tenant_artifact_bytes
+from ..models import CueRequest, JobOut
 from ..openapi import binary, errors, headers
 from ..problems import Problem, problem_response
 from .common import current_doc, get_ride_row, rig_doc_for, stored_problems
@@ -27,7 +27,7 @@ router = APIRouter(tags=["jobs"])
 def job_out(session, job: JobRow) -> JobOut:
     """The job as served; a job that follows another's computation shows that one's progress."""
     ok = job.state == "succeeded" and job.artifact_sha256
-    track = ok and job.kind == "compile"
+    track = ok and job.kind in ("compile", "cue")
     state, progress, stage = job.state, job.progress, job.stage
     if job.follows and job.state in ACTIVE:
         lead = session.get(JobRow, job.follows)
@@ -87,6 +87,33 @@ def create_workspace_job(rig_id: str, request: Request, session: SessionDep, who
     return _submit(request, session, who, settings, response, kind="workspace", rig_doc=rig_doc, doc=params, params=params)
 
 
+@router.post("/v1/cue", status_code=202, response_model=JobOut, responses=_SUBMITTED)
+def create_cue_job(body: Annotated[CueRequest, Body()], request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep,
+                   response: Response):
+    """Queue a motion cue of vehicle telemetry (CSV text or a base64 MCAP with sensor_msgs/Imu,
+    README "Motion cueing"): a worker makes the ride (one `motion: samples` item, verified, scaled
+    down until it passes: never infeasible), stores it as a new ride (`ride_id`) and its track
+    (`track_url`); the report carries the scorecard. The telemetry is read here: its errors are
+    422 problems naming the line or message and the column."""
+    from planner.base.errors import InputError
+
+    try:
+        tel = read_telemetry(body.model_dump())
+    except InputError as exc:
+        raise Problem(422, "Invalid telemetry", str(exc), errors=[{"loc": "telemetry", "msg": str(exc)}]) from None
+    limit = settings.max_ride_duration_s
+    if tel.duration > limit or tel.duration * body.output_rate_hz > settings.max_samples:
+        msg = f"the telemetry lasts {tel.duration:.1f} s: at {body.output_rate_hz:g} Hz over the service limits " \
+              f"({limit} s, {settings.max_samples} samples)"
+        raise Problem(422, "Telemetry exceeds service limits", msg, errors=[{"loc": "telemetry", "msg": msg}])
+    if body.output_rate_hz > settings.max_output_rate_hz:
+        msg = f"{body.output_rate_hz} Hz exceeds the service limit of {settings.max_output_rate_hz} Hz"
+        raise Problem(422, "Telemetry exceeds service limits", msg, errors=[{"loc": "output_rate_hz", "msg": msg}])
+    rig_doc = rig_doc_for(session, who, body.rig)
+    params = body.model_dump(mode="json")
+    return _submit(request, session, who, settings, response, kind="cue", rig_doc=rig_doc, doc=params, params=params)
+
+
 def _submit(request, session, who, settings, response, *, kind: str, rig_doc: dict, doc: dict, **fields) -> JobOut:
     """Record a job: reuse the artifact of an earlier one with the same input, rig and planner
     version; else follow the active job with that input; else queue a new computation (within
@@ -139,7 +166,7 @@ def _check_quotas(session, who, settings) -> None:
 
 @router.get("/v1/jobs", response_model=list[JobOut])
 def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: Annotated[str | None, Query(max_length=64)] = None,
-              kind: Annotated[str | None, Query(pattern="^(compile|workspace)$")] = None,
+              kind: Annotated[str | None, Query(pattern="^(compile|workspace|cue)$")] = None,
               limit: Annotated[int, Query(ge=1, le=500)] = 100, offset: Annotated[int, Query(ge=0, le=2**31 - 1)] = 0):
     """The tenant's jobs, oldest first."""
     q = select(JobRow).where(JobRow.tenant_id == who.tenant_id)
@@ -193,8 +220,8 @@ def _download(media_type: str, what: str) -> dict:
 def download_track(job_id: str, request: Request, session: SessionDep, who: PrincipalDep, settings: SettingsDep):
     """The verified MCAP: Content-Length, ETag = its sha256, Range (one range), If-None-Match,
     If-Range. Only verified tracks exist."""
-    job = _succeeded(session, who, job_id, "compile", "track", "; only verified tracks are served")
-    name = f"{(job.ride_doc or {}).get('name', 'track')}-r{job.revision}.mcap"
+    job = _succeeded(session, who, job_id, ("compile", "cue"), "track", "; only verified tracks are served")
+    name = f"{(job.ride_doc or job.params or {}).get('name', 'track')}-r{job.revision or 1}.mcap"
     return _artifact(request, job, settings, "application/octet-stream", name)
 
 
@@ -205,10 +232,10 @@ def download_workspace_plot(job_id: str, request: Request, session: SessionDep, 
     return _artifact(request, job, settings, "image/png", f"workspace-{job.id[:8]}.png")
 
 
-def _succeeded(session, who, job_id: str, kind: str, what: str, why: str = "") -> JobRow:
+def _succeeded(session, who, job_id: str, kind: str | tuple[str, ...], what: str, why: str = "") -> JobRow:
     """The job if it is of `kind` (else 404) and has its artifact (else 409)."""
     job = _job(session, who, job_id)
-    if job.kind != kind:
+    if job.kind not in ((kind,) if isinstance(kind, str) else kind):
         raise Problem(404, "Not found", f"job {job_id} is a {job.kind} job; it has no {what}")
     if job.state != "succeeded" or not job.artifact_sha256:
         raise Problem(409, f"{what.capitalize()} not available", f"job {job_id} is {job.state}{why}", state=job.state)

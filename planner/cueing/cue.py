@@ -144,12 +144,14 @@ def precheck(ride: RideFile, rig) -> list:
     return authored_violations(ctx, path, Place(0, (1,), 0.0))
 
 
-def cue_ride(tel: Telemetry, *, name: str = "cue", options: CueOptions = CueOptions(), threads: int | None = 1, progress=None) -> CueResult:
-    """A verified, scored ride from telemetry (module docstring)."""
+def cue_ride(tel: Telemetry, *, name: str = "cue", options: CueOptions = CueOptions(), threads: int | None = 1, progress=None,
+             rig=None) -> CueResult:
+    """A verified, scored ride from telemetry (module docstring); `rig` (a loaded `Rig`) instead
+    of `options.rig`'s."""
     from ..pipeline.compile import compile_ride
     from ..rigs.loading import load_rig
 
-    rig = load_rig(options.rig)
+    rig = rig if rig is not None else load_rig(options.rig)
     from ..physics.transforms import poses_deg_from_poses
 
     neutral = np.array(options.neutral_deg if options.neutral_deg is not None else poses_deg_from_poses(rig.home_pose), dtype=float)

@@ -152,14 +152,23 @@ def _group(header: list[str], name: str) -> tuple[list[int], float] | None:
 
 def telemetry_from_csv(path: str | Path) -> Telemetry:
     """Telemetry from a CSV file (columns in the module docstring)."""
-    import csv
-
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8-sig")
     except OSError as exc:
         raise InputError(f"cannot read the telemetry file: {exc.strerror or exc}", location=str(path)) from None
-    numbered = [(n + 1, r) for n, r in enumerate(csv.reader(text.splitlines())) if r and not r[0].lstrip().startswith("#")]
+    return telemetry_from_csv_text(text, source=str(path))
+
+
+def telemetry_from_csv_text(text: str, *, source: str = "telemetry") -> Telemetry:
+    """Telemetry from CSV text; errors name `source` (a file name)."""
+    import csv
+
+    path = source
+    try:
+        numbered = [(n + 1, r) for n, r in enumerate(csv.reader(text.splitlines())) if r and not r[0].lstrip().startswith("#")]
+    except csv.Error as exc:
+        raise InputError(f"not CSV text: {exc}", location=str(path)) from None
     if not numbered:
         raise InputError("the telemetry file has no header row", location=str(path))
     (hline, header), body = numbered[0], numbered[1:]

@@ -51,52 +51,68 @@ def _attitudes_from_quaternions(q: np.ndarray) -> np.ndarray:
 
 
 def telemetry_from_mcap(path: str | Path, *, topic: str | None = None) -> Telemetry:
-    """Telemetry from the Imu topic of an MCAP (the only one, or `topic`)."""
-    from mcap.reader import make_reader
-
+    """Telemetry from the Imu topic of an MCAP file (the only one, or `topic`)."""
     path, src = Path(path), str(path)
     try:
         f = path.open("rb")
     except OSError as exc:
         raise InputError(f"cannot read the telemetry file: {exc.strerror or exc}", location=src) from None
     with f:
-        try:
-            reader = make_reader(f)
-            summary = reader.get_summary()
-            channels = summary.channels if summary else {}
-            schemas = summary.schemas if summary else {}
-            typed = {c.topic: (schemas[c.schema_id].name if c.schema_id in schemas else "", c.message_encoding) for c in channels.values()}
-        except Exception as exc:  # noqa: BLE001  (the mcap library raises several types for a broken file)
-            raise InputError(f"not a readable MCAP file ({type(exc).__name__}: {exc})", location=src) from None
-        imus = sorted(t for t, (typ, _) in typed.items() if typ == IMU)
-        if topic is not None:
-            if topic not in typed:
-                raise InputError(f"no topic {topic!r}; the file has {', '.join(sorted(typed)) or 'no topics'}", location=src)
-            if typed[topic][0] != IMU:
-                raise InputError(f"topic {topic!r} is a {typed[topic][0] or 'schemaless topic'}, not a {IMU}", location=src)
-        elif not imus:
-            raise InputError(f"no {IMU} topic; the file has {', '.join(f'{t} ({typ})' for t, (typ, _) in sorted(typed.items())) or 'no topics'}",
-                             location=src)
-        elif len(imus) > 1:
-            raise InputError(f"{len(imus)} Imu topics ({', '.join(imus)}): name one with --topic", location=src)
-        topic = topic or imus[0]
-        if typed[topic][1] != "cdr":
-            raise InputError(f"topic {topic!r} is {typed[topic][1]!r}-encoded; cueing reads ROS 2 CDR", location=src)
-        odoms = sorted(t for t, (typ, enc) in typed.items() if typ == ODOMETRY and enc == "cdr")
-        stamps, logs, rows, o_t, o_q = [], [], [], [], []
-        try:
-            for _, ch, msg in reader.iter_messages(topics=[topic] + odoms[:1]):
-                if ch.topic == topic:
-                    st, v = imu_from_cdr(msg.data)
-                    stamps.append(st)
-                    logs.append(msg.log_time)
-                    rows.append(v)
-                else:
-                    st, q = odometry_orientation_from_cdr(msg.data)
-                    o_t.append(st or msg.log_time)
-                    o_q.append(q)
-        except (ValueError, struct.error) as exc:
-            raise InputError(f"message {len(rows)} of {topic!r} is not a {IMU} in CDR ({exc})", location=src) from None
+        return telemetry_from_mcap_stream(f, topic=topic, source=src)
+
+
+def telemetry_from_mcap_bytes(data: bytes, *, topic: str | None = None, source: str = "telemetry") -> Telemetry:
+    """Telemetry from MCAP bytes (e.g. an upload)."""
+    import io
+
+    return telemetry_from_mcap_stream(io.BytesIO(data), topic=topic, source=source)
+
+
+def telemetry_from_mcap_stream(f, *, topic: str | None = None, source: str = "telemetry") -> Telemetry:
+    """Telemetry from a seekable binary stream of an MCAP; errors name `source`."""
+    from mcap.reader import make_reader
+
+    src = source
+    try:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        channels = summary.channels if summary else {}
+        schemas = summary.schemas if summary else {}
+        typed = {c.topic: (schemas[c.schema_id].name if c.schema_id in schemas else "", c.message_encoding) for c in channels.values()}
+    except Exception as exc:  # noqa: BLE001  (the mcap library raises several types for a broken file)
+        raise InputError(f"not a readable MCAP file ({type(exc).__name__}: {exc})", location=src) from None
+    imus = sorted(t for t, (typ, _) in typed.items() if typ == IMU)
+    if topic is not None:
+        if topic not in typed:
+            raise InputError(f"no topic {topic!r}; the file has {', '.join(sorted(typed)) or 'no topics'}", location=src)
+        if typed[topic][0] != IMU:
+            raise InputError(f"topic {topic!r} is a {typed[topic][0] or 'schemaless topic'}, not a {IMU}", location=src)
+    elif not imus:
+        raise InputError(f"no {IMU} topic; the file has {', '.join(f'{t} ({typ})' for t, (typ, _) in sorted(typed.items())) or 'no topics'}",
+                         location=src)
+    elif len(imus) > 1:
+        raise InputError(f"{len(imus)} Imu topics ({', '.join(imus)}): name one with --topic", location=src)
+    topic = topic or imus[0]
+    if typed[topic][1] != "cdr":
+        raise InputError(f"topic {topic!r} is {typed[topic][1]!r}-encoded; cueing reads ROS 2 CDR", location=src)
+    odoms = sorted(t for t, (typ, enc) in typed.items() if typ == ODOMETRY and enc == "cdr")
+    stamps, logs, rows, o_t, o_q = [], [], [], [], []
+    try:
+        for _, ch, msg in reader.iter_messages(topics=[topic] + odoms[:1]):
+            if ch.topic == topic:
+                st, v = imu_from_cdr(msg.data)
+                stamps.append(st)
+                logs.append(msg.log_time)
+                rows.append(v)
+            else:
+                st, q = odometry_orientation_from_cdr(msg.data)
+                o_t.append(st or msg.log_time)
+                o_q.append(q)
+    except (ValueError, struct.error) as exc:
+        raise InputError(f"message {len(rows)} of {topic!r} is not a {IMU} in CDR ({exc})", location=src) from None
+    except Exception as exc:  # noqa: BLE001  (a broken chunk: the mcap library and its decompressors raise several types)
+        raise InputError(f"the MCAP file is broken after {len(rows)} messages of {topic!r} ({type(exc).__name__}: {exc})",
+                         location=src) from None
     if not rows:
         raise InputError(f"topic {topic!r} has no messages", location=src)
     ns = np.array(stamps if any(stamps) else logs, dtype=np.int64)

@@ -104,6 +104,8 @@ def test_every_number_of_every_body_refuses_nan_infinity_and_1e308(server):
         ("POST", "/v1/analysis/fk", {"lengths": [2.1224, 2.1153, 2.8805, 3.0514, 2.5667, 3.0092, 1.3142, 1.7152, 1.618]}, {}),
         ("POST", "/v1/analysis/tensions", {"pose": [0.2, 0.6, 1.5, 15, 10, 5], "method": "lower", "lower": [50, 50, 50], "reference_N": 300}, {}),
         ("POST", "/v1/analysis/feasibility", {"pose": [0.2, 0.6, 1.5, 15, 10, 5], "margin_N": 10}, {}),
+        ("POST", "/v1/cue", {"name": "probe", "format": "csv", "output_rate_hz": 200, "telemetry": "t_s,fx_m_s2,fy_m_s2,fz_m_s2,"
+                             "wx_rad_s,wy_rad_s,wz_rad_s\n" + "".join(f"{k / 100},0,0,9.81,0,0,0\n" for k in range(101))}, {}),
     ]
     spec_ops = {(m.upper(), p) for p, ops in c.get("/openapi.json").json()["paths"].items() for m, o in ops.items() if "requestBody" in o}
     covered = {(m, re.sub(r"/[0-9a-f]{32}$", "/{ride_id}", p).replace("williams2007", "{rig_id}")) for m, p, _, _ in bodies}
