@@ -39,6 +39,10 @@ GRAVITY_M_S2 = 9.81
 #: acceleration without gravity [m/s²]; an angular rate above this looks like deg/s [rad/s].
 HINT_F_MIN_M_S2 = 3.0
 HINT_OMEGA_MAX_RAD_S = 35.0
+#: Resampling: telemetry faster than this many times the new rate is low-passed first, at this
+#: share of the new rate [1] (0.4: 40 Hz at 100 Hz, below the 50 Hz Nyquist frequency).
+ANTIALIAS_RATIO = 1.5
+ANTIALIAS_CORNER = 0.4
 
 
 @dataclass(frozen=True, eq=False)
@@ -61,12 +65,21 @@ class Telemetry:
         return float(1.0 / np.median(np.diff(self.t)))
 
     def resampled(self, rate_hz: float) -> Telemetry:
-        """The telemetry on the uniform grid k / rate_hz from its first sample (linear interpolation)."""
+        """The telemetry on the uniform grid k / rate_hz from its first sample (linear
+        interpolation); telemetry faster than ANTIALIAS_RATIO × rate_hz is first low-passed
+        without phase (a second-order Butterworth forwards and backwards at ANTIALIAS_CORNER
+        of the new rate), so what the new rate cannot carry does not alias into it."""
         n = int(np.floor(self.duration * rate_hz + 1e-9)) + 1
         t = np.arange(n) / rate_hz
         own = self.t - self.t[0]
+        fast = self.rate_hz > ANTIALIAS_RATIO * rate_hz
 
         def at(x):
+            if fast:
+                from scipy.signal import butter, sosfiltfilt
+
+                sos = butter(2, ANTIALIAS_CORNER * rate_hz, fs=self.rate_hz, output="sos")
+                x = sosfiltfilt(sos, x, axis=0)
             return np.stack([np.interp(t, own, x[:, j]) for j in range(x.shape[1])], axis=-1)
 
         att = None if self.attitude is None else at(np.unwrap(self.attitude, axis=0))

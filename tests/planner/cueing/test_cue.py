@@ -64,6 +64,16 @@ def test_cueing_is_deterministic_and_the_track_carries_the_cue(tmp_path):
             m = jazzy.deserialize_cdr(raw, con.msgtype)
             got.setdefault(con.topic, []).append([m.linear_acceleration.x, m.linear_acceleration.y, m.linear_acceleration.z,
                                                   m.angular_velocity.z, m.orientation_covariance[0]])
+        last = {con.topic: jazzy.deserialize_cdr(raw, con.msgtype) for con, _, raw in reader.messages(connections=cons)}
+    layout = json.loads((ROOT / "docs" / "foxglove" / "vss-cue-layout.json").read_text())
+    paths = [p["value"] for k, v in layout["configById"].items() if k.startswith("Plot!") for p in v["paths"]]
+    assert len(paths) == 12
+    for plotted in paths:  # every plotted path is a field of the cued track's messages
+        topic, *fields = plotted.split(".")
+        value = last[topic]
+        for f in fields:
+            value = getattr(value, f)
+        assert isinstance(value, float), plotted
     veh, rid = np.array(got["/vss/cue/vehicle"]), np.array(got["/vss/cue/rider"])
     assert len(veh) == len(rid) == a.compiled.track.n_samples
     np.testing.assert_allclose(veh[:, :3], a.compiled.bundle.cue.vehicle_f)

@@ -172,3 +172,12 @@ def test_resampling_is_linear_on_the_own_time_base():
     u = tel.resampled(100.0)
     assert u.t.size == 201 and u.t[-1] == pytest.approx(2.0)
     np.testing.assert_allclose(u.specific_force[:, 0], u.t, atol=1e-12)
+
+
+def test_fast_telemetry_does_not_alias_when_resampled():
+    t = np.arange(0, 5.0, 0.001)  # 1 kHz: a 0.5 Hz motion and a 230 Hz vibration (at 100 Hz it would alias to 30 Hz)
+    f = np.c_[np.sin(np.pi * t) + 2.0 * np.sin(2 * np.pi * 230 * t), 0 * t, np.full_like(t, 9.81)]
+    tel = Telemetry(t=t, specific_force=f, angular_velocity=np.zeros((t.size, 3)))
+    u = tel.resampled(100.0)
+    inner = (u.t > 0.5) & (u.t < 4.5)
+    np.testing.assert_allclose(u.specific_force[inner, 0], np.sin(np.pi * u.t[inner]), atol=0.01)
