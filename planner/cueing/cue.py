@@ -31,8 +31,8 @@ import numpy as np
 from ..base.errors import InfeasibleError
 from ..model.bundle import CueTrack
 from ..model.ride import RideFile, ride_from_document
-from .telemetry import Telemetry
 from .mpc import MpcParams
+from .telemetry import Telemetry
 from .washout import WashoutParams, washout
 
 #: Decimals the samples are written with, metres and degrees (README: the spline interpolates,
@@ -133,10 +133,10 @@ def shrink_for(problems) -> float:
 def precheck(ride: RideFile, rig) -> list:
     """The violations the planner finds in the ride's sampled motion (`pipeline.checks.authored_violations`,
     as `compile_ride` checks it); raises InfeasibleError for what no timing can fix."""
+    from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
     from ..pipeline.checks import authored_violations
     from ..pipeline.context import Context, Place
     from ..pipeline.segments import samples_path
-    from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
 
     q = poses_from_poses_deg(np.array(ride.keyframes[0].pose, dtype=float))
     path = samples_path(ride.keyframes[1], q[:3], rotations_from_euler_zyx(q[3:]))

@@ -49,7 +49,7 @@ def delay(rider: np.ndarray, vehicle: np.ndarray, rate_hz: float, max_s: float =
     """The lag [s] in [0, max_s] maximising corr(rider[k + lag], vehicle[k])."""
     n = rider.size
     best, arg = -np.inf, None
-    for lag in range(0, min(int(max_s * rate_hz), n - 2) + 1):
+    for lag in range(min(int(max_s * rate_hz), n - 2) + 1):
         c = _corr(rider[lag:], vehicle[: n - lag])
         if c is not None and c > best:
             best, arg = c, lag

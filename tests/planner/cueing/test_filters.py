@@ -23,8 +23,8 @@ def _input(rng, n=3000):
                                 highpass_angle(2.0, 0.5), lowpass2(3.0), lowpass2(2 * np.pi * 3, 0.7),
                                 TransferFunction((2.0, 1.0, 0.5), (1.0, 3.0, 2.0))],  # biproper
                          ids=["hp-pos", "hp-pos-2", "hp-ang", "hp-ang-2", "lp", "lp-2", "biproper"])
-def test_filters_match_their_transfer_function(tf, rng=np.random.default_rng(7)):
-    t, u = _input(rng)
+def test_filters_match_their_transfer_function(tf):
+    t, u = _input(np.random.default_rng(7))
     _, want, _ = signal.lsim(signal.lti(tf.num, tf.den), u, t)  # linear interpolation between samples, from rest
     got = tf.response(u, DT)
     assert np.max(np.abs(got - want)) <= 1e-8 * (1 + np.max(np.abs(want)))

@@ -28,7 +28,7 @@ def _harsh(seconds=10.0):
 
 
 def test_the_plan_keeps_every_constraint_and_ends_at_rest(rig_box_rider):
-    rig, box, rider = rig_box_rider
+    _, box, rider = rig_box_rider
     p = MpcParams()
     ch, stats = mpc_cue(_harsh(), box=box, box_fraction=0.8, rider=rider, params=p)
     assert stats["failures"] == 0 and stats["steps"] == 200

@@ -2,7 +2,6 @@
 that name the line, the column and the units."""
 
 import io
-import struct
 
 import numpy as np
 import pytest
