@@ -69,7 +69,8 @@ def _check_path_only(ctx: Context, path: PosePath, place: Place) -> None:
     from ..verification.interference import interference_distances  # (the geometry; the track is verified anew)
 
     rig, limits, margin = ctx.rig, ctx.limits, ctx.opts.tension_margin_N
-    s = np.linspace(0.0, path.s_end, max(PATH_CHECK_MIN, PATH_CHECK_PER_PIECE * path.pieces) + 1)
+    n = getattr(path, "path_points", None) or PATH_CHECK_PER_PIECE * path.pieces  # (a sampled path says how many)
+    s = np.linspace(0.0, path.s_end, max(PATH_CHECK_MIN, n) + 1)
     ps = path.evaluate(s)
     L, _, _ = cable_derivatives_from_path(rig, ps)
     _length_range(limits, L, place, where=lambda k: {"path_fraction": float(s[k] / path.s_end)})
@@ -241,6 +242,13 @@ def _rider_violations(ctx: Context, t: np.ndarray, G: np.ndarray, dG: np.ndarray
     if abs(dG[k, c]) > sf.onset_max_g_s:
         out.append(Violation(f"rider onset |dG{'xyz'[c]}/dt| [g/s]", None, float(abs(dG[k, c])), sf.onset_max_g_s, float(place.t_start + t[k])))
     return out
+
+
+def authored_violations(ctx: Context, path: PosePath, place: Place) -> list[Violation]:
+    """What `_check_authored` finds in an authored path, without looking for a stretch: raises
+    for what no timing can fix, returns the violations of the timed checks (empty: it passes)."""
+    _check_path_only(ctx, path, place)
+    return timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
 
 
 def _check_authored(ctx: Context, path: PosePath, place: Place, kind: str) -> float:
