@@ -23,7 +23,16 @@ export interface SineMotion {
   label?: string | null;
 }
 
-export type Item = Keyframe | SineMotion;
+/** A sampled pose track about the pose where it starts (`motion: samples`, e.g. a motion cue):
+ * shown and kept as it is; the editor does not edit its samples. */
+export interface SamplesMotion {
+  motion: "samples";
+  rate_hz: number;
+  poses: number[][];
+  label?: string | null;
+}
+
+export type Item = Keyframe | SineMotion | SamplesMotion;
 
 export interface RideDoc {
   format?: string;
@@ -39,7 +48,11 @@ export interface RideDoc {
   [k: string]: unknown;
 }
 
-export const isMotion = (it: Item): it is SineMotion => (it as SineMotion).motion !== undefined;
+export const isMotion = (it: Item): it is SineMotion | SamplesMotion => (it as SineMotion).motion !== undefined;
+export const isSamples = (it: Item): it is SamplesMotion => (it as SamplesMotion).motion === "samples";
+/** How long a canned motion lasts [s]: a sine its `duration`, samples (n − 1) / rate_hz. */
+export const motionDuration = (it: SineMotion | SamplesMotion): number =>
+  it.motion === "samples" ? (Array.isArray(it.poses) && it.rate_hz > 0 ? (it.poses.length - 1) / it.rate_hz : 0) : it.duration;
 
 /** Fields the service adds to a stored ride (not part of the document). */
 export const IDENTITY_FIELDS = ["id", "revision", "created", "updated"];
@@ -95,9 +108,12 @@ export function compact(doc: RideDoc, schema?: JsonSchema): RideDoc {
     const branches = s?.oneOf ?? s?.anyOf;
     if (!branches) return s;
     const isObj = x && typeof x === "object" && !Array.isArray(x);
-    for (const b of branches) {
+    // a branch may itself be a union (the canned motions, by their `motion` tag): its members count
+    const flat = (bs: JsonSchema[]): JsonSchema[] => bs.flatMap((b) => {
       const d = deref(b, schema);
-      if (!d) continue;
+      return !d ? [] : d.oneOf || d.anyOf ? flat((d.oneOf ?? d.anyOf) as JsonSchema[]) : [d];
+    });
+    for (const d of flat(branches as JsonSchema[])) {
       if (isObj && d.properties && Object.keys(x as object).every((k) => k in d.properties!) &&
           (d.required ?? []).every((k) => k in (x as object))) return d;
     }
@@ -128,7 +144,10 @@ export function shapeError(doc: unknown): string | null {
   for (let i = 0; i < k.length; i++) {
     const it = k[i] as unknown as Record<string, unknown>;
     if (!it || typeof it !== "object" || Array.isArray(it)) return `keyframes[${i}]: a mapping is required`;
-    if ("motion" in it) {
+    if (it.motion === "samples") {
+      if (!Array.isArray(it.poses) || it.poses.some((p) => !Array.isArray(p))) return `keyframes[${i}].poses: a list of [x, y, z, alpha, beta, gamma] offsets is required`;
+      if (typeof it.rate_hz !== "number") return `keyframes[${i}].rate_hz: a number [Hz] is required`;
+    } else if ("motion" in it) {
       for (const f of ["amplitude", "omega_rad_s"]) if (!Array.isArray(it[f])) return `keyframes[${i}].${f}: a list of 6 numbers is required`;
       if (it.phase_deg !== undefined && !Array.isArray(it.phase_deg)) return `keyframes[${i}].phase_deg: a list of 6 numbers is required`;
     } else if (!Array.isArray(it.pose)) return `keyframes[${i}].pose: a list [x, y, z, alpha, beta, gamma] is required`;
@@ -241,9 +260,10 @@ export function estimateTimeline(doc: RideDoc, homePose?: number[]): { items: Ti
   for (let i = 0; i < items.length; i++) {
     const it = items[i];
     if (isMotion(it)) {
-      out.push({ index: i, time: t, end: t + it.duration, estimated: false, timed: false });
-      segs.push({ start: t, end: t + it.duration, cls: "motion", keyframes: [i], segment: null });
-      t += it.duration;
+      const d = motionDuration(it);
+      out.push({ index: i, time: t, end: t + d, estimated: false, timed: false });
+      segs.push({ start: t, end: t + d, cls: "motion", keyframes: [i], segment: null });
+      t += d;
       rs = i; rsTime = t;
       continue;
     }
@@ -389,7 +409,9 @@ export function fixesFor(doc: RideDoc, report: InfeasibleReport | null | undefin
   const req = report.requested_duration_s ?? null;
   if (report.kind === "authored timing infeasible" && min && req && min > req) {
     const f = ceilTo((min * 1.005) / req, 0.001);
-    if (isMotion(item)) {
+    if (isSamples(item)) {
+      /* authored samples: cueing makes them feasible; nothing to offer here */
+    } else if (isMotion(item)) {
       fixes.push({
         label: `Use the minimum (${(req * f).toFixed(2)} s)`,
         title: `play the motion ${f.toFixed(3)}× slower: duration and ramp ×${f.toFixed(3)}, frequencies ÷${f.toFixed(3)}`,

@@ -4,7 +4,7 @@
 // reporting cells that are not numbers at the location the schema uses (`keyframes[i].pose`).
 
 import type { FieldError } from "./schema";
-import { isMotion, type Item, type Keyframe, type SineMotion } from "./ride";
+import { isMotion, isSamples, motionDuration, type Item, type Keyframe, type SamplesMotion, type SineMotion } from "./ride";
 
 export const POSE_COLS = ["x", "y", "z", "α", "β", "γ"] as const;
 
@@ -28,7 +28,16 @@ export interface MotionRow {
   label: string;
 }
 
-export type Row = PoseRow | MotionRow;
+/** A sampled motion: shown, not edited (its poses come from cueing or a file). */
+export interface SamplesRow {
+  kind: "samples";
+  count: number;
+  rate: string;
+  duration: string;
+  label: string;
+}
+
+export type Row = PoseRow | MotionRow | SamplesRow;
 
 /** Numbers as the table shows them: as short as they round-trip exactly. */
 export function fmt(v: number | null | undefined): string {
@@ -40,6 +49,9 @@ export function fmt(v: number | null | undefined): string {
 const six = (v: unknown): string[] => Array.from({ length: 6 }, (_, k) => (Array.isArray(v) && typeof v[k] === "number" ? fmt(v[k]) : Array.isArray(v) && v[k] !== undefined ? String(v[k]) : ""));
 
 export function rowFromItem(it: Item): Row {
+  if (isSamples(it)) {
+    return { kind: "samples", count: Array.isArray(it.poses) ? it.poses.length : 0, rate: fmt(it.rate_hz), duration: fmt(motionDuration(it)), label: it.label ?? "" };
+  }
   if (isMotion(it)) {
     return {
       kind: "motion",
@@ -85,8 +97,11 @@ export function itemFromRow(row: Row, index: number, original?: Item): { item: I
     if (Number.isNaN(v)) { errors.push({ loc: loc(f), msg: `"${s}" is not a number` }); return undefined; }
     return v;
   };
+  if (row.kind === "samples") {  // kept as it is
+    return { item: (original && isSamples(original) ? original : { motion: "samples", rate_hz: Number(row.rate), poses: [] }) as SamplesMotion, errors };
+  }
   if (row.kind === "motion") {
-    const base = original && isMotion(original) ? { ...original } : ({} as Partial<SineMotion>);
+    const base = original && isMotion(original) && !isSamples(original) ? { ...original } : ({} as Partial<SineMotion>);
     const m: SineMotion = {
       ...base,
       motion: "sine",

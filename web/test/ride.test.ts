@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { BLANK_RIDE, canonical, compact, estimateTimeline, fixesFor, isStop, parseLoc, plannedTimeline, prevStop, type RideDoc } from "../src/ride";
+import { BLANK_RIDE, canonical, compact, estimateTimeline, fixesFor, isStop, parseLoc, plannedTimeline, prevStop, shapeError, type RideDoc } from "../src/ride";
 import { dumpRide, parseRide } from "../src/rideText";
 import { Validator } from "../src/schema";
 import { itemFromRow, itemsFromRows, rowFromItem, rowsFromItems } from "../src/table";
@@ -165,5 +165,21 @@ describe("document shape", () => {
     expect(shapeError({ name: "x", keyframes: [{ motion: "sine", amplitude: 1 }] })).toMatch(/^keyframes\[0\]\.amplitude/);
     const row = rowFromItem({ pose: [0, 0, 1.5] });
     expect(row.kind === "pose" && row.pose).toEqual(["0", "0", "1.5", "", "", ""]);
+  });
+
+  it("shows a sampled motion (a motion cue) and keeps it as it is", () => {
+    const cue = { motion: "samples" as const, rate_hz: 100, poses: [[0, 0, 0, 0, 0, 0], [0.001, 0, 0, 0, 0, 0.1], [0.002, 0, 0, 0, 0, 0.2]] };
+    const doc: RideDoc = { name: "cued", keyframes: [{ pose: [0, 0, 1.5, 0, 0, 0] }, cue] };
+    expect(shapeError(doc)).toBe(null);
+    expect(validator.validate(doc)).toEqual([]);
+    expect(canonical(compact(doc, schema))).toBe(canonical(doc));
+    expect(shapeError({ name: "x", keyframes: [{ motion: "samples", rate_hz: 100 }] })).toMatch(/^keyframes\[0\]\.poses/);
+    const row = rowFromItem(cue);
+    expect(row).toEqual({ kind: "samples", count: 3, rate: "100", duration: "0.02", label: "" });
+    const { items, errors } = itemsFromRows(rowsFromItems(doc.keyframes), doc.keyframes);
+    expect(errors).toEqual([]);
+    expect(canonical(items)).toBe(canonical(doc.keyframes));
+    const est = estimateTimeline(doc);
+    expect(est.items[1].end - est.items[1].time).toBeCloseTo(0.02, 9);
   });
 });

@@ -114,7 +114,16 @@ export function KeyframeTable({ store, feas, margin }: { store: EditorStore; fea
         <button class="small danger" title="Delete (Del)" aria-label={`delete keyframe ${i}`} onClick={(e) => { e.stopPropagation(); remove(i); }} disabled={items.length <= 1}>×</button>
       </td>
     );
-    if (isMotion(item)) {
+    if (row.kind === "samples") {
+      rows.push(
+        <tr key={`s${i}`} class={cls} data-index={i} onClick={() => store.select(i)}>
+          <td class="idx" title="sampled motion: pose offsets from where it starts (e.g. a motion cue); edit it in the source view or cue it again"><span class="kind">SAMPLES</span> {i}</td>
+          <td colSpan={8} class="muted" style={{ textAlign: "left" }}>{row.count} poses at {row.rate} Hz: {row.duration} s{row.label ? ` · ${row.label}` : ""}</td>
+          <td colSpan={2} class="muted" style={{ fontSize: "11px" }}>authored</td>
+          {actions}
+        </tr>,
+      );
+    } else if (isMotion(item)) {
       const r = row as Extract<Row, { kind: "motion" }>;
       rows.push(
         <tr key={`m${i}`} class={`${cls} sub`} data-index={i} onClick={() => store.select(i)}>
