@@ -20,7 +20,7 @@ from ..settings import Settings
 
 
 def get_ride_row(session: Session, who: Principal, ride_id: str) -> RideRow:
-    row = session.get(RideRow, ride_id)
+    row = None if "\x00" in ride_id else session.get(RideRow, ride_id)  # (PostgreSQL text holds no NUL)
     if row is None or row.deleted or row.tenant_id != who.tenant_id:
         raise Problem(404, "Not found", f"no ride {ride_id}")
     return row

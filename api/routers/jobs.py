@@ -44,7 +44,7 @@ def job_out(session, job: JobRow) -> JobOut:
 
 
 def _job(session, who, job_id: str) -> JobRow:
-    job = session.get(JobRow, job_id)
+    job = None if "\x00" in job_id else session.get(JobRow, job_id)  # (PostgreSQL text holds no NUL)
     if job is None or job.tenant_id != who.tenant_id:
         raise Problem(404, "Not found", f"no job {job_id}")
     return job
@@ -165,7 +165,7 @@ def _check_quotas(session, who, settings) -> None:
 
 
 @router.get("/v1/jobs", response_model=list[JobOut])
-def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: Annotated[str | None, Query(max_length=64)] = None,
+def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: Annotated[str | None, Query(max_length=64, pattern="^[0-9A-Za-z_-]+$")] = None,
               kind: Annotated[str | None, Query(pattern="^(compile|workspace|cue)$")] = None,
               limit: Annotated[int, Query(ge=1, le=500)] = 100, offset: Annotated[int, Query(ge=0, le=2**31 - 1)] = 0):
     """The tenant's jobs, oldest first."""

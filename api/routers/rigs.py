@@ -61,7 +61,7 @@ def get_rig(rig_id: str, session: SessionDep, who: PrincipalDep):
     """A rig by built-in name or id."""
     if rig_id in BUILTIN_RIGS:
         return RigOut.model_validate({**load_rig(rig_id).to_json_dict(), "id": rig_id, "builtin": True})
-    row = session.get(RigRow, rig_id)
+    row = None if "\x00" in rig_id else session.get(RigRow, rig_id)  # (PostgreSQL text holds no NUL)
     if row is None or row.tenant_id != who.tenant_id:
         raise Problem(404, "Not found", f"no rig {rig_id}")
     return _stored(row)

@@ -258,6 +258,9 @@ SLP_FIRST_DELTA = 0.125
 #: Cap slack and first δ of a warm start; iterations of a warm-started refinement round (one:
 #: on the benchmark ride a second gained 1e-5 of the duration for a fifth of all LP solves).
 WARM_DELTA = 0.04
+#: Times the caps are halved when the first LP of a timing has no solution (HiGHS can find the
+#: rows at TOPP-RA's caps infeasible where lower caps are not: measured on a random spline ride).
+CAP_HALVINGS = 6
 WARM_ITER = 1
 
 
@@ -292,7 +295,8 @@ def third_order_timing(
     best = None
     best_T = np.inf
     history = []
-    for _ in range(max_iter or SLP_MAX_ITER):
+    halvings = 0
+    while len(history) < (max_iter or SLP_MAX_ITER):
         cap_ref = np.maximum(cap, X_FLOOR)
         sd_ref = np.sqrt(np.maximum(cap_ref[:-1], cap_ref[1:]))
         sq = np.sqrt(cap_ref)
@@ -303,7 +307,12 @@ def third_order_timing(
         grad[[0, -1]] = 0.0
         z = lp.solve(grad / np.abs(grad).max(), cap, sd_ref)
         if z is None:
-            break
+            if best is not None or halvings == CAP_HALVINGS:
+                break
+            # no iterate yet: lower caps loosen the rate rows (r_max / √c) and keep x = 0 inside
+            halvings += 1
+            cap = 0.5 * cap
+            continue
         x, u = np.clip(z[:n1], 0.0, None), z[n1 : 2 * n1]
         T = SmoothTimeScaling.from_nodes(s, x, u).duration
         history.append(T)
