@@ -44,6 +44,12 @@ BINDING_REL = 1e-6
 #: it): without this term the LP's vertex solutions chatter in s̈ at the grid's own frequency.
 TV_WEIGHT = 1e-4
 
+#: The LP solver of the jerk-limited stage. CasADi's conic interface to HiGHS, solved cold;
+#: `"highs"` (highspy kept warm, 4× faster per LP) found the LPs of a 1000-point grid and of a
+#: random spline ride infeasible where the cold solves time them, so it stays an option
+#: until that is understood.
+LP_SOLVER = "casadi"
+
 class _ThirdOrderLP:
     """The linearised problem as one sparse LP over z = [x_0..x_N, u_0..u_N, v_0..v_{N−1}]
     (v_i ≥ |u_{i+1} − u_i|, weighted by TV_WEIGHT in the objective); only bounds and the
@@ -207,7 +213,7 @@ def _casadi_guard():
 
 
 @functools.cache
-def load_lp_solver(solver: str = "highs") -> None:
+def load_lp_solver(solver: str = LP_SOLVER) -> None:
     """Load the LP solver now (its first use would); once per process. For CasADi, its HiGHS
     plugin (loading a plugin from two threads at once is not known to be safe)."""
     if solver == "highs":
@@ -265,7 +271,7 @@ WARM_ITER = 1
 
 
 def third_order_timing(
-    prob: ThirdOrderProblem, x_start: np.ndarray, *, solver: str = "highs", x_warm: np.ndarray | None = None, max_iter: int | None = None,
+    prob: ThirdOrderProblem, x_start: np.ndarray, *, solver: str = LP_SOLVER, x_warm: np.ndarray | None = None, max_iter: int | None = None,
     lp: _ThirdOrderLP | None = None, r_scale: np.ndarray | None = None, m_scale: np.ndarray | None = None,
 ) -> tuple[SmoothTimeScaling, dict]:
     """Jerk-limited (third-order) rest-to-rest timing by sequential linear programming.
@@ -342,7 +348,7 @@ REFINE_ROUNDS = 4
 
 def jerk_limited(
     rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
-    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = "highs", rider: RiderLimits | None = None,
+    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = LP_SOLVER, rider: RiderLimits | None = None,
     tension_reference: float | None = None,
 ) -> tuple[SmoothTimeScaling, dict]:
     """The jerk-limited rest-to-rest scaling of `path` (cable speed, acceleration and jerk,
