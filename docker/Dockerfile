@@ -22,6 +22,7 @@ RUN python3 -m venv /opt/venv && /opt/venv/bin/pip install --quiet ".[service,te
 COPY rides ./rides
 COPY tests ./tests
 COPY benchmarks ./benchmarks
+COPY docs ./docs
 RUN /opt/venv/bin/pip install --quiet --no-deps -e . && (cd tests/node && npm ci --no-audit --no-fund --silent)
 ENV PATH=/opt/venv/bin:$PATH VSS_DATA_DIR=/data
 VOLUME /data
