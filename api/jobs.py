@@ -60,20 +60,44 @@ def worker_id() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def _compile(ride_doc: dict, rig_doc: dict, progress, budget=None) -> tuple[bytes, dict]:
-    """A compile job's work: the verified MCAP and the report."""
+#: This worker process's cache of compile steps, by (directory, bytes).
+_CACHES: dict = {}
+
+
+def compile_cache(artifact_dir: str | Path, max_bytes: int):
+    """The `planner.base.cache.ContentCache` of this worker process: entries in memory, and
+    the planned segments also on disk in `cache/` beside the artifact directory (shared by the
+    host's workers; not an artifact, not in any tenant's quota). None when `max_bytes` is 0."""
+    if max_bytes <= 0:
+        return None
+    key = (str(artifact_dir), int(max_bytes))
+    if key not in _CACHES:
+        from planner.base.cache import ContentCache
+
+        _CACHES.clear()
+        _CACHES[key] = ContentCache(max_bytes, Path(artifact_dir).with_name("cache"))
+    return _CACHES[key]
+
+
+def _compile(ride_doc: dict, rig_doc: dict, progress, budget=None, cache=None) -> tuple[bytes, dict]:
+    """A compile job's work: the verified MCAP and the report (with what the cache served)."""
     from planner.export import bundle_mcap_bytes
     from planner.model.ride import RideFile
     from planner.pipeline import compile_ride
     from planner.rigs import load_rig
 
     ride = RideFile.model_validate(ride_doc)
-    compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress, budget=budget)
+    before = cache.stats() if cache is not None else None
+    compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress, budget=budget, cache=cache)
     progress("export", 0.0)
-    data = bundle_mcap_bytes(compiled.bundle)
+    data = bundle_mcap_bytes(compiled.bundle, cache=cache)
     summary = compiled.summary()
-    return data, {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": summary["segments"],
-                  "verification": compiled.verification}
+    report = {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": summary["segments"],
+              "verification": compiled.verification}
+    if cache is not None:
+        after = cache.stats()
+        report["cache"] = {"hits": after["hits"] - before["hits"], "misses": after["misses"] - before["misses"]}
+    return data, report
 
 
 def read_telemetry(params: dict):
@@ -197,7 +221,7 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
             data, report = _cue(params or {}, rig_doc, progress)
         else:
             budget = Budget(max_duration_s=lim.max_duration_s, max_samples=lim.max_samples, max_memory_mb=lim.max_memory_mb)
-            data, report = _compile(ride_doc, rig_doc, progress, budget)
+            data, report = _compile(ride_doc, rig_doc, progress, budget, compile_cache(artifact_dir, lim.cache_bytes))
         _ACTIVE["storing"] = True  # from here on the guard lets the store finish (its limits still fail the job)
         sha = hashlib.sha256(data).hexdigest()
         if lim.max_artifact_bytes is not None:

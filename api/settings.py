@@ -39,6 +39,8 @@ class Settings(BaseSettings):
     analysis_queue: int = Field(default=16, ge=1, le=1024, description="analysis requests in flight at once (503 + Retry-After beyond)")
     forwarded_allow_ips: str | None = Field(default=None, description="proxies whose X-Forwarded-* headers are trusted "
                                             "(uvicorn's list; default: none)")
+    cache_bytes: int = Field(default=512 * 2**20, ge=0, description="per worker process: bytes of its compile cache in memory, "
+                             "and of the planned segments on disk in <data_dir>/cache (LRU; 0: no cache)")
     load_sample_rides: bool = Field(default=True, description="create the sample rides for the bootstrap tenant")
 
     @property

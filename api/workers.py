@@ -32,12 +32,14 @@ class JobLimits:
     max_seconds: float | None = None
     max_artifact_bytes: int | None = None
     heartbeat_s: float = 2.0
+    cache_bytes: int = 0  # of each tier of a worker's compile cache (0: none)
 
     @classmethod
     def from_settings(cls, settings) -> JobLimits:
         return cls(max_duration_s=settings.max_ride_duration_s, max_samples=settings.max_samples,
                    max_memory_mb=settings.max_compile_memory_mb, max_seconds=settings.job_max_seconds,
-                   max_artifact_bytes=settings.max_artifact_bytes, heartbeat_s=heartbeat_interval(settings.job_lease_s))
+                   max_artifact_bytes=settings.max_artifact_bytes, heartbeat_s=heartbeat_interval(settings.job_lease_s),
+                   cache_bytes=settings.cache_bytes)
 
 
 def heartbeat_interval(lease_s: float) -> float:

@@ -45,9 +45,10 @@ def plan_batch(rides: list[str], output: str, report: str | None) -> list[tuple[
     return [(r, out_dir / f"{Path(r).stem}.mcap", rep_dir / f"{Path(r).stem}.json" if rep_dir else None) for r in rides]
 
 
-def compile_one(ride: str, output: str, report: str | None, start_ns: int, threads: int | None) -> dict[str, Any]:
-    """Compile one ride to its file, as `vss compile` does; never raises: the outcome as a dict
-    (`ok`, `exit_code`, and `summary` or `error`)."""
+def compile_one(ride: str, output: str, report: str | None, start_ns: int, threads: int | None,
+                cache_dir: str | None = None) -> dict[str, Any]:
+    """Compile one ride to its file, as `vss compile` does (with `cache_dir`, `--cache`); never
+    raises: the outcome as a dict (`ok`, `exit_code`, and `summary` or `error`)."""
     import json
     import traceback
 
@@ -61,8 +62,13 @@ def compile_one(ride: str, output: str, report: str | None, start_ns: int, threa
     try:
         try:
             r = load_ride(ride)
-            compiled = compile_ride(r, threads=threads)
-            path = write_bundle(compiled.bundle, output, start_time_ns=start_ns, threads=threads)
+            cache = None
+            if cache_dir:
+                from ..base.cache import ContentCache
+
+                cache = ContentCache.from_env(cache_dir)
+            compiled = compile_ride(r, threads=threads, cache=cache)
+            path = write_bundle(compiled.bundle, output, start_time_ns=start_ns, threads=threads, cache=cache)
         except VssError as exc:
             if report:
                 write_atomic(Path(report), json.dumps(exc.to_dict(), indent=2, default=str).encode())
@@ -126,7 +132,7 @@ def run_batch(args, start_ns: int) -> int:
             sys.stderr.write(f"vss: error: {res['ride']}: {res['message']}\n")
             sys.stderr.flush()
 
-    items = [(ride, str(out), str(rep) if rep else None, start_ns, threads) for ride, out, rep in plan]
+    items = [(ride, str(out), str(rep) if rep else None, start_ns, threads, args.cache) for ride, out, rep in plan]
     if jobs == 1:
         for i, item in enumerate(items):
             report(i, compile_one(*item))

@@ -27,16 +27,23 @@ def cmd_compile(args) -> int:
     output = output_file(args.output, "-o", "track.mcap")
     report_path = output_file(args.report, "--report", "report.json") if args.report else None
     ride = load_ride(args.ride[0])
+    cache = None
+    if args.cache:
+        from ..base.cache import ContentCache
+
+        cache = ContentCache.from_env(args.cache)
     try:
         with _progress(not args.quiet) as cb:
-            compiled = compile_ride(ride, progress=cb, threads=args.threads)
+            compiled = compile_ride(ride, progress=cb, threads=args.threads, cache=cache)
             cb("export", 0.0)
-            out = write_bundle(compiled.bundle, output, start_time_ns=start, threads=args.threads)
+            out = write_bundle(compiled.bundle, output, start_time_ns=start, threads=args.threads, cache=cache)
     except VssError as exc:
         if report_path:
             _write_report(report_path, exc.to_dict())
         raise
     summary = compiled.summary() | {"output": str(out), "bytes": out.stat().st_size, "timings_s": compiled.timings_s}
+    if cache is not None:
+        summary["cache"] = {k: cache.stats()[k] for k in ("hits", "misses")}
     if report_path:
         _write_report(report_path, summary | {"verification": compiled.verification})
     if args.json:
@@ -133,7 +140,8 @@ def register(sub) -> None:
                     ["vss compile rides/car_chicane.yaml -o out/car_chicane.mcap --report out/report.json",
                      "vss compile ride.yaml -o track.mcap --start-time 2026-01-01T00:00:00Z   # stamps from a fixed instant",
                      "vss compile ride.yaml -o track.mcap --quiet --json",
-                     "vss compile rides/*.yaml -o out/            # a batch: out/<ride stem>.mcap, in parallel processes"],
+                     "vss compile rides/*.yaml -o out/            # a batch: out/<ride stem>.mcap, in parallel processes",
+                     "vss compile ride.yaml -o track.mcap --cache ~/.cache/vss   # after an edit, replan only what changed"],
                     "An infeasible ride exits 3 and writes no track (with --report, a JSON report naming the segment, "
                     "keyframe, cable, constraint, value, limit and time). Missing directories of -o and --report are created. "
                     "Several rides, or -o ending in '/', compile as a batch: each ride to OUTDIR/<stem>.mcap (reports "
@@ -153,6 +161,10 @@ def register(sub) -> None:
     p.add_argument("--threads", type=int, default=None, metavar="N",
                    help="threads to plan and verify with (default $VSS_THREADS, else 2; in a batch, the cores per "
                         "process; the track is the same for any N)")
+    p.add_argument("--cache", default=None, metavar="DIR",
+                   help="keep the planned segments in DIR (content-addressed, at most $VSS_CACHE_BYTES, default 512 MiB, "
+                        "least recently used out): a recompile replans only segments whose inputs changed; the track is "
+                        "byte-identical to one without; a batch's processes share DIR")
     p.set_defaults(func=cmd_compile)
 
     p = add_command(sub, "verify", "re-verify an MCAP track from its own contents (exit 3 if it fails)",

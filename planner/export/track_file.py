@@ -134,13 +134,14 @@ def _streams(bundle: TrackBundle, start_ns: int):
     ] + _cue_streams(bundle, t_ns)
 
 
-def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0, threads: int | None = None) -> bytes:
+def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0, threads: int | None = None, cache=None) -> bytes:
     """A verified track bundle as MCAP (ros2 profile; README "MCAP contract"). Ride time 0 is
     `start_time_ns` on the file's clock (log, publish and header times; default 0). Refuses a
-    bundle that is not verified. Chunks are compressed in `threads` threads (the same bytes)."""
+    bundle that is not verified. Chunks are compressed in `threads` threads (the same bytes),
+    those a `cache` has seen taken from there."""
     from .writer import write_mcap
 
-    return write_mcap(**_mcap_arguments(bundle, start_time_ns, threads))
+    return write_mcap(**_mcap_arguments(bundle, start_time_ns, threads), cache=cache)
 
 
 def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None) -> dict:
@@ -191,13 +192,14 @@ def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None
                 metadata=metadata, attachments=attachments, chunk_size=CHUNK_SIZE, threads=threads)
 
 
-def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0, threads: int | None = None) -> Path:
+def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0, threads: int | None = None, cache=None) -> Path:
     """Write a verified track bundle's MCAP atomically (temp file, fsync, rename), streamed to
-    the file (the same bytes as `bundle_mcap_bytes`, never all in memory)."""
+    the file (the same bytes as `bundle_mcap_bytes`, never all in memory). With a `cache`
+    (`planner.base.cache.ContentCache`), chunks it has seen are not compressed again."""
     from .writer import write_mcap
 
     arguments = _mcap_arguments(bundle, start_time_ns, threads)  # (refuses before any file is made)
-    return write_atomic(path, lambda f: write_mcap(**arguments, out=f))
+    return write_atomic(path, lambda f: write_mcap(**arguments, out=f, cache=cache))
 
 
 def write_atomic(path: str | Path, data: bytes | Callable[[BinaryIO], object]) -> Path:

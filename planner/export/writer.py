@@ -11,6 +11,7 @@ Checked in the tests by two independent readers (rosbags and Foxglove's @mcap/co
 
 from __future__ import annotations
 
+import hashlib
 import io
 import struct
 import zlib
@@ -145,11 +146,14 @@ def write_mcap(
     zstd_level: int = 1,
     threads: int | None = None,
     out: BinaryIO | None = None,
+    cache=None,
 ) -> bytes | None:
     """The whole file as bytes, or written to the binary file `out` from its current position
     (then None: the file is never held in memory). Schema ids and channel ids are 1-based in
     list order. Chunks are compressed in `threads` threads (default:
-    `planner.base.parallel.default_threads()`); the bytes are the same for any number."""
+    `planner.base.parallel.default_threads()`); the bytes are the same for any number. With a
+    `cache` (`planner.base.cache.ContentCache`), a chunk whose records it has seen takes its
+    compressed bytes from there (keyed by the records' digest: the same bytes)."""
     import zstandard
 
     from ..base.parallel import map_ahead, resolve
@@ -217,7 +221,14 @@ def write_mcap(
 
     def compressed(bound: tuple[int, int]) -> tuple[bytes, int, int]:
         body = recs.body(*bound)
-        return zstandard.ZstdCompressor(level=zstd_level).compress(body), zlib.crc32(body), len(body)
+
+        def compress() -> tuple[bytes, int, int]:
+            return zstandard.ZstdCompressor(level=zstd_level).compress(body), zlib.crc32(body), len(body)
+
+        if cache is None:
+            return compress()
+        digest = hashlib.blake2b(body, digest_size=32).digest()
+        return cache.memo("export.chunk", (zstd_level, len(body), digest), compress, disk=False)
 
     # chunks are compressed independently (side by side in threads: zstd and crc32 release the
     # GIL), a few ahead of the writing, and written in order: the same bytes for any number

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .. import __version__
+from ..base.cache import ContentCache
 from ..base.errors import InputError, VerificationError
 from ..base.parallel import blas_single_threaded
 from ..base.parallel import resolve as resolve_threads
@@ -141,12 +142,17 @@ def compile_ride(
     verify: bool = True,
     threads: int | None = None,
     budget: Budget | None = None,
+    cache: ContentCache | None = None,
 ) -> CompiledRide:
     """Ride → verified track. Raises `InputError`, `InfeasibleError` or `VerificationError`.
 
     `threads` (default: `planner.base.parallel.default_threads()`) plan the segments side by side
     and share the sampling, tensions and verification; the result is the same for any number.
     `budget` bounds the planned track before it is sampled (`BudgetError`, an InputError).
+    With a `cache` (`planner.base.cache.ContentCache`), every costly step whose exact inputs it
+    has seen (planned segments, sampled segments, ranges of the verification) takes the result
+    stored then, so a recompile after an edit redoes only what the edit reaches; the track and
+    its report are those of a compile without one.
     The ride's `limits` may only tighten the rig's (`Limits.for_ride`)."""
     import time
 
@@ -180,7 +186,7 @@ def compile_ride(
                          location="planning.tension_reference_N")
     progress("segments", 0.0)
     threads = resolve_threads(threads)
-    segments = build_segments(ride, rig, limits, progress=progress, threads=threads)
+    segments = build_segments(ride, rig, limits, progress=progress, threads=threads, cache=cache)
     check_envelope_runs(ctx, segments)  # what spans the whole ride: before sampling
     check_dose(ctx, segments)
     clock["segments_and_timing"] = time.perf_counter() - t0
@@ -188,7 +194,8 @@ def compile_ride(
         budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)
     t1 = time.perf_counter()
     progress("sampling", 0.0)
-    track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref)
+    track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref,
+                             cache=cache)
     progress("tensions", 1.0)
     clock["sampling_and_tensions"] = time.perf_counter() - t1
     bundle = TrackBundle(track=track, rig_doc=rig.to_json_dict(), limits=limits.to_dict(), ride_doc=ride.model_dump(mode="json"),
@@ -198,7 +205,7 @@ def compile_ride(
 
         t3 = time.perf_counter()
         progress("verification", 0.0)
-        bundle = bundle.with_verification(verify_bundle(bundle, threads=threads))
+        bundle = bundle.with_verification(verify_bundle(bundle, threads=threads, cache=cache))
         clock["verification"] = time.perf_counter() - t3
         if not bundle.verified:
             bad = [c for c in bundle.verification["checks"] if not c["ok"]]

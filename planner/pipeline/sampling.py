@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..base.cache import ContentCache, memo
 from ..base.errors import InfeasibleError
 from ..base.parallel import sample_chunks, thread_map, threads_for
 from ..model.limits import Limits
@@ -23,12 +24,14 @@ TICK_SLACK = 1e-9
 PAST_END_S = 1e-12
 
 def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, threads: int = 1, limits: Limits | None = None,
-                    margin: float = 0.0, t_ref: float | None = None) -> Track:
+                    margin: float = 0.0, t_ref: float | None = None, cache: ContentCache | None = None) -> Track:
     """Sample the ride at `rate_hz` from t = 0; the end is padded at rest to the next tick
     (the segments in `threads` threads). With `limits`, also the tensions, from the same path
     samples: the bounded QP (continuous in time) within [t_min + margin, t_max − margin] around
     `t_ref`; samples where the timing grid left no margin fall back to the plain bounds. Raises
-    `InfeasibleError` at the first sample without tensions in the plain bounds."""
+    `InfeasibleError` at the first sample without tensions in the plain bounds. With a `cache`,
+    a segment sampled before on the same ticks (same path, timing, start and tick times) takes
+    its rows from there (memory only: they are large and cheap beside a plan)."""
     total = segments[-1].end if segments else 0.0
     K = int(np.ceil(total * rate_hz - TICK_SLACK)) + 1
     t = np.arange(K) / rate_hz
@@ -46,24 +49,32 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
     # the final tick(s) past the end: at rest at the final pose
     past = t > total + PAST_END_S
 
-    def one(seg: Segment) -> None:  # fills the segment's own rows
-        sel = np.arange(bounds[seg.index], bounds[seg.index + 1])
-        if sel.size == 0:
-            return
+    def rows(seg: Segment, sel: np.ndarray) -> dict[str, np.ndarray]:  # the segment's own rows
         s, sd, sdd = seg.timing.at_time(t[sel] - seg.start)
         sd, sdd = np.where(past[sel], 0.0, sd), np.where(past[sel], 0.0, sdd)
         ps = seg.path.evaluate(s)
         L, L1, L2, u, r = cable_derivatives_from_path(rig, ps, geometry=True)
-        out["p"][sel] = ps.p
-        v, a = out["v"][sel], out["a"][sel] = time_derivatives(ps.dp, ps.ddp, sd, sdd)
-        om, al = out["omega"][sel], out["alpha"][sel] = time_derivatives(ps.w, ps.dw, sd, sdd)
-        q[sel] = quaternions_from_rotations(ps.R)
-        Lk[sel] = L
-        Ld[sel], Ldd[sel] = time_derivatives(L1, L2, sd, sdd)
+        v, a = time_derivatives(ps.dp, ps.ddp, sd, sdd)
+        om, al = time_derivatives(ps.w, ps.dw, sd, sdd)
+        Ld, Ldd = time_derivatives(L1, L2, sd, sdd)
+        row = {"p": ps.p, "v": v, "a": a, "omega": om, "alpha": al, "q": quaternions_from_rotations(ps.R), "L": L, "Ld": Ld, "Ldd": Ldd}
         if limits is not None:  # the structure matrix from the same geometry
             S = structure_matrices_from_unit_vectors(u, r)
             w = required_wrenches(rig, ps.T, omega=om, acc=a, alpha=al)
-            tensions[sel], feasible[sel] = distributed_tensions(limits, S, w, margin, t_ref)
+            row["tensions"], row["feasible"] = distributed_tensions(limits, S, w, margin, t_ref)
+        return row
+
+    def one(seg: Segment) -> None:  # fills the segment's own rows
+        sel = np.arange(bounds[seg.index], bounds[seg.index + 1])
+        if sel.size == 0:
+            return
+        got = memo(cache, "sampling.segment", (rig, seg.path, seg.timing, seg.start, t[sel], past[sel], limits, margin, t_ref),
+                   lambda: rows(seg, sel), disk=False)
+        for name in ("p", "v", "a", "omega", "alpha"):
+            out[name][sel] = got[name]
+        q[sel], Lk[sel], Ld[sel], Ldd[sel] = got["q"], got["L"], got["Ld"], got["Ldd"]
+        if limits is not None:
+            tensions[sel], feasible[sel] = got["tensions"], got["feasible"]
 
     thread_map(one, segments, threads_for(K, threads))
     if not feasible.all():

@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from ..base.cache import MISS, ContentCache, Uncacheable, step_key
 from ..base.errors import InfeasibleError, InputError
 from ..base.units import POSE_EPS_M, TIME_EPS_S
 from ..model.limits import Limits
@@ -16,7 +17,7 @@ from ..model.rig import Rig
 from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
 from ..trajectory.path import PosePath, SampledPath, SinePath, SplinePath, StationaryPath, chord_knots
 from ..trajectory.scaling import SmoothTimeScaling, TimeScaling
-from .ahead import _Ahead, _in_place
+from .ahead import _WAIT, _Ahead, _in_place
 from .checks import _check_authored, _check_hold, _check_keyframe
 from .context import Context, Place, report
 from .moves import _NO_PLAN, _planned_move, _ptp
@@ -74,14 +75,16 @@ def _is_stop(items, i: int) -> bool:
     return last or it.hold > 0 or it.stop or nxt_rest or it.interpolation == "ptp"
 
 
-def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop, threads: int = 1) -> list[Segment]:
+def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop, threads: int = 1,
+                   cache: ContentCache | None = None) -> list[Segment]:
     """The ride's segments with their timings (see the module docstring).
 
     With `threads` > 1 the costly steps (planned moves, checks of authored segments, PTP moves)
     run ahead in that many threads (`_Ahead`); the segments, and any error, are the same as
-    with one."""
+    with one. With a `cache`, a costly step whose exact inputs it has seen returns the result
+    it stored then (`_cached`): the same segments again."""
     if threads <= 1:
-        return _build_segments(ride, Context(rig, limits, ride.planning), progress, _in_place)
+        return _build_segments(ride, Context(rig, limits, ride.planning), progress, _cached(_in_place, cache))
     from concurrent.futures import ThreadPoolExecutor
 
     from ..trajectory.jerk import load_lp_solver
@@ -91,14 +94,39 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     ctx = Context(rig, limits, ride.planning)  # one for both passes: the steps are keyed by its identity
     try:
         ahead = _Ahead(pool)
+        call = _cached(ahead, cache)
         try:
-            _build_segments(ride, ctx, _noop, ahead)
+            _build_segments(ride, ctx, _noop, call)
         except Exception:  # noqa: BLE001  (and _StopDry) the real pass meets it again, in its place
             pass
         ahead.dry = False
-        return _build_segments(ride, ctx, progress, ahead)
+        return _build_segments(ride, ctx, progress, call)
     finally:  # also on Ctrl-C: drop the queued steps, wait only for the running ones
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _cached(call, cache: ContentCache | None):
+    """`call` (a way to run a costly step), answered from `cache` where it holds the step's
+    result on the same args (its `where` only names places in messages). Results are stored
+    when computed for real: not the guesses of the look-ahead's dry pass."""
+    if cache is None:
+        return call
+
+    def run(fn, args: tuple, where: tuple, guess=_WAIT):
+        try:
+            key = step_key(f"segments.{fn.__name__}", *args)
+        except Uncacheable:
+            return call(fn, args, where, guess)
+        hit = cache.get(key)
+        if hit is not MISS:
+            return hit
+        dry = getattr(call, "dry", False)
+        result = call(fn, args, where, guess)
+        if not dry:
+            cache.put(key, result)
+        return result
+
+    return run
 
 
 def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> list[Segment]:

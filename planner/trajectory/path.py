@@ -57,6 +57,15 @@ class PosePath:
     s_end: float
     pieces: int = 1
 
+    def content_key(self):
+        """What the path is built from (its content-addressed cache key, `planner.base.cache`)."""
+        key = getattr(self, "key", None)
+        if key is None:
+            from ..base.cache import Uncacheable
+
+            raise Uncacheable(type(self).__qualname__)
+        return key
+
     def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:  # pragma: no cover - interface
         raise NotImplementedError
 
@@ -272,6 +281,7 @@ class StationaryPath(PosePath):
         self.position = np.asarray(position, dtype=float)
         self.rotation = np.asarray(rotation, dtype=float)
         self.s_end = float(duration)
+        self.key = ("hold", self.position, self.rotation, self.s_end)
 
     def evaluate(self, s: np.ndarray, *, third: bool = False) -> PathSample:
         s = np.asarray(s, dtype=float)

@@ -197,6 +197,12 @@ class SafeStopPlan:
         cuts = [0] + [int(self.moving[(i * M) // n]) for i in range(1, n)] + [K]
         return [(a, b) for a, b in zip(cuts[:-1], cuts[1:]) if b > a]
 
+    def fixed_parts(self, size: int) -> list[tuple[int, int]]:
+        """The ranges [a, b) of `size` samples from sample 0 (the last one shorter): fixed by the
+        track's length alone, so a range's stops are a function of the samples it reads."""
+        K = self.n_samples
+        return [(a, min(K, a + size)) for a in range(0, max(K, 1), size)]
+
     def solve(self, part: tuple[int, int]) -> SafeStops:
         """The safe stops of the samples [a, b) (see the module docstring)."""
         a, b = part
@@ -227,6 +233,37 @@ def safe_stops_from_track(rig: RigArrays, limits: dict, track, *, margin: float 
     plan = SafeStopPlan.from_track(rig, limits, track, margin=margin)
     parts = plan.parts(threads_for(plan.moving.size, threads))
     return plan.join(parts, thread_map(plan.solve, parts, threads))
+
+
+#: Samples between the anchors from which the platform's path length is summed.
+ARC_ANCHOR = 1024
+
+
+def path_lengths(p: np.ndarray, k: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """The platform's path length [m] from sample k to sample j ≥ k (elementwise) of the
+    positions p (K, 3): the steps summed from fixed anchors every ARC_ANCHOR samples, so a
+    length has the same bits whichever range of samples asks for it (and reads no sample
+    before the anchor at or below k)."""
+    if k.size == 0:
+        return np.zeros(0)
+    A = ARC_ANCHOR
+    lo, hi = (int(k.min()) // A) * A, int(j.max())
+    steps = norms(np.diff(p[lo : hi + 1], axis=0))  # steps[i]: from sample lo + i to lo + i + 1
+    n_blocks = max(1, -(-steps.size // A))
+    padded = np.zeros(n_blocks * A)
+    padded[: steps.size] = steps
+    cs = np.cumsum(padded.reshape(n_blocks, A), axis=1)  # cs[b, i]: from anchor lo + bA to sample lo + bA + i + 1
+
+    def since_anchor(x: np.ndarray) -> np.ndarray:
+        blk, r = np.divmod(x - lo, A)
+        return np.where(r > 0, cs[blk, np.maximum(r - 1, 0)], 0.0)
+
+    bk, bj = (k - lo) // A, (j - lo) // A
+    sk, sj = since_anchor(k), since_anchor(j)
+    out = cs[bk, -1] - sk  # to the anchor after k, then the blocks in between, in order
+    for m in range(1, int((bj - bk).max(initial=0))):
+        out = out + np.where(bk + m < bj, cs[np.minimum(bk + m, n_blocks - 1), -1], 0.0)
+    return np.where(bj > bk, out + sj, sj - sk)
 
 
 def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
@@ -294,7 +331,6 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     W1t, W2t, W3t = (sparse_table(x, plan.longest).reshape(-1, n) for x in local)
     X1t, X2t, X3t = (sparse_table(x.max(axis=1), plan.longest).ravel() for x in local)
     time_s[todo - a], dist[todo - a], ok[todo - a] = np.inf, np.inf, False
-    arc = plan.arc
 
     for T in STOP_TIMES_S:
         if todo.size == 0:
@@ -369,7 +405,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
         k = todo[passed]
         time_s[k - a] = T
         if alive.size:
-            dist[k - a] = arc[jend] - arc[k]
+            dist[k - a] = path_lengths(np.asarray(track.p), k, jend)
         ok[k - a] = True
         todo = todo[~passed]
     return SafeStops(time_s, dist, ok)

@@ -10,6 +10,8 @@ platform axes). G = Rᵀ (a_point − g) / g₀ (g₀ the standard 9.80665 m/s²
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from ..base.arrays import accelerations_of_points
@@ -117,12 +119,13 @@ def msdv_from_accelerations(acc: np.ndarray, rate_hz: float) -> np.ndarray:
     return np.sqrt(np.sum(aw**2, axis=0) / fs)
 
 
-def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anchors, attach, gravity, ranges=None) -> dict:
+def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anchors, attach, gravity, ranges=None, memo=None) -> dict:
     """Add the rider, dose and interference checks to a verification `chk` (`planner.verification.verify`'s
     check list); returns the per-axis figures for the report. P (K, n, 3) are the platform
     attachment points in {B}, d = anchors − P (None: computed by range) and L = |d|.
     `ranges` (slices covering the samples) bound the interference's temporaries: its least
-    distances and their places are exact in each range, so over all of them too."""
+    distances and their places are exact in each range, so over all of them too. `memo`
+    (`planner.verification.memo`) may answer a range from the samples q, p it was computed from."""
     G = rider_g_from_samples(R, omega, a, alpha, sf.rider_point_m, gravity)
     viol = envelope_violations(G, sf.envelope, h)
     out: dict = {"rider_point_m": list(sf.rider_point_m), "peak_g": {}, "msdv_m_s15": {}}
@@ -144,7 +147,12 @@ def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anc
         out["msdv_m_s15"][ax] = float(ms[i])
         chk.add(f"msdv_{ax}", ms[i], sf.msdv_max_m_s15, "m/s^1.5", what=f"ISO 2631-1 motion-sickness dose value, {ax} axis (Wf)")
     # interference: cable–cable, cable–body, body–floor/ceiling
-    parts = [interference_distances(sf, anchors, attach, R[r], p[r], P=P[r], d=None if d is None else d[r], L=L[r]) for r in (ranges or [slice(None)])]
+    def gaps(r: slice) -> dict:
+        return interference_distances(sf, anchors, attach, R[r], p[r], P=P[r], d=None if d is None else d[r], L=L[r])
+
+    ranges = ranges or [slice(0, R.shape[0])]
+    parts = [gaps(r) if memo is None or d is not None else memo("interference", functools.partial(gaps, r), r.start, r.stop, ("q", "p"))
+             for r in ranges]
     gap = {key: np.concatenate([g[key] for g in parts]) if isinstance(v, np.ndarray) else v for key, v in parts[0].items()}
     if gap["pairs"]:
         I, J = np.array(gap["pairs"]).T

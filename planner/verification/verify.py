@@ -26,6 +26,7 @@ import numpy as np
 from ..base.arrays import accelerations_of_points, dot, norms
 from ..base.parallel import blas_single_threaded
 from .checks import CheckList, _argmax2
+from .memo import RangeMemo, direct
 from .rigid_body import RigArrays, transforms_from_lengths
 
 #: FK of the lengths must reproduce every platform point within this [m].
@@ -42,12 +43,11 @@ CONSISTENCY_REL = 1e-4
 ACCEL_CONSISTENCY_REL = 1e-3
 #: Sample times must match k / rate within this [s].
 TIME_TOL_S = 1e-9
-#: Ranges of safe stops per verification thread (a few, so the threads' work evens out).
-STOP_PARTS_PER_THREAD = 2
 #: Per-sample checks with large temporaries (FK, equilibrium, interference) run over ranges of
-#: at most RANGE_SAMPLES samples, and a range of safe stops has at most STOP_RANGE_SAMPLES
-#: moving samples: the memory of a long track's verification stays bounded (the report is the
-#: same for any ranges: tested).
+#: RANGE_SAMPLES samples, and the safe stops over ranges of STOP_RANGE_SAMPLES (both fixed
+#: ranges from sample 0, whatever the threads: the unit of an incremental verification): the
+#: memory of a long track's verification stays bounded (the report is the same for any ranges:
+#: tested).
 RANGE_SAMPLES = 32768
 STOP_RANGE_SAMPLES = 8192
 #: Below this |vector part| a relative rotation is taken to first order [rad / 2].
@@ -132,11 +132,12 @@ def _fk_errors(rig: RigArrays, L: np.ndarray, P: np.ndarray) -> np.ndarray:
     return norms(P_fk - P).max(axis=-1)
 
 
-def _fk_checks(rig: RigArrays, s: _Samples) -> CheckList:
+def _fk_checks(rig: RigArrays, s: _Samples, memo=direct) -> CheckList:
     """FK of the sampled lengths (the verifier's own, `rigid_body.transforms_from_lengths`)
-    must reproduce the platform points P (per sample: by ranges)."""
+    must reproduce the platform points P (per sample: by ranges, each through `memo`)."""
     chk = CheckList(s.t)
-    e = np.concatenate([_fk_errors(rig, s.L[r], s.P[r]) for r in sample_ranges(s.K)])
+    e = np.concatenate([memo("fk", functools.partial(_fk_errors, rig, s.L[r], s.P[r]), r.start, r.stop, ("lengths", "q", "p"))
+                        for r in sample_ranges(s.K)])
     k = int(np.argmax(e))
     chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
     return chk
@@ -233,29 +234,32 @@ def _equilibrium_errors(s: _Samples, rig: RigArrays, w: slice) -> np.ndarray:
     return res / np.maximum(scale, 1.0)
 
 
-def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList) -> None:
+def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList, memo=direct) -> None:
     """Dynamic equilibrium with the verifier's own Newton–Euler:
-    S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω] (per sample: by ranges)."""
-    rel_e = np.concatenate([_equilibrium_errors(s, rig, w) for w in sample_ranges(s.K)])
+    S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω] (per sample: by ranges, through `memo`)."""
+    rel_e = np.concatenate([memo("equilibrium", functools.partial(_equilibrium_errors, s, rig, w), w.start, w.stop,
+                                 ("q", "p", "a", "alpha", "omega", "tensions")) for w in sample_ranges(s.K)])
     k = int(np.argmax(rel_e))
     chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
 
 
-def _plain_checks(s: _Samples, rig: RigArrays, limits: dict) -> CheckList:
+def _plain_checks(s: _Samples, rig: RigArrays, limits: dict, memo=direct) -> CheckList:
     chk = CheckList(s.t)
     _cable_checks(s, limits, chk)
     _consistency_checks(s, chk)
     _rest_and_tension_checks(s, limits, chk)
-    _equilibrium_check(s, rig, chk)
+    _equilibrium_check(s, rig, chk, memo)
     return chk
 
 
 @blas_single_threaded()
-def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = None) -> dict[str, Any]:
+def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = None, cache=None) -> dict[str, Any]:
     """Verify `track` (a `planner.model.track.Track` or anything with the same arrays) against
     a rig document and limits (the keys of a rig file's `limits`). From
     `planner.base.parallel.PARALLEL_MIN_SAMPLES` samples, FK, the safety checks and the safe
-    stops share `threads` threads (default two) with the other checks; the report is the same."""
+    stops share `threads` threads (default two) with the other checks; the report is the same.
+    With a `cache` (`planner.base.cache.ContentCache`) the range checks whose samples it has
+    seen take their stored results (`memo.RangeMemo`): the report is the same."""
     from ..base.parallel import resolve, thread_map, threads_for
     from .safestop import SafeStopPlan
     from .safety import safety_checks
@@ -274,6 +278,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
         return {"ok": False, "samples": K, "duration_s": float(t[-1]) if K else 0.0, "checks": [c.to_dict() for c in chk.items]}
     dt_err = np.abs(t - np.arange(K) * h)
     chk.add("time_base", dt_err.max(), TIME_TOL_S, "s", k=int(np.argmax(dt_err)), what=f"uniform samples at {rate:g} Hz from 0")
+    memo = RangeMemo(cache, arrays, (rig_doc, limits, rate)) if cache is not None else direct
     R = _rot(arrays["q"])
     P = _rotated(R, rig.attach) + arrays["p"][:, None, :]  # (K, n, 3)
     L_ik = norms(rig.anchors[None] - P)
@@ -290,13 +295,16 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     n_threads = threads_for(K, threads)
     plan = SafeStopPlan.from_track(rig, limits, track)
     # the ranges of safe stops last: they are the smallest items, so the threads end together
-    stop_parts = plan.parts(max(STOP_PARTS_PER_THREAD * n_threads if n_threads > 1 else 1, -(-plan.moving.size // STOP_RANGE_SAMPLES)))
+    stop_parts = plan.fixed_parts(STOP_RANGE_SAMPLES)
+    halo = plan.reach + 5  # what a range of stops reads beyond itself: its stops' reach, the differences of the speeds
     parts = (
-        functools.partial(_plain_checks, s, rig, limits),
+        functools.partial(_plain_checks, s, rig, limits, memo),
         lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=s.p, P=P, d=None, L=s.L_ik, omega=s.om,  # rider, dose, interference
-                              a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity, ranges=sample_ranges(K)),
-        functools.partial(_fk_checks, rig, s),
-        *(functools.partial(plan.solve, part) for part in stop_parts),
+                              a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity, ranges=sample_ranges(K),
+                              memo=memo),
+        functools.partial(_fk_checks, rig, s, memo),
+        *(functools.partial(memo, "safe_stops", functools.partial(plan.solve, part), part[0] - halo, part[1] + halo,
+                            ("speeds", "q", "p", "v", "omega", "tensions"), part) for part in stop_parts),
     )
     plain_chk, safety_report, fk_chk, *stop_results = thread_map(lambda part: part(), parts, n_threads)
     chk.items += fk_chk.items + plain_chk.items + safety_chk.items
@@ -313,7 +321,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
             "safe_stop": worst, "safety": safety_report}
 
 
-def verify_bundle(bundle, *, threads: int | None = None) -> dict[str, Any]:
+def verify_bundle(bundle, *, threads: int | None = None, cache=None) -> dict[str, Any]:
     """The verification report of a `planner.model.bundle.TrackBundle`: its track against its
     own rig document and limits (what a track file carries), nothing else."""
-    return verify_track(bundle.track, bundle.rig_doc, bundle.limits, threads=threads)
+    return verify_track(bundle.track, bundle.rig_doc, bundle.limits, threads=threads, cache=cache)

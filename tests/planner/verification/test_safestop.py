@@ -154,6 +154,10 @@ def test_safe_stops_are_the_shortest_plain_certificate_in_any_split(compiled_rid
         split = plan.join(parts, [plan.solve(p) for p in parts])
         for a, b in (("time_s", "time_s"), ("distance_m", "distance_m"), ("ok", "ok")):
             np.testing.assert_array_equal(getattr(split, a), getattr(whole, b))
+    fixed = plan.fixed_parts(1000)
+    assert fixed[0][0] == 0 and fixed[-1][1] == tr.t.size and all(b - a == 1000 for a, b in fixed[:-1])
+    whole_fixed = plan.join(fixed, [plan.solve(p) for p in fixed])
+    np.testing.assert_array_equal(whole_fixed.distance_m, whole.distance_m)
     assert whole.ok.all() == (tight is None)  # a tight limit leaves some samples without a stop
     assert len(np.unique(whole.time_s)) > 8  # short and long stops
     # the oracle's wrenches: the planner's statics, from the samples
@@ -202,3 +206,23 @@ def test_a_stop_is_certified_when_redistributing_the_tensions_holds_it(compiled_
     assert below.sum() > 10 and tension_margins_from_wrenches(S, w, lim["tension_min_N"], lim["tension_max_N"]).min() > 20.0
     stops = safe_stops_from_track(_arrays(c.rig), lim, tr)
     assert stops.ok[below].all() and np.isfinite(stops.time_s[below]).all()
+
+
+def test_path_lengths_are_the_summed_steps_with_the_same_bits_from_any_start():
+    """The stop distances: sums of the steps between two samples (an oracle: math.fsum), and
+    the same bits when asked with more samples before (another range of stops)."""
+    import math
+
+    from planner.verification.safestop import ARC_ANCHOR, path_lengths
+
+    rng = np.random.default_rng(3)
+    p = np.cumsum(rng.normal(size=(5 * ARC_ANCHOR + 77, 3)) * 1e-3, axis=0)
+    k = rng.integers(0, p.shape[0] - 1, size=400)
+    j = np.minimum(k + rng.integers(0, 3 * ARC_ANCHOR, size=k.size), p.shape[0] - 1)
+    d = path_lengths(p, k, j)
+    steps = np.linalg.norm(np.diff(p, axis=0), axis=1)
+    exact = np.array([math.fsum(steps[a:b]) for a, b in zip(k, j)])
+    np.testing.assert_allclose(d, exact, rtol=1e-12, atol=1e-15)
+    sub = k > 2 * ARC_ANCHOR + 5
+    np.testing.assert_array_equal(path_lengths(p, k[sub], j[sub]), d[sub])  # without the early samples
+    np.testing.assert_array_equal(path_lengths(p, k[:1], k[:1]), [0.0])

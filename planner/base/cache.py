@@ -1,0 +1,252 @@
+"""A content-addressed cache of a compile's costly pure steps (issue 17: incremental recompiles).
+
+An entry is reached only by presenting its exact inputs: its key is the SHA-256 of the step's
+name, the planner's own source code (`code_fingerprint`: any edit of the planner is a new key
+space) and a canonical encoding of every input (`fingerprint`: arrays by dtype, shape and bytes,
+floats by their IEEE bits, dataclasses by their fields, pydantic models by their JSON). A step
+is cached only when all of its inputs can be encoded so (else `Uncacheable`: it is computed), and
+only its successful results are stored, so a compile with a cache returns exactly the bytes of
+one without (tested).
+
+`ContentCache` keeps entries pickled (a cached value can never be changed through a result that
+was handed out) in memory, least recently used first out beyond `max_bytes`, and optionally on
+disk (one file per entry, written atomically, bounded by the same number of bytes, oldest access
+first out). The disk tier is for steps whose result is small beside its cost (planned segments);
+the bulky per-sample steps stay in memory (`disk=False`). Several processes may share a
+directory: an entry another process evicted is a miss. Thread-safe.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import hashlib
+import os
+import pickle
+import struct
+import threading
+from collections import OrderedDict
+from pathlib import Path
+from typing import Any, Callable, TypeVar
+
+import numpy as np
+
+R = TypeVar("R")
+
+#: What `ContentCache.get` returns for a key it does not hold.
+MISS = object()
+#: Default bound of each tier [bytes] ($VSS_CACHE_BYTES).
+DEFAULT_CACHE_BYTES = 512 * 2**20
+
+
+class Uncacheable(TypeError):
+    """An input of a step has no content encoding (the step is computed, not cached)."""
+
+
+def _feed(h, x: Any) -> None:
+    """Feed a canonical, type-tagged encoding of `x` into the hash `h`."""
+    if x is None or isinstance(x, bool):
+        h.update(b"N" if x is None else (b"T" if x else b"F"))
+    elif isinstance(x, (int, np.integer)):
+        s = str(int(x)).encode()
+        h.update(b"i%d:" % len(s) + s)
+    elif isinstance(x, (float, np.floating)):
+        h.update(b"f" + struct.pack("<d", float(x)))
+    elif isinstance(x, str):
+        b = x.encode()
+        h.update(b"s%d:" % len(b) + b)
+    elif isinstance(x, bytes):
+        h.update(b"b%d:" % len(x) + x)
+    elif isinstance(x, np.ndarray):
+        if x.dtype == object:
+            raise Uncacheable("object arrays have no content encoding")
+        a = np.ascontiguousarray(x)
+        h.update(b"a" + a.dtype.str.encode() + repr(a.shape).encode())
+        h.update(memoryview(a).cast("B"))
+    elif isinstance(x, (tuple, list)):
+        h.update(b"l%d:" % len(x))
+        for v in x:
+            _feed(h, v)
+    elif isinstance(x, dict):
+        h.update(b"d%d:" % len(x))
+        for k in sorted(x, key=repr):
+            _feed(h, k)
+            _feed(h, x[k])
+    elif hasattr(x, "content_key"):  # paths, contexts, rigs: what they are built from
+        h.update(b"o" + type(x).__qualname__.encode())
+        _feed(h, x.content_key())
+    elif dataclasses.is_dataclass(x) and not isinstance(x, type):
+        h.update(b"c" + type(x).__qualname__.encode())
+        for f in dataclasses.fields(x):
+            _feed(h, f.name)
+            _feed(h, getattr(x, f.name))
+    elif hasattr(x, "model_dump_json"):  # pydantic models
+        h.update(b"m" + type(x).__qualname__.encode())
+        _feed(h, x.model_dump_json())
+    else:
+        raise Uncacheable(f"no content encoding for {type(x).__qualname__}")
+
+
+def fingerprint(*parts: Any) -> str:
+    """The SHA-256 (hex) of the canonical encoding of `parts`; raises `Uncacheable`."""
+    h = hashlib.sha256()
+    _feed(h, parts)
+    return h.hexdigest()
+
+
+@functools.lru_cache(maxsize=1)
+def code_fingerprint() -> str:
+    """The SHA-256 of the planner package's sources and data files (every file under
+    `planner/` but caches): part of every key, so no entry outlives a change of the code."""
+    root = Path(__file__).resolve().parents[1]
+    h = hashlib.sha256()
+    for p in sorted(root.rglob("*")):
+        if p.is_file() and "__pycache__" not in p.parts and p.suffix not in (".pyc", ".pyo"):
+            h.update(str(p.relative_to(root)).encode() + b"\0")
+            h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def step_key(name: str, *inputs: Any) -> str:
+    """The key of step `name` on `inputs` within this code (raises `Uncacheable`)."""
+    return fingerprint(code_fingerprint(), name, inputs)
+
+
+class ContentCache:
+    """Pickled entries by key, in memory (LRU beyond `max_bytes`) and, with `directory`, on
+    disk (beyond `max_bytes` there, the entries accessed longest ago are removed)."""
+
+    def __init__(self, max_bytes: int = DEFAULT_CACHE_BYTES, directory: str | os.PathLike | None = None):
+        self.max_bytes = int(max_bytes)
+        self.directory = Path(directory) if directory is not None else None
+        self._mem: OrderedDict[str, bytes] = OrderedDict()
+        self._mem_bytes = 0
+        self._lock = threading.Lock()
+        self.hits = self.misses = 0
+        self._disk_bytes: int | None = None  # scanned at the first write
+
+    @classmethod
+    def from_env(cls, directory: str | os.PathLike | None = None) -> ContentCache:
+        """A cache bounded by $VSS_CACHE_BYTES (default 512 MiB per tier)."""
+        raw = os.environ.get("VSS_CACHE_BYTES", "").strip()
+        try:
+            n = int(float(raw)) if raw else DEFAULT_CACHE_BYTES
+        except ValueError:
+            from .errors import InputError
+
+            raise InputError(f"must be a number of bytes, not {raw!r}", location="VSS_CACHE_BYTES") from None
+        return cls(max(0, n), directory)
+
+    # -- the tiers ---------------------------------------------------------------------------
+    def _path(self, key: str) -> Path:
+        assert self.directory is not None
+        return self.directory / key[:2] / f"{key}.pkl"
+
+    def get(self, key: str) -> Any:
+        """The value stored under `key`, or `MISS`."""
+        with self._lock:
+            blob = self._mem.get(key)
+            if blob is not None:
+                self._mem.move_to_end(key)
+        if blob is None and self.directory is not None:
+            try:
+                p = self._path(key)
+                blob = p.read_bytes()
+                os.utime(p)  # its access, for the disk tier's order
+            except OSError:
+                blob = None
+            if blob is not None:
+                self._remember(key, blob)
+        with self._lock:
+            if blob is None:
+                self.misses += 1
+                return MISS
+            self.hits += 1
+        return pickle.loads(blob)
+
+    def put(self, key: str, value: Any, *, disk: bool = True) -> None:
+        blob = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        self._remember(key, blob)
+        if disk and self.directory is not None and len(blob) <= self.max_bytes:
+            self._write(key, blob)
+
+    def _remember(self, key: str, blob: bytes) -> None:
+        if len(blob) > self.max_bytes:
+            return
+        with self._lock:
+            old = self._mem.pop(key, None)
+            self._mem_bytes -= len(old) if old is not None else 0
+            self._mem[key] = blob
+            self._mem_bytes += len(blob)
+            while self._mem_bytes > self.max_bytes:
+                _, gone = self._mem.popitem(last=False)
+                self._mem_bytes -= len(gone)
+
+    def _write(self, key: str, blob: bytes) -> None:
+        p = self._path(key)
+        try:
+            p.parent.mkdir(parents=True, exist_ok=True)
+            tmp = p.with_name(f".{p.name}.{os.getpid()}.{threading.get_ident()}")
+            tmp.write_bytes(blob)
+            os.replace(tmp, p)
+        except OSError:  # a full or read-only disk: the memory tier still serves
+            return
+        with self._lock:
+            if self._disk_bytes is None:
+                self._disk_bytes = sum(f.stat().st_size for f in self._disk_files())
+            else:
+                self._disk_bytes += len(blob)
+            over = self._disk_bytes > self.max_bytes
+        if over:
+            self._evict_disk()
+
+    def _disk_files(self) -> list[Path]:
+        return [f for f in self.directory.glob("??/*.pkl")] if self.directory is not None else []
+
+    def _evict_disk(self) -> None:
+        entries = []
+        for f in self._disk_files():
+            try:
+                st = f.stat()
+            except OSError:
+                continue
+            entries.append((st.st_mtime_ns, st.st_size, f))
+        entries.sort(key=lambda e: e[0])
+        total = sum(e[1] for e in entries)
+        for _, size, f in entries:
+            if total <= self.max_bytes:
+                break
+            try:
+                f.unlink()
+            except OSError:
+                pass
+            total -= size
+        with self._lock:
+            self._disk_bytes = total
+
+    @property
+    def memory_bytes(self) -> int:
+        return self._mem_bytes
+
+    def stats(self) -> dict[str, int]:
+        return {"hits": self.hits, "misses": self.misses, "memory_bytes": self._mem_bytes, "entries": len(self._mem)}
+
+    # -- steps -------------------------------------------------------------------------------
+    def memo(self, name: str, inputs: tuple, compute: Callable[[], R], *, disk: bool = True) -> R:
+        """compute(), or the result it returned before on the same `inputs` (errors are not
+        stored; inputs without an encoding are computed every time)."""
+        try:
+            key = step_key(name, *inputs)
+        except Uncacheable:
+            return compute()
+        hit = self.get(key)
+        if hit is not MISS:
+            return hit
+        value = compute()
+        self.put(key, value, disk=disk)
+        return value
+
+
+def memo(cache: ContentCache | None, name: str, inputs: tuple, compute: Callable[[], R], *, disk: bool = True) -> R:
+    """`cache.memo(...)`, or compute() without a cache."""
+    return compute() if cache is None else cache.memo(name, inputs, compute, disk=disk)
