@@ -225,3 +225,36 @@ def test_workspace_job(server, tmp_path):
     assert c.post("/v1/rigs/williams2007/workspace", json={"grid": 10, "speed": 1}).status_code == 422
     assert c.post("/v1/rigs/nope/workspace", json={"grid": 10}).status_code == 404
     assert c.post("/v1/rigs/williams2007/workspace", json={"grid": 4, "bounds_m": [[0, 1], [1, 0], [0, 1]]}).status_code == 422
+
+
+def test_an_edited_ride_recompiles_from_the_workers_cache_to_the_cold_bytes(server):
+    """Issue 17: after an edit the worker replans only what changed (the report says what its
+    cache served; the planned segments are on disk, shared by the host's workers), and the track
+    is byte-identical to a compile without any cache."""
+    import copy
+
+    from planner.export import bundle_mcap_bytes
+    from planner.model.ride import RideFile
+    from planner.pipeline import compile_ride
+
+    doc = {**SMALL_RIDE, "name": "edited", "keyframes": [
+        {"pose": [0, 0, 1.5, 0, 0, 0]},
+        {"pose": [0.1, 0.05, 1.55, 2, 1, 0]},
+        {"pose": [0.15, -0.05, 1.6, -2, 2, 1], "t": 5.0, "stop": True},
+        {"pose": [-0.1, 0.1, 1.45, 3, -2, 2]},
+        {"pose": [0, 0, 1.5, 0, 0, 0], "t": 10.0},
+    ]}
+    c = server.client()
+    r = c.post("/v1/rides", json=doc)
+    rid, tag = r.json()["id"], r.headers["etag"]
+    first = wait_job(c, c.post(f"/v1/rides/{rid}/compile").headers["location"].rsplit("/", 1)[-1])
+    assert first["state"] == "succeeded", first["error"]
+    edited = copy.deepcopy(doc)
+    edited["keyframes"][3]["pose"][0] = -0.12  # the second planned move only
+    assert c.put(f"/v1/rides/{rid}", json=edited, headers={"If-Match": tag}).status_code == 200
+    job = wait_job(c, c.post(f"/v1/rides/{rid}/compile").headers["location"].rsplit("/", 1)[-1])
+    assert job["state"] == "succeeded", job["error"]
+    assert job["report"]["cache"]["hits"] >= 1  # at least the unchanged first move
+    cold = bundle_mcap_bytes(compile_ride(RideFile.model_validate(edited)).bundle)
+    assert hashlib.sha256(cold).hexdigest() == job["track_sha256"]
+    assert list((server.data_dir / "cache").glob("??/*.pkl"))  # beside the artifacts, not among them

@@ -1,0 +1,117 @@
+"""The content-addressed cache of incremental recompiles (planner/base/cache.py)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from planner.base import cache as cache_mod
+from planner.base.cache import MISS, ContentCache, Uncacheable, fingerprint, step_key
+
+
+def test_fingerprint_sees_every_bit_of_the_inputs():
+    a = np.arange(6.0)
+    assert fingerprint(a) == fingerprint(a.copy())
+    assert fingerprint(a) != fingerprint(a.reshape(2, 3))  # shape
+    assert fingerprint(a) != fingerprint(a.astype(np.float32))  # dtype
+    assert fingerprint(0.0) != fingerprint(-0.0)  # IEEE bits
+    assert fingerprint(1) != fingerprint(1.0) != fingerprint("1") != fingerprint(True)
+    assert fingerprint((1, 2)) != fingerprint((2, 1))
+    assert fingerprint({"a": 1, "b": 2}) == fingerprint({"b": 2, "a": 1})
+    assert fingerprint(np.asfortranarray(np.ones((3, 2)))) == fingerprint(np.ones((3, 2)))
+    with pytest.raises(Uncacheable):
+        fingerprint(object())
+    with pytest.raises(Uncacheable):
+        fingerprint(np.array([object()]))
+
+
+@dataclasses.dataclass(frozen=True)
+class _Point:
+    x: float
+    y: np.ndarray
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(allow_nan=False), min_size=1, max_size=8), st.integers(0, 7), st.floats(allow_nan=False))
+def test_fingerprint_changes_with_any_element(xs, i, other):
+    """Changing any one element (by its bits) changes the key, also inside dataclasses."""
+    a = np.array(xs)
+    b = a.copy()
+    b[i % a.size] = other
+    same = a.tobytes() == b.tobytes()
+    assert (fingerprint(_Point(1.0, a)) == fingerprint(_Point(1.0, b))) == same
+
+
+def test_keys_belong_to_the_code(monkeypatch):
+    k = step_key("step", 1.0)
+    monkeypatch.setattr(cache_mod, "code_fingerprint", lambda: "another version of the planner")
+    assert step_key("step", 1.0) != k
+
+
+def test_memory_tier_is_lru_bounded_and_hands_out_copies():
+    c = ContentCache(max_bytes=3000)
+    big = np.zeros(100)  # ~ 950 bytes pickled
+    for k in "abc":
+        c.put(k, big)
+    assert c.get("a") is not MISS  # a is now the most recent
+    c.put("d", big)
+    assert c.get("b") is MISS and c.get("a") is not MISS and c.get("d") is not MISS
+    assert c.memory_bytes <= 3000
+    got = c.get("a")
+    got[0] = 7.0  # a value handed out can not change the stored one
+    assert c.get("a")[0] == 0.0
+    c.put("huge", np.zeros(10_000))  # larger than the bound: not kept
+    assert c.get("huge") is MISS
+
+
+def test_memo_stores_results_not_errors_nor_uncacheable_inputs():
+    c = ContentCache()
+    calls = []
+
+    def f(x):
+        calls.append(x)
+        if x < 0:
+            raise ValueError("negative")
+        return x * 2
+
+    assert c.memo("f", (3,), lambda: f(3)) == 6
+    assert c.memo("f", (3,), lambda: f(3)) == 6
+    assert calls == [3]
+    for _ in range(2):
+        with pytest.raises(ValueError):
+            c.memo("f", (-1,), lambda: f(-1))
+    assert calls == [3, -1, -1]
+    o = object()
+    c.memo("f", (o,), lambda: f(5))
+    c.memo("f", (o,), lambda: f(5))
+    assert calls == [3, -1, -1, 5, 5]
+
+
+def test_disk_tier_serves_another_process_and_stays_bounded(tmp_path):
+    c = ContentCache(max_bytes=10_000, directory=tmp_path)
+    c.put("k" * 64, {"plan": np.arange(10.0)})
+    fresh = ContentCache(max_bytes=10_000, directory=tmp_path)  # as a new worker process would
+    np.testing.assert_array_equal(fresh.get("k" * 64)["plan"], np.arange(10.0))
+    c.put("m" * 64, np.zeros(10), disk=False)
+    assert ContentCache(10_000, tmp_path).get("m" * 64) is MISS  # memory only
+    for i in range(30):
+        c.put(f"{i:02d}" + "x" * 62, np.zeros(100))
+    files = list(tmp_path.glob("??/*.pkl"))
+    assert sum(f.stat().st_size for f in files) <= 10_000 and len(files) < 30
+    for f in files:  # an entry another process removed is a miss, not an error
+        f.unlink()
+    assert ContentCache(10_000, tmp_path).get("29" + "x" * 62) is MISS
+
+
+def test_from_env_reads_the_bound(monkeypatch, tmp_path):
+    from planner.base.errors import InputError
+
+    monkeypatch.setenv("VSS_CACHE_BYTES", "1e6")
+    assert ContentCache.from_env(tmp_path).max_bytes == 1_000_000
+    monkeypatch.setenv("VSS_CACHE_BYTES", "lots")
+    with pytest.raises(InputError, match="VSS_CACHE_BYTES"):
+        ContentCache.from_env()
