@@ -14,6 +14,8 @@ reads besides the messages, in the form it writes them.
 
 from __future__ import annotations
 
+import functools
+
 from dataclasses import dataclass
 
 #: QoS of the streams: what rosbag2 records for a publisher it sees (history unknown, depth 0,
@@ -57,10 +59,16 @@ def channel_metadata(msgtype: str, qos_yaml: str) -> dict[str, str]:
     return {"offered_qos_profiles": qos_yaml, "topic_type_hash": TYPE_HASHES[msgtype]}
 
 
-def bag_metadata(topics: list[TopicRecord], *, start_ns: int, end_ns: int, custom_data: dict[str, str]) -> dict:
-    """rosbag2's BagMetadata (version 9) of a file whose messages span [start_ns, end_ns]."""
+@functools.lru_cache(maxsize=8)
+def _qos_profiles(qos_yaml: str):
+    """A QoS YAML parsed (once per profile: the yaml parser is slow; the result is only dumped)."""
     import yaml
 
+    return yaml.safe_load(qos_yaml)
+
+
+def bag_metadata(topics: list[TopicRecord], *, start_ns: int, end_ns: int, custom_data: dict[str, str]) -> dict:
+    """rosbag2's BagMetadata (version 9) of a file whose messages span [start_ns, end_ns]."""
     n = sum(t.count for t in topics)
     span = {"duration": {"nanoseconds": int(end_ns - start_ns)}, "starting_time": {"nanoseconds_since_epoch": int(start_ns)}}
     return {
@@ -70,7 +78,7 @@ def bag_metadata(topics: list[TopicRecord], *, start_ns: int, end_ns: int, custo
         "message_count": n,
         "topics_with_message_count": [
             {"topic_metadata": {"name": t.topic, "type": t.type, "serialization_format": "cdr",
-                                "offered_qos_profiles": yaml.safe_load(t.qos_yaml), "type_description_hash": TYPE_HASHES[t.type]},
+                                "offered_qos_profiles": _qos_profiles(t.qos_yaml), "type_description_hash": TYPE_HASHES[t.type]},
              "message_count": t.count}
             for t in topics
         ],

@@ -146,6 +146,17 @@ class Rig:
         them, not the rig's home pose."""
         return replace(self, file=self.file.model_copy(update={"safety": safety}))
 
+    def content_key(self) -> str:
+        """The rig by value (`planner.base.cache`): its arrays, limits and file (computed once)."""
+        key = self.__dict__.get("_content_key")
+        if key is None:
+            import dataclasses
+
+            from ..base.cache import fingerprint
+
+            key = self.__dict__["_content_key"] = fingerprint(*(getattr(self, f.name) for f in dataclasses.fields(self)))
+        return key
+
     def to_json_dict(self) -> dict[str, Any]:
         """The rig as a rig-file document (the keys of the rig file)."""
         return self.file.model_dump(mode="json")

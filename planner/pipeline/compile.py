@@ -187,8 +187,8 @@ def compile_ride(
     progress("segments", 0.0)
     threads = resolve_threads(threads)
     segments = build_segments(ride, rig, limits, progress=progress, threads=threads, cache=cache)
-    check_envelope_runs(ctx, segments)  # what spans the whole ride: before sampling
-    check_dose(ctx, segments)
+    check_envelope_runs(ctx, segments, cache)  # what spans the whole ride: before sampling
+    check_dose(ctx, segments, cache)
     clock["segments_and_timing"] = time.perf_counter() - t0
     if budget is not None:
         budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)

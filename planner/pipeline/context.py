@@ -29,6 +29,16 @@ class Context:
         t_ref = self.opts.tension_reference_N
         return self.limits.tension_min_N + 0.1 * (self.limits.tension_max_N - self.limits.tension_min_N) if t_ref is None else t_ref
 
+    def content_key(self) -> str:
+        """What the steps' results depend on (`planner.base.cache`): the rig (with the ride's
+        limits and safety), the limits and the options, by value (computed once)."""
+        key = self.__dict__.get("_content_key")
+        if key is None:
+            from ..base.cache import fingerprint
+
+            key = self.__dict__["_content_key"] = fingerprint(self.rig, self.limits, self.opts)
+        return key
+
     @functools.cached_property
     def rider(self) -> RiderLimits:
         """The rig's rider envelope (a ride's tightening included) as the timing plans it."""

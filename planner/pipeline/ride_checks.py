@@ -14,10 +14,11 @@ rest at the start.
 
 from __future__ import annotations
 
-from functools import cache
+import functools
 
 import numpy as np
 
+from ..base.cache import memo
 from ..base.errors import InfeasibleError
 from ..base.units import G0
 from ..trajectory.rider import rider_at_times
@@ -29,7 +30,7 @@ DOSE_RATE_HZ = 50.0
 DOSE_SEGMENTS_NAMED = 5
 
 
-@cache
+@functools.cache
 def wf_sos(rate_hz: float) -> np.ndarray:
     """ISO 2631-1 Wf as digital second-order sections at `rate_hz` ((4, 6): b0 b1 b2 a0 a1 a2 with
     a0 = 1), each analog section b(s)/a(s) by the bilinear transform s = 2 f_s (1 − z⁻¹)/(1 + z⁻¹)."""
@@ -65,8 +66,9 @@ def _filtered(sos: np.ndarray, x: np.ndarray) -> np.ndarray:
     return y
 
 
-def rider_of_segments(ctx: Context, segments, rate_hz: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(instants (K,) [s], the segment of each (K,), G (K, 3) [g]) at `rate_hz` over the ride."""
+def rider_of_segments(ctx: Context, segments, rate_hz: float, cache=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(instants (K,) [s], the segment of each (K,), G (K, 3) [g]) at `rate_hz` over the ride
+    (each segment's share through `cache`, keyed by its path, timing and instants)."""
     end = segments[-1].end if segments else 0.0
     t = np.arange(int(np.floor(end * rate_hz)) + 1) / rate_hz
     starts = np.array([s.start for s in segments])
@@ -75,7 +77,9 @@ def rider_of_segments(ctx: Context, segments, rate_hz: float) -> tuple[np.ndarra
     for seg in segments:
         sel = np.flatnonzero(which == seg.index)
         if sel.size:
-            G[sel] = rider_at_times(seg.path, seg.timing, t[sel] - seg.start, ctx.rider)[0]
+            ts = t[sel] - seg.start
+            G[sel] = memo(cache, "ride_checks.rider", (ctx.rider, seg.path, seg.timing, ts),
+                          lambda seg=seg, ts=ts: rider_at_times(seg.path, seg.timing, ts, ctx.rider)[0], disk=False)
     return t, which, G
 
 
@@ -83,11 +87,11 @@ def rider_of_segments(ctx: Context, segments, rate_hz: float) -> tuple[np.ndarra
 ENVELOPE_RATE_HZ = 100.0
 
 
-def check_envelope_runs(ctx: Context, segments) -> None:
+def check_envelope_runs(ctx: Context, segments, cache=None) -> None:
     """Raise an InfeasibleError when the rider is beyond an envelope level for longer than it
     allows across segment joins (each segment's own runs were checked with it), naming the
     keyframes of the run: no timing helps there (it is the poses' own static G)."""
-    t, which, G = rider_of_segments(ctx, segments, ENVELOPE_RATE_HZ)
+    t, which, G = rider_of_segments(ctx, segments, ENVELOPE_RATE_HZ, cache)
     dt = 1.0 / ENVELOPE_RATE_HZ
     env = ctx.rig.file.safety.envelope
     for n, ax in enumerate("xyz"):
@@ -113,9 +117,9 @@ def check_envelope_runs(ctx: Context, segments) -> None:
                     )
 
 
-def dose_of_segments(ctx: Context, segments) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def dose_of_segments(ctx: Context, segments, cache=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(MSDV (3,) [m/s^1.5], contribution of each segment to ∫a_w² per axis (S, 3), instants)."""
-    t, which, G = rider_of_segments(ctx, segments, DOSE_RATE_HZ)
+    t, which, G = rider_of_segments(ctx, segments, DOSE_RATE_HZ, cache)
     a = (G - G[:1]) * G0
     aw = _filtered(wf_sos(DOSE_RATE_HZ), a)
     energy = aw**2 / DOSE_RATE_HZ
@@ -124,11 +128,11 @@ def dose_of_segments(ctx: Context, segments) -> tuple[np.ndarray, np.ndarray, np
     return np.sqrt(energy.sum(axis=0)), per_segment, t
 
 
-def check_dose(ctx: Context, segments) -> dict:
+def check_dose(ctx: Context, segments, cache=None) -> dict:
     """Raise an InfeasibleError naming the axis, the dose, the limit and the segments that
     contribute most when the ride's MSDV is over the rig's limit; else the figures."""
     limit = ctx.rig.file.safety.msdv_max_m_s15
-    msdv, per_segment, _ = dose_of_segments(ctx, segments)
+    msdv, per_segment, _ = dose_of_segments(ctx, segments, cache)
     i = int(np.argmax(msdv))
     out = {"msdv_m_s15": dict(zip("xyz", map(float, msdv))), "limit_m_s15": limit}
     if msdv[i] > limit:

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from ..base.cache import MISS, ContentCache, Uncacheable, step_key
+from ..base.cache import MISS, ContentCache, Uncacheable, memo, step_key
 from ..base.errors import InfeasibleError, InputError
 from ..base.units import POSE_EPS_M, TIME_EPS_S
 from ..model.limits import Limits
@@ -84,7 +84,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     with one. With a `cache`, a costly step whose exact inputs it has seen returns the result
     it stored then (`_cached`): the same segments again."""
     if threads <= 1:
-        return _build_segments(ride, Context(rig, limits, ride.planning), progress, _cached(_in_place, cache))
+        return _build_segments(ride, Context(rig, limits, ride.planning), progress, _cached(_in_place, cache), cache)
     from concurrent.futures import ThreadPoolExecutor
 
     from ..trajectory.jerk import load_lp_solver
@@ -96,11 +96,11 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         ahead = _Ahead(pool)
         call = _cached(ahead, cache)
         try:
-            _build_segments(ride, ctx, _noop, call)
+            _build_segments(ride, ctx, _noop, call, cache)
         except Exception:  # noqa: BLE001  (and _StopDry) the real pass meets it again, in its place
             pass
         ahead.dry = False
-        return _build_segments(ride, ctx, progress, call)
+        return _build_segments(ride, ctx, progress, call, cache)
     finally:  # also on Ctrl-C: drop the queued steps, wait only for the running ones
         pool.shutdown(wait=True, cancel_futures=True)
 
@@ -129,14 +129,18 @@ def _cached(call, cache: ContentCache | None):
     return run
 
 
-def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> list[Segment]:
+def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cache: ContentCache | None = None) -> list[Segment]:
     items = ride.keyframes
     rig = ctx.rig
     segs: list[Segment] = []
     t_now = 0.0
     first = items[0]
     pos, rot = _pose(first)
-    _check_keyframe(ctx, 0, pos, rot)
+
+    def check_keyframe(i: int, p: np.ndarray, R: np.ndarray) -> None:  # (passing does not depend on i)
+        memo(cache, "segments.keyframe", (ctx, p, R), lambda: _check_keyframe(ctx, i, p, R), disk=False)
+
+    check_keyframe(0, pos, rot)
 
     delay = 0.0  # how much later than authored the ride runs after stretched segments
 
@@ -178,7 +182,7 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call) -> l
             run = [i]
             continue
         pos_i, rot_i = _pose(it)
-        _check_keyframe(ctx, i, pos_i, rot_i)
+        check_keyframe(i, pos_i, rot_i)
         run.append(i)
         if _is_stop(items, i) and it.interpolation == "ptp":
             start = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None

@@ -58,7 +58,7 @@ def test_a_recompile_after_an_edit_reuses_the_rest_and_gives_the_cold_bytes(smal
     cache = ContentCache(directory=tmp_path / "cache")
     assert _mcap(ride, cache) == cold  # filling the cache changes nothing
     filled = cache.stats()
-    assert filled["hits"] == 0 and filled["entries"] > 10
+    assert filled["misses"] > 10 and filled["entries"] > 10
 
     again = _mcap(ride, cache)
     assert again == cold
