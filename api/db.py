@@ -111,6 +111,20 @@ class JobRow(Base):
     run_token: Mapped[str | None] = mapped_column(String(32), index=True, nullable=True)
     #: last sign of life of the running computation (a thread in its worker process)
     heartbeat: Mapped[datetime | None] = mapped_column(nullable=True)
+    #: the job group it was submitted in (`JobGroupRow`), and its place there (0-based)
+    group_id: Mapped[str | None] = mapped_column(String(32), index=True, nullable=True)
+    group_index: Mapped[int | None] = mapped_column(Integer, nullable=True)
+
+
+class JobGroupRow(Base):
+    """A ride library submitted at once: one compile job per ride (`JobRow.group_id`); its
+    state is its jobs' (nothing here is updated while they run)."""
+
+    __tablename__ = "job_groups"
+    id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    tenant_id: Mapped[str] = mapped_column(ForeignKey("tenants.id"), index=True)
+    name: Mapped[str | None] = mapped_column(String(200), nullable=True)
+    created: Mapped[datetime] = mapped_column(default=now)
 
 
 def make_engine(url: str) -> Engine:
