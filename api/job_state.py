@@ -113,12 +113,11 @@ def _mtime(p: Path) -> float:
         return float("inf")
 
 
-def delete_jobs(s, jobs: list[JobRow]) -> tuple[set[str], list[JobRow]]:
-    """Delete jobs (an active one is cancelled first, handing its computation over to a follower
-    that is not deleted with it). Returns the artifacts they referenced (for
-    `collect_artifacts`) and the queued jobs that took over a computation. The caller commits."""
-    ids = {j.id for j in jobs}
-    for j in jobs:  # followers first: they must not inherit a computation that is deleted too
+def cancel_jobs(s, jobs: list[JobRow]) -> list[JobRow]:
+    """Cancel the active ones of `jobs` together: their followers first, so that a computation
+    passes only to a follower outside `jobs`. Returns the queued jobs that took over a
+    computation (the caller defers them with an external queue). The caller commits."""
+    for j in jobs:
         if j.state in ACTIVE and j.follows is not None:
             hand_over(s, j)
     heirs = []
@@ -127,6 +126,15 @@ def delete_jobs(s, jobs: list[JobRow]) -> tuple[set[str], list[JobRow]]:
             heir = hand_over(s, j)
             if heir is not None and heir.state == "queued":
                 heirs.append(heir)
+    return heirs
+
+
+def delete_jobs(s, jobs: list[JobRow]) -> tuple[set[str], list[JobRow]]:
+    """Delete jobs (active ones are cancelled first, `cancel_jobs`). Returns the artifacts they
+    referenced (for `collect_artifacts`) and the queued jobs that took over a computation.
+    The caller commits."""
+    ids = {j.id for j in jobs}
+    heirs = cancel_jobs(s, jobs)
     shas = {j.artifact_sha256 for j in jobs if j.artifact_sha256}
     s.execute(delete(JobRow).where(JobRow.id.in_(ids)))
     return shas, heirs

@@ -15,6 +15,7 @@ from planner.tools.workspace import WorkspaceSpec
 POSE_M, POSE_DEG, TENSION_N = 1000.0, 720.0, 1.0e7
 
 Finite = Annotated[float, Field(allow_inf_nan=False)]
+JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
 
 class _Out(BaseModel):
@@ -200,7 +201,7 @@ class JobOut(_Out):
     revision: int | None = Field(default=None, description="the compiled ride revision (compile jobs)")
     params: WorkspaceSpec | CueParams | None = Field(default=None, description="the workspace request (workspace jobs), the cue request "
                                                      "without its telemetry (cue jobs)")
-    state: Literal["queued", "running", "succeeded", "failed", "cancelled"]
+    state: JobState
     progress: float = Field(ge=0, le=1)
     stage: str
     attempts: int
@@ -215,6 +216,7 @@ class JobOut(_Out):
     track_sha256: str | None = None
     track_bytes: int | None = None
     plot_url: str | None = Field(default=None, description="the workspace plot (PNG) of a succeeded workspace job")
+    group_id: str | None = Field(default=None, description="the job group it was submitted in (POST /v1/job-groups)")
 
 
 class _Request(BaseModel):

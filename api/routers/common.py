@@ -1,5 +1,5 @@
 """Helpers shared by the routers: rig resolution, ride validation against service limits and
-against its rig, the problems of stored documents, conditional requests."""
+against its rig, the problems of stored documents, conditional requests, jobs as served."""
 
 from __future__ import annotations
 
@@ -12,8 +12,9 @@ from planner.model.ride import MOTIONS, Keyframe, RideFile
 from planner.model.rig import RigFile
 from planner.rigs.loading import BUILTIN_RIGS, load_rig
 
-from ..db import RideRevision, RideRow, RigRow
+from ..db import ACTIVE, JobRow, RideRevision, RideRow, RigRow
 from ..http import match
+from ..models import JobOut
 from ..problems import Problem
 from ..security import Principal
 from ..settings import Settings
@@ -122,3 +123,27 @@ def require_match(if_match: str, etag: str, what: str, **extra) -> None:
     """If-Match (strong comparison): 412 unless it names the current ETag (or *)."""
     if not match(if_match, etag):
         raise Problem(412, "Precondition failed", f"{what} is at ETag {etag}, not {if_match}; reload and retry", **extra)
+
+
+def shown_state(session: Session, job: JobRow) -> tuple[str, float, str]:
+    """(state, progress, stage) as served: a job that follows another's computation shows that one's."""
+    if job.follows and job.state in ACTIVE:
+        lead = session.get(JobRow, job.follows)
+        if lead is not None and lead.state in ACTIVE:
+            return lead.state, lead.progress, f"{lead.stage} (shared with job {lead.id})"
+    return job.state, job.progress, job.stage
+
+
+def job_out(session: Session, job: JobRow) -> JobOut:
+    """The job as served."""
+    ok = job.state == "succeeded" and job.artifact_sha256
+    track = ok and job.kind in ("compile", "cue")
+    state, progress, stage = shown_state(session, job)
+    return JobOut(
+        id=job.id, kind=job.kind, ride_id=job.ride_id, revision=job.revision, params=job.params, state=state,
+        progress=progress, stage=stage, attempts=job.attempts, created=job.created, updated=job.updated,
+        reused_from=job.reused_from, follows=job.follows, note=job.note, error=job.error, report=job.report,
+        track_url=f"/v1/jobs/{job.id}/track.mcap" if track else None, track_sha256=job.artifact_sha256 if track else None,
+        track_bytes=job.artifact_size if track else None,
+        plot_url=f"/v1/jobs/{job.id}/workspace.png" if ok and job.kind == "workspace" else None, group_id=job.group_id,
+    )

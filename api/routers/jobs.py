@@ -7,40 +7,21 @@ from typing import Annotated
 
 from fastapi import APIRouter, Body, Query, Request, Response
 from fastapi.responses import StreamingResponse
-from sqlalchemy import func, select
-from sqlalchemy.exc import IntegrityError
+from sqlalchemy import select
 
 from planner.tools.workspace import WorkspaceSpec
 
-from ..db import ACTIVE, JobRow
+from ..db import JobRow
 from ..deps import PrincipalDep, SessionDep, SettingsDep
 from ..http import none_match
-from ..jobs import FINAL, artifact_path, read_telemetry, cache_key, cancel, collect_artifacts, delete_jobs, tenant_artifact_bytes
+from ..jobs import FINAL, artifact_path, cancel, collect_artifacts, delete_jobs, read_telemetry
 from ..models import CueRequest, JobOut
 from ..openapi import binary, errors, headers
 from ..problems import Problem, problem_response
-from .common import current_doc, get_ride_row, rig_doc_for, stored_problems
+from ..submit import JobSpec, defer_jobs, record_jobs
+from .common import current_doc, get_ride_row, job_out, rig_doc_for, stored_problems
 
 router = APIRouter(tags=["jobs"])
-
-
-def job_out(session, job: JobRow) -> JobOut:
-    """The job as served; a job that follows another's computation shows that one's progress."""
-    ok = job.state == "succeeded" and job.artifact_sha256
-    track = ok and job.kind in ("compile", "cue")
-    state, progress, stage = job.state, job.progress, job.stage
-    if job.follows and job.state in ACTIVE:
-        lead = session.get(JobRow, job.follows)
-        if lead is not None and lead.state in ACTIVE:
-            state, progress, stage = lead.state, lead.progress, f"{lead.stage} (shared with job {lead.id})"
-    return JobOut(
-        id=job.id, kind=job.kind, ride_id=job.ride_id, revision=job.revision, params=job.params, state=state,
-        progress=progress, stage=stage, attempts=job.attempts, created=job.created, updated=job.updated,
-        reused_from=job.reused_from, follows=job.follows, note=job.note, error=job.error, report=job.report,
-        track_url=f"/v1/jobs/{job.id}/track.mcap" if track else None, track_sha256=job.artifact_sha256 if track else None,
-        track_bytes=job.artifact_size if track else None,
-        plot_url=f"/v1/jobs/{job.id}/workspace.png" if ok and job.kind == "workspace" else None,
-    )
 
 
 def _job(session, who, job_id: str) -> JobRow:
@@ -115,58 +96,17 @@ def create_cue_job(body: Annotated[CueRequest, Body()], request: Request, sessio
 
 
 def _submit(request, session, who, settings, response, *, kind: str, rig_doc: dict, doc: dict, **fields) -> JobOut:
-    """Record a job: reuse the artifact of an earlier one with the same input, rig and planner
-    version; else follow the active job with that input; else queue a new computation (within
-    the tenant's quotas)."""
-    key = cache_key(doc, rig_doc, kind)
-    base = dict(tenant_id=who.tenant_id, kind=kind, cache_key=key, rig_doc=rig_doc, **fields)
-    for _ in range(3):
-        prev = session.scalar(
-            select(JobRow).where(JobRow.tenant_id == who.tenant_id, JobRow.cache_key == key, JobRow.state == "succeeded")
-            .order_by(JobRow.created).limit(1)
-        )
-        if prev is not None and prev.artifact_sha256 and artifact_path(settings.artifact_dir, prev.artifact_sha256, kind).is_file():
-            job = JobRow(**base, state="succeeded", progress=1.0, stage="done", artifact_sha256=prev.artifact_sha256,
-                         artifact_size=prev.artifact_size, report=prev.report, reused_from=prev.reused_from or prev.id)
-        else:
-            lead = session.scalar(select(JobRow).where(JobRow.tenant_id == who.tenant_id, JobRow.cache_key == key,
-                                                       JobRow.follows.is_(None), JobRow.state.in_(ACTIVE)).limit(1))
-            if lead is not None:
-                job = JobRow(**base, follows=lead.id, stage="queued")
-            else:
-                _check_quotas(session, who, settings)
-                job = JobRow(**base)
-        session.add(job)
-        try:
-            session.commit()
-            break
-        except IntegrityError:  # another request queued the same computation meanwhile: follow it
-            session.rollback()
-    else:
-        raise Problem(503, "Busy", "the job could not be recorded; retry", headers={"Retry-After": "1"})
-    queue = getattr(request.app.state, "queue", None)
-    if queue is not None and job.state == "queued" and job.follows is None:
-        queue.vss_compile.defer(job_id=job.id)
+    """Record a job (`api.submit.record_jobs`: reused, shared or queued) and answer with it."""
+    [job] = record_jobs(session, who, settings, [JobSpec(kind=kind, rig_doc=rig_doc, doc=doc, fields=fields)])
+    defer_jobs(request.app.state, [job])
     response.headers["Location"] = f"/v1/jobs/{job.id}"
     return job_out(session, job)
-
-
-def _check_quotas(session, who, settings) -> None:
-    active = session.scalar(select(func.count()).select_from(JobRow).where(
-        JobRow.tenant_id == who.tenant_id, JobRow.follows.is_(None), JobRow.state.in_(ACTIVE)))
-    if active >= settings.max_queued_jobs:
-        raise Problem(429, "Too many queued jobs", f"{active} of your computations are queued or running, the most the service "
-                      f"accepts per tenant ({settings.max_queued_jobs}); wait for some to finish", headers={"Retry-After": "10"},
-                      quota=settings.max_queued_jobs)
-    used = tenant_artifact_bytes(session, who.tenant_id)
-    if used >= settings.max_artifact_bytes:
-        raise Problem(409, "Storage quota exceeded", f"your stored tracks and plots take {used} bytes, the quota is "
-                      f"{settings.max_artifact_bytes}; delete rides or jobs to free space", quota=settings.max_artifact_bytes, used=used)
 
 
 @router.get("/v1/jobs", response_model=list[JobOut])
 def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: Annotated[str | None, Query(max_length=64, pattern="^[0-9A-Za-z_-]+$")] = None,
               kind: Annotated[str | None, Query(pattern="^(compile|workspace|cue)$")] = None,
+              group_id: Annotated[str | None, Query(max_length=64, pattern="^[0-9A-Za-z_-]+$", description="the jobs of one job group")] = None,
               limit: Annotated[int, Query(ge=1, le=500)] = 100, offset: Annotated[int, Query(ge=0, le=2**31 - 1)] = 0):
     """The tenant's jobs, oldest first."""
     q = select(JobRow).where(JobRow.tenant_id == who.tenant_id)
@@ -174,6 +114,8 @@ def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: Annotated[str | N
         q = q.where(JobRow.ride_id == ride_id)
     if kind:
         q = q.where(JobRow.kind == kind)
+    if group_id:
+        q = q.where(JobRow.group_id == group_id)
     return [job_out(session, j) for j in session.scalars(q.order_by(JobRow.created, JobRow.id).limit(limit).offset(offset))]
 
 
@@ -197,9 +139,8 @@ def delete_job(job_id: str, request: Request, session: SessionDep, who: Principa
         return Response(status_code=204)
     heir = cancel(session, job)
     session.commit()
-    queue = getattr(request.app.state, "queue", None)
-    if heir is not None and queue is not None:
-        queue.vss_compile.defer(job_id=heir.id)
+    if heir is not None:
+        defer_jobs(request.app.state, [heir])
     session.refresh(job)
     return job_out(session, job)
 
