@@ -114,9 +114,9 @@ def create_app(settings: Settings | None = None, *, run_jobs: bool = True) -> Fa
     app.state.key_cache = {}
     problems.install(app)
     openapi.install(app)
-    from .routers import analysis, jobs, meta, rides, rigs
+    from .routers import analysis, groups, jobs, meta, rides, rigs
 
-    for r in (meta.router, rigs.router, rides.router, jobs.router, analysis.router):
+    for r in (meta.router, rigs.router, rides.router, jobs.router, groups.router, analysis.router):
         app.include_router(r)
     _mount_docs(app)
     from .routers import web  # the authoring tool (web app) at /

@@ -5,7 +5,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, RootModel
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, RootModel, Tag
 
 from planner.model.ride import RideFile
 from planner.model.rig import RigFile
@@ -217,6 +217,83 @@ class JobOut(_Out):
     track_bytes: int | None = None
     plot_url: str | None = Field(default=None, description="the workspace plot (PNG) of a succeeded workspace job")
     group_id: str | None = Field(default=None, description="the job group it was submitted in (POST /v1/job-groups)")
+
+
+#: Most rides a job group may ever hold (the service's own limit, VSS_MAX_GROUP_RIDES, is lower).
+GROUP_RIDES_MAX = 1000
+RideId = Annotated[str, Field(min_length=1, max_length=64, pattern="^[0-9A-Za-z_-]+$", description="one of your rides (its current revision)")]
+
+
+def _ride_ref_kind(value: Any) -> str | None:
+    if isinstance(value, str):
+        return "ride_id"
+    return "ride" if isinstance(value, (dict, RideFile)) else None
+
+
+#: An item of a job group: a stored ride by id, or a ride document compiled as it is.
+RideRef = Annotated[Annotated[RideId, Tag("ride_id")] | Annotated[RideFile, Tag("ride")],
+                    Discriminator(_ride_ref_kind, custom_error_type="ride_ref",
+                                  custom_error_message="a ride id (string) or a ride document (object)")]
+
+
+class JobGroupCreate(BaseModel):
+    """A ride library to compile: one compile job per ride, validated and coalesced as single
+    compiles are (`POST /v1/rides/{ride_id}/compile`), recorded all or none."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
+    name: str | None = Field(default=None, max_length=200, description="a label for the group")
+    rides: list[RideRef] = Field(min_length=1, max_length=GROUP_RIDES_MAX, description="ride ids of yours (their current "
+                                 "revision) and ride documents (compiled as they are, not stored as rides), in any mix; at most "
+                                 "VSS_MAX_GROUP_RIDES")
+
+
+class JobCounts(_Out):
+    queued: int = 0
+    running: int = 0
+    succeeded: int = 0
+    failed: int = 0
+    cancelled: int = 0
+
+
+class GroupJob(_Out):
+    """A job of a group, as its group shows it (`url` has the whole job)."""
+
+    index: int = Field(ge=0, description="its place in the submitted `rides`")
+    id: str
+    ride_id: str | None = Field(default=None, description="the stored ride (None: a ride document)")
+    revision: int | None = None
+    name: str = Field(description="the ride's name")
+    state: JobState
+    progress: float = Field(ge=0, le=1)
+    stage: str
+    reused_from: str | None = None
+    follows: str | None = None
+    error: JobError | None = None
+    url: str = Field(description="the job (GET, DELETE)")
+    track_url: str | None = Field(default=None, description="the verified track, once the job succeeded")
+    track_sha256: str | None = None
+
+
+class JobGroupSummary(_Out):
+    """A job group's state: its jobs' counts per state and overall progress. `state` is queued
+    while every job is queued, running while any is active, then succeeded (every job),
+    failed (any failed) or cancelled."""
+
+    id: str
+    name: str | None = None
+    state: JobState
+    total: int = Field(ge=0, description="its jobs (fewer than submitted once jobs are deleted with their rides)")
+    done: int = Field(ge=0, description="its jobs in a final state")
+    progress: float = Field(ge=0, le=1, description="mean progress of its jobs (a finished one counts 1)")
+    counts: JobCounts
+    created: datetime
+    finished: datetime | None = Field(default=None, description="when its last job finished (None while any is active)")
+    elapsed_s: float | None = Field(default=None, description="created to finished [s]")
+    jobs_url: str = Field(description="its jobs in full: GET /v1/jobs?group_id=")
+
+
+class JobGroupOut(JobGroupSummary):
+    jobs: list[GroupJob] = Field(description="in submission order")
 
 
 class _Request(BaseModel):

@@ -115,6 +115,7 @@ LINKS = {
     ("/v1/rides/{ride_id}/compile", "post", "202"): ("job_id", ["get_job", "delete_job", "download_track"]),
     ("/v1/rigs/{rig_id}/workspace", "post", "202"): ("job_id", ["get_job", "download_workspace_plot"]),
     ("/v1/rigs", "post", "201"): ("rig_id", ["get_rig", "create_workspace_job"]),
+    ("/v1/job-groups", "post", "202"): ("group_id", ["get_job_group", "delete_job_group"]),
 }
 
 

@@ -31,6 +31,7 @@ class Settings(BaseSettings):
                                          "sampling; a worker over it fails its job)")
     max_workspace_grid: int = Field(default=100, ge=1, le=GRID_MAX, description="largest workspace grid per axis a job may ask for")
     max_queued_jobs: int = Field(default=20, ge=1, description="per tenant: computations queued or running at once (429 beyond)")
+    max_group_rides: int = Field(default=100, ge=1, le=1000, description="most rides of one job group (422 beyond)")
     max_artifact_bytes: int = Field(default=20 * 2**30, ge=2**20, description="per tenant: bytes of stored tracks and plots")
     job_lease_s: float = Field(default=120.0, gt=1, description="a running job whose worker sent no heartbeat this long is retried")
     job_max_attempts: int = Field(default=3, ge=1)
