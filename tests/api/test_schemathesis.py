@@ -100,6 +100,7 @@ def test_every_number_of_every_body_refuses_nan_infinity_and_1e308(server):
         ("POST", "/v1/rigs/williams2007/workspace",
          {"grid": 4, "accel_m_s2": 0.5, "angular_accel_rad_s2": 0.5, "margin_N": 5, "orientation_deg": [5, 0, 0],
           "bounds_m": [[-0.5, 0.5], [-0.5, 0.5], [1.0, 2.0]]}, {}),
+        ("POST", "/v1/job-groups", {"name": "probe", "rides": [rid, _rich_ride()]}, {}),
         ("POST", "/v1/analysis/ik", {"pose": [0.2, 0.6, 1.5, 15, 10, 5]}, {}),
         ("POST", "/v1/analysis/fk", {"lengths": [2.1224, 2.1153, 2.8805, 3.0514, 2.5667, 3.0092, 1.3142, 1.7152, 1.618]}, {}),
         ("POST", "/v1/analysis/tensions", {"pose": [0.2, 0.6, 1.5, 15, 10, 5], "method": "lower", "lower": [50, 50, 50], "reference_N": 300}, {}),
