@@ -164,6 +164,15 @@ def test_a_group_through_procrastinate_runs_on_a_vss_worker(tmp_path):
         worker = subprocess.Popen([sys.executable, "-m", "planner.cli", "worker"], env=s.env, cwd=ROOT, stdout=subprocess.DEVNULL,
                                   stderr=subprocess.DEVNULL, start_new_session=True)
         done = wait_group(c, gid, timeout=240)
+        # cancelling a group frees the worker: its running computation stops, its queued tasks are skipped
+        rides = [dict(LONG, name=f"pl-{i}", planning={"grid_points": 900 + i}) for i in range(2)]
+        long = c.post("/v1/job-groups", json={"rides": rides}).json()
+        deadline = time.time() + 60
+        while c.get(f"/v1/job-groups/{long['id']}").json()["counts"]["running"] == 0:
+            assert time.time() < deadline, "no job of the group started"
+            time.sleep(0.1)
+        cancelled = c.delete(f"/v1/job-groups/{long['id']}").json()
+        after = wait_job(c, c.post(f"/v1/rides/{c.post('/v1/rides', json=tiny(9)).json()['id']}/compile").json()["id"], timeout=60)
         import psycopg  # (tests/api shadows the package `api` here: the database is read directly)
 
         with psycopg.connect(s.env["VSS_DATABASE_URL"]) as db:
@@ -177,3 +186,5 @@ def test_a_group_through_procrastinate_runs_on_a_vss_worker(tmp_path):
     assert done["state"] == "succeeded", done
     assert done["counts"]["succeeded"] == 5 and done["jobs"][3]["follows"] == done["jobs"][0]["id"]
     assert hosts == {f"{os.uname().nodename}:{worker.pid}"}, hosts
+    assert cancelled["state"] == "cancelled" and cancelled["counts"]["cancelled"] == 2, cancelled
+    assert after["state"] == "succeeded", after
