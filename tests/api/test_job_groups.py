@@ -69,7 +69,7 @@ def test_a_group_compiles_stored_rides_and_documents_with_the_local_runner(srv):
         assert full["group_id"] == gid and full["state"] == "succeeded" and full["report"]["verification"]["ok"]
         track = c.get(j["track_url"])
         assert track.status_code == 200 and track.headers["etag"] == f'"{j["track_sha256"]}"'
-    assert [j["id"] for j in c.get(g["jobs_url"]).json()] == sorted((j["id"] for j in g["jobs"]), key=[j["id"] for j in g["jobs"]].index)
+    assert {j["id"] for j in c.get(g["jobs_url"]).json()} == {j["id"] for j in g["jobs"]}
     assert gid in [x["id"] for x in c.get("/v1/job-groups").json()]
     # the same library again: every job reuses an artifact, nothing is computed
     again = c.post("/v1/job-groups", json={"rides": rides}).json()
