@@ -13,7 +13,9 @@ was handed out) in memory, least recently used first out beyond `max_bytes`, and
 disk (one file per entry, written atomically, bounded by the same number of bytes, oldest access
 first out). The disk tier is for steps whose result is small beside its cost (planned segments);
 the bulky per-sample steps stay in memory (`disk=False`). Several processes may share a
-directory: an entry another process evicted is a miss. Thread-safe.
+directory: an entry another process evicted, or a damaged file, is a miss. Thread-safe. Entries
+are pickles: the directory must be writable by the planner's own user alone (the service's data
+directory is), as anyone who can write there can run code in the process that reads it.
 """
 
 from __future__ import annotations
@@ -157,12 +159,27 @@ class ContentCache:
                 blob = None
             if blob is not None:
                 self._remember(key, blob)
+        try:
+            value = MISS if blob is None else pickle.loads(blob)
+        except Exception:  # noqa: BLE001  a damaged entry (a full disk, a killed writer elsewhere): a miss, and gone
+            value = MISS
+            self._forget(key)
         with self._lock:
-            if blob is None:
+            if value is MISS:
                 self.misses += 1
-                return MISS
-            self.hits += 1
-        return pickle.loads(blob)
+            else:
+                self.hits += 1
+        return value
+
+    def _forget(self, key: str) -> None:
+        with self._lock:
+            blob = self._mem.pop(key, None)
+            self._mem_bytes -= len(blob) if blob is not None else 0
+        if self.directory is not None:
+            try:
+                self._path(key).unlink()
+            except OSError:
+                pass
 
     def put(self, key: str, value: Any, *, disk: bool = True) -> None:
         blob = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)

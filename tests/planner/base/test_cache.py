@@ -115,3 +115,13 @@ def test_from_env_reads_the_bound(monkeypatch, tmp_path):
     monkeypatch.setenv("VSS_CACHE_BYTES", "lots")
     with pytest.raises(InputError, match="VSS_CACHE_BYTES"):
         ContentCache.from_env()
+
+
+def test_a_damaged_disk_entry_is_a_miss_and_removed(tmp_path):
+    c = ContentCache(directory=tmp_path)
+    c.put("d" * 64, {"x": np.arange(100.0)})
+    f = next(tmp_path.glob("??/*.pkl"))
+    f.write_bytes(f.read_bytes()[:40])  # a truncated write
+    fresh = ContentCache(directory=tmp_path)
+    assert fresh.get("d" * 64) is MISS and not f.exists()
+    assert fresh.memo("step", (1,), lambda: 5) == 5
