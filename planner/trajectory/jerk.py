@@ -152,6 +152,20 @@ class _ThirdOrderLP:
     def solve(self, c: np.ndarray, x_cap: np.ndarray, sd_ref: np.ndarray) -> np.ndarray | None:
         """Minimise c·x subject to the rows with rate bounds r_max / ṡ_ref per interval and
         0 ≤ x ≤ x_cap; x and u are zero at both ends. Returns z or None if the LP failed."""
+        g, lba, uba, lbx, ubx = self.lp_data(c, x_cap, sd_ref)
+        if self.solver == "highs":
+            if self._highs is None:
+                from .lp_highs import WarmLP
+
+                self._highs = WarmLP(self.A)
+            return self._highs.solve(g, lba, uba, lbx, ubx)
+        if self.solver == "scipy":
+            return _solve_lp_scipy(self.A, g, lba, uba, lbx, ubx, self.m_eq)
+        return self._solve_casadi(g, lba, uba, lbx, ubx)
+
+    def lp_data(self, c: np.ndarray, x_cap: np.ndarray, sd_ref: np.ndarray) -> tuple[np.ndarray, ...]:
+        """The LP that `solve` solves: min g·z subject to lba ≤ A z ≤ uba, lbx ≤ z ≤ ubx (the
+        first `m_eq` rows equalities); returns (g, lba, uba, lbx, ubx)."""
         n1 = self.n1
         N = n1 - 1
         b = self.rate_scale / np.maximum(sd_ref, SD_FLOOR)[self.rate_iv]
@@ -164,15 +178,7 @@ class _ThirdOrderLP:
             ubx[k] = 0.0
             lbx[n1 + k] = ubx[n1 + k] = 0.0
         g = np.concatenate([c, np.zeros(n1), np.full(N, TV_WEIGHT)])
-        if self.solver == "highs":
-            if self._highs is None:
-                from .lp_highs import WarmLP
-
-                self._highs = WarmLP(self.A)
-            return self._highs.solve(g, lba, uba, lbx, ubx)
-        if self.solver == "scipy":
-            return _solve_lp_scipy(self.A, g, lba, uba, lbx, ubx, self.m_eq)
-        return self._solve_casadi(g, lba, uba, lbx, ubx)
+        return g, lba, uba, lbx, ubx
 
     def _solve_casadi(self, g, lba, uba, lbx, ubx):
         import casadi as ca
