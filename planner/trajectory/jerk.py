@@ -14,7 +14,7 @@ import numpy as np
 from ..model.limits import Limits
 from ..model.rig import Rig
 from .canonical import ThirdOrderProblem, TimingFailed
-from .constraints import RATE_CONSTANT_SHARE, cable_rates_at_times
+from .constraints import cable_rates_at_times
 from .path import PosePath
 from .rider import RiderLimits
 from .scaling import SmoothTimeScaling, TimeScaling
@@ -45,13 +45,9 @@ BINDING_REL = 1e-6
 TV_WEIGHT = 1e-4
 
 #: The LP solver of the jerk-limited stage. CasADi's conic interface to HiGHS, solved cold;
-#: `"highs"` (highspy kept warm, faster per LP) stays an option: its optima are as optimal, but
-#: not the same vertices. These LPs have nearly flat optimal faces; a warm and a cold dual
-#: simplex stop at different vertices within HiGHS's tolerance (ṡ² up to 3e-4 apart, s̈ far
-#: more), and the SLP (binding caps, the reconstruction's peaks and the refinement rounds they
-#: drive) takes them down different paths: on random spline ride 12 warm highspy's ends 1.8×
-#: slower, and there and on a 1000-point grid its path once reached LPs that are infeasible
-#: (linprog agrees; CasADi's status handling is sound: it never met those LPs).
+#: `"highs"` (highspy kept warm, 4× faster per LP) found the LPs of a 1000-point grid and of a
+#: random spline ride infeasible where the cold solves time them, so it stays an option
+#: until that is understood.
 LP_SOLVER = "casadi"
 
 class _ThirdOrderLP:
@@ -68,7 +64,7 @@ class _ThirdOrderLP:
         ds = np.diff(s)
         X = x_ceiling
         self.n1, self.solver = n1, solver
-        self.ceiling = self._ceiling_base = X
+        self.ceiling = X
         # the u range the node rows allow for some x in [0, X] (a sound box for pruning)
         Hu, Hx, h = prob.Hu, prob.Hx, prob.h
         rhs = h - np.minimum(0.0, Hx * X[:, None])
@@ -152,21 +148,6 @@ class _ThirdOrderLP:
         iv = self.rate_iv
         self.rate_scale = self._rate_base * (1.0 if r_scale is None else np.asarray(r_scale)[iv])
         self.mid_ub = self._mid_base * (1.0 if m_scale is None else np.asarray(m_scale)[self.mid_iv])
-        # a rate row's constant term bounds ṡ by itself: the problem keeps ṡ where it takes at
-        # most RATE_CONSTANT_SHARE of the bound (x_max); scaled bounds scale that ceiling of ṡ²
-        # too, else caps above it leave the LP no solution (a refinement round's tightened
-        # onset rows on random spline ride 12 and on a 1000-point grid)
-        ceiling = self._ceiling_base
-        if r_scale is not None:
-            c = np.abs(self.rate_c)
-            with np.errstate(divide="ignore"):
-                x_iv = np.where(c > 0, (RATE_CONSTANT_SHARE * self.rate_scale / np.where(c > 0, c, 1.0)) ** 2, np.inf)
-            per_iv = np.full(self.n1 - 1, np.inf)
-            np.minimum.at(per_iv, iv, x_iv)
-            ceiling = ceiling.copy()
-            ceiling[:-1] = np.minimum(ceiling[:-1], per_iv)
-            ceiling[1:] = np.minimum(ceiling[1:], per_iv)
-        self.ceiling = ceiling
 
     def solve(self, c: np.ndarray, x_cap: np.ndarray, sd_ref: np.ndarray) -> np.ndarray | None:
         """Minimise c·x subject to the rows with rate bounds r_max / ṡ_ref per interval and
@@ -289,9 +270,8 @@ SLP_FIRST_DELTA = 0.125
 #: Cap slack and first δ of a warm start; iterations of a warm-started refinement round (one:
 #: on the benchmark ride a second gained 1e-5 of the duration for a fifth of all LP solves).
 WARM_DELTA = 0.04
-#: Times the caps are halved when the first LP of a timing has no solution (the ceiling that
-#: `_ThirdOrderLP.set_scales` lowers with tightened rate bounds already keeps the rate rows'
-#: constant terms within them, which made such LPs infeasible on random spline ride 12).
+#: Times the caps are halved when the first LP of a timing has no solution (HiGHS can find the
+#: rows at TOPP-RA's caps infeasible where lower caps are not: measured on a random spline ride).
 CAP_HALVINGS = 6
 WARM_ITER = 1
 
@@ -316,8 +296,8 @@ def third_order_timing(
     s = prob.s
     if lp is None:
         lp = _ThirdOrderLP(prob, solver, envelope_ceiling(prob, x_start))
-    lp.set_scales(r_scale, m_scale)
     ceiling = lp.ceiling
+    lp.set_scales(r_scale, m_scale)
     n1 = s.size
     cap = np.minimum(np.clip(x_start, 0.0, None), ceiling)
     delta = SLP_FIRST_DELTA

@@ -138,31 +138,6 @@ def test_every_infeasible_report_is_genuine(rider_problem, solver):
     assert cold.solve(c, cap, sd_ref) is None
 
 
-@pytest.mark.parametrize("solver", ["highs", "casadi"])
-def test_scaled_rate_bounds_lower_the_ceiling_and_every_lp_solves(rider_problem, solver):
-    """The same 1 % bounds in the SLP: the ceiling of ṡ² falls with them (a constant term takes
-    at most RATE_CONSTANT_SHARE of its bound), so every LP of the timing has a solution and the
-    caps are never halved; any LP a solver answered None on would have to be infeasible."""
-    from planner.trajectory.jerk import envelope_ceiling, third_order_timing
-
-    prob, x0 = rider_problem
-    lp = _ThirdOrderLP(prob, solver, envelope_ceiling(prob, x0))
-    solve, results = lp.solve, []
-
-    def checked(c, x_cap, sd_ref):
-        z = solve(c, x_cap, sd_ref)
-        results.append(z is not None)
-        if z is None:
-            assert_claimed_infeasible_is_genuine(lp.A, lp.m_eq, lp.lp_data(c, x_cap, sd_ref))
-        return z
-
-    lp.solve = checked
-    sc, stats = third_order_timing(prob, x0, solver=solver, lp=lp, r_scale=np.full(prob.s.size - 1, 0.01))
-    assert results and all(results)
-    assert np.all(lp.ceiling <= envelope_ceiling(prob, x0))
-    assert sc.duration > 0
-
-
 def test_the_lp_data_is_what_the_solvers_solve():
     """`lp_data` is the LP `solve` passes on: linprog on it has the optimum of both solvers."""
     from tests.planner.trajectory.test_jerk import _problem_and_start
