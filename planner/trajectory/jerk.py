@@ -45,9 +45,16 @@ BINDING_REL = 1e-6
 TV_WEIGHT = 1e-4
 
 #: The LP solver of the jerk-limited stage. CasADi's conic interface to HiGHS, solved cold;
-#: `"highs"` (highspy kept warm, 4× faster per LP) found the LPs of a 1000-point grid and of a
-#: random spline ride infeasible where the cold solves time them, so it stays an option
-#: until that is understood.
+#: `"highs"` (highspy kept warm, faster per LP) stays an option: its optima are as optimal, but
+#: not the same vertices. These LPs have nearly flat optimal faces; a warm and a cold dual
+#: simplex stop at different vertices within HiGHS's tolerance (ṡ² up to 3e-4 apart, s̈ far
+#: more), and the SLP (binding caps, the reconstruction's peaks and the refinement rounds they
+#: drive) takes them down different paths. On random spline ride 12 and on a 1000-point grid
+#: warm highspy's path reached a refinement round whose first LP is infeasible (linprog agrees;
+#: CasADi's status handling is sound, it never met those LPs): its round-0 profile there peaks
+#: at ~280× its target (the onset) inside one interval, so the round scales that interval's rate bounds
+#: to 0.35 %, below the rider onset rows' constant terms. Tighter tolerances do not cure it (see
+#: `lp_highs`).
 LP_SOLVER = "casadi"
 
 class _ThirdOrderLP:
@@ -270,8 +277,9 @@ SLP_FIRST_DELTA = 0.125
 #: Cap slack and first δ of a warm start; iterations of a warm-started refinement round (one:
 #: on the benchmark ride a second gained 1e-5 of the duration for a fifth of all LP solves).
 WARM_DELTA = 0.04
-#: Times the caps are halved when the first LP of a timing has no solution (HiGHS can find the
-#: rows at TOPP-RA's caps infeasible where lower caps are not: measured on a random spline ride).
+#: Times the caps are halved when the first LP of a timing has no solution (a refinement round's
+#: caps just above the last profile can be infeasible under its tightened rate bounds where lower
+#: caps are not: warm highspy's path on random spline ride 12, timed then 2.8× slower than CasADi's).
 CAP_HALVINGS = 6
 WARM_ITER = 1
 
