@@ -52,9 +52,9 @@ TV_WEIGHT = 1e-4
 #: drive) takes them down different paths. On random spline ride 12 and on a 1000-point grid
 #: warm highspy's path reached a refinement round whose first LP is infeasible (linprog agrees;
 #: CasADi's status handling is sound, it never met those LPs): its round-0 profile there peaks
-#: at ~280× its target (the onset) inside one interval, so the round scales that interval's rate bounds
-#: to 0.35 %, below the rider onset rows' constant terms. Tighter tolerances do not cure it (see
-#: `lp_highs`).
+#: at ~280× the target (the onset) inside one interval, so the round scales that interval's
+#: rate bounds to 0.35 %, below the onset rows' constant terms. Tighter tolerances do not cure
+#: it (see `lp_highs`).
 LP_SOLVER = "casadi"
 
 class _ThirdOrderLP:
