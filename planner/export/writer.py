@@ -11,7 +11,6 @@ Checked in the tests by two independent readers (rosbags and Foxglove's @mcap/co
 
 from __future__ import annotations
 
-import hashlib
 import io
 import struct
 import zlib
@@ -227,8 +226,9 @@ def write_mcap(
 
         if cache is None:
             return compress()
-        digest = hashlib.blake2b(body, digest_size=32).digest()
-        return cache.memo("export.chunk", (zstd_level, len(body), digest), compress, disk=False)
+        from ..base.cache import digest
+
+        return cache.memo("export.chunk", (zstd_level, len(body), digest(body)), compress, disk=False)
 
     # chunks are compressed independently (side by side in threads: zstd and crc32 release the
     # GIL), a few ahead of the writing, and written in order: the same bytes for any number

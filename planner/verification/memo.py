@@ -10,13 +10,12 @@ is trusted). Each block of each array is hashed once per verification.
 
 from __future__ import annotations
 
-import hashlib
 import threading
 from typing import Any, Callable, TypeVar
 
 import numpy as np
 
-from ..base.cache import ContentCache, fingerprint
+from ..base.cache import ContentCache, digest, fingerprint
 
 R = TypeVar("R")
 
@@ -41,7 +40,7 @@ class RangeMemo:
         d = self._digests.get(key)
         if d is None:
             x = np.ascontiguousarray(self.arrays[name][block * DIGEST_BLOCK : (block + 1) * DIGEST_BLOCK])
-            d = hashlib.blake2b(memoryview(x).cast("B"), digest_size=32).digest() + repr((x.dtype.str, x.shape)).encode()
+            d = digest(memoryview(x).cast("B")) + repr((x.dtype.str, x.shape)).encode()
             with self._lock:
                 self._digests[key] = d
         return d
