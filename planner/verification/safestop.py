@@ -230,7 +230,8 @@ def safe_stops_from_track(rig: RigArrays, limits: dict, track, *, margin: float 
 
 
 def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
-    from .rigid_body import particular_tensions, required_wrenches, rotations_from_quaternions, structure_matrices
+    from .linalg import particular_tensions_of
+    from .rigid_body import required_wrenches, rotations_from_quaternions, structure_matrices
     from .zonotope import facet_values, facet_vectors, margins
 
     track, rig, rate, K = plan.track, plan.rig, plan.rate, plan.n_samples
@@ -248,21 +249,22 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     Rm, pm = rotations_from_quaternions(np.asarray(track.q)[idx]), np.asarray(track.p)[idx]
     n = plan.speeds.shape[1]
     S = np.zeros((e - a, 6, n))
-    S[idx - a] = structure_matrices(rig, Rm, pm)
+    S[idx - a] = Si = structure_matrices(rig, Rm, pm)
     P = np.zeros((e - a, 3, n))  # [S⁺w_s, t_n, S⁺W_v] per sample
-    P[idx - a, 0] = particular_tensions(S[idx - a], required_wrenches(rig, Rm))
     P[:, 1] = np.asarray(track.tensions)[a:e]
     W_v = required_wrenches(rig, Rm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
-    P[idx - a, 2] = particular_tensions(S[idx - a], W_v)
+    # with one factorisation of S Sᵀ per sample: S⁺w_s, S⁺W_v, S⁺(S t_n) and S⁺(S 1)
+    X = particular_tensions_of(Si, np.stack([required_wrenches(rig, Rm), W_v, np.einsum("kij,kj->ki", Si, P[idx - a, 1]), Si.sum(axis=-1)], axis=-1))
+    P[idx - a, 0], P[idx - a, 2] = X[..., 0], X[..., 1]
     # the screen of the stop's tensions per sample: the margins [N] of the static and nominal
     # wrenches in the box [lo, hi] and κ = max over the facets of |c·S⁺W_v|. First bounds that
-    # need no facets (margin ≥ h − ‖t₀ − t_mid‖∞ with the mid-range tensions t₀ of the wrench;
-    # κ ≤ ‖S⁺W_v‖∞, since Σ|c| = 1), exact values only for the samples a screen then needs
+    # need no facets (margin ≥ h − ‖t₀ − t_mid‖∞ with the mid-range tensions t₀ = S⁺(w − S t_mid)
+    # of the wrench; κ ≤ ‖S⁺W_v‖∞, since Σ|c| = 1), exact values only for the samples a screen
+    # then needs
     mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
     MX = np.full((e - a, 3), np.nan)  # (rows − 1, 3): [m_s, m_n, κ]
-    Si = S[idx - a]
-    for q in (0, 1):
-        MX[idx - a, q] = half - np.abs(particular_tensions(Si, np.einsum("kij,kj->ki", Si, P[idx - a, q] - mid))).max(axis=-1)
+    for q, x in ((0, X[..., 0]), (1, X[..., 2])):
+        MX[idx - a, q] = half - np.abs(x - mid * X[..., 3]).max(axis=-1)
     MX[idx - a, 2] = np.abs(P[idx - a, 2]).max(axis=-1)
     exact = np.zeros(e - a, dtype=bool)
 
@@ -330,37 +332,40 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             # speed, exactly with the cables' maximum (a product by σ̇ ≥ 0 keeps the order)
             X1 = range_max_at(X1t, ia, ib)
             g = np.flatnonzero(np.all(X1 * v_l <= V, axis=1))
-            # screen: acceleration and jerk with the cables' maxima (passing it passes every
-            # cable: `_accel_jerk_ok`), and the tensions by the margins: per facet
-            # |(1 − σ̇²) e_s + σ̇² e_n + σ̈ e_v| ≤ (1 − σ̇²)(h − m_s) + σ̇² (h − m_n) + |σ̈| κ, so
-            # (1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ passes every facet (with ten_eps for the rounding)
+            # acceleration and jerk: a screen with the cables' maxima (passing it passes every
+            # cable: `_accel_jerk_ok`), then cable by cable where it does not (the check itself)
             X1 = X1[g]
             X2 = range_max_at(X2t, ia[g], ib[g])
             X3 = range_max_at(X3t, ia[g], ib[g])
-            c0, c1, c2 = coef[None, :, 0], coef[None, :, 1], np.abs(coef[None, :, 2])
             kin = np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
+            rest = np.flatnonzero(~kin)
+            if rest.size:
+                W1, W2, W3 = (range_max_at(Wt, ia[g[rest]], ib[g[rest]]) for Wt in (W1t, W2t, W3t))
+                kin[rest] = np.all(_accel_jerk_ok(W1, W2, W3, v_l[..., None], a_m[..., None], j_m[..., None], A, J), axis=(1, 2))
+            g = g[kin]
+            # tensions: a screen by the margins, per facet
+            # |(1 − σ̇²) e_s + σ̇² e_n + σ̈ e_v| ≤ (1 − σ̇²)(h − m_s) + σ̇² (h − m_n) + |σ̈| κ, so
+            # (1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ passes every facet (with ten_eps for the rounding);
+            # where the bounds are not enough, again with the exact margins of the samples these
+            # stops pass, and where that does not pass either, the stop's wrench at the instants
+            # w0..w1−1 (and the last one with the last block), with the nominal sample at or
+            # before each σ, against every facet (the check itself)
+            c0, c1, c2 = coef[None, :, 0], coef[None, :, 1], np.abs(coef[None, :, 2])
 
             def tension_screen(rows: np.ndarray) -> np.ndarray:
                 MM = np.take(MX, ji[rows], axis=0)  # (g, instants, 3)
                 return np.all(c0 * MM[..., 0] + c1 * MM[..., 1] - c2 * MM[..., 2] >= ten_eps, axis=1)
 
             ten_ok = tension_screen(g)
-            redo = np.flatnonzero(kin & ~ten_ok)
-            if redo.size:  # the bounds were not enough: exact margins for the samples these stops pass
+            redo = np.flatnonzero(~ten_ok)
+            if redo.size:
                 make_exact(np.unique(ji[g[redo]]))
                 ten_ok[redo] = tension_screen(g[redo])
-            screened = kin & ten_ok
+                rest = redo[~ten_ok[redo]]
+                if rest.size:
+                    ten_ok[rest] = stop_tensions_ok(ji[g[rest]], coef)
             good = np.zeros(alive.size, dtype=bool)
-            good[g[screened]] = True
-            # the others cable by cable (the check itself)
-            g = g[~screened]
-            if g.size:
-                W1, W2, W3 = (range_max_at(Wt, ia[g], ib[g]) for Wt in (W1t, W2t, W3t))
-                g = g[np.all(_accel_jerk_ok(W1, W2, W3, v_l[..., None], a_m[..., None], j_m[..., None], A, J), axis=(1, 2))]
-                # the stop's wrench at the instants w0..w1−1 (and the last one with the last
-                # block), with the nominal sample at or before each σ, against every facet
-                if g.size:
-                    good[g[stop_tensions_ok(ji[g], coef)]] = True
+            good[g[ten_ok]] = True
             alive = alive[good]
             if last:
                 jend = j[good, -1]
