@@ -230,8 +230,8 @@ def safe_stops_from_track(rig: RigArrays, limits: dict, track, *, margin: float 
 
 
 def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
-    from .linalg import particular_tensions_of
-    from .rigid_body import required_wrenches, rotations_from_quaternions, structure_matrices
+    from .rigid_body import rotations_from_quaternions, structure_matrices
+    from .stop_statics import stop_statics
     from .zonotope import facet_values, facet_vectors, margins
 
     track, rig, rate, K = plan.track, plan.rig, plan.rate, plan.n_samples
@@ -246,16 +246,17 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     # particular tensions of the static wrench and of the velocity wrench W_v, and the track's
     # own tensions (a particular solution of the nominal wrench), only where a stop can pass
     idx = a + np.flatnonzero(plan.need[a:e])
-    Rm, pm = rotations_from_quaternions(np.asarray(track.q)[idx]), np.asarray(track.p)[idx]
     n = plan.speeds.shape[1]
-    S = np.zeros((e - a, 6, n))
-    S[idx - a] = Si = structure_matrices(rig, Rm, pm)
     P = np.zeros((e - a, 3, n))  # [S⁺w_s, t_n, S⁺W_v] per sample
     P[:, 1] = np.asarray(track.tensions)[a:e]
-    W_v = required_wrenches(rig, Rm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
     # with one factorisation of S Sᵀ per sample: S⁺w_s, S⁺W_v, S⁺(S t_n) and S⁺(S 1)
-    X = particular_tensions_of(Si, np.stack([required_wrenches(rig, Rm), W_v, np.einsum("kij,kj->ki", Si, P[idx - a, 1]), Si.sum(axis=-1)], axis=-1))
+    X = stop_statics(rig, np.asarray(track.q)[idx], np.asarray(track.p)[idx], np.asarray(track.v)[idx], np.asarray(track.omega)[idx], P[idx - a, 1])
     P[idx - a, 0], P[idx - a, 2] = X[..., 0], X[..., 1]
+
+    def structure(rows: np.ndarray) -> np.ndarray:
+        """S of the samples a + rows (the few that the facets are needed for)."""
+        return structure_matrices(rig, rotations_from_quaternions(np.asarray(track.q)[a + rows]), np.asarray(track.p)[a + rows])
+
     # the screen of the stop's tensions per sample: the margins [N] of the static and nominal
     # wrenches in the box [lo, hi] and κ = max over the facets of |c·S⁺W_v|. First bounds that
     # need no facets (margin ≥ h − ‖t₀ − t_mid‖∞ with the mid-range tensions t₀ = S⁺(w − S t_mid)
@@ -272,7 +273,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
         rows = rows[~exact[rows]]
         if rows.size:
             shifted = P[rows] + np.array([0.0, 0.0, mid])[None, :, None]  # κ = h − margin of S⁺W_v + t_mid
-            m = margins(S[rows], shifted, lo, hi)
+            m = margins(structure(rows), shifted, lo, hi)
             MX[rows, 0], MX[rows, 1], MX[rows, 2] = m[:, 0], m[:, 1], half - m[:, 2]
             exact[rows] = True
 
@@ -286,7 +287,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
 
     def stop_tensions_block(ji: np.ndarray, coef: np.ndarray) -> np.ndarray:
         u, inv = np.unique(ji, return_inverse=True)
-        c, Ks, valid = facet_vectors(S[u])
+        c, Ks, valid = facet_vectors(structure(u))
         E = facet_values(c, Ks, P[u] - np.array([mid, mid, 0.0])[None, :, None])  # (u, 3, 126)
         v = np.einsum("giqf,iq->gif", E[inv.reshape(ji.shape)], coef)
         return np.all(np.where(valid[inv.reshape(ji.shape)], np.abs(v), 0.0) <= half + ten_eps, axis=(1, 2))
