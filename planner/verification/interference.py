@@ -64,6 +64,23 @@ def segment_box_distances(p: np.ndarray, q: np.ndarray, center, half) -> np.ndar
     return point_box_distances(p[..., None, :] + t[..., None] * e[..., None, :], c, h).min(axis=-1)
 
 
+#: Subtracted from the cheap lower bounds: far above their rounding [m].
+BOUND_SLACK_M = 1e-12
+
+
+def segment_box_bounds(p: np.ndarray, q: np.ndarray, center, half) -> tuple[np.ndarray, np.ndarray]:
+    """Cheap (lower, upper) bounds of `segment_box_distances`: below, the larger of the gap
+    between the segment's and the box's extents along an axis (projections are 1-Lipschitz)
+    and the distance to the centre less the circumradius (less BOUND_SLACK_M for the rounding);
+    above, the nearer end's distance."""
+    c, h = np.asarray(center, dtype=float), np.asarray(half, dtype=float)
+    gap = np.maximum(np.maximum(c - h - np.maximum(p, q), np.minimum(p, q) - (c + h)), 0.0).max(axis=-1)
+    e = q - p
+    tc = np.clip(dot(c - p, e) / np.maximum(dot(e, e), DIVISOR_FLOOR), 0.0, 1.0)
+    sphere = norms(p + tc[..., None] * e - c) - np.linalg.norm(h)
+    return np.maximum(gap, sphere) - BOUND_SLACK_M, np.minimum(point_box_distances(p, c, h), point_box_distances(q, c, h))
+
+
 def cable_body_distances(p: np.ndarray, q: np.ndarray, center, half, threshold: float | None = None) -> np.ndarray:
     """`segment_box_distances` where it can matter; elsewhere the distance to the box centre,
     an upper bound of the exact value (which is at least that bound minus the box's
@@ -84,7 +101,7 @@ def cable_body_distances(p: np.ndarray, q: np.ndarray, center, half, threshold: 
 COHERENCE_STRIDE = 16
 
 
-def coherent_minimum(distance, moves, K: int, m: int, stride: int = COHERENCE_STRIDE) -> np.ndarray:
+def coherent_minimum(distance, moves, K: int, m: int, stride: int = COHERENCE_STRIDE, bounds=None) -> np.ndarray:
     """Distances (K, m) along a sampled motion with exact minimum and argmin, at a fraction of
     the cost of computing them all.
 
@@ -94,13 +111,25 @@ def coherent_minimum(distance, moves, K: int, m: int, stride: int = COHERENCE_ST
     endpoint displacement (summed over the two segments) is such a bound: the distance is
     1-Lipschitz in it. Exact values at every `stride`-th sample (and the last), then exactly
     wherever d(k0) − moves does not clear the least exact value: the minimum and where it is
-    are exact; every other entry is a lower bound of its own value that lies above it."""
+    are exact; every other entry is a lower bound of its own value that lies above it.
+    `bounds(k, j)`, when given, is a cheap (lower, upper) bound of `distance(k, j)`: at the
+    stride samples the exact value is then computed only where the lower bound does not clear
+    the least upper bound, and the lower bound stands in for it elsewhere (it clears the least
+    exact value, which is at most that upper bound: the same minimum and argmin)."""
     D = np.unique(np.r_[np.arange(0, K, stride), K - 1])
     pos = np.minimum(np.rint(np.arange(K) / stride).astype(int), D.size - 1)  # nearest exact sample
-    exact = distance(np.repeat(D[:, None], m, axis=1), np.broadcast_to(np.arange(m), (D.size, m)))
+    kD, jD = np.repeat(D[:, None], m, axis=1), np.broadcast_to(np.arange(m), (D.size, m))
+    if bounds is None:
+        exact = distance(kD, jD)
+        done = np.ones(exact.shape, dtype=bool)
+    else:
+        exact, upper = bounds(kD, jD)
+        done = exact <= upper.min()
+        exact[done] = distance(kD[done], jD[done])
+    least = exact[done].min()
     out = exact[pos] - moves(D[pos])
     out[D] = exact
-    need = out <= exact.min()
+    need = out <= least
     need[D] = False
     kk, jj = np.nonzero(need)
     if kk.size:
@@ -163,7 +192,8 @@ def interference_distances(sf: SafetyFile, anchors, attach, R, p, *, P=None, d=N
     if along:
         out["cable_body"] = coherent_minimum(
             lambda k, j: segment_box_distances(far[k, j], start[k, j], box.center_m, box.half_extents_m),
-            lambda k0: np.maximum(displacements(far, k0), displacements(start, k0)), K, attach.shape[0])
+            lambda k0: np.maximum(displacements(far, k0), displacements(start, k0)), K, attach.shape[0],
+            bounds=lambda k, j: segment_box_bounds(far[k, j], start[k, j], box.center_m, box.half_extents_m))
     else:
         out["cable_body"] = cable_body_distances(far, start, box.center_m, box.half_extents_m, body_threshold)
     corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * np.asarray(box.half_extents_m) + np.asarray(box.center_m)
