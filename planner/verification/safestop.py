@@ -295,7 +295,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     # window-maximum tables of |ℓ'|, |ℓ''|, |ℓ'''| per cable, and of their maxima over the cables
     local = [x[a : e + 1] for x in (plan.speeds, plan.accels, plan.jerks)]
     W1t, W2t, W3t = (sparse_table(x, plan.longest).reshape(-1, n) for x in local)
-    X1t, X2t, X3t = (sparse_table(x.max(axis=1), plan.longest).ravel() for x in local)
+    Xt = sparse_table(np.stack([x.max(axis=1) for x in local], axis=-1), plan.longest).reshape(-1, 3)  # [|ℓ'|, |ℓ''|, |ℓ'''|] per row
     time_s[todo - a], dist[todo - a], ok[todo - a] = np.inf, np.inf, False
     arc = plan.arc
 
@@ -331,13 +331,13 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             ji = (j if last else j[:, :-1]) - a
             coef = np.stack([1.0 - sv[inst] ** 2, sv[inst] ** 2, sa[inst]], axis=-1)  # (instants, 3)
             # speed, exactly with the cables' maximum (a product by σ̇ ≥ 0 keeps the order)
-            X1 = range_max_at(X1t, ia, ib)
-            g = np.flatnonzero(np.all(X1 * v_l <= V, axis=1))
+            XX = range_max_at(Xt, ia, ib)  # (alive, instants, 3)
+            g = np.flatnonzero(np.all(XX[..., 0] * v_l <= V, axis=1))
             # acceleration and jerk: a screen with the cables' maxima (passing it passes every
             # cable: `_accel_jerk_ok`), then cable by cable where it does not (the check itself)
-            X1 = X1[g]
-            X2 = range_max_at(X2t, ia[g], ib[g])
-            X3 = range_max_at(X3t, ia[g], ib[g])
+            if g.size < alive.size:
+                XX = XX[g]
+            X1, X2, X3 = XX[..., 0], XX[..., 1], XX[..., 2]
             kin = np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
             rest = np.flatnonzero(~kin)
             if rest.size:
