@@ -117,12 +117,15 @@ def msdv_from_accelerations(acc: np.ndarray, rate_hz: float) -> np.ndarray:
     return np.sqrt(np.sum(aw**2, axis=0) / fs)
 
 
-def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anchors, attach, gravity, ranges=None) -> dict:
+def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anchors, attach, gravity, ranges=None, same=None) -> dict:
     """Add the rider, dose and interference checks to a verification `chk` (`planner.verification.verify`'s
     check list); returns the per-axis figures for the report. P (K, n, 3) are the platform
     attachment points in {B}, d = anchors − P (None: computed by range) and L = |d|.
     `ranges` (slices covering the samples) bound the interference's temporaries: its least
-    distances and their places are exact in each range, so over all of them too."""
+    distances and their places are exact in each range, so over all of them too. `same` (K,)
+    bool marks samples that repeat the one before bit for bit (holds): their clearances are
+    those of the one before, computed once (the least distances and their first places are
+    the same)."""
     G = rider_g_from_samples(R, omega, a, alpha, sf.rider_point_m, gravity)
     viol = envelope_violations(G, sf.envelope, h)
     out: dict = {"rider_point_m": list(sf.rider_point_m), "peak_g": {}, "msdv_m_s15": {}}
@@ -144,7 +147,7 @@ def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anc
         out["msdv_m_s15"][ax] = float(ms[i])
         chk.add(f"msdv_{ax}", ms[i], sf.msdv_max_m_s15, "m/s^1.5", what=f"ISO 2631-1 motion-sickness dose value, {ax} axis (Wf)")
     # interference: cable–cable, cable–body, body–floor/ceiling
-    parts = [interference_distances(sf, anchors, attach, R[r], p[r], P=P[r], d=None if d is None else d[r], L=L[r]) for r in (ranges or [slice(None)])]
+    parts = [_interference_of_range(sf, anchors, attach, R, p, P, d, L, r, same) for r in (ranges or [slice(None)])]
     gap = {key: np.concatenate([g[key] for g in parts]) if isinstance(v, np.ndarray) else v for key, v in parts[0].items()}
     if gap["pairs"]:
         I, J = np.array(gap["pairs"]).T
@@ -162,3 +165,16 @@ def safety_checks(chk, sf: SafetyFile, *, h, R, p, P, d, L, omega, a, alpha, anc
     chk.add("floor_clearance", gap["floor"][lo_k], sf.clearance_m, "m", kind="min", k=lo_k, what=f"cockpit (box and attachments) above the floor (z = {gap['floor_z']:g} m)")
     chk.add("ceiling_clearance", gap["ceiling"][hi_k], sf.clearance_m, "m", kind="min", k=hi_k, what=f"cockpit (box and attachments) below the ceiling (z = {gap['ceiling_z']:g} m)")
     return out
+
+
+def _interference_of_range(sf: SafetyFile, anchors, attach, R, p, P, d, L, r: slice, same) -> dict:
+    """`interference_distances` of the samples in range r, of its distinct samples only when
+    `same` marks repeats (the range's first always counts), expanded to every sample."""
+    if same is None:
+        return interference_distances(sf, anchors, attach, R[r], p[r], P=P[r], d=None if d is None else d[r], L=L[r])
+    new = ~same[r]
+    new[0] = True
+    i = (r.start or 0) + np.flatnonzero(new)
+    inv = np.cumsum(new) - 1
+    out = interference_distances(sf, anchors, attach, R[i], p[i], P=P[i], d=None if d is None else d[i], L=L[i])
+    return {k: v[inv] if isinstance(v, np.ndarray) else v for k, v in out.items()}

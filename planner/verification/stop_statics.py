@@ -41,6 +41,21 @@ def _apply_t(R: np.ndarray, x: np.ndarray) -> np.ndarray:
 
 
 def stop_statics(rig: RigArrays, q: np.ndarray, p: np.ndarray, v: np.ndarray, omega: np.ndarray, tensions: np.ndarray) -> np.ndarray:
+    """`distinct_stop_statics` of the samples, computed once for each run of samples that
+    repeat the one before bit for bit (the holds of a track)."""
+    xs = [np.ascontiguousarray(x, dtype=float) for x in (q, p, v, omega, tensions)]
+    k = xs[0].shape[0]
+    new = np.ones(k, dtype=bool)
+    if k > 1:
+        new[1:] = False
+        for x in xs:
+            bits = x.reshape(k, -1).view(np.uint64)
+            new[1:] |= np.any(bits[1:] != bits[:-1], axis=1)
+    first = np.flatnonzero(new)
+    return distinct_stop_statics(rig, *(x[first] for x in xs))[np.cumsum(new) - 1]
+
+
+def distinct_stop_statics(rig: RigArrays, q: np.ndarray, p: np.ndarray, v: np.ndarray, omega: np.ndarray, tensions: np.ndarray) -> np.ndarray:
     """For k samples (q (k, 4), p, v, ω (k, 3), the track's tensions t_n (k, n)): the tensions
     (k, n, 4) [S⁺w_s, S⁺W_v, S⁺(S t_n), S⁺(S 1)], with w_s = [m g − F_offload] ẑ and its moment
     about P, W_v the inertial wrench of the acceleration v and angular acceleration ω at rest

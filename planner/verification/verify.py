@@ -102,10 +102,20 @@ class _Samples:
     L_ik: np.ndarray
     attach: np.ndarray
     anchors: np.ndarray
+    same: np.ndarray  # (K,) bool: every array of the sample equals the one before (holds)
 
     @property
     def K(self) -> int:
         return self.t.size
+
+    def distinct(self, w: slice) -> tuple[np.ndarray, np.ndarray]:
+        """The samples of range w that are not repeats of the one before (the range's first
+        always counts) as indices into the range, and for each sample of the range the index
+        of its distinct one among them: per-sample results of the distinct samples, indexed
+        so, are those of every sample (each is a function of that sample's arrays alone)."""
+        new = ~self.same[w]
+        new[0] = True
+        return np.flatnonzero(new), np.cumsum(new) - 1
 
     def rotated(self, w: slice) -> np.ndarray:
         """r (k, n, 3) of the samples in range w (computed as for P)."""
@@ -126,6 +136,24 @@ def sample_ranges(K: int, size: int | None = None) -> list[slice]:
     return [slice(a, min(K, a + size)) for a in range(0, max(K, 1), size)]
 
 
+def _repeats(arrays, K: int) -> np.ndarray:
+    """(K,) bool: the sample's entries of every array (K, ...) are bit for bit those of the
+    sample before (so also in the sign of zeros); the first sample is no repeat."""
+    same = np.zeros(K, dtype=bool)
+    same[1:] = True
+    for x in arrays:
+        bits = np.ascontiguousarray(x).reshape(K, -1).view(np.uint64)
+        same[1:] &= np.all(bits[1:] == bits[:-1], axis=1)
+    return same
+
+
+def _distinct_map(s: _Samples, w: slice, fn) -> np.ndarray:
+    """fn(sample indices) (per-sample results) for the samples of range w, computed for the
+    distinct ones (`_Samples.distinct`) only."""
+    first, inv = s.distinct(w)
+    return fn(w.start + first)[inv]
+
+
 def _fk_errors(rig: RigArrays, L: np.ndarray, P: np.ndarray) -> np.ndarray:
     T_fk = transforms_from_lengths(rig, L)
     P_fk = np.swapaxes(T_fk[:, :3, :3] @ rig.attach.T, -1, -2) + T_fk[:, None, :3, 3]
@@ -136,7 +164,7 @@ def _fk_checks(rig: RigArrays, s: _Samples) -> CheckList:
     """FK of the sampled lengths (the verifier's own, `rigid_body.transforms_from_lengths`)
     must reproduce the platform points P (per sample: by ranges)."""
     chk = CheckList(s.t)
-    e = np.concatenate([_fk_errors(rig, s.L[r], s.P[r]) for r in sample_ranges(s.K)])
+    e = np.concatenate([_distinct_map(s, r, lambda i: _fk_errors(rig, s.L[i], s.P[i])) for r in sample_ranges(s.K)])
     k = int(np.argmax(e))
     chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
     return chk
@@ -236,7 +264,7 @@ def _equilibrium_errors(s: _Samples, rig: RigArrays, w: slice) -> np.ndarray:
 def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList) -> None:
     """Dynamic equilibrium with the verifier's own Newton–Euler:
     S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω] (per sample: by ranges)."""
-    rel_e = np.concatenate([_equilibrium_errors(s, rig, w) for w in sample_ranges(s.K)])
+    rel_e = np.concatenate([_distinct_map(s, w, lambda i: _equilibrium_errors(s, rig, i)) for w in sample_ranges(s.K)])
     k = int(np.argmax(rel_e))
     chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
 
@@ -274,11 +302,15 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
         return {"ok": False, "samples": K, "duration_s": float(t[-1]) if K else 0.0, "checks": [c.to_dict() for c in chk.items]}
     dt_err = np.abs(t - np.arange(K) * h)
     chk.add("time_base", dt_err.max(), TIME_TOL_S, "s", k=int(np.argmax(dt_err)), what=f"uniform samples at {rate:g} Hz from 0")
-    R = _rot(arrays["q"])
-    P = _rotated(R, rig.attach) + arrays["p"][:, None, :]  # (K, n, 3)
+    same = _repeats(arrays.values(), K)  # repeats of the sample before (holds): computed once
+    first = np.flatnonzero(~same)
+    inv = np.cumsum(~same) - 1
+    R = _rot(arrays["q"][first])
+    P = (_rotated(R, rig.attach) + arrays["p"][first][:, None, :])[inv]  # (K, n, 3)
+    R = R[inv]
     L_ik = norms(rig.anchors[None] - P)
     s = _Samples(t=t, rate=rate, h=h, p=arrays["p"], q=arrays["q"], v=arrays["v"], om=arrays["omega"], a=arrays["a"], al=arrays["alpha"],
-                 L=arrays["lengths"], Ld=arrays["speeds"], ten=arrays["tensions"], R=R, P=P, L_ik=L_ik, attach=rig.attach, anchors=rig.anchors)
+                 L=arrays["lengths"], Ld=arrays["speeds"], ten=arrays["tensions"], R=R, P=P, L_ik=L_ik, attach=rig.attach, anchors=rig.anchors, same=same)
     e = np.abs(s.L_ik - s.L)
     k, c = _argmax2(e)
     chk.add("ik_lengths", e[k, c - 1], IK_TOL_M, "m", k=k, cable=c, what="lengths match the pose (IK)")
@@ -294,7 +326,8 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     parts = (
         functools.partial(_plain_checks, s, rig, limits),
         lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=s.p, P=P, d=None, L=s.L_ik, omega=s.om,  # rider, dose, interference
-                              a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity, ranges=sample_ranges(K)),
+                              a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity, ranges=sample_ranges(K),
+                              same=same),
         functools.partial(_fk_checks, rig, s),
         *(functools.partial(plan.solve, part) for part in stop_parts),
     )

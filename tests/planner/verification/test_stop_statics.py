@@ -6,7 +6,7 @@ import numpy as np
 
 from planner.verification.rigid_body import (RigArrays, particular_tensions, required_wrenches, rotations_from_quaternions,
                                              structure_matrices)
-from planner.verification.stop_statics import stop_statics
+from planner.verification.stop_statics import distinct_stop_statics, stop_statics
 
 
 def test_stop_statics_match_the_rigid_body_formulation(rig):
@@ -40,3 +40,16 @@ def test_stop_statics_are_nan_where_the_structure_matrix_is_singular(rig):
                    inertia=r.inertia, gravity=r.gravity, offload=r.offload, home_pose=r.home_pose, safety=r.safety)
     X = stop_statics(r2, np.array([[0.0, 0.0, 0.0, 1.0]]), np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 3)), np.ones((1, r.n)))
     assert np.all(np.isnan(X))
+
+
+def test_repeated_samples_are_computed_once_with_the_same_result(rig):
+    r = RigArrays.from_document(rig.to_json_dict())
+    rng = np.random.default_rng(12)
+    k = 60
+    arrays = [rng.normal(size=(k, 4)) * np.array([0.1, 0.1, 0.1, 1.0]), np.array([0.0, 0.0, 1.5]) + rng.uniform(-0.2, 0.2, (k, 3)),
+              rng.normal(size=(k, 3)), rng.normal(size=(k, 3)), rng.uniform(50, 900, (k, r.n))]
+    rep = np.repeat(np.arange(k), rng.integers(1, 5, k))  # runs of repeats
+    arrays = [x[rep] for x in arrays]
+    arrays[2][5] = -0.0 * arrays[2][5]  # a signed zero is no repeat
+    got = stop_statics(r, *arrays)
+    np.testing.assert_array_equal(got, distinct_stop_statics(r, *arrays))

@@ -115,6 +115,33 @@ def test_verification_by_ranges_gives_the_same_report(good, monkeypatch, threads
     assert not json.loads(ranged[1])["ok"] and not json.loads(ranged[2])["ok"]
 
 
+def test_repeated_samples_computed_once_give_the_same_report(good, monkeypatch):
+    """Samples that repeat the one before bit for bit (holds) are computed once for FK,
+    equilibrium, interference and the stops' statics: the report is the same, to the bit, as
+    with every sample computed, for a track with holds, a tampered one inside a hold, and one
+    whose hold differs from the sample before by the sign of a zero only."""
+    import json
+
+    import planner.verification.stop_statics as stop_statics
+    import planner.verification.verify as verify
+
+    track, rig_doc, limits = good
+    same = verify._repeats([np.asarray(getattr(track, k), dtype=float) for k in ("p", "q", "v", "tensions")], track.n_samples)
+    assert same.sum() > 100  # the ride has holds
+    k = int(np.flatnonzero(same)[len(np.flatnonzero(same)) // 2])
+    v = np.array(track.v, dtype=float)
+    v[k:, :][v[k:, :] == 0.0] = -0.0
+    tracks = (track, _tamper(track, "tensions", lambda a: a.__setitem__((k, 4), 5.0)), track.replace(v=v))
+    once = [json.dumps(verify_track(tr, rig_doc, limits), sort_keys=True) for tr in tracks]
+    monkeypatch.setattr(verify, "_repeats", lambda arrays, K: np.zeros(K, dtype=bool))
+    real = stop_statics.stop_statics
+    monkeypatch.setattr(stop_statics, "stop_statics", lambda rig, *a: stop_statics.distinct_stop_statics(rig, *a))
+    every = [json.dumps(verify_track(tr, rig_doc, limits), sort_keys=True) for tr in tracks]
+    assert real is not stop_statics.stop_statics
+    assert once == every
+    assert not json.loads(once[1])["ok"]
+
+
 def test_threaded_verification_raises_in_the_serial_order_and_leaves_no_thread(good, monkeypatch):
     """A malformed limits document breaks a plain check and the safe stops; the error is the
     same with one thread and with two, and no verification thread outlives the call."""
