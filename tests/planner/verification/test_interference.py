@@ -7,7 +7,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from planner.verification.interference import coherent_minimum, displacements, segment_box_bounds, segment_box_distances
+from planner.verification.interference import (
+    coherent_minimum,
+    displacements,
+    segment_box_bounds,
+    segment_box_distances,
+)
 
 BOX = (np.array([0.1, 0.0, 0.2]), np.array([0.3, 0.2, 0.25]))
 
@@ -45,8 +50,8 @@ def test_coherent_minimum_with_bounds_gives_the_same_minimum_and_place(seed):
     a = rng.uniform(-1.5, 1.5, (1, 9, 3)) + 0.6 * np.sin(2 * np.pi * freq * t + rng.uniform(0, 6, (1, 9, 3)))
     b = 0.3 * rng.uniform(-1.5, 1.5, (1, 9, 3)) + 0.3 * np.cos(2 * np.pi * freq[:, ::-1] * t)
     exact = segment_box_distances(a, b, *BOX)
-    dist = lambda k, j: segment_box_distances(a[k, j], b[k, j], *BOX)  # noqa: E731
-    moves = lambda k0: np.maximum(displacements(a, k0), displacements(b, k0))  # noqa: E731
+    dist = lambda k, j: segment_box_distances(a[k, j], b[k, j], *BOX)
+    moves = lambda k0: np.maximum(displacements(a, k0), displacements(b, k0))
     plain = coherent_minimum(dist, moves, K, 9, stride=16)
     got = coherent_minimum(dist, moves, K, 9, stride=16, bounds=lambda k, j: segment_box_bounds(a[k, j], b[k, j], *BOX))
     assert got.min() == exact.min() == plain.min() and np.argmin(got) == np.argmin(exact) == np.argmin(plain)

@@ -6,7 +6,13 @@ import pytest
 import scipy.linalg
 
 from planner.verification.linalg import particular_tensions_of, spd_solve
-from planner.verification.rigid_body import RigArrays, _rotations_from_euler_zyx, particular_tensions, required_wrenches, structure_matrices
+from planner.verification.rigid_body import (
+    RigArrays,
+    _rotations_from_euler_zyx,
+    particular_tensions,
+    required_wrenches,
+    structure_matrices,
+)
 from tests.strategies import sample_poses
 
 

@@ -4,8 +4,13 @@ pseudo-inverse tensions, and numpy's pseudo-inverse as the oracle."""
 
 import numpy as np
 
-from planner.verification.rigid_body import (RigArrays, particular_tensions, required_wrenches, rotations_from_quaternions,
-                                             structure_matrices)
+from planner.verification.rigid_body import (
+    RigArrays,
+    particular_tensions,
+    required_wrenches,
+    rotations_from_quaternions,
+    structure_matrices,
+)
 from planner.verification.stop_statics import distinct_stop_statics, stop_statics
 
 

@@ -122,8 +122,7 @@ def test_repeated_samples_computed_once_give_the_same_report(good, monkeypatch):
     whose hold differs from the sample before by the sign of a zero only."""
     import json
 
-    import planner.verification.stop_statics as stop_statics
-    import planner.verification.verify as verify
+    from planner.verification import stop_statics, verify
 
     track, rig_doc, limits = good
     same = verify._repeats([np.asarray(getattr(track, k), dtype=float) for k in ("p", "q", "v", "tensions")], track.n_samples)
