@@ -123,7 +123,8 @@ def window_rows(lo: np.ndarray, hi: np.ndarray, rows: int) -> tuple[np.ndarray, 
     """The two rows of a flattened `sparse_table(x, longest)` ((levels · rows), ...) whose
     maximum is max(x[lo : hi + 1]) for index arrays lo ≤ hi, windows of at most `longest` rows
     (two overlapping power-of-two blocks; computed once, used for every table of that length)."""
-    lev = np.floor(np.log2(hi - lo + 1)).astype(np.intp)
+    n = hi - lo + 1
+    lev = np.take(np.floor(np.log2(np.arange(1, n.max() + 1))).astype(np.intp), n - 1)  # floor(log2 n), from a table
     return lev * rows + lo, lev * rows + hi - (1 << lev) + 1
 
 
@@ -340,9 +341,12 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             X1, X2, X3 = XX[..., 0], XX[..., 1], XX[..., 2]
             kin = np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
             rest = np.flatnonzero(~kin)
-            if rest.size:
-                W1, W2, W3 = (range_max_at(Wt, ia[g[rest]], ib[g[rest]]) for Wt in (W1t, W2t, W3t))
-                kin[rest] = np.all(_accel_jerk_ok(W1, W2, W3, v_l[..., None], a_m[..., None], j_m[..., None], A, J), axis=(1, 2))
+            if rest.size:  # cable by cable at the windows whose screen failed (the others pass for every cable)
+                r, w = np.nonzero(~_accel_jerk_ok(X1[rest], X2[rest], X3[rest], v_l, a_m, j_m, A, J))
+                W1, W2, W3 = (range_max_at(Wt, ia[g[rest[r]], w], ib[g[rest[r]], w]) for Wt in (W1t, W2t, W3t))
+                bad = ~np.all(_accel_jerk_ok(W1, W2, W3, v_l[0, w, None], a_m[0, w, None], j_m[0, w, None], A, J), axis=1)
+                kin[rest] = True
+                kin[rest[r[bad]]] = False
             g = g[kin]
             # tensions: a screen by the margins, per facet
             # |(1 − σ̇²) e_s + σ̇² e_n + σ̈ e_v| ≤ (1 − σ̇²)(h − m_s) + σ̇² (h − m_n) + |σ̈| κ, so

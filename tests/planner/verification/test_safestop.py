@@ -202,3 +202,20 @@ def test_a_stop_is_certified_when_redistributing_the_tensions_holds_it(compiled_
     assert below.sum() > 10 and tension_margins_from_wrenches(S, w, lim["tension_min_N"], lim["tension_max_N"]).min() > 20.0
     stops = safe_stops_from_track(_arrays(c.rig), lim, tr)
     assert stops.ok[below].all() and np.isfinite(stops.time_s[below]).all()
+
+
+def test_window_maxima_from_the_sparse_table_are_the_windows_maxima():
+    from planner.verification.safestop import range_max_at, sparse_table, window_rows
+
+    rng = np.random.default_rng(21)
+    x = rng.normal(size=(700, 3))
+    longest = 90
+    flat = sparse_table(x, longest).reshape(-1, 3)
+    lo = rng.integers(0, 700 - longest, size=(400, 7))
+    hi = lo + rng.integers(0, longest, size=lo.shape)
+    ia, ib = window_rows(lo, hi, x.shape[0])
+    got = range_max_at(flat, ia, ib)
+    want = np.array([[x[a : b + 1].max(axis=0) for a, b in zip(ra, rb)] for ra, rb in zip(lo, hi)])
+    np.testing.assert_array_equal(got, want)
+    lev = np.floor(np.log2(hi - lo + 1)).astype(np.intp)  # the levels as first computed
+    np.testing.assert_array_equal(ia, lev * x.shape[0] + lo)
