@@ -297,9 +297,12 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     local = [x[a : e + 1] for x in (plan.speeds, plan.accels, plan.jerks)]
     W1t, W2t, W3t = (sparse_table(x, plan.longest).reshape(-1, n) for x in local)
     Xt = sparse_table(np.stack([x.max(axis=1) for x in local], axis=-1), plan.longest).reshape(-1, 3)  # [|ℓ'|, |ℓ''|, |ℓ'''|] per row
+    localT = [np.ascontiguousarray(x.T) for x in local]  # (n, rows): the screen of the samples themselves
     time_s[todo - a], dist[todo - a], ok[todo - a] = np.inf, np.inf, False
     arc = plan.arc
 
+    # (the arrays of the blocks below have the instants first: their reductions over the
+    # instants run along the long axis, many times faster than over a short last axis)
     for T in STOP_TIMES_S:
         if todo.size == 0:
             break
@@ -309,8 +312,8 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
         # bounds of that window's maxima: whoever fails the first window with them fails it
         # anyway, without a gather (the jerk of a short stop, |ℓ'| 16/(3T²), rules out most)
         a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
-        s1, s2, s3 = plan.speeds[todo], plan.accels[todo], plan.jerks[todo]
-        first = ((s1 * sv[0] <= V) & _accel_jerk_ok(s1, s2, s3, sv[0], a0, j0, A, J)).all(axis=1)
+        s1, s2, s3 = (x[:, todo - a] for x in localT)
+        first = ((s1 * sv[0] <= V) & _accel_jerk_ok(s1, s2, s3, sv[0], a0, j0, A, J)).all(axis=0)
         if np.floor(d[0] * rate + INDEX_SLACK) != 0:  # (the first instant past the sample: no screen)
             first[:] = True
         alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
@@ -320,31 +323,31 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
                 break
             w1 = min(w0 + BLOCK_INSTANTS, m - 1)
             kk = todo[alive]
-            # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
-            j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + INDEX_SLACK).astype(int), 0, K - 1), axis=1)
-            j = np.minimum(j, plan.rest_at[kk][:, None])  # a stop that reaches a rest of the track ends there
-            ia, ib = window_rows(j[:, :-1] - a, j[:, 1:] + 1 - a, rows)  # windows [j_m, j_{m+1} + 1], inclusive
-            v_l = sv[None, w0:w1]  # σ̇ decreases: its window maximum is at the left instant
-            a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :]  # σ̈ piecewise linear
-            j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[None, :]  # σ⃛ constant in between
+            # nominal samples at the instants w0..w1 (sample k is at t = k / rate), (instants, alive)
+            j = np.maximum.accumulate(np.clip(np.floor(kk[None, :] + d[w0 : w1 + 1, None] * rate + INDEX_SLACK).astype(int), 0, K - 1), axis=0)
+            j = np.minimum(j, plan.rest_at[kk][None, :])  # a stop that reaches a rest of the track ends there
+            ia, ib = window_rows(j[:-1] - a, j[1:] + 1 - a, rows)  # windows [j_m, j_{m+1} + 1], inclusive
+            v_l = sv[w0:w1, None]  # σ̇ decreases: its window maximum is at the left instant
+            a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[:, None]  # σ̈ piecewise linear
+            j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[:, None]  # σ⃛ constant in between
             last = w1 == m - 1
             inst = slice(w0, w1 + 1) if last else slice(w0, w1)
-            ji = (j if last else j[:, :-1]) - a
+            ji = (j if last else j[:-1]) - a
             coef = np.stack([1.0 - sv[inst] ** 2, sv[inst] ** 2, sa[inst]], axis=-1)  # (instants, 3)
             # speed, exactly with the cables' maximum (a product by σ̇ ≥ 0 keeps the order)
-            XX = range_max_at(Xt, ia, ib)  # (alive, instants, 3)
-            g = np.flatnonzero(np.all(XX[..., 0] * v_l <= V, axis=1))
+            XX = range_max_at(Xt, ia, ib)  # (windows, alive, 3)
+            g = np.flatnonzero(np.all(XX[..., 0] * v_l <= V, axis=0))
             # acceleration and jerk: a screen with the cables' maxima (passing it passes every
             # cable: `_accel_jerk_ok`), then cable by cable where it does not (the check itself)
             if g.size < alive.size:
-                XX = XX[g]
+                XX = XX[:, g]
             X1, X2, X3 = XX[..., 0], XX[..., 1], XX[..., 2]
-            kin = np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
+            kin = np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=0)
             rest = np.flatnonzero(~kin)
             if rest.size:  # cable by cable at the windows whose screen failed (the others pass for every cable)
-                r, w = np.nonzero(~_accel_jerk_ok(X1[rest], X2[rest], X3[rest], v_l, a_m, j_m, A, J))
-                W1, W2, W3 = (range_max_at(Wt, ia[g[rest[r]], w], ib[g[rest[r]], w]) for Wt in (W1t, W2t, W3t))
-                bad = ~np.all(_accel_jerk_ok(W1, W2, W3, v_l[0, w, None], a_m[0, w, None], j_m[0, w, None], A, J), axis=1)
+                w, r = np.nonzero(~_accel_jerk_ok(X1[:, rest], X2[:, rest], X3[:, rest], v_l, a_m, j_m, A, J))
+                W1, W2, W3 = (range_max_at(Wt, ia[w, g[rest[r]]], ib[w, g[rest[r]]]) for Wt in (W1t, W2t, W3t))
+                bad = ~np.all(_accel_jerk_ok(W1, W2, W3, v_l[w], a_m[w], j_m[w], A, J), axis=1)
                 kin[rest] = True
                 kin[rest[r[bad]]] = False
             g = g[kin]
@@ -355,25 +358,25 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             # stops pass, and where that does not pass either, the stop's wrench at the instants
             # w0..w1−1 (and the last one with the last block), with the nominal sample at or
             # before each σ, against every facet (the check itself)
-            c0, c1, c2 = coef[None, :, 0], coef[None, :, 1], np.abs(coef[None, :, 2])
+            c0, c1, c2 = coef[:, 0, None], coef[:, 1, None], np.abs(coef[:, 2, None])
 
             def tension_screen(rows: np.ndarray) -> np.ndarray:
-                MM = np.take(MX, ji[rows], axis=0)  # (g, instants, 3)
-                return np.all(c0 * MM[..., 0] + c1 * MM[..., 1] - c2 * MM[..., 2] >= ten_eps, axis=1)
+                MM = np.take(MX, ji[:, rows], axis=0)  # (instants, g, 3)
+                return np.all(c0 * MM[..., 0] + c1 * MM[..., 1] - c2 * MM[..., 2] >= ten_eps, axis=0)
 
             ten_ok = tension_screen(g)
             redo = np.flatnonzero(~ten_ok)
             if redo.size:
-                make_exact(np.unique(ji[g[redo]]))
+                make_exact(np.unique(ji[:, g[redo]]))
                 ten_ok[redo] = tension_screen(g[redo])
                 rest = redo[~ten_ok[redo]]
                 if rest.size:
-                    ten_ok[rest] = stop_tensions_ok(ji[g[rest]], coef)
+                    ten_ok[rest] = stop_tensions_ok(np.ascontiguousarray(ji[:, g[rest]].T), coef)
             good = np.zeros(alive.size, dtype=bool)
             good[g[ten_ok]] = True
             alive = alive[good]
             if last:
-                jend = j[good, -1]
+                jend = j[-1, good]
         passed = np.zeros(todo.size, dtype=bool)
         passed[alive] = True
         k = todo[passed]
