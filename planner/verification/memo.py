@@ -19,6 +19,9 @@ from ..base.cache import ContentCache, digest, fingerprint
 
 R = TypeVar("R")
 
+#: The track's arrays the verification reads. A per-sample range check is keyed by all of them:
+#: which samples repeat the one before (computed once, `verify._repeats`) depends on every one.
+TRACK_ARRAYS = ("p", "q", "v", "omega", "a", "alpha", "lengths", "speeds", "tensions")
 #: Samples per hashed block (the ranges of `verify.sample_ranges` and of the safe stops are
 #: multiples of it, so a window rarely reads a block it does not need).
 DIGEST_BLOCK = 8192

@@ -123,7 +123,8 @@ def window_rows(lo: np.ndarray, hi: np.ndarray, rows: int) -> tuple[np.ndarray, 
     """The two rows of a flattened `sparse_table(x, longest)` ((levels · rows), ...) whose
     maximum is max(x[lo : hi + 1]) for index arrays lo ≤ hi, windows of at most `longest` rows
     (two overlapping power-of-two blocks; computed once, used for every table of that length)."""
-    lev = np.floor(np.log2(hi - lo + 1)).astype(np.intp)
+    n = hi - lo + 1
+    lev = np.take(np.floor(np.log2(np.arange(1, n.max() + 1))).astype(np.intp), n - 1)  # floor(log2 n), from a table
     return lev * rows + lo, lev * rows + hi - (1 << lev) + 1
 
 
@@ -134,7 +135,7 @@ def range_max_at(flat: np.ndarray, ia: np.ndarray, ib: np.ndarray) -> np.ndarray
 @dataclass(frozen=True, eq=False)
 class SafeStopPlan:
     """What every part of a track's safe-stop check shares (computed once, cheap): the nominal
-    ℓ', ℓ'', ℓ''' per sample, the moving samples, the arc length and the limits. `parts` splits
+    ℓ', ℓ'', ℓ''' per sample, the moving samples and the limits. `parts` (and `fixed_parts`) split
     the samples into contiguous ranges, `solve` checks one range on its own (with the statics
     and tables of just that range and the 2 s a stop from it can reach), `join` puts the ranges
     together: the same result for any split, so the ranges can run in threads beside other work."""
@@ -148,7 +149,6 @@ class SafeStopPlan:
     moving: np.ndarray  # (M,) indices of the moving samples
     need: np.ndarray  # (K,) bool: samples a stop can pass (moving ones and up to `reach` after)
     rest_at: np.ndarray  # (K,) the first sample at rest at or after each sample (K − 1 if none)
-    arc: np.ndarray  # (K,) platform path length [m]
     reach: int
     longest: int
     V: float
@@ -173,7 +173,6 @@ class SafeStopPlan:
         count[moving + 1] = 1
         count = np.cumsum(count)
         need = count[1:] > count[np.maximum(np.arange(1, K + 1) - reach, 0)]  # one moving in the last `reach`
-        arc = np.concatenate([[0.0], np.cumsum(norms(np.diff(np.asarray(track.p), axis=0)))])
         at_rest = np.ones(K, dtype=bool)
         at_rest[moving] = False
         rest_at = np.minimum.accumulate(np.where(at_rest, np.arange(K), K - 1)[::-1])[::-1]
@@ -181,13 +180,13 @@ class SafeStopPlan:
         longest = 2 + int(np.ceil(rate * max(np.diff(warp_states(T, stop_instants(T))[0]).max() for T in STOP_TIMES_S)))
         pad = lambda x: np.abs(np.concatenate([x, x[-1:]]))  # noqa: E731
         return cls(rig=rig, track=track, rate=rate, speeds=pad(speeds), accels=pad(accels), jerks=pad(jerks), moving=moving,
-                   need=need, rest_at=rest_at, arc=arc, reach=reach, longest=longest,
+                   need=need, rest_at=rest_at, reach=reach, longest=longest,
                    V=limits["cable_speed_max_m_s"], A=limits["cable_accel_max_m_s2"], J=limits["cable_jerk_max_m_s3"],
                    lo=limits["tension_min_N"] + margin, hi=limits["tension_max_N"] - margin)
 
     @property
     def n_samples(self) -> int:
-        return self.arc.size
+        return self.rest_at.size
 
     def parts(self, n: int) -> list[tuple[int, int]]:
         """Up to n contiguous sample ranges [a, b) covering the track, with equal numbers of
@@ -267,7 +266,8 @@ def path_lengths(p: np.ndarray, k: np.ndarray, j: np.ndarray) -> np.ndarray:
 
 
 def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
-    from .rigid_body import particular_tensions, required_wrenches, rotations_from_quaternions, structure_matrices
+    from .rigid_body import rotations_from_quaternions, structure_matrices
+    from .stop_statics import stop_statics
     from .zonotope import facet_values, facet_vectors, margins
 
     track, rig, rate, K = plan.track, plan.rig, plan.rate, plan.n_samples
@@ -282,24 +282,26 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     # particular tensions of the static wrench and of the velocity wrench W_v, and the track's
     # own tensions (a particular solution of the nominal wrench), only where a stop can pass
     idx = a + np.flatnonzero(plan.need[a:e])
-    Rm, pm = rotations_from_quaternions(np.asarray(track.q)[idx]), np.asarray(track.p)[idx]
     n = plan.speeds.shape[1]
-    S = np.zeros((e - a, 6, n))
-    S[idx - a] = structure_matrices(rig, Rm, pm)
     P = np.zeros((e - a, 3, n))  # [S⁺w_s, t_n, S⁺W_v] per sample
-    P[idx - a, 0] = particular_tensions(S[idx - a], required_wrenches(rig, Rm))
     P[:, 1] = np.asarray(track.tensions)[a:e]
-    W_v = required_wrenches(rig, Rm, acc=np.asarray(track.v)[idx], alpha=np.asarray(track.omega)[idx], gravity=False)
-    P[idx - a, 2] = particular_tensions(S[idx - a], W_v)
+    # with one factorisation of S Sᵀ per sample: S⁺w_s, S⁺W_v, S⁺(S t_n) and S⁺(S 1)
+    X = stop_statics(rig, np.asarray(track.q)[idx], np.asarray(track.p)[idx], np.asarray(track.v)[idx], np.asarray(track.omega)[idx], P[idx - a, 1])
+    P[idx - a, 0], P[idx - a, 2] = X[..., 0], X[..., 1]
+
+    def structure(rows: np.ndarray) -> np.ndarray:
+        """S of the samples a + rows (the few that the facets are needed for)."""
+        return structure_matrices(rig, rotations_from_quaternions(np.asarray(track.q)[a + rows]), np.asarray(track.p)[a + rows])
+
     # the screen of the stop's tensions per sample: the margins [N] of the static and nominal
     # wrenches in the box [lo, hi] and κ = max over the facets of |c·S⁺W_v|. First bounds that
-    # need no facets (margin ≥ h − ‖t₀ − t_mid‖∞ with the mid-range tensions t₀ of the wrench;
-    # κ ≤ ‖S⁺W_v‖∞, since Σ|c| = 1), exact values only for the samples a screen then needs
+    # need no facets (margin ≥ h − ‖t₀ − t_mid‖∞ with the mid-range tensions t₀ = S⁺(w − S t_mid)
+    # of the wrench; κ ≤ ‖S⁺W_v‖∞, since Σ|c| = 1), exact values only for the samples a screen
+    # then needs
     mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
     MX = np.full((e - a, 3), np.nan)  # (rows − 1, 3): [m_s, m_n, κ]
-    Si = S[idx - a]
-    for q in (0, 1):
-        MX[idx - a, q] = half - np.abs(particular_tensions(Si, np.einsum("kij,kj->ki", Si, P[idx - a, q] - mid))).max(axis=-1)
+    for q, x in ((0, X[..., 0]), (1, X[..., 2])):
+        MX[idx - a, q] = half - np.abs(x - mid * X[..., 3]).max(axis=-1)
     MX[idx - a, 2] = np.abs(P[idx - a, 2]).max(axis=-1)
     exact = np.zeros(e - a, dtype=bool)
 
@@ -307,7 +309,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
         rows = rows[~exact[rows]]
         if rows.size:
             shifted = P[rows] + np.array([0.0, 0.0, mid])[None, :, None]  # κ = h − margin of S⁺W_v + t_mid
-            m = margins(S[rows], shifted, lo, hi)
+            m = margins(structure(rows), shifted, lo, hi)
             MX[rows, 0], MX[rows, 1], MX[rows, 2] = m[:, 0], m[:, 1], half - m[:, 2]
             exact[rows] = True
 
@@ -321,7 +323,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
 
     def stop_tensions_block(ji: np.ndarray, coef: np.ndarray) -> np.ndarray:
         u, inv = np.unique(ji, return_inverse=True)
-        c, Ks, valid = facet_vectors(S[u])
+        c, Ks, valid = facet_vectors(structure(u))
         E = facet_values(c, Ks, P[u] - np.array([mid, mid, 0.0])[None, :, None])  # (u, 3, 126)
         v = np.einsum("giqf,iq->gif", E[inv.reshape(ji.shape)], coef)
         return np.all(np.where(valid[inv.reshape(ji.shape)], np.abs(v), 0.0) <= half + ten_eps, axis=(1, 2))
@@ -329,9 +331,12 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     # window-maximum tables of |ℓ'|, |ℓ''|, |ℓ'''| per cable, and of their maxima over the cables
     local = [x[a : e + 1] for x in (plan.speeds, plan.accels, plan.jerks)]
     W1t, W2t, W3t = (sparse_table(x, plan.longest).reshape(-1, n) for x in local)
-    X1t, X2t, X3t = (sparse_table(x.max(axis=1), plan.longest).ravel() for x in local)
+    Xt = sparse_table(np.stack([x.max(axis=1) for x in local], axis=-1), plan.longest).reshape(-1, 3)  # [|ℓ'|, |ℓ''|, |ℓ'''|] per row
+    localT = [np.ascontiguousarray(x.T) for x in local]  # (n, rows): the screen of the samples themselves
     time_s[todo - a], dist[todo - a], ok[todo - a] = np.inf, np.inf, False
 
+    # (the arrays of the blocks below have the instants first: their reductions over the
+    # instants run along the long axis, many times faster than over a short last axis)
     for T in STOP_TIMES_S:
         if todo.size == 0:
             break
@@ -341,8 +346,8 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
         # bounds of that window's maxima: whoever fails the first window with them fails it
         # anyway, without a gather (the jerk of a short stop, |ℓ'| 16/(3T²), rules out most)
         a0, j0 = max(abs(sa[0]), abs(sa[1])), max(abs(sj[0]), abs(sj[1]))
-        s1, s2, s3 = plan.speeds[todo], plan.accels[todo], plan.jerks[todo]
-        first = ((s1 * sv[0] <= V) & _accel_jerk_ok(s1, s2, s3, sv[0], a0, j0, A, J)).all(axis=1)
+        s1, s2, s3 = (x[:, todo - a] for x in localT)
+        first = ((s1 * sv[0] <= V) & _accel_jerk_ok(s1, s2, s3, sv[0], a0, j0, A, J)).all(axis=0)
         if np.floor(d[0] * rate + INDEX_SLACK) != 0:  # (the first instant past the sample: no screen)
             first[:] = True
         alive = np.flatnonzero(first)  # candidates (into todo) that pass every block so far
@@ -352,54 +357,60 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
                 break
             w1 = min(w0 + BLOCK_INSTANTS, m - 1)
             kk = todo[alive]
-            # nominal samples at the instants w0..w1 (sample k is at t = k / rate)
-            j = np.maximum.accumulate(np.clip(np.floor(kk[:, None] + d[None, w0 : w1 + 1] * rate + INDEX_SLACK).astype(int), 0, K - 1), axis=1)
-            j = np.minimum(j, plan.rest_at[kk][:, None])  # a stop that reaches a rest of the track ends there
-            ia, ib = window_rows(j[:, :-1] - a, j[:, 1:] + 1 - a, rows)  # windows [j_m, j_{m+1} + 1], inclusive
-            v_l = sv[None, w0:w1]  # σ̇ decreases: its window maximum is at the left instant
-            a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[None, :]  # σ̈ piecewise linear
-            j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[None, :]  # σ⃛ constant in between
+            # nominal samples at the instants w0..w1 (sample k is at t = k / rate), (instants, alive)
+            j = np.maximum.accumulate(np.clip(np.floor(kk[None, :] + d[w0 : w1 + 1, None] * rate + INDEX_SLACK).astype(int), 0, K - 1), axis=0)
+            j = np.minimum(j, plan.rest_at[kk][None, :])  # a stop that reaches a rest of the track ends there
+            ia, ib = window_rows(j[:-1] - a, j[1:] + 1 - a, rows)  # windows [j_m, j_{m+1} + 1], inclusive
+            v_l = sv[w0:w1, None]  # σ̇ decreases: its window maximum is at the left instant
+            a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[:, None]  # σ̈ piecewise linear
+            j_m = np.maximum(np.abs(sj[w0:w1]), np.abs(sj[w0 + 1 : w1 + 1]))[:, None]  # σ⃛ constant in between
             last = w1 == m - 1
             inst = slice(w0, w1 + 1) if last else slice(w0, w1)
-            ji = (j if last else j[:, :-1]) - a
+            ji = (j if last else j[:-1]) - a
             coef = np.stack([1.0 - sv[inst] ** 2, sv[inst] ** 2, sa[inst]], axis=-1)  # (instants, 3)
             # speed, exactly with the cables' maximum (a product by σ̇ ≥ 0 keeps the order)
-            X1 = range_max_at(X1t, ia, ib)
-            g = np.flatnonzero(np.all(X1 * v_l <= V, axis=1))
-            # screen: acceleration and jerk with the cables' maxima (passing it passes every
-            # cable: `_accel_jerk_ok`), and the tensions by the margins: per facet
+            XX = range_max_at(Xt, ia, ib)  # (windows, alive, 3)
+            g = np.flatnonzero(np.all(XX[..., 0] * v_l <= V, axis=0))
+            # acceleration and jerk: a screen with the cables' maxima (passing it passes every
+            # cable: `_accel_jerk_ok`), then cable by cable where it does not (the check itself)
+            if g.size < alive.size:
+                XX = XX[:, g]
+            X1, X2, X3 = XX[..., 0], XX[..., 1], XX[..., 2]
+            kin = np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=0)
+            rest = np.flatnonzero(~kin)
+            if rest.size:  # cable by cable at the windows whose screen failed (the others pass for every cable)
+                w, r = np.nonzero(~_accel_jerk_ok(X1[:, rest], X2[:, rest], X3[:, rest], v_l, a_m, j_m, A, J))
+                W1, W2, W3 = (range_max_at(Wt, ia[w, g[rest[r]]], ib[w, g[rest[r]]]) for Wt in (W1t, W2t, W3t))
+                bad = ~np.all(_accel_jerk_ok(W1, W2, W3, v_l[w], a_m[w], j_m[w], A, J), axis=1)
+                kin[rest] = True
+                kin[rest[r[bad]]] = False
+            g = g[kin]
+            # tensions: a screen by the margins, per facet
             # |(1 − σ̇²) e_s + σ̇² e_n + σ̈ e_v| ≤ (1 − σ̇²)(h − m_s) + σ̇² (h − m_n) + |σ̈| κ, so
-            # (1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ passes every facet (with ten_eps for the rounding)
-            X1 = X1[g]
-            X2 = range_max_at(X2t, ia[g], ib[g])
-            X3 = range_max_at(X3t, ia[g], ib[g])
-            c0, c1, c2 = coef[None, :, 0], coef[None, :, 1], np.abs(coef[None, :, 2])
-            kin = np.all(_accel_jerk_ok(X1, X2, X3, v_l, a_m, j_m, A, J), axis=1)
+            # (1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ passes every facet (with ten_eps for the rounding);
+            # where the bounds are not enough, again with the exact margins of the samples these
+            # stops pass, and where that does not pass either, the stop's wrench at the instants
+            # w0..w1−1 (and the last one with the last block), with the nominal sample at or
+            # before each σ, against every facet (the check itself)
+            c0, c1, c2 = coef[:, 0, None], coef[:, 1, None], np.abs(coef[:, 2, None])
 
             def tension_screen(rows: np.ndarray) -> np.ndarray:
-                MM = np.take(MX, ji[rows], axis=0)  # (g, instants, 3)
-                return np.all(c0 * MM[..., 0] + c1 * MM[..., 1] - c2 * MM[..., 2] >= ten_eps, axis=1)
+                MM = np.take(MX, ji[:, rows], axis=0)  # (instants, g, 3)
+                return np.all(c0 * MM[..., 0] + c1 * MM[..., 1] - c2 * MM[..., 2] >= ten_eps, axis=0)
 
             ten_ok = tension_screen(g)
-            redo = np.flatnonzero(kin & ~ten_ok)
-            if redo.size:  # the bounds were not enough: exact margins for the samples these stops pass
-                make_exact(np.unique(ji[g[redo]]))
+            redo = np.flatnonzero(~ten_ok)
+            if redo.size:
+                make_exact(np.unique(ji[:, g[redo]]))
                 ten_ok[redo] = tension_screen(g[redo])
-            screened = kin & ten_ok
+                rest = redo[~ten_ok[redo]]
+                if rest.size:
+                    ten_ok[rest] = stop_tensions_ok(np.ascontiguousarray(ji[:, g[rest]].T), coef)
             good = np.zeros(alive.size, dtype=bool)
-            good[g[screened]] = True
-            # the others cable by cable (the check itself)
-            g = g[~screened]
-            if g.size:
-                W1, W2, W3 = (range_max_at(Wt, ia[g], ib[g]) for Wt in (W1t, W2t, W3t))
-                g = g[np.all(_accel_jerk_ok(W1, W2, W3, v_l[..., None], a_m[..., None], j_m[..., None], A, J), axis=(1, 2))]
-                # the stop's wrench at the instants w0..w1−1 (and the last one with the last
-                # block), with the nominal sample at or before each σ, against every facet
-                if g.size:
-                    good[g[stop_tensions_ok(ji[g], coef)]] = True
+            good[g[ten_ok]] = True
             alive = alive[good]
             if last:
-                jend = j[good, -1]
+                jend = j[-1, good]
         passed = np.zeros(todo.size, dtype=bool)
         passed[alive] = True
         k = todo[passed]

@@ -26,7 +26,7 @@ import numpy as np
 from ..base.arrays import accelerations_of_points, dot, norms
 from ..base.parallel import blas_single_threaded
 from .checks import CheckList, _argmax2
-from .memo import RangeMemo, direct
+from .memo import TRACK_ARRAYS, RangeMemo, direct
 from .rigid_body import RigArrays, transforms_from_lengths
 
 #: FK of the lengths must reproduce every platform point within this [m].
@@ -102,10 +102,20 @@ class _Samples:
     L_ik: np.ndarray
     attach: np.ndarray
     anchors: np.ndarray
+    same: np.ndarray  # (K,) bool: every array of the sample equals the one before (holds)
 
     @property
     def K(self) -> int:
         return self.t.size
+
+    def distinct(self, w: slice) -> tuple[np.ndarray, np.ndarray]:
+        """The samples of range w that are not repeats of the one before (the range's first
+        always counts) as indices into the range, and for each sample of the range the index
+        of its distinct one among them: per-sample results of the distinct samples, indexed
+        so, are those of every sample (each is a function of that sample's arrays alone)."""
+        new = ~self.same[w]
+        new[0] = True
+        return np.flatnonzero(new), np.cumsum(new) - 1
 
     def rotated(self, w: slice) -> np.ndarray:
         """r (k, n, 3) of the samples in range w (computed as for P)."""
@@ -126,6 +136,24 @@ def sample_ranges(K: int, size: int | None = None) -> list[slice]:
     return [slice(a, min(K, a + size)) for a in range(0, max(K, 1), size)]
 
 
+def _repeats(arrays, K: int) -> np.ndarray:
+    """(K,) bool: the sample's entries of every array (K, ...) are bit for bit those of the
+    sample before (so also in the sign of zeros); the first sample is no repeat."""
+    same = np.zeros(K, dtype=bool)
+    same[1:] = True
+    for x in arrays:
+        bits = np.ascontiguousarray(x).reshape(K, -1).view(np.uint64)
+        same[1:] &= np.all(bits[1:] == bits[:-1], axis=1)
+    return same
+
+
+def _distinct_map(s: _Samples, w: slice, fn) -> np.ndarray:
+    """fn(sample indices) (per-sample results) for the samples of range w, computed for the
+    distinct ones (`_Samples.distinct`) only."""
+    first, inv = s.distinct(w)
+    return fn(w.start + first)[inv]
+
+
 def _fk_errors(rig: RigArrays, L: np.ndarray, P: np.ndarray) -> np.ndarray:
     T_fk = transforms_from_lengths(rig, L)
     P_fk = np.swapaxes(T_fk[:, :3, :3] @ rig.attach.T, -1, -2) + T_fk[:, None, :3, 3]
@@ -136,8 +164,8 @@ def _fk_checks(rig: RigArrays, s: _Samples, memo=direct) -> CheckList:
     """FK of the sampled lengths (the verifier's own, `rigid_body.transforms_from_lengths`)
     must reproduce the platform points P (per sample: by ranges, each through `memo`)."""
     chk = CheckList(s.t)
-    e = np.concatenate([memo("fk", functools.partial(_fk_errors, rig, s.L[r], s.P[r]), r.start, r.stop, ("lengths", "q", "p"))
-                        for r in sample_ranges(s.K)])
+    e = np.concatenate([memo("fk", functools.partial(_distinct_map, s, r, lambda i: _fk_errors(rig, s.L[i], s.P[i])), r.start, r.stop,
+                             TRACK_ARRAYS) for r in sample_ranges(s.K)])
     k = int(np.argmax(e))
     chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
     return chk
@@ -237,8 +265,8 @@ def _equilibrium_errors(s: _Samples, rig: RigArrays, w: slice) -> np.ndarray:
 def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList, memo=direct) -> None:
     """Dynamic equilibrium with the verifier's own Newton–Euler:
     S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω] (per sample: by ranges, through `memo`)."""
-    rel_e = np.concatenate([memo("equilibrium", functools.partial(_equilibrium_errors, s, rig, w), w.start, w.stop,
-                                 ("q", "p", "a", "alpha", "omega", "tensions")) for w in sample_ranges(s.K)])
+    rel_e = np.concatenate([memo("equilibrium", functools.partial(_distinct_map, s, w, lambda i: _equilibrium_errors(s, rig, i)), w.start,
+                                 w.stop, TRACK_ARRAYS) for w in sample_ranges(s.K)])
     k = int(np.argmax(rel_e))
     chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
 
@@ -271,7 +299,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     rate = float(track.rate_hz)
     h = 1.0 / rate
     rig = RigArrays.from_document(rig_doc)
-    arrays = {k: np.asarray(getattr(track, k), dtype=float) for k in ("p", "q", "v", "omega", "a", "alpha", "lengths", "speeds", "tensions")}
+    arrays = {k: np.asarray(getattr(track, k), dtype=float) for k in TRACK_ARRAYS}
     finite = all(np.all(np.isfinite(a)) for a in arrays.values())
     chk.add("finite", 0.0 if finite else 1.0, 0.0, "", what="all samples finite")
     if not finite or K < 2:
@@ -279,11 +307,15 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     dt_err = np.abs(t - np.arange(K) * h)
     chk.add("time_base", dt_err.max(), TIME_TOL_S, "s", k=int(np.argmax(dt_err)), what=f"uniform samples at {rate:g} Hz from 0")
     memo = RangeMemo(cache, arrays, (rig_doc, limits, rate)) if cache is not None else direct
-    R = _rot(arrays["q"])
-    P = _rotated(R, rig.attach) + arrays["p"][:, None, :]  # (K, n, 3)
+    same = _repeats(arrays.values(), K)  # repeats of the sample before (holds): computed once
+    first = np.flatnonzero(~same)
+    inv = np.cumsum(~same) - 1
+    R = _rot(arrays["q"][first])
+    P = (_rotated(R, rig.attach) + arrays["p"][first][:, None, :])[inv]  # (K, n, 3)
+    R = R[inv]
     L_ik = norms(rig.anchors[None] - P)
     s = _Samples(t=t, rate=rate, h=h, p=arrays["p"], q=arrays["q"], v=arrays["v"], om=arrays["omega"], a=arrays["a"], al=arrays["alpha"],
-                 L=arrays["lengths"], Ld=arrays["speeds"], ten=arrays["tensions"], R=R, P=P, L_ik=L_ik, attach=rig.attach, anchors=rig.anchors)
+                 L=arrays["lengths"], Ld=arrays["speeds"], ten=arrays["tensions"], R=R, P=P, L_ik=L_ik, attach=rig.attach, anchors=rig.anchors, same=same)
     e = np.abs(s.L_ik - s.L)
     k, c = _argmax2(e)
     chk.add("ik_lengths", e[k, c - 1], IK_TOL_M, "m", k=k, cable=c, what="lengths match the pose (IK)")
@@ -301,7 +333,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
         functools.partial(_plain_checks, s, rig, limits, memo),
         lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=s.p, P=P, d=None, L=s.L_ik, omega=s.om,  # rider, dose, interference
                               a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity, ranges=sample_ranges(K),
-                              memo=memo),
+                              same=same, memo=memo),
         functools.partial(_fk_checks, rig, s, memo),
         *(functools.partial(memo, "safe_stops", functools.partial(plan.solve, part), part[0] - halo, part[1] + halo,
                             ("speeds", "q", "p", "v", "omega", "tensions"), part) for part in stop_parts),
