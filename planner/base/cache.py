@@ -126,11 +126,14 @@ def step_key(name: str, *inputs: Any) -> str:
 
 
 class ContentCache:
-    """Pickled entries by key, in memory (LRU beyond `max_bytes`) and, with `directory`, on
-    disk (beyond `max_bytes` there, the entries accessed longest ago are removed)."""
+    """Pickled entries by key, in memory (LRU beyond `memory_bytes`, default `max_bytes`) and,
+    with `directory`, on disk (beyond `max_bytes` there, the entries accessed longest ago are
+    removed)."""
 
-    def __init__(self, max_bytes: int = DEFAULT_CACHE_BYTES, directory: str | os.PathLike | None = None):
+    def __init__(self, max_bytes: int = DEFAULT_CACHE_BYTES, directory: str | os.PathLike | None = None, *,
+                 memory_bytes: int | None = None):
         self.max_bytes = int(max_bytes)
+        self.memory_max = self.max_bytes if memory_bytes is None else int(memory_bytes)
         self.directory = Path(directory) if directory is not None else None
         self._mem: OrderedDict[str, bytes] = OrderedDict()
         self._mem_bytes = 0
@@ -139,8 +142,9 @@ class ContentCache:
         self._disk_bytes: int | None = None  # scanned at the first write
 
     @classmethod
-    def from_env(cls, directory: str | os.PathLike | None = None) -> ContentCache:
-        """A cache bounded by $VSS_CACHE_BYTES (default 512 MiB per tier)."""
+    def from_env(cls, directory: str | os.PathLike | None = None, *, memory_bytes: int | None = None) -> ContentCache:
+        """A cache bounded by $VSS_CACHE_BYTES (default 512 MiB per tier; `memory_bytes` bounds
+        the memory tier instead)."""
         raw = os.environ.get("VSS_CACHE_BYTES", "").strip()
         try:
             n = int(float(raw)) if raw else DEFAULT_CACHE_BYTES
@@ -148,7 +152,7 @@ class ContentCache:
             from .errors import InputError
 
             raise InputError(f"must be a number of bytes, not {raw!r}", location="VSS_CACHE_BYTES") from None
-        return cls(max(0, n), directory)
+        return cls(max(0, n), directory, memory_bytes=memory_bytes)
 
     # -- the tiers ---------------------------------------------------------------------------
     def _path(self, key: str) -> Path:
@@ -193,20 +197,24 @@ class ContentCache:
                 pass
 
     def put(self, key: str, value: Any, *, disk: bool = True) -> None:
-        blob = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        """Store `value` under `key` (a value that cannot be pickled is not stored)."""
+        try:
+            blob = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        except (TypeError, AttributeError, pickle.PicklingError):
+            return
         self._remember(key, blob)
         if disk and self.directory is not None and len(blob) <= self.max_bytes:
             self._write(key, blob)
 
     def _remember(self, key: str, blob: bytes) -> None:
-        if len(blob) > self.max_bytes:
+        if len(blob) > self.memory_max:
             return
         with self._lock:
             old = self._mem.pop(key, None)
             self._mem_bytes -= len(old) if old is not None else 0
             self._mem[key] = blob
             self._mem_bytes += len(blob)
-            while self._mem_bytes > self.max_bytes:
+            while self._mem_bytes > self.memory_max:
                 _, gone = self._mem.popitem(last=False)
                 self._mem_bytes -= len(gone)
 

@@ -66,7 +66,9 @@ def compile_one(ride: str, output: str, report: str | None, start_ns: int, threa
             if cache_dir:
                 from ..base.cache import ContentCache
 
-                cache = ContentCache.from_env(cache_dir)
+                from .rides import CLI_MEMORY_BYTES
+
+                cache = ContentCache.from_env(cache_dir, memory_bytes=CLI_MEMORY_BYTES)
             compiled = compile_ride(r, threads=threads, cache=cache)
             path = write_bundle(compiled.bundle, output, start_time_ns=start_ns, threads=threads, cache=cache)
         except VssError as exc:

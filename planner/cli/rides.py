@@ -8,6 +8,11 @@ from pathlib import Path
 from .common import _console, _print_json, _progress, add_command, output_dir, output_file, start_time_ns
 
 
+#: The memory tier of `vss compile --cache`: one process gains nothing from keeping its own
+#: samples, only the small steps it meets twice (the look-ahead's keyframe checks).
+CLI_MEMORY_BYTES = 16 * 2**20
+
+
 def _write_report(path: Path, doc: dict) -> None:
     from ..export import write_atomic
 
@@ -31,7 +36,7 @@ def cmd_compile(args) -> int:
     if args.cache:
         from ..base.cache import ContentCache
 
-        cache = ContentCache.from_env(args.cache)
+        cache = ContentCache.from_env(args.cache, memory_bytes=CLI_MEMORY_BYTES)
     try:
         with _progress(not args.quiet) as cb:
             compiled = compile_ride(ride, progress=cb, threads=args.threads, cache=cache)

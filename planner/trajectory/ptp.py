@@ -68,6 +68,14 @@ class PtpPath(PosePath):
             raise ValueError(f"Ruckig could not plan the move: {res}")
         self.s_end = float(self.traj.duration)
         self.pieces = 7  # the phases of a jerk-limited profile
+        # what it is built from: its content key, and how a copy is rebuilt (Ruckig's calculation
+        # is deterministic; its Trajectory cannot be pickled)
+        self.key = ("ptp", self.p0, self.R0, np.asarray(p1, float), np.asarray(R1, float), tuple(map(float, v)), tuple(map(float, a)),
+                    tuple(map(float, j)), None if not min_duration else float(min_duration))
+
+    def __reduce__(self):
+        _, p0, R0, p1, R1, v, a, j, min_duration = self.key
+        return (_rebuilt_ptp, (p0, R0, p1, R1, v, a, j, min_duration))
 
     def _states(self, s: np.ndarray) -> np.ndarray:
         """Ruckig's (position, velocity, acceleration) of [x, y, z, φ] at times s: (..., 3, 4)."""
@@ -85,6 +93,10 @@ class PtpPath(PosePath):
             dddp, ddw = jerk[..., :3], jerk[..., 3:4] * self.k_base
         return PathSample(s=s, p=pos[..., :3], dp=vel[..., :3], ddp=acc[..., :3], R=R,
                           w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base, dddp=dddp, ddw=ddw)
+
+
+def _rebuilt_ptp(p0, R0, p1, R1, v, a, j, min_duration) -> PtpPath:
+    return PtpPath(p0, R0, p1, R1, v=v, a=a, j=j, min_duration=min_duration)
 
 
 class PtpInfeasible(ValueError):

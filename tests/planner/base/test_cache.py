@@ -66,6 +66,10 @@ def test_memory_tier_is_lru_bounded_and_hands_out_copies():
     assert c.get("a")[0] == 0.0
     c.put("huge", np.zeros(10_000))  # larger than the bound: not kept
     assert c.get("huge") is MISS
+    small = ContentCache(max_bytes=10**6, memory_bytes=1500)  # a memory tier of its own bound
+    small.put("a", big)
+    small.put("b", big)
+    assert small.get("a") is MISS and small.get("b") is not MISS and small.memory_bytes <= 1500
 
 
 def test_memo_stores_results_not_errors_nor_uncacheable_inputs():
@@ -125,3 +129,27 @@ def test_a_damaged_disk_entry_is_a_miss_and_removed(tmp_path):
     fresh = ContentCache(directory=tmp_path)
     assert fresh.get("d" * 64) is MISS and not f.exists()
     assert fresh.memo("step", (1,), lambda: 5) == 5
+
+
+def test_a_value_that_cannot_be_pickled_is_computed_not_stored():
+    import threading
+
+    c = ContentCache()
+    assert c.memo("lock", (1,), threading.Lock) is not None
+    assert c.get(step_key("lock", 1)) is MISS
+
+
+def test_a_ptp_path_survives_the_cache_as_the_same_motion():
+    """PTP moves (Ruckig's Trajectory cannot be pickled) are rebuilt from what they were built
+    from: the same samples to the bit."""
+    from planner.trajectory.ptp import PtpPath
+
+    path = PtpPath([0, 0, 1.5], np.eye(3), [0.2, 0.1, 1.6], np.eye(3), v=(0.5, 0.5), a=(1.0, 1.0), j=(5.0, 5.0))
+    c = ContentCache()
+    c.put("k", path)
+    back = c.get("k")
+    s = np.linspace(0, path.s_end, 50)
+    a, b = path.evaluate(s, third=True), back.evaluate(s, third=True)
+    for f in ("p", "dp", "ddp", "R", "w", "dw", "dddp"):
+        np.testing.assert_array_equal(getattr(a, f), getattr(b, f))
+    assert fingerprint(path) == fingerprint(back)

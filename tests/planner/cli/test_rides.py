@@ -80,3 +80,20 @@ def test_threads_option_gives_the_same_file(tmp_path):
     assert p.returncode == 2 and "VSS_THREADS" in p.stderr and "Traceback" not in p.stderr
     assert vss("compile", str(ride), "-o", str(tmp_path / "y.mcap"), "--quiet", "--threads", "2").returncode == 0
     assert (tmp_path / "y.mcap").read_bytes() == files[0].read_bytes()
+
+
+def test_compile_with_a_cache_directory_replans_nothing_unchanged_and_writes_the_same_bytes(tmp_path):
+    """`vss compile --cache DIR`: a second compile of the ride (a new process) takes every
+    planned segment from DIR, and the file is byte for byte the one without a cache."""
+    src = ROOT / "rides" / "ptp_tour.yaml"
+    plain, first, second = tmp_path / "plain.mcap", tmp_path / "first.mcap", tmp_path / "second.mcap"
+    assert vss("compile", str(src), "-o", str(plain), "--quiet").returncode == 0
+    runs = []
+    for out in (first, second):
+        p = vss("compile", str(src), "-o", str(out), "--cache", str(tmp_path / "cache"), "--json")
+        assert p.returncode == 0, p.stderr
+        runs.append(json.loads(p.stdout))
+    planned = sum(s["kind"] in ("move", "ptp") for s in runs[0]["segments"])
+    assert planned > 0 and runs[1]["cache"]["hits"] >= planned + runs[0]["cache"]["hits"]
+    assert plain.read_bytes() == first.read_bytes() == second.read_bytes()
+    assert list((tmp_path / "cache").glob("??/*.pkl"))
