@@ -66,7 +66,7 @@ def compile_one(ride: str, output: str, report: str | None, start_ns: int, threa
             if cache_dir:
                 from ..base.cache import ContentCache
 
-                from .rides import CLI_MEMORY_BYTES
+                from .common import CLI_MEMORY_BYTES
 
                 cache = ContentCache.from_env(cache_dir, memory_bytes=CLI_MEMORY_BYTES)
             compiled = compile_ride(r, threads=threads, cache=cache)

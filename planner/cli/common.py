@@ -27,6 +27,11 @@ class HelpFormatter(argparse.RawDescriptionHelpFormatter):
         return text
 
 
+#: The memory tier of `vss compile --cache`: one process gains nothing from keeping its own
+#: samples, only the small steps it meets twice (the look-ahead's keyframe checks).
+CLI_MEMORY_BYTES = 16 * 2**20
+
+
 def add_command(sub, name: str, summary: str, examples: Sequence[str] = (), more: str = "") -> argparse.ArgumentParser:
     """A subcommand whose --help shows `summary`, `more`, its examples and the exit codes."""
     epilog = ""

@@ -5,12 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .common import _console, _print_json, _progress, add_command, output_dir, output_file, start_time_ns
-
-
-#: The memory tier of `vss compile --cache`: one process gains nothing from keeping its own
-#: samples, only the small steps it meets twice (the look-ahead's keyframe checks).
-CLI_MEMORY_BYTES = 16 * 2**20
+from .common import CLI_MEMORY_BYTES, _console, _print_json, _progress, add_command, output_dir, output_file, start_time_ns
 
 
 def _write_report(path: Path, doc: dict) -> None:

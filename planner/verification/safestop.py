@@ -248,7 +248,7 @@ def path_lengths(p: np.ndarray, k: np.ndarray, j: np.ndarray) -> np.ndarray:
     A = ARC_ANCHOR
     lo, hi = (int(k.min()) // A) * A, int(j.max())
     steps = norms(np.diff(p[lo : hi + 1], axis=0))  # steps[i]: from sample lo + i to lo + i + 1
-    n_blocks = max(1, -(-steps.size // A))
+    n_blocks = (hi - lo) // A + 1  # up to the block of hi (also when hi is an anchor itself)
     padded = np.zeros(n_blocks * A)
     padded[: steps.size] = steps
     cs = np.cumsum(padded.reshape(n_blocks, A), axis=1)  # cs[b, i]: from anchor lo + bA to sample lo + bA + i + 1

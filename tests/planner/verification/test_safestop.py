@@ -226,6 +226,9 @@ def test_path_lengths_are_the_summed_steps_with_the_same_bits_from_any_start():
     sub = k > 2 * ARC_ANCHOR + 5
     np.testing.assert_array_equal(path_lengths(p, k[sub], j[sub]), d[sub])  # without the early samples
     np.testing.assert_array_equal(path_lengths(p, k[:1], k[:1]), [0.0])
+    for a, b in ((0, ARC_ANCHOR), (ARC_ANCHOR, 2 * ARC_ANCHOR), (5, 3 * ARC_ANCHOR), (ARC_ANCHOR, ARC_ANCHOR)):  # ends on anchors
+        got = path_lengths(p, np.array([a]), np.array([b]))
+        np.testing.assert_allclose(got, [math.fsum(steps[a:b])], rtol=1e-12, atol=1e-15)
 
 
 def test_window_maxima_from_the_sparse_table_are_the_windows_maxima():
