@@ -19,7 +19,6 @@ from __future__ import annotations
 import argparse
 import os
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -28,17 +27,12 @@ import uuid
 from pathlib import Path
 
 import httpx
+from _service import start_service
 
 ROOT = Path(__file__).resolve().parents[1]
 KEY = "vss_bench_groups_key"
 #: Seconds between two polls of the group.
 POLL_S = 0.25
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def _create_db(admin: str) -> tuple[str, str]:
@@ -89,24 +83,13 @@ def run(admin: str, workers: int, docs: list[dict], threads: int, timeout: float
     url_db, name = _create_db(admin)
     procs: list[subprocess.Popen] = []
     with tempfile.TemporaryDirectory() as tmp:
-        port = _free_port()
         env = dict(os.environ, VSS_DATA_DIR=str(Path(tmp) / "data"), VSS_DATABASE_URL=url_db, VSS_JOB_BACKEND="procrastinate",
                    VSS_WORKERS="0", VSS_BOOTSTRAP_API_KEY=KEY, VSS_LOAD_SAMPLE_RIDES="false", VSS_MAX_QUEUED_JOBS="1000",
                    VSS_MAX_GROUP_RIDES="1000", VSS_THREADS=str(threads), PYTHONPATH=str(ROOT))
         log = open(Path(tmp) / "serve.log", "w")
         try:
-            procs.append(subprocess.Popen([sys.executable, "-m", "planner.cli", "serve", "--port", str(port), "--log-level", "warning"],
-                                          env=env, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, start_new_session=True))
-            base = f"http://127.0.0.1:{port}"
-            for _ in range(600):
-                try:
-                    if httpx.get(f"{base}/readyz", timeout=1).status_code == 200:
-                        break
-                except httpx.HTTPError:
-                    pass
-                time.sleep(0.1)
-            else:
-                raise RuntimeError("the service did not start")
+            serve, base = start_service(env, log=log)
+            procs.append(serve)
             for _ in range(workers):
                 procs.append(subprocess.Popen([sys.executable, "-m", "planner.cli", "worker"], env=env, cwd=ROOT, stdout=log,
                                               stderr=subprocess.STDOUT, start_new_session=True))

@@ -18,17 +18,15 @@ import copy
 import hashlib
 import os
 import secrets
-import socket
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _service import start_service  # noqa: E402
 from bench_compile import make_ride  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def planned_keyframes(doc: dict) -> list[int]:
@@ -83,25 +81,10 @@ def through_service(doc: dict, edits: list[int]) -> None:
     import httpx
 
     key = "bench_" + secrets.token_urlsafe(12)
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
     tmp = Path(tempfile.mkdtemp(prefix="vss-bench-incr-"))
     env = dict(os.environ, VSS_DATA_DIR=str(tmp), VSS_BOOTSTRAP_API_KEY=key, VSS_WORKERS="1", VSS_LOAD_SAMPLE_RIDES="false")
-    proc = subprocess.Popen([sys.executable, "-m", "planner.cli", "serve", "--port", str(port), "--log-level", "warning"],
-                            env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, start_new_session=True)
-    url = f"http://127.0.0.1:{port}"
+    proc, url = start_service(env, timeout_s=120)
     try:
-        deadline = time.time() + 120
-        while True:
-            try:
-                if httpx.get(f"{url}/readyz", timeout=1).status_code == 200:
-                    break
-            except httpx.HTTPError:
-                pass
-            if time.time() > deadline or proc.poll() is not None:
-                raise SystemExit("the service did not start")
-            time.sleep(0.1)
         c = httpx.Client(base_url=url, headers={"Authorization": f"Bearer {key}"}, timeout=120)
 
         def compile_and_wait(rid: str) -> tuple[float, dict]:

@@ -14,7 +14,6 @@ import argparse
 import json
 import os
 import shutil
-import socket
 import statistics
 import subprocess
 import sys
@@ -24,6 +23,7 @@ import time
 from pathlib import Path
 
 import httpx
+from _service import start_service
 
 ROOT = Path(__file__).resolve().parents[1]
 KEY = "vss_bench_key"
@@ -37,21 +37,9 @@ ANALYSIS = {
 
 
 def start(workers: int, tmp: Path) -> tuple[subprocess.Popen, str]:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
     env = dict(os.environ, VSS_DATA_DIR=str(tmp / f"data{workers}"), VSS_BOOTSTRAP_API_KEY=KEY, VSS_WORKERS=str(workers),
                VSS_LOAD_SAMPLE_RIDES="false")
-    p = subprocess.Popen([sys.executable, "-m", "planner.cli", "serve", "--port", str(port), "--log-level", "warning"],
-                         env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    url = f"http://127.0.0.1:{port}"
-    for _ in range(300):
-        try:
-            if httpx.get(f"{url}/readyz", timeout=1).status_code == 200:
-                return p, url
-        except httpx.HTTPError:
-            time.sleep(0.1)
-    raise RuntimeError("server did not start")
+    return start_service(env, timeout_s=30)
 
 
 def wrk(url: str, duration: int, connections: int, op: str = "ik") -> dict | None:

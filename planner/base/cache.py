@@ -268,9 +268,10 @@ class ContentCache:
         return {"hits": self.hits, "misses": self.misses, "memory_bytes": self._mem_bytes, "entries": len(self._mem)}
 
     # -- steps -------------------------------------------------------------------------------
-    def memo(self, name: str, inputs: tuple, compute: Callable[[], R], *, disk: bool = True) -> R:
+    def memo(self, name: str, inputs: tuple, compute: Callable[[], R], *, disk: bool = True, store: bool = True) -> R:
         """compute(), or the result it returned before on the same `inputs` (errors are not
-        stored; inputs without an encoding are computed every time)."""
+        stored; inputs without an encoding are computed every time; with `store` False a miss
+        is computed and not stored: a value that is not the step's result, a guess)."""
         try:
             key = step_key(name, *inputs)
         except Uncacheable:
@@ -279,7 +280,8 @@ class ContentCache:
         if hit is not MISS:
             return hit
         value = compute()
-        self.put(key, value, disk=disk)
+        if store:
+            self.put(key, value, disk=disk)
         return value
 
 

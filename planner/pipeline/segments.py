@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from ..base.cache import MISS, ContentCache, Uncacheable, memo, step_key
+from ..base.cache import ContentCache, memo
 from ..base.errors import InfeasibleError, InputError
 from ..base.units import POSE_EPS_M, TIME_EPS_S
 from ..model.limits import Limits
@@ -113,18 +113,7 @@ def _cached(call, cache: ContentCache | None):
         return call
 
     def run(fn, args: tuple, where: tuple, guess=_WAIT):
-        try:
-            key = step_key(f"segments.{fn.__name__}", *args)
-        except Uncacheable:
-            return call(fn, args, where, guess)
-        hit = cache.get(key)
-        if hit is not MISS:
-            return hit
-        dry = getattr(call, "dry", False)
-        result = call(fn, args, where, guess)
-        if not dry:
-            cache.put(key, result)
-        return result
+        return cache.memo(f"segments.{fn.__name__}", args, lambda: call(fn, args, where, guess), store=not getattr(call, "dry", False))
 
     return run
 
