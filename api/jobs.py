@@ -31,7 +31,6 @@ are `api.job_state`, the worker processes and their guard `api.workers`.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 import os
@@ -79,6 +78,19 @@ def compile_cache(artifact_dir: str | Path, max_bytes: int):
     return _CACHES[key]
 
 
+_SHA256: list = []
+
+
+def artifact_sha256(data: bytes) -> str:
+    """The sha256 (hex) of an artifact, through this worker process's `Sha256Prefixes`: the
+    unchanged first chunks of a recompiled track are not hashed again."""
+    if not _SHA256:
+        from planner.base.cache import Sha256Prefixes
+
+        _SHA256.append(Sha256Prefixes(entries=2048))
+    return _SHA256[0].hexdigest(data)
+
+
 def _compile(ride_doc: dict, rig_doc: dict, progress, budget=None, cache=None) -> tuple[bytes, dict]:
     """A compile job's work: the verified MCAP and the report (with what the cache served)."""
     from planner.export import bundle_mcap_bytes
@@ -90,10 +102,13 @@ def _compile(ride_doc: dict, rig_doc: dict, progress, budget=None, cache=None) -
     before = cache.stats() if cache is not None else None
     compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress, budget=budget, cache=cache)
     progress("export", 0.0)
+    t0 = time.perf_counter()
     data = bundle_mcap_bytes(compiled.bundle, cache=cache)
+    timings = {k: round(v, 4) for k, v in compiled.timings_s.items() if k != "compile_total"}
+    timings["export"] = round(time.perf_counter() - t0, 4)
     summary = compiled.summary()
     report = {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": summary["segments"],
-              "verification": compiled.verification}
+              "verification": compiled.verification, "timings_s": timings}
     if cache is not None:
         after = cache.stats()
         report["cache"] = {"hits": after["hits"] - before["hits"], "misses": after["misses"] - before["misses"]}
@@ -223,7 +238,8 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
             budget = Budget(max_duration_s=lim.max_duration_s, max_samples=lim.max_samples, max_memory_mb=lim.max_memory_mb)
             data, report = _compile(ride_doc, rig_doc, progress, budget, compile_cache(artifact_dir, lim.cache_bytes))
         _ACTIVE["storing"] = True  # from here on the guard lets the store finish (its limits still fail the job)
-        sha = hashlib.sha256(data).hexdigest()
+        t_store = time.perf_counter()
+        sha = artifact_sha256(data)
         if lim.max_artifact_bytes is not None:
             with _uninterrupted(), _session(db_url) as s:
                 used = tenant_artifact_bytes(s, tenant)
@@ -235,6 +251,8 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
         path = artifact_path(Path(artifact_dir), sha, kind)
         if not path.is_file():
             write_atomic(path, data)
+        if "timings_s" in report:
+            report["timings_s"]["store"] = round(time.perf_counter() - t_store, 4)
         extra = {}
         if kind == "cue":  # the cued ride becomes a ride of the tenant
             extra = {"ride_id": _store_ride(db_url, tenant, report["ride"]), "revision": 1}
@@ -269,6 +287,7 @@ class JobRunner:
         self._slots: list[WorkerProcess] = []
         self._stopping: dict[str, float] = {}  # claim token → when its computation was seen to be no longer wanted
         self._stop = threading.Event()
+        self._wake = threading.Event()  # set by `wake` (and `stop`): the loop's wait ends early
         self._thread: threading.Thread | None = None
 
     # lifecycle
@@ -279,8 +298,13 @@ class JobRunner:
             self._thread = threading.Thread(target=self._loop, name="vss-job-runner", daemon=True)
             self._thread.start()
 
+    def wake(self) -> None:
+        """Look for queued jobs now (a submission in this process), not at the next poll."""
+        self._wake.set()
+
     def stop(self) -> None:
         self._stop.set()
+        self._wake.set()
         if self._thread:
             self._thread.join(timeout=5)
         for w in self._slots:
@@ -338,7 +362,8 @@ class JobRunner:
                         break
             except Exception:  # keep dispatching; the database may be briefly unavailable
                 log.exception("job runner loop")
-            self._stop.wait(self.poll_s)
+            self._wake.wait(self.poll_s)
+            self._wake.clear()
 
     def _claim_one(self, slot: WorkerProcess) -> bool:
         with self.Session() as s:

@@ -142,6 +142,9 @@ class CompileReport(_Open):
     samples: int
     segments: list[SegmentSummary]
     verification: VerificationReport
+    timings_s: dict[str, float] | None = Field(
+        default=None, description="seconds each stage took: segments_and_timing, sampling_and_tensions, verification, export, store "
+        "(hashing and writing the track); a reused job shows those of the job it reuses")
 
 
 class WorkspaceReport(_Open):

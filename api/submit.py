@@ -94,10 +94,15 @@ def check_quotas(session, who, settings, *, adding: int = 1) -> None:
 
 def defer_jobs(app_state, jobs: list[JobRow]) -> None:
     """Hand the queued computations among `jobs` to the external queue (procrastinate), if any;
-    the in-process runner finds them in the database by itself."""
+    the in-process runner finds them in the database (woken now rather than at its next poll)."""
+    new = [job for job in jobs if job.state == "queued" and job.follows is None]
+    if not new:
+        return
     queue = getattr(app_state, "queue", None)
     if queue is None:
+        runner = getattr(app_state, "runner", None)
+        if runner is not None:
+            runner.wake()
         return
-    for job in jobs:
-        if job.state == "queued" and job.follows is None:
-            queue.vss_compile.defer(job_id=job.id)
+    for job in new:
+        queue.vss_compile.defer(job_id=job.id)

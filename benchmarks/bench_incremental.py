@@ -1,6 +1,6 @@
 """Incremental recompiles (issue 17): edit one keyframe of the 180 s benchmark ride, recompile.
 
-    python benchmarks/bench_incremental.py [--rate 1000] [--edits 3] [--no-service]
+    python benchmarks/bench_incremental.py [--rate 1000] [--edits 3] [--no-service | --service-only]
 
 In one process: the cold compile + export, the same ride again through a filled cache, and
 `--edits` single-keyframe edits (each in another planned run: the segments after it keep their
@@ -8,7 +8,9 @@ times), each recompiled through the cache and checked byte for byte against a co
 the edited ride. Then through the service: `vss serve` on a temporary SQLite data directory with
 one worker process; the ride is stored and compiled once (the worker warms up), then each edit is
 PUT and compiled, timed from the compile request to `succeeded` with the MCAP stored (target
-≤ 1.0 s). Prints per-stage seconds, what the cache served, and the ratios to cold.
+≤ 1.0 s), with the job's own seconds per stage (its report's `timings_s`; the rest of the
+wall time is the service's: the request, the queue, the database). Prints per-stage seconds,
+what the cache served, and the ratios to cold.
 """
 
 from __future__ import annotations
@@ -107,8 +109,11 @@ def through_service(doc: dict, edits: list[int]) -> None:
             s, job = compile_and_wait(rid)
             assert job["state"] == "succeeded", job
             hit = job["report"].get("cache", {})
+            stages = job["report"].get("timings_s") or {}
             print(f"service: edit keyframes[{i:>2}] {s:7.2f} s   submit → succeeded, MCAP stored ({hit.get('hits')} steps reused, "
-                  f"{hit.get('misses')} computed); target 1.0 s: {'met' if s <= 1.0 else 'MISSED'}")
+                  f"{hit.get('misses')} computed); target 1.0 s: {'met' if s <= 1.0 else 'MISSED'}   "
+                  + "  ".join(f"{k} {v:.2f}" for k, v in stages.items())
+                  + (f"  service {s - sum(stages.values()):.2f}" if stages else ""))
     finally:
         proc.terminate()
         proc.wait(timeout=30)
@@ -118,14 +123,17 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rate", type=float, default=1000.0)
     ap.add_argument("--edits", type=int, default=3)
-    ap.add_argument("--no-service", action="store_true")
+    which = ap.add_mutually_exclusive_group()
+    which.add_argument("--no-service", action="store_true", help="only in one process")
+    which.add_argument("--service-only", action="store_true", help="only through the service")
     args = ap.parse_args()
     doc = make_ride(args.rate)
     cand = planned_keyframes(doc)
     edits = [cand[(k * len(cand)) // max(1, args.edits) + len(cand) // (2 * max(1, args.edits))] for k in range(args.edits)]
     print(f"180 s benchmark ride at {args.rate:g} Hz; load average {os.getloadavg()[0]:.1f}; "
           f"ride sha256 {hashlib.sha256(repr(doc).encode()).hexdigest()[:12]}")
-    in_process(doc, edits)
+    if not args.service_only:
+        in_process(doc, edits)
     if not args.no_service:
         through_service(doc, edits)
 

@@ -20,6 +20,7 @@ from ..jobs import collect_artifacts, delete_jobs
 from ..models import RideOut, RidePage
 from ..openapi import errors, headers
 from ..problems import Problem, json_safe
+from ..submit import defer_jobs
 from .common import (check_ride_against_rig, check_ride_limits, current_doc, get_ride_row, require_match, rig_doc_for,
                      stored_problems)
 
@@ -167,9 +168,6 @@ def delete_ride(ride_id: str, request: Request, session: SessionDep, who: Princi
         raise Problem(412, "Precondition failed", "the ride changed meanwhile; reload and retry")
     shas, heirs = delete_jobs(session, list(session.scalars(select(JobRow).where(JobRow.ride_id == row.id))))
     session.commit()
-    queue = getattr(request.app.state, "queue", None)
-    for heir in heirs:
-        if queue is not None:
-            queue.vss_compile.defer(job_id=heir.id)
+    defer_jobs(request.app.state, heirs)
     collect_artifacts(session, settings.artifact_dir, shas)
     return Response(status_code=204)

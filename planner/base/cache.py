@@ -288,3 +288,48 @@ class ContentCache:
 def memo(cache: ContentCache | None, name: str, inputs: tuple, compute: Callable[[], R], *, disk: bool = True) -> R:
     """`cache.memo(...)`, or compute() without a cache."""
     return compute() if cache is None else cache.memo(name, inputs, compute, disk=disk)
+
+
+class Sha256Prefixes:
+    """SHA-256 of byte strings that share prefixes with earlier ones, without hashing those
+    prefixes again: the hash state after every whole `piece`-byte prefix is kept in memory (the
+    last `entries` of them), found by a BLAKE3 chain over the pieces (key₀ = BLAKE3 of the first
+    piece, keyᵢ = BLAKE3(keyᵢ₋₁ ‖ BLAKE3 of piece i), so equal keys mean equal prefixes), and
+    the hash resumes after the longest prefix it knows. SHA-256 runs at ~0.2–0.3 GB/s here and
+    BLAKE3 at ~3 GB/s: a recompiled track whose first chunks are unchanged is hashed in what its
+    changed tail costs. The digests are hashlib's (tested). Thread-safe."""
+
+    def __init__(self, piece: int = 1 << 20, entries: int = 8192):
+        self.piece, self.entries = int(piece), int(entries)
+        self._states: OrderedDict[bytes, Any] = OrderedDict()
+        self._lock = threading.Lock()
+        #: bytes fed to SHA-256 by the last `hexdigest` (the rest was resumed)
+        self.hashed_bytes = 0
+
+    def hexdigest(self, data) -> str:
+        import hashlib
+
+        mv = memoryview(data).cast("B")
+        P = self.piece
+        n = len(mv) // P
+        keys, key = [], b""
+        for i in range(n):
+            key = blake3.blake3(key + blake3.blake3(mv[i * P : (i + 1) * P]).digest()).digest()
+            keys.append(key)
+        h, start = hashlib.sha256(), 0
+        with self._lock:
+            for i in range(n - 1, -1, -1):
+                state = self._states.get(keys[i])
+                if state is not None:
+                    self._states.move_to_end(keys[i])
+                    h, start = state.copy(), i + 1
+                    break
+        for i in range(start, n):
+            h.update(mv[i * P : (i + 1) * P])
+            with self._lock:
+                self._states[keys[i]] = h.copy()
+                while len(self._states) > self.entries:
+                    self._states.popitem(last=False)
+        h.update(mv[n * P :])
+        self.hashed_bytes = len(mv) - start * P
+        return h.hexdigest()

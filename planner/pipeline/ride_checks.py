@@ -6,8 +6,8 @@ with the segments that contribute most.
 
 Wf as in the standard: band limits 0.08 / 0.63 Hz (second-order Butterworth), a-v transition
 f4 = 0.25 Hz (Q 0.86), upward step f5 = 0.0625 Hz / f6 = 0.1 Hz (Q 0.80), discretised here with
-the bilinear transform and run as second-order sections from rest (no scipy.signal: its
-import costs more than a short compile).
+the bilinear transform and run as second-order sections from rest, in blocks of matrix products
+(no scipy.signal: its import costs more than a short compile).
 MSDV = (∫ a_w² dt)^½ [m/s^1.5] per rider axis, a_w the weighted specific force less its value at
 rest at the start.
 """
@@ -49,20 +49,54 @@ def wf_sos(rate_hz: float) -> np.ndarray:
     return np.array(out)
 
 
+#: Samples per block of the filter (`_filtered`): one matrix product per block and section.
+FILTER_BLOCK = 128
+
+
+@functools.lru_cache(maxsize=64)
+def _section_blocks(section: tuple[float, ...], n: int) -> tuple[np.ndarray, ...]:
+    """One second-order section (b0 b1 b2 a0 a1 a2, a0 = 1; transposed direct form II: y = b0 x
+    + z1, z1' = b1 x − a1 y + z2, z2' = b2 x − a2 y) over blocks of n samples, as matrices:
+    the state z' = A z + B x, y = C z + D x, so a block's outputs are T x + O z0 (T the (n, n)
+    lower-triangular Toeplitz matrix of the impulse response, O = [C Aᵏ]) and its end state
+    Aⁿ z0 + W x (W = [Aⁿ⁻¹⁻ᵐ B])."""
+    b0, b1, b2, _, a1, a2 = section
+    A = np.array([[-a1, 1.0], [-a2, 0.0]])
+    B = np.array([b1 - a1 * b0, b2 - a2 * b0])
+    powers = [np.eye(2)]
+    for _ in range(n):
+        powers.append(A @ powers[-1])
+    O = np.array([P[0] for P in powers[:n]])  # C Aᵏ, C = (1, 0): the first row
+    h = np.concatenate([[b0], [P[0] @ B for P in powers[: n - 1]]])  # h[0] = D, h[j] = C Aʲ⁻¹ B
+    T = np.zeros((n, n))
+    for j in range(n):
+        T[j:, j] = h[: n - j]
+    W = np.array([powers[n - 1 - m] @ B for m in range(n)]).T  # (2, n)
+    out = T, O, powers[n], W
+    for a in out:  # shared by every call (cached)
+        a.setflags(write=False)
+    return out
+
+
 def _filtered(sos: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """The causal filter `sos` over x (K, m) from rest, section after section (transposed
-    direct form II, in plain floats: at 50 Hz a second of ride is 50 steps per section)."""
+    """The causal filter `sos` over x (K, m) from rest, section after section, FILTER_BLOCK
+    samples at a time (`_section_blocks`: the recursion y = b0 x + z1, ... written as matrix
+    products; the same outputs to rounding, tested against the plain recursion)."""
     y = np.array(x, dtype=float)
-    for col in range(y.shape[1]):
-        v = y[:, col].tolist()
-        for b0, b1, b2, _, a1, a2 in sos.tolist():
-            z1 = z2 = 0.0
-            for k, xk in enumerate(v):
-                yk = b0 * xk + z1
-                z1 = b1 * xk - a1 * yk + z2
-                z2 = b2 * xk - a2 * yk
-                v[k] = yk
-        y[:, col] = v
+    K, m = y.shape
+    n = FILTER_BLOCK
+    nb = -(-K // n)
+    for section in sos:
+        T, O, An, W = _section_blocks(tuple(section.tolist()), n)
+        xb = np.zeros((nb * n, m))
+        xb[:K] = y
+        xb = xb.reshape(nb, n, m)
+        forced = T @ xb  # (nb, n, m): each block from rest
+        z = np.zeros((nb, 2, m))  # the state at each block's start
+        push = W @ xb  # (nb, 2, m)
+        for j in range(1, nb):
+            z[j] = An @ z[j - 1] + push[j - 1]
+        y = (forced + O @ z).reshape(nb * n, m)[:K]
     return y
 
 

@@ -65,10 +65,14 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
         return row
 
     def one(seg: Segment) -> None:  # fills the segment's own rows
-        sel = np.arange(bounds[seg.index], bounds[seg.index + 1])
-        if sel.size == 0:
+        a, b = int(bounds[seg.index]), int(bounds[seg.index + 1])
+        if b == a:
             return
-        got = memo(cache, "sampling.segment", (rig, seg.path, seg.timing, seg.start, t[sel], past[sel], limits, margin, t_ref),
+        sel = slice(a, b)
+        # the ticks are (a..b−1) / rate, the last of them past the end of the ride (t is
+        # increasing): what the rows read of t and past, without hashing them
+        ticks = (float(rate_hz), a, b, int(np.count_nonzero(past[sel])))
+        got = memo(cache, "sampling.segment", (rig, seg.path, seg.timing, seg.start, ticks, limits, margin, t_ref),
                    lambda: rows(seg, sel), disk=False)
         for name in ("p", "v", "a", "omega", "alpha"):
             out[name][sel] = got[name]

@@ -263,7 +263,7 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
                 report=report("requested time too short", segment=seg_index, keyframe=run[1], constraint="keyframe time",
                                value=float(items[run[1]].t), limit=t_start, time_s=t_start),
             )
-        path = SplinePath(np.concatenate([[0.0], times]), P, R, ends="rest")
+        path = SplinePath.shared(np.concatenate([[0.0], times]), P, R, ends="rest")
         k = call(_check_authored, (ctx, path), (Place(seg_index, tuple(run), t_start), "move"), guess=1.0)
         add("move", run, path, _authored_timing(path, k), True, stretch=k)
         return
@@ -275,6 +275,6 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
             f"of them (a time on the closing stop alone is an arrival time), or add stop: true",
             location=f"keyframes[{without[0]}].t",
         )
-    path = SplinePath(knots, P, R, ends="free")
+    path = SplinePath.shared(knots, P, R, ends="free")
     ts, opt, stats = call(_planned_move, (ctx, path), (Place(seg_index, tuple(run), t_start),), guess=_NO_PLAN)
     add("move", run, path, ts, False, opt.duration, stats=stats)

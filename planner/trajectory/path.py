@@ -17,6 +17,8 @@ component-wise, renormalised: a smooth curve on S³), never Euler angles.
 
 from __future__ import annotations
 
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -93,6 +95,12 @@ def _qconj(q: np.ndarray) -> np.ndarray:
     return q * np.array([-1.0, -1.0, -1.0, 1.0])
 
 
+#: Paths `SplinePath.shared` keeps built in this process (a recompile's unchanged runs).
+SHARED_PATHS = 512
+_shared: OrderedDict = OrderedDict()
+_shared_lock = threading.Lock()
+
+
 class SplinePath(PosePath):
     """Quintic spline through poses at knots s_k (C⁴ inside).
 
@@ -100,6 +108,28 @@ class SplinePath(PosePath):
     starts and ends at rest); ends="free": second and third derivatives vanish (the timing law
     brings the platform to rest; a nonzero tangent keeps TOPP-RA well conditioned).
     """
+
+    @classmethod
+    def shared(cls, knots: np.ndarray, positions: np.ndarray, rotations: np.ndarray, ends: str = "free") -> SplinePath:
+        """The path of these exact inputs as built before in this process (the last
+        SHARED_PATHS of them), else built now: a path is never changed once built, so equal
+        inputs may share one (fitting a run's splines costs milliseconds a recompile need not
+        pay again)."""
+        from ..base.cache import fingerprint
+
+        key = fingerprint(cls.__qualname__, ends, np.asarray(knots, dtype=float), np.asarray(positions, dtype=float),
+                          np.asarray(rotations, dtype=float))
+        with _shared_lock:
+            path = _shared.get(key)
+            if path is not None:
+                _shared.move_to_end(key)
+                return path
+        path = cls(knots, positions, rotations, ends)
+        with _shared_lock:
+            _shared[key] = path
+            while len(_shared) > SHARED_PATHS:
+                _shared.popitem(last=False)
+        return path
 
     def __init__(self, knots: np.ndarray, positions: np.ndarray, rotations: np.ndarray, ends: str = "free"):
         from scipy.interpolate import make_interp_spline

@@ -255,6 +255,10 @@ def test_an_edited_ride_recompiles_from_the_workers_cache_to_the_cold_bytes(serv
     job = wait_job(c, c.post(f"/v1/rides/{rid}/compile").headers["location"].rsplit("/", 1)[-1])
     assert job["state"] == "succeeded", job["error"]
     assert job["report"]["cache"]["hits"] >= 1  # at least the unchanged first move
+    stages = job["report"]["timings_s"]  # where the job's time went
+    assert set(stages) == {"segments_and_timing", "sampling_and_tensions", "verification", "export", "store"}
+    assert all(v >= 0 for v in stages.values())
+    # (the track's sha256 below is resumed from the unchanged prefix of the first compile's)
     cold = bundle_mcap_bytes(compile_ride(RideFile.model_validate(edited)).bundle)
     assert hashlib.sha256(cold).hexdigest() == job["track_sha256"]
     assert list((server.data_dir / "cache").glob("??/*.pkl"))  # beside the artifacts, not among them

@@ -153,3 +153,41 @@ def test_a_ptp_path_survives_the_cache_as_the_same_motion():
     for f in ("p", "dp", "ddp", "R", "w", "dw", "dddp"):
         np.testing.assert_array_equal(getattr(a, f), getattr(b, f))
     assert fingerprint(path) == fingerprint(back)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(0, 9000), cut=st.integers(0, 9000), tail=st.integers(0, 5000))
+def test_sha256_prefixes_are_hashlibs(seed, n, cut, tail):
+    """Any string, and one sharing a prefix with it: hashlib's digests, the shared whole
+    pieces not hashed again."""
+    import hashlib
+
+    from planner.base.cache import Sha256Prefixes
+
+    rng = np.random.default_rng(seed)
+    a = rng.integers(0, 256, n, dtype=np.uint8).tobytes()
+    cut = min(cut, n)
+    b = a[:cut] + rng.integers(0, 256, tail, dtype=np.uint8).tobytes()
+    hp = Sha256Prefixes(piece=1000, entries=64)
+    assert hp.hexdigest(a) == hashlib.sha256(a).hexdigest()
+    assert hp.hashed_bytes == len(a)
+    assert hp.hexdigest(b) == hashlib.sha256(b).hexdigest()
+    reused = min(cut // 1000, len(b) // 1000, len(a) // 1000) * 1000
+    if b[:reused] == a[:reused]:
+        assert hp.hashed_bytes == len(b) - reused
+    assert hp.hexdigest(a) == hashlib.sha256(a).hexdigest()
+
+
+def test_sha256_prefixes_forget_beyond_their_entries():
+    import hashlib
+
+    from planner.base.cache import Sha256Prefixes
+
+    hp = Sha256Prefixes(piece=10, entries=3)
+    a = bytes(range(100))
+    hp.hexdigest(a)
+    assert hp.hexdigest(a) == hashlib.sha256(a).hexdigest()
+    assert hp.hashed_bytes == 0  # its last three prefixes are kept (80, 90, 100 bytes): resumed at the end
+    b = a[:25] + b"x"
+    assert hp.hexdigest(b) == hashlib.sha256(b).hexdigest()
+    assert hp.hashed_bytes == len(b)  # its prefixes of 10 and 20 bytes were evicted
