@@ -357,23 +357,29 @@ class JobRunner:
                     with self.Session() as s:
                         collect_artifacts(s, self.artifact_dir, older_than_s=self.lease_s)
                     last_recover = time.monotonic()
-                for slot in self._slots:
-                    if not slot.busy and slot.check_ready() and not self._claim_one(slot):
-                        break
+                while self._claim_one([slot for slot in self._slots if not slot.busy and slot.check_ready()]):
+                    pass
             except Exception:  # keep dispatching; the database may be briefly unavailable
                 log.exception("job runner loop")
             self._wake.wait(self.poll_s)
             self._wake.clear()
 
-    def _claim_one(self, slot: WorkerProcess) -> bool:
+    def _claim_one(self, free: list[WorkerProcess]) -> bool:
+        """Claim the oldest queued job for one of the `free` slots: the one that last ran a job
+        of the same ride if free (its process holds that ride's steps in its memory cache: an
+        edit recompiles from there), else the first. False when there is none to claim."""
+        if not free:
+            return False
         with self.Session() as s:
-            cand = s.scalars(select(JobRow.id).where(JobRow.state == "queued", JobRow.follows.is_(None))
+            cand = s.execute(select(JobRow.id, JobRow.ride_id).where(JobRow.state == "queued", JobRow.follows.is_(None))
                              .order_by(JobRow.created).limit(5)).all()
-            for job_id in cand:
+            for job_id, ride_id in cand:
                 token = claim(s, job_id, self.owner)
                 s.commit()
                 if token is not None:
+                    slot = next((w for w in free if ride_id is not None and w.last_ride == ride_id), free[0])
                     slot.submit(job_id, token, (self.db_url, str(self.artifact_dir), asdict(self.limits)))
+                    slot.last_ride = ride_id
                     return True
         return False
 

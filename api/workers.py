@@ -227,6 +227,7 @@ class WorkerProcess:
         child.close()
         self.job = None
         self.ready = False
+        self.last_ride: str | None = None  # the ride of the last job handed to it (cache affinity); none yet: a new process
 
     @property
     def busy(self) -> bool:

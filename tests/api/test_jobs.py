@@ -42,3 +42,52 @@ def test_sweep(tmp_path):
     assert sweep_temp_files(tmp_path, lease_s=60) == 2
     assert not f_dead.exists() and not f_old.exists()
     assert f_live.exists() and f_fresh_other.exists() and artifact.exists()
+
+
+class _Slot:
+    """A worker slot that records what it is handed (the dispatcher's choice is under test)."""
+
+    def __init__(self, last_ride=None):
+        self.last_ride, self.handed = last_ride, []
+
+    def submit(self, job_id, token, args):
+        self.handed.append(job_id)
+
+
+def test_a_rides_job_goes_to_the_worker_that_compiled_it_last(tmp_path):
+    """Cache affinity: of the free worker processes, the one whose last job was of the same
+    ride gets it (its memory cache holds that ride's steps), a ride nobody ran goes to the
+    first free one; jobs are still claimed oldest first."""
+    from datetime import timedelta
+
+    from sqlalchemy import select
+
+    from api.db import JobRow, RideRow, Tenant, make_engine, migrate, now, sessions
+    from api.jobs import JobRunner
+
+    url = f"sqlite:///{tmp_path / 'vss.db'}"
+    migrate(url)
+    Session = sessions(make_engine(url))
+    t0 = now()
+    with Session() as s:
+        tenant = Tenant(name="t")
+        s.add(tenant)
+        s.flush()
+        rides = [RideRow(tenant_id=tenant.id) for _ in range(3)]
+        s.add_all(rides)
+        s.flush()
+        ids = [r.id for r in rides]
+        for i, rid in enumerate([ids[1], ids[2], ids[0]]):  # oldest first: ride 1, ride 2, ride 0
+            s.add(JobRow(tenant_id=tenant.id, ride_id=rid, cache_key=f"k{i}", rig_doc={}, created=t0 + timedelta(seconds=i)))
+        s.commit()
+    runner = JobRunner(url, tmp_path / "artifacts", workers=0, lease_s=30, max_attempts=2)
+    a, b = _Slot(last_ride=ids[0]), _Slot(last_ride=ids[1])
+    assert runner._claim_one([a, b])  # ride 1's job: to b, which ran ride 1 last
+    assert runner._claim_one([a])  # ride 2's: a alone is free
+    assert runner._claim_one([a, b])  # ride 0's: a ran ride 2 since, b ride 1: the first free
+    assert not runner._claim_one([a, b])  # nothing left
+    with Session() as s:
+        job_ride = dict(s.execute(select(JobRow.id, JobRow.ride_id)).all())
+    assert [job_ride[j] for j in b.handed] == [ids[1]]
+    assert [job_ride[j] for j in a.handed] == [ids[2], ids[0]]
+    assert (a.last_ride, b.last_ride) == (ids[0], ids[1])
