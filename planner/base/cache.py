@@ -75,18 +75,38 @@ def _feed(h, x: Any) -> None:
             _feed(h, k)
             _feed(h, x[k])
     elif hasattr(x, "content_key"):  # paths, contexts, rigs: what they are built from
-        h.update(b"o" + type(x).__qualname__.encode())
-        _feed(h, x.content_key())
+        h.update(b"o" + type(x).__qualname__.encode() + _object_digest(x, lambda sub: _feed(sub, x.content_key())))
     elif dataclasses.is_dataclass(x) and not isinstance(x, type):
-        h.update(b"c" + type(x).__qualname__.encode())
-        for f in dataclasses.fields(x):
-            _feed(h, f.name)
-            _feed(h, getattr(x, f.name))
+        def fields(sub):
+            for f in dataclasses.fields(x):
+                _feed(sub, f.name)
+                _feed(sub, getattr(x, f.name))
+
+        if x.__dataclass_params__.frozen:
+            h.update(b"c" + type(x).__qualname__.encode() + _object_digest(x, fields))
+        else:
+            h.update(b"c" + type(x).__qualname__.encode())
+            fields(h)
     elif hasattr(x, "model_dump_json"):  # pydantic models
         h.update(b"m" + type(x).__qualname__.encode())
         _feed(h, x.model_dump_json())
     else:
         raise Uncacheable(f"no content encoding for {type(x).__qualname__}")
+
+
+def _object_digest(x: Any, encode: Callable[[Any], None]) -> bytes:
+    """The digest of an immutable object's encoding (`encode(h)` feeds it into h), kept on the
+    object after the first time: a timing or a path enters many keys of one compile. Objects
+    without a __dict__ are encoded each time."""
+    d = getattr(x, "__dict__", None)
+    got = d.get("_content_digest") if d is not None else None
+    if got is None:
+        sub = hasher()
+        encode(sub)
+        got = sub.digest()
+        if d is not None:
+            d["_content_digest"] = got
+    return got
 
 
 def hasher():

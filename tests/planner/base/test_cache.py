@@ -191,3 +191,28 @@ def test_sha256_prefixes_forget_beyond_their_entries():
     b = a[:25] + b"x"
     assert hp.hexdigest(b) == hashlib.sha256(b).hexdigest()
     assert hp.hashed_bytes == len(b)  # its prefixes of 10 and 20 bytes were evicted
+
+
+def test_an_immutable_objects_encoding_is_kept_and_a_mutable_ones_is_not():
+    """A frozen dataclass is encoded once (its digest kept on it: it enters many keys); equal
+    content, equal keys, whether kept or fresh. A mutable dataclass is encoded every time, so
+    a change of it is a new key."""
+
+    @dataclasses.dataclass(frozen=True)
+    class Frozen:
+        x: np.ndarray
+
+    @dataclasses.dataclass
+    class Mutable:
+        x: float
+
+    a = Frozen(np.arange(3.0))
+    k = fingerprint(a)
+    assert "_content_digest" in a.__dict__
+    assert fingerprint(a) == k == fingerprint(Frozen(np.arange(3.0)))
+    assert fingerprint(Frozen(np.arange(4.0))) != k
+    m = Mutable(1.0)
+    k = fingerprint(m)
+    m.x = 2.0
+    assert fingerprint(m) != k
+    assert "_content_digest" not in m.__dict__
