@@ -12,9 +12,11 @@ one without (tested).
 was handed out) in memory, least recently used first out beyond `max_bytes`, and optionally on
 disk (one file per entry, written atomically, bounded by the same number of bytes, oldest access
 first out). The disk tier is for steps whose result is small beside its cost (planned segments);
-the bulky per-sample steps stay in memory (`disk=False`). Several processes may share a
-directory: an entry another process evicted, or a damaged file, is a miss. Thread-safe. Entries
-are pickles: the directory must be writable by the planner's own user alone (the service's data
+the bulky per-sample steps stay in memory (`disk=False`). A value nothing can change (bytes,
+and frozen dataclasses and tuples of them: a track file's chunks) may be kept as itself
+(`shared=True`, memory tier only): every hit hands out that one object, without a copy.
+Several processes may share a directory: an entry another process evicted, or a damaged file,
+is a miss. Thread-safe. Disk entries are pickles: the directory must be writable by the planner's own user alone (the service's data
 directory is), as anyone who can write there can run code in the process that reads it.
 """
 
@@ -39,6 +41,19 @@ R = TypeVar("R")
 MISS = object()
 #: Default bound of each tier [bytes] ($VSS_CACHE_BYTES).
 DEFAULT_CACHE_BYTES = 512 * 2**20
+
+
+class _Shared:
+    """A memory entry kept as the value itself (`ContentCache.put(..., shared=True)`); its
+    length is the bytes it accounts for."""
+
+    __slots__ = ("nbytes", "value")
+
+    def __init__(self, value: Any, nbytes: int):
+        self.value, self.nbytes = value, int(nbytes)
+
+    def __len__(self) -> int:
+        return self.nbytes
 
 
 class Uncacheable(TypeError):
@@ -135,7 +150,7 @@ class ContentCache:
         self.max_bytes = int(max_bytes)
         self.memory_max = self.max_bytes if memory_bytes is None else int(memory_bytes)
         self.directory = Path(directory) if directory is not None else None
-        self._mem: OrderedDict[str, bytes] = OrderedDict()
+        self._mem: OrderedDict[str, bytes | _Shared] = OrderedDict()
         self._mem_bytes = 0
         self._lock = threading.Lock()
         self.hits = self.misses = 0
@@ -165,6 +180,10 @@ class ContentCache:
             blob = self._mem.get(key)
             if blob is not None:
                 self._mem.move_to_end(key)
+        if isinstance(blob, _Shared):
+            with self._lock:
+                self.hits += 1
+            return blob.value
         if blob is None and self.directory is not None:
             try:
                 p = self._path(key)
@@ -196,8 +215,20 @@ class ContentCache:
             except OSError:
                 pass
 
-    def put(self, key: str, value: Any, *, disk: bool = True) -> None:
-        """Store `value` under `key` (a value that cannot be pickled is not stored)."""
+    def put(self, key: str, value: Any, *, disk: bool = True, shared: bool = False) -> None:
+        """Store `value` under `key` (a value that cannot be pickled is not stored). `shared`:
+        keep the value itself in the memory tier (never on disk) and hand it out to every hit;
+        only for values nothing can change (bytes, frozen dataclasses and tuples of them). It
+        accounts for `value.nbytes` when it has one, else its pickle's length."""
+        if shared:
+            nbytes = getattr(value, "nbytes", None)
+            if nbytes is None:
+                try:
+                    nbytes = len(pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL))
+                except (TypeError, AttributeError, pickle.PicklingError):
+                    return
+            self._remember(key, _Shared(value, nbytes))
+            return
         try:
             blob = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
         except (TypeError, AttributeError, pickle.PicklingError):
@@ -206,7 +237,7 @@ class ContentCache:
         if disk and self.directory is not None and len(blob) <= self.max_bytes:
             self._write(key, blob)
 
-    def _remember(self, key: str, blob: bytes) -> None:
+    def _remember(self, key: str, blob: bytes | _Shared) -> None:
         if len(blob) > self.memory_max:
             return
         with self._lock:
@@ -268,10 +299,12 @@ class ContentCache:
         return {"hits": self.hits, "misses": self.misses, "memory_bytes": self._mem_bytes, "entries": len(self._mem)}
 
     # -- steps -------------------------------------------------------------------------------
-    def memo(self, name: str, inputs: tuple, compute: Callable[[], R], *, disk: bool = True, store: bool = True) -> R:
+    def memo(self, name: str, inputs: tuple, compute: Callable[[], R], *, disk: bool = True, store: bool = True,
+             shared: bool = False) -> R:
         """compute(), or the result it returned before on the same `inputs` (errors are not
         stored; inputs without an encoding are computed every time; with `store` False a miss
-        is computed and not stored: a value that is not the step's result, a guess)."""
+        is computed and not stored: a value that is not the step's result, a guess; `shared`:
+        see `put`)."""
         try:
             key = step_key(name, *inputs)
         except Uncacheable:
@@ -281,7 +314,7 @@ class ContentCache:
             return hit
         value = compute()
         if store:
-            self.put(key, value, disk=disk)
+            self.put(key, value, disk=disk, shared=shared)
         return value
 
 

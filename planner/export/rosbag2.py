@@ -91,13 +91,20 @@ def bag_metadata(topics: list[TopicRecord], *, start_ns: int, end_ns: int, custo
     }
 
 
-def rosbag2_record(topics: list[TopicRecord], *, start_ns: int, end_ns: int, custom_data: dict[str, str]) -> dict[str, str]:
-    """The `rosbag2` metadata record's map: {"serialized_metadata": YAML}."""
+def _dump_yaml(doc: dict, *, pure: bool = False) -> str:
+    """Plain block YAML of `doc`, by libyaml's emitter when PyYAML has it (~7× faster than the
+    Python one, which `pure` forces; the same text: tested on the track files' documents)."""
     import yaml
 
-    class Dumper(yaml.SafeDumper):
+    base = yaml.SafeDumper if pure else getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+    class Dumper(base):
         def ignore_aliases(self, data):  # plain YAML: the shared time spans written out, no &anchors
             return True
 
-    doc = bag_metadata(topics, start_ns=start_ns, end_ns=end_ns, custom_data=custom_data)
-    return {"serialized_metadata": yaml.dump(doc, Dumper=Dumper, sort_keys=False, default_flow_style=False, width=1 << 30)}
+    return yaml.dump(doc, Dumper=Dumper, sort_keys=False, default_flow_style=False, width=1 << 30)
+
+
+def rosbag2_record(topics: list[TopicRecord], *, start_ns: int, end_ns: int, custom_data: dict[str, str]) -> dict[str, str]:
+    """The `rosbag2` metadata record's map: {"serialized_metadata": YAML}."""
+    return {"serialized_metadata": _dump_yaml(bag_metadata(topics, start_ns=start_ns, end_ns=end_ns, custom_data=custom_data))}

@@ -25,15 +25,8 @@ from .ros_msgs import (
     decode_joint_states,
     decode_pose_stamped,
     decode_vector_pair_stamped,
-    encode_imu,
-    encode_joint_states,
-    encode_marker_arrays,
-    encode_pose_stamped,
-    encode_tf,
-    encode_vector3_stamped,
-    encode_vector_pair_stamped,
 )
-from .scene import BASE_FRAME, PLATFORM_FRAME, RIDER_FRAME
+from .scene import BASE_FRAME
 
 FORMAT = "vss-track/1"
 TOPIC_CABLES = "/vss/cables"
@@ -74,8 +67,13 @@ def _ns(t: np.ndarray) -> np.ndarray:
     return np.round(np.asarray(t) * 1e9).astype(np.int64)
 
 
+def _decimation_step(track: Track, rate: float) -> int:
+    return max(1, int(round(track.rate_hz / rate)))
+
+
 def _decimate(track: Track, rate: float) -> np.ndarray:
-    step = max(1, int(round(track.rate_hz / rate)))
+    """The samples of a topic at `rate`: every step-th from the first, and the last."""
+    step = _decimation_step(track, rate)
     idx = np.arange(0, track.n_samples, step)
     if idx[-1] != track.n_samples - 1:
         idx = np.append(idx, track.n_samples - 1)
@@ -103,52 +101,23 @@ def _topics(bundle: TrackBundle) -> tuple[tuple[str, str], ...]:
     return TOPICS + CUE_TOPICS if bundle.cue is not None else TOPICS
 
 
-def _cue_streams(bundle: TrackBundle, t_ns: np.ndarray) -> list:
-    cue = bundle.cue
-    if cue is None:
-        return []
-    return [(TOPIC_CUE_VEHICLE, t_ns, encode_imu(t_ns, cue.vehicle_q, cue.vehicle_w, cue.vehicle_f, RIDER_FRAME)),
-            (TOPIC_CUE_RIDER, t_ns, encode_imu(t_ns, bundle.track.q, cue.rider_w, cue.rider_f, RIDER_FRAME))]
-
-
-def _streams(bundle: TrackBundle, start_ns: int):
-    """The messages of every topic of `_topics(bundle)`: (topic, log times (K,) ns, rows)."""
-    from .scene import moving_markers, rider_g, rider_point, static_markers
-
-    track, rig = bundle.track, _rig(bundle.rig_doc)
-    t_ns = _ns(track.t) + start_ns
-    t0 = t_ns[:1]
-    itf, imk = _decimate(track, TF_RATE_HZ), _decimate(track, MARKER_RATE_HZ)
-    lim = bundle.limits
-    identity = np.array([[0.0, 0.0, 0.0, 1.0]])
-    return [
-        (TOPIC_TF_STATIC, t0, encode_tf(t0, rider_point(rig)[None], identity, PLATFORM_FRAME, RIDER_FRAME)),
-        (TOPIC_SCENE, t0, encode_marker_arrays(t0, static_markers(rig))),
-        (TOPIC_CABLES, t_ns, encode_joint_states(t_ns, list(bundle.cable_names), track.lengths, track.speeds, track.tensions)),
-        (TOPIC_POSE, t_ns, encode_pose_stamped(t_ns, track.p, track.q, BASE_FRAME)),
-        (TOPIC_TWIST, t_ns, encode_vector_pair_stamped(t_ns, track.v, track.omega, BASE_FRAME)),
-        (TOPIC_ACCEL, t_ns, encode_vector_pair_stamped(t_ns, track.a, track.alpha, BASE_FRAME)),
-        (TOPIC_RIDER, t_ns, encode_vector3_stamped(t_ns, rider_g(track, rig), RIDER_FRAME)),
-        (TOPIC_TF, t_ns[itf], encode_tf(t_ns[itf], track.p[itf], track.q[itf], BASE_FRAME, PLATFORM_FRAME)),
-        (TOPIC_MARKERS, t_ns[imk], encode_marker_arrays(t_ns[imk], moving_markers(track, rig, imk, lim["tension_min_N"], lim["tension_max_N"]))),
-    ] + _cue_streams(bundle, t_ns)
-
-
 def bundle_mcap_bytes(bundle: TrackBundle, *, start_time_ns: int = 0, threads: int | None = None, cache=None) -> bytes:
     """A verified track bundle as MCAP (ros2 profile; README "MCAP contract"). Ride time 0 is
     `start_time_ns` on the file's clock (log, publish and header times; default 0). Refuses a
-    bundle that is not verified. Chunks are compressed in `threads` threads (the same bytes),
-    those a `cache` has seen taken from there."""
-    from .writer import write_mcap
+    bundle that is not verified. Chunks are made in `threads` threads (the same bytes); with a
+    `cache` (`planner.base.cache.ContentCache`), those whose samples it has seen are taken
+    from there (`planner.export.chunks`)."""
+    from .writer import write_chunks
 
-    return write_mcap(**_mcap_arguments(bundle, start_time_ns, threads), cache=cache)
+    return write_chunks(**_mcap_arguments(bundle, start_time_ns, threads, cache))
 
 
-def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None) -> dict:
-    """What `write_mcap` writes for a bundle (after refusing one that is not verified)."""
+def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None, cache=None) -> dict:
+    """What `write_chunks` writes for a bundle (after refusing one that is not verified); its
+    chunks are made as they are taken."""
     from ..verification.checks import summary
+    from .chunks import TrackChunks
     from .rosbag2 import QOS_LATCHED, QOS_STREAM, TopicRecord, channel_metadata, rosbag2_record
-    from .writer import Stream
 
     if not bundle.verified:
         raise VerificationError("refusing to export a track that was not verified or failed verification", report=bundle.verification)
@@ -160,7 +129,7 @@ def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None
     qos = {topic: QOS_LATCHED if topic in LATCHED else QOS_STREAM for topic, _ in all_topics}
     channels = [(topic, "cdr", types.index(typ) + 1, channel_metadata(typ, qos[topic])) for topic, typ in all_topics]
     channel_id = {topic: i + 1 for i, (topic, _) in enumerate(all_topics)}
-    streams = [Stream(channel_id[topic], t, rows) for topic, t, rows in _streams(bundle, start)]
+    chunks = TrackChunks(bundle, start, channel_id)
     dumps = lambda o: json.dumps(o, sort_keys=True, separators=(",", ":"))  # noqa: E731
     meta = {
         "format": FORMAT,
@@ -176,9 +145,8 @@ def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None
         "planning": dumps(bundle.planning),
         "start_time_ns": str(start),
     }
-    counts = {s.channel_id: len(s.log_time) for s in streams}
-    topics = [TopicRecord(topic, typ, qos[topic], counts[channel_id[topic]]) for topic, typ in all_topics]
-    end = max(int(s.log_time[-1]) for s in streams)
+    topics = [TopicRecord(topic, typ, qos[topic], chunks.counts[channel_id[topic]]) for topic, typ in all_topics]
+    end = int(_ns(track.t[-1:])[0]) + start  # (the last sample: every sampled topic's last message)
     attachments = [
         (name, "application/json", json.dumps(doc, sort_keys=True, indent=2).encode())
         for name, doc in (("ride.json", bundle.ride_doc), ("rig.json", bundle.rig_doc), ("verification.json", bundle.verification))
@@ -188,18 +156,19 @@ def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None
         cue = bundle.cue
         metadata.append(("vss_cue", {"method": cue.method, "params": dumps(cue.params), "scorecard": dumps(cue.scorecard)}))
         attachments.append(("cue_scorecard.json", "application/json", json.dumps(cue.scorecard, sort_keys=True, indent=2).encode()))
-    return dict(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels, streams=streams,
-                metadata=metadata, attachments=attachments, chunk_size=CHUNK_SIZE, threads=threads)
+    return dict(profile="ros2", library=f"vss-planner {__version__}", schemas=schemas, channels=channels,
+                chunks=chunks.encoded(cache, threads), channel_counts=dict(sorted(chunks.counts.items())),
+                metadata=metadata, attachments=attachments)
 
 
 def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0, threads: int | None = None, cache=None) -> Path:
     """Write a verified track bundle's MCAP atomically (temp file, fsync, rename), streamed to
     the file (the same bytes as `bundle_mcap_bytes`, never all in memory). With a `cache`
-    (`planner.base.cache.ContentCache`), chunks it has seen are not compressed again."""
-    from .writer import write_mcap
+    (`planner.base.cache.ContentCache`), chunks it has seen are not made again."""
+    from .writer import write_chunks
 
-    arguments = _mcap_arguments(bundle, start_time_ns, threads)  # (refuses before any file is made)
-    return write_atomic(path, lambda f: write_mcap(**arguments, out=f, cache=cache))
+    arguments = _mcap_arguments(bundle, start_time_ns, threads, cache)  # (refuses before any file is made)
+    return write_atomic(path, lambda f: write_chunks(**arguments, out=f))
 
 
 def write_atomic(path: str | Path, data: bytes | Callable[[BinaryIO], object]) -> Path:

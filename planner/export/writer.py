@@ -3,18 +3,24 @@
 `mcap.writer.Writer.add_message` costs ~10 µs a message in Python; a 180 s track at 1 kHz has
 ~750k of them. Here the message records are built with numpy for whole streams at once and
 cut into chunks at sample boundaries (all messages of one instant in one chunk: chunks never
-overlap in time); every other record (header, schemas, channels, chunk, indexes, statistics,
+overlap in time); every other record (header, schemas, channels, chunk indexes, statistics,
 metadata, attachments, summary, footer) is written with the `mcap` library's own record
 classes, in the same layout as its Writer. CRCs: chunk, attachment, data section and summary.
 Checked in the tests by two independent readers (rosbags and Foxglove's @mcap/core).
+
+A chunk is an `EncodedChunk`: its compressed records, its message index records (their
+offsets are into the chunk's own records) and the CRC of both as written. Nothing in it
+depends on where in the file it goes, so a chunk can be made once and written into any file
+(`write_chunks`; `planner.export.chunks` keeps a track's chunks in a cache by the samples they
+hold). The data section's CRC is combined from the chunks' CRCs (`crc32_combine`), not
+computed again over their bytes.
 """
 
 from __future__ import annotations
 
-import io
 import struct
 import zlib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import BinaryIO
 
 import numpy as np
@@ -25,11 +31,37 @@ _MSG_HEADER = 1 + 8 + 2 + 4 + 8 + 8  # opcode, record length, channel, sequence,
 
 @dataclass
 class Stream:
-    """Messages of one channel, in time order: fixed-size rows (K, n) uint8 or a list of bytes."""
+    """Messages of one channel, in time order: fixed-size rows (K, n) uint8 or a list of bytes.
+    Their sequence numbers are `first_seq` + the row's index (a part of a longer stream)."""
 
     channel_id: int
     log_time: np.ndarray  # (K,) int64 ns
     data: np.ndarray | list[bytes]
+    first_seq: int = 0
+
+
+@dataclass(frozen=True)
+class EncodedChunk:
+    """One chunk as written, independent of its place in the file: the Chunk record's fields,
+    its message index records (concatenated, channels in stream order; `index_lengths` and
+    `counts` per channel in that order) and `crc`, the CRC-32 of the chunk record followed by
+    those message index records (`chunk_record(c) + c.compressed + c.index`: what goes into
+    the file)."""
+
+    compressed: bytes
+    uncompressed_crc: int
+    uncompressed_size: int
+    start_time: int
+    end_time: int
+    counts: tuple[tuple[int, int], ...]  # (channel id, messages)
+    index: bytes
+    index_lengths: tuple[int, ...]
+    crc: int
+
+    @property
+    def nbytes(self) -> int:
+        """About the memory it takes (a cache's accounting)."""
+        return len(self.compressed) + len(self.index) + 64 * (len(self.counts) + 4)
 
 
 def _records_fixed(s: Stream, idx: np.ndarray | None = None) -> np.ndarray:
@@ -41,7 +73,7 @@ def _records_fixed(s: Stream, idx: np.ndarray | None = None) -> np.ndarray:
     rec[:, 0] = 0x05
     rec[:, 1:9] = np.frombuffer(struct.pack("<Q", 2 + 4 + 8 + 8 + n), dtype=np.uint8)
     rec[:, 9:11] = np.frombuffer(struct.pack("<H", s.channel_id), dtype=np.uint8)
-    rec[:, 11:15] = idx.astype("<u4").view(np.uint8).reshape(K, 4)
+    rec[:, 11:15] = (idx + s.first_seq).astype("<u4").view(np.uint8).reshape(K, 4)
     t = np.ascontiguousarray(s.log_time[idx], dtype="<u8").view(np.uint8).reshape(K, 8)
     rec[:, 15:23] = t
     rec[:, 23:31] = t
@@ -79,7 +111,8 @@ class _Records:
             if isinstance(s.data, np.ndarray):
                 parts.append(_Part(stream=s))
             else:
-                rows = _as_rows([_record_var(s.channel_id, i, int(t), d) for i, (t, d) in enumerate(zip(s.log_time.tolist(), s.data))])
+                rows = _as_rows([_record_var(s.channel_id, s.first_seq + i, int(t), d)
+                                 for i, (t, d) in enumerate(zip(s.log_time.tolist(), s.data))])
                 parts.append(_Part(records=rows) if isinstance(rows, np.ndarray) else rows)
         sizes = np.concatenate([np.full(p.size, p.width, dtype=np.int64) if isinstance(p, _Part)
                                 else np.array([len(r) for r in p], dtype=np.int64) for p in parts])
@@ -132,6 +165,96 @@ def _record_var(channel_id: int, seq: int, t: int, data: bytes) -> bytes:
     return struct.pack("<BQHIQQ", 0x05, 2 + 4 + 8 + 8 + len(data), channel_id, seq, t, t) + data
 
 
+# ---- CRC-32 of concatenations (zlib's crc32_combine, which Python's zlib does not expose)
+_CRC_POLY = 0xEDB88320  # reflected
+
+
+def _multmodp(a: int, b: int) -> int:
+    """a·b modulo the CRC-32 polynomial (reflected bit order, as zlib's multmodp)."""
+    m, p = 1 << 31, 0
+    while True:
+        if a & m:
+            p ^= b
+            if not a & (m - 1):
+                return p
+        m >>= 1
+        b = (b >> 1) ^ _CRC_POLY if b & 1 else b >> 1
+
+
+def _x2n_table() -> list[int]:
+    t, p = [], 1 << 30  # x¹
+    for _ in range(32):
+        t.append(p)
+        p = _multmodp(p, p)
+    return t
+
+
+_X2N = _x2n_table()
+
+
+def crc32_combine(crc1: int, crc2: int, len2: int) -> int:
+    """The CRC-32 of A + B from crc1 = crc32(A), crc2 = crc32(B) and len(B) (zlib's
+    crc32_combine): zlib.crc32(a + b) == crc32_combine(zlib.crc32(a), zlib.crc32(b), len(b))."""
+    p, k, n = 1 << 31, 3, len2  # x⁰; x^(8·len2) by squarings
+    while n:
+        if n & 1:
+            p = _multmodp(_X2N[k & 31], p)
+        n >>= 1
+        k += 1
+    return _multmodp(p, crc1) ^ crc2
+
+
+def chunk_record(c: EncodedChunk) -> bytes:
+    """The Chunk record of `c` without its compressed records (which follow it)."""
+    return struct.pack("<BQQQQII4sQ", 0x06, 8 + 8 + 8 + 4 + 4 + 4 + 8 + len(c.compressed), c.start_time, c.end_time,
+                       c.uncompressed_size, c.uncompressed_crc, 4, b"zstd", len(c.compressed))
+
+
+def encoded_chunk(body: bytes, log_time: np.ndarray, channel: np.ndarray, offset: np.ndarray, channel_order: list[int],
+                  zstd_level: int = 1, compress=None) -> EncodedChunk:
+    """The chunk of the message records `body` (in time order; message k at `offset[k]`
+    with `log_time[k]` on channel `channel[k]`): compressed, and its message indexes, the
+    channels in `channel_order`. `compress` (body → (compressed, crc32, size)) replaces the
+    compression (a cache of it)."""
+    import zstandard
+
+    if compress is None:
+        # (a copy of exactly its size: zstandard's result keeps the buffer of the compressed
+        # size's bound, about the body's size, and a chunk may be kept in a cache or a file's parts)
+        comp = memoryview(zstandard.ZstdCompressor(level=zstd_level).compress(body)).tobytes()
+        body_crc, size = zlib.crc32(body), len(body)
+    else:
+        comp, body_crc, size = compress(body)
+    present = set(np.unique(channel).tolist())
+    counts, parts = [], []
+    for cid in (c for c in channel_order if c in present):
+        sel = channel == cid
+        pairs = np.empty((int(sel.sum()), 2), dtype="<u8")
+        pairs[:, 0] = log_time[sel]
+        pairs[:, 1] = offset[sel]
+        parts.append(struct.pack("<BQHI", 0x07, 2 + 4 + pairs.nbytes, cid, pairs.nbytes) + pairs.tobytes())
+        counts.append((cid, int(pairs.shape[0])))
+    index = b"".join(parts)
+    c = EncodedChunk(compressed=comp, uncompressed_crc=body_crc, uncompressed_size=size, start_time=int(log_time.min()),
+                     end_time=int(log_time.max()), counts=tuple(counts), index=index,
+                     index_lengths=tuple(len(p) for p in parts), crc=0)
+    crc = zlib.crc32(index, zlib.crc32(comp, zlib.crc32(chunk_record(c))))
+    return replace(c, crc=crc)
+
+
+def encode_chunk(streams: list[Stream], zstd_level: int = 1) -> EncodedChunk:
+    """One chunk of all messages of `streams` (time order, stable by stream order at ties)."""
+    streams = [s for s in streams if len(s.log_time)]
+    times = np.concatenate([s.log_time for s in streams]).astype(np.int64)
+    which = np.concatenate([np.full(len(s.log_time), j) for j, s in enumerate(streams)])
+    order = np.lexsort((which, times))
+    t_sorted = times[order]
+    recs = _Records(streams, which, order, t_sorted)
+    ch = np.array([s.channel_id for s in streams])[which[order]]
+    offs = np.concatenate([[0], recs.ends[:-1]]).astype(np.int64)
+    return encoded_chunk(recs.body(0, len(order)), t_sorted, ch, offs, [s.channel_id for s in streams], zstd_level)
+
+
 def write_mcap(
     *,
     profile: str,
@@ -147,22 +270,85 @@ def write_mcap(
     out: BinaryIO | None = None,
     cache=None,
 ) -> bytes | None:
-    """The whole file as bytes, or written to the binary file `out` from its current position
-    (then None: the file is never held in memory). Schema ids and channel ids are 1-based in
-    list order. Chunks are compressed in `threads` threads (default:
+    """Streams of messages as MCAP (see `write_chunks`), cut into chunks of about `chunk_size`
+    bytes of records at instants. Chunks are compressed in `threads` threads (default:
     `planner.base.parallel.default_threads()`); the bytes are the same for any number. With a
     `cache` (`planner.base.cache.ContentCache`), a chunk whose records it has seen takes its
     compressed bytes from there (keyed by the records' digest: the same bytes)."""
-    import zstandard
-
     from ..base.parallel import map_ahead, resolve
+
+    threads = resolve(threads)
+    # ---- messages: one time-ordered sequence of records (stable by stream order at ties)
+    streams = list(streams)
+    n = sum(len(s.log_time) for s in streams)
+    if n:
+        times = np.concatenate([s.log_time for s in streams]).astype(np.int64)
+        which = np.concatenate([np.full(len(s.log_time), j) for j, s in enumerate(streams)])
+        order = np.lexsort((which, times))
+        t_sorted = times[order]
+        recs = _Records(streams, which, order, t_sorted)
+        ends = recs.ends
+        ch_sorted = np.array([s.channel_id for s in streams])[which[order]]
+    bounds = []  # (start, stop) sorted positions of each chunk
+    start = 0
+    while start < n:
+        base = ends[start - 1] if start else 0
+        stop = int(np.searchsorted(ends, base + chunk_size, side="right"))
+        stop = max(stop, start + 1)
+        # cut at a sample boundary: every message of one instant in one chunk, so no two
+        # chunks share a time ([start, end] ranges are disjoint, in time order)
+        stop = int(np.searchsorted(t_sorted, t_sorted[stop - 1], side="right"))
+        bounds.append((start, stop))
+        start = stop
+    channel_order = list(dict.fromkeys(s.channel_id for s in streams))
+
+    def compress_cached(body: bytes) -> tuple[bytes, int, int]:
+        import zstandard
+
+        from ..base.cache import digest
+
+        return cache.memo("export.chunk", (zstd_level, len(body), digest(body)),
+                          lambda: (memoryview(zstandard.ZstdCompressor(level=zstd_level).compress(body)).tobytes(),
+                                   zlib.crc32(body), len(body)),
+                          disk=False)
+
+    def encoded(bound: tuple[int, int]) -> EncodedChunk:
+        a, b = bound
+        base = ends[a - 1] if a else 0
+        offs = np.concatenate([[0], ends[a : b - 1] - base]).astype(np.int64)
+        return encoded_chunk(recs.body(a, b), t_sorted[a:b], ch_sorted[a:b], offs, channel_order, zstd_level,
+                             compress=None if cache is None else compress_cached)
+
+    # chunks are compressed independently (side by side in threads: zstd and crc32 release the
+    # GIL), a few ahead of the writing, and written in order: the same bytes for any number
+    return write_chunks(profile=profile, library=library, schemas=schemas, channels=channels,
+                        chunks=map_ahead(encoded, bounds, threads), metadata=metadata, attachments=attachments,
+                        channel_counts={s.channel_id: len(s.log_time) for s in streams}, out=out)
+
+
+def write_chunks(
+    *,
+    profile: str,
+    library: str,
+    schemas: list[tuple[str, str, bytes]],
+    channels: list[tuple[str, str, int, dict[str, str]]],
+    chunks,
+    metadata: list[tuple[str, dict[str, str]]],
+    attachments: list[tuple[str, str, bytes]],
+    channel_counts: dict[int, int] | None = None,
+    out: BinaryIO | None = None,
+) -> bytes | None:
+    """The whole file of the `EncodedChunk`s `chunks` (an iterable, in time order, taken one at
+    a time) as bytes, or written to the binary file `out` from its current position (then None:
+    the file is never held in memory). Schema ids and channel ids are 1-based in list order.
+    The statistics count every channel of `channel_counts` (its keys, in that order; default:
+    the channels of the chunks in the order they appear) with the messages of the chunks."""
     from mcap.data_stream import RecordBuilder
     from mcap.opcode import Opcode
     from mcap.records import (
         Attachment,
         AttachmentIndex,
         Channel,
-        Chunk,
         ChunkIndex,
         DataEnd,
         Footer,
@@ -174,9 +360,8 @@ def write_mcap(
         SummaryOffset,
     )
 
-    threads = resolve(threads)
     as_bytes = out is None
-    out = io.BytesIO() if as_bytes else _Counting(out)
+    out = _Parts() if as_bytes else _Counting(out)
     rb = RecordBuilder()
     crc = zlib.crc32(MAGIC)
     out.write(MAGIC)
@@ -194,88 +379,39 @@ def write_mcap(
         r.write(rb)
     flush()
 
-    # ---- messages: one time-ordered sequence of records (stable by stream order at ties)
-    times = np.concatenate([s.log_time for s in streams]).astype(np.int64)
-    which = np.concatenate([np.full(len(s.log_time), j) for j, s in enumerate(streams)])
-    order = np.lexsort((which, times))
-    t_sorted = times[order]
-    recs = _Records(streams, which, order, t_sorted)
-    ends = recs.ends
-    ch_sorted = np.array([streams[w].channel_id for w in range(len(streams))])[which[order]]
-
-    stats_counts = {s.channel_id: len(s.log_time) for s in streams}
+    counts: dict[int, int] = {cid: 0 for cid in channel_counts} if channel_counts is not None else {}
     chunk_indexes = []
-    bounds = []  # (start, stop) sorted positions of each chunk
-    start = 0
-    n = len(order)
-    while start < n:
-        base = ends[start - 1] if start else 0
-        stop = int(np.searchsorted(ends, base + chunk_size, side="right"))
-        stop = max(stop, start + 1)
-        # cut at a sample boundary: every message of one instant in one chunk, so no two
-        # chunks share a time ([start, end] ranges are disjoint, in time order)
-        stop = int(np.searchsorted(t_sorted, t_sorted[stop - 1], side="right"))
-        bounds.append((start, stop))
-        start = stop
-
-    def compressed(bound: tuple[int, int]) -> tuple[bytes, int, int]:
-        body = recs.body(*bound)
-
-        def compress() -> tuple[bytes, int, int]:
-            return zstandard.ZstdCompressor(level=zstd_level).compress(body), zlib.crc32(body), len(body)
-
-        if cache is None:
-            return compress()
-        from ..base.cache import digest
-
-        return cache.memo("export.chunk", (zstd_level, len(body), digest(body)), compress, disk=False)
-
-    # chunks are compressed independently (side by side in threads: zstd and crc32 release the
-    # GIL), a few ahead of the writing, and written in order: the same bytes for any number
-    for (start, stop), (comp, body_crc, body_len) in zip(bounds, map_ahead(compressed, bounds, threads)):
-        base = ends[start - 1] if start else 0
-        offs = np.concatenate([[0], ends[start : stop - 1] - base]).astype(np.int64)
-        tt = t_sorted[start:stop]
-        cc = ch_sorted[start:stop]
-        chunk = Chunk(compression="zstd", data=comp, message_start_time=int(tt.min()), message_end_time=int(tt.max()),
-                      uncompressed_crc=body_crc, uncompressed_size=body_len)
-        flush()
+    t_min = t_max = None
+    for c in chunks:
         chunk_start = out.tell()
-        chunk.write(rb)
-        chunk_len = rb.count
-        flush()
-        mi_start = out.tell()
-        mi_offsets: dict[int, int] = {}
-        mi_bytes = []
-        pos = mi_start
-        for cid in sorted(set(cc.tolist()), key=lambda c: next(j for j, s in enumerate(streams) if s.channel_id == c)):
-            sel = cc == cid
-            pairs = np.empty((int(sel.sum()), 2), dtype="<u8")
-            pairs[:, 0] = tt[sel]
-            pairs[:, 1] = offs[sel]
-            payload = struct.pack("<HI", cid, pairs.nbytes) + pairs.tobytes()
-            rec = struct.pack("<BQ", int(Opcode.MESSAGE_INDEX), len(payload)) + payload
+        head = chunk_record(c)
+        out.write(head)
+        out.write(c.compressed)
+        chunk_len = len(head) + len(c.compressed)
+        out.write(c.index)
+        crc = crc32_combine(crc, c.crc, chunk_len + len(c.index))
+        mi_offsets, pos = {}, chunk_start + chunk_len
+        for (cid, k), length in zip(c.counts, c.index_lengths):
             mi_offsets[cid] = pos
-            pos += len(rec)
-            mi_bytes.append(rec)
-        blob = b"".join(mi_bytes)
-        crc = zlib.crc32(blob, crc)
-        out.write(blob)
-        chunk_indexes.append(ChunkIndex(message_start_time=chunk.message_start_time, message_end_time=chunk.message_end_time,
+            pos += length
+            counts[cid] = counts.get(cid, 0) + k
+        t_min = c.start_time if t_min is None else min(t_min, c.start_time)
+        t_max = c.end_time if t_max is None else max(t_max, c.end_time)
+        chunk_indexes.append(ChunkIndex(message_start_time=c.start_time, message_end_time=c.end_time,
                                         chunk_start_offset=chunk_start, chunk_length=chunk_len, message_index_offsets=mi_offsets,
-                                        message_index_length=len(blob), compression="zstd", compressed_size=len(comp),
-                                        uncompressed_size=body_len))
+                                        message_index_length=len(c.index), compression="zstd", compressed_size=len(c.compressed),
+                                        uncompressed_size=c.uncompressed_size))
+    if channel_counts is not None and counts != {cid: int(k) for cid, k in channel_counts.items()}:
+        raise AssertionError(f"the chunks hold {counts} messages per channel, not {channel_counts}")
 
     meta_idx = []
     for name, md in metadata:
-        flush()
         off = out.tell()
         Metadata(name=name, metadata=md).write(rb)
         meta_idx.append(MetadataIndex(offset=off, length=rb.count, name=name))
         flush()
     att_idx = []
     for name, media, data in attachments:
-        flush()
         off = out.tell()
         Attachment(log_time=0, create_time=0, name=name, media_type=media, data=data).write(rb)
         att_idx.append(AttachmentIndex(offset=off, length=rb.count, log_time=0, create_time=0, data_size=len(data), name=name, media_type=media))
@@ -296,10 +432,9 @@ def write_mcap(
 
     group(Opcode.SCHEMA, schema_recs)
     group(Opcode.CHANNEL, chan_recs)
-    stats = Statistics(message_count=int(n), schema_count=len(schema_recs), channel_count=len(chan_recs),
+    stats = Statistics(message_count=sum(counts.values()), schema_count=len(schema_recs), channel_count=len(chan_recs),
                        attachment_count=len(attachments), metadata_count=len(metadata), chunk_count=len(chunk_indexes),
-                       message_start_time=int(times.min()) if n else 0, message_end_time=int(times.max()) if n else 0,
-                       channel_message_counts=stats_counts)
+                       message_start_time=t_min or 0, message_end_time=t_max or 0, channel_message_counts=counts)
     group(Opcode.STATISTICS, [stats])
     group(Opcode.CHUNK_INDEX, chunk_indexes)
     group(Opcode.ATTACHMENT_INDEX, att_idx)
@@ -316,6 +451,25 @@ def write_mcap(
     out.write(fb.end())
     out.write(MAGIC)
     return out.getvalue() if as_bytes else None
+
+
+class _Parts:
+    """Writes kept as a list of the objects written (no copy until `getvalue` joins them)."""
+
+    def __init__(self):
+        self._parts: list[bytes] = []
+        self._pos = 0
+
+    def write(self, data) -> int:
+        self._parts.append(data)
+        self._pos += len(data)
+        return len(data)
+
+    def tell(self) -> int:
+        return self._pos
+
+    def getvalue(self) -> bytes:
+        return b"".join(self._parts)
 
 
 class _Counting:

@@ -211,3 +211,17 @@ def test_corrupt_files_say_what_is_wrong(files, tmp_path):
         assert msg.split("unreadable or corrupt MCAP:")[-1].strip(), f"{name}: {msg!r}"
     with pytest.raises(InputError, match="directory"):
         read_bundle(tmp_path)
+
+
+def test_the_rosbag2_yaml_is_the_same_with_or_without_libyaml(compiled_rides):
+    """libyaml's emitter (when PyYAML has it) writes the text of the pure-Python one: the
+    files' bytes do not depend on how PyYAML was built."""
+    from planner.export.rosbag2 import _dump_yaml, bag_metadata
+    from planner.export.track_file import _mcap_arguments
+
+    for c in compiled_rides.values():
+        meta = dict(_mcap_arguments(c.bundle, 0, 1)["metadata"])
+        doc = yaml.safe_load(meta["rosbag2"]["serialized_metadata"])
+        assert _dump_yaml(doc) == _dump_yaml(doc, pure=True) == meta["rosbag2"]["serialized_metadata"]
+    odd = bag_metadata([], start_ns=0, end_ns=1, custom_data={"a": "é ü \u2603 'q' \"d\" \\ \t tab: {x} [y] #z\nline", "b": ""})
+    assert _dump_yaml(odd) == _dump_yaml(odd, pure=True)

@@ -82,3 +82,82 @@ def test_every_message_comes_back_in_time_then_stream_order(plain):
     got = [(m.log_time, m.channel_id - 1, m.data) for _, _, m in make_reader(io.BytesIO(data)).iter_messages(log_time_order=False)]
     assert got == expect
     assert_chunks_cut_at_samples(chunk_ranges(data))
+
+
+def test_crc32_combine_is_zlibs():
+    import os
+    import random
+    import zlib
+
+    from planner.export.writer import crc32_combine
+
+    rnd = random.Random(4)
+    for _ in range(200):
+        a, b = os.urandom(rnd.randrange(0, 2000)), os.urandom(rnd.choice([0, 1, 7, rnd.randrange(0, 70000)]))
+        assert crc32_combine(zlib.crc32(a), zlib.crc32(b), len(b)) == zlib.crc32(a + b)
+
+
+def test_an_encoded_chunk_is_the_mcap_librarys_chunk_record_and_its_indexes():
+    """Written by hand (position-independent bytes): the same as the mcap library's records."""
+    import zlib
+
+    from mcap.data_stream import RecordBuilder
+    from mcap.records import Chunk, MessageIndex
+
+    from planner.export.writer import chunk_record, encode_chunk
+
+    t = np.arange(50, dtype=np.int64) * 1000 + 7
+    streams = [Stream(3, t, np.arange(50 * 11, dtype=np.uint8).reshape(50, 11), first_seq=100), Stream(1, t[::4], [b"xy"] * 13, 5)]
+    c = encode_chunk(streams)
+    rb = RecordBuilder()
+    Chunk(message_start_time=7, message_end_time=49007, uncompressed_size=c.uncompressed_size, uncompressed_crc=c.uncompressed_crc,
+          compression="zstd", data=c.compressed).write(rb)
+    assert rb.end() == chunk_record(c) + c.compressed
+    import zstandard
+
+    body = zstandard.ZstdDecompressor().decompress(c.compressed, max_output_size=c.uncompressed_size)
+    assert len(body) == c.uncompressed_size and zlib.crc32(body) == c.uncompressed_crc
+    # message indexes: channels in stream order, offsets into the body
+    offsets, pos = {3: [], 1: []}, 0
+    while pos < len(body):
+        length, channel = int.from_bytes(body[pos + 1 : pos + 9], "little"), int.from_bytes(body[pos + 9 : pos + 11], "little")
+        offsets[channel].append((int.from_bytes(body[pos + 15 : pos + 23], "little"), pos))
+        pos += 9 + length
+    for cid in (3, 1):
+        MessageIndex(channel_id=cid, records=offsets[cid]).write(rb)
+    assert rb.end() == c.index
+    assert c.counts == ((3, 50), (1, 13)) and c.index_lengths == (15 + 16 * 50, 15 + 16 * 13)
+    assert c.crc == zlib.crc32(chunk_record(c) + c.compressed + c.index)
+    assert (c.start_time, c.end_time) == (7, 49007)
+
+
+def test_a_cache_of_compressed_chunks_gives_the_same_bytes():
+    from planner.base.cache import ContentCache
+
+    K = 400
+    t = np.arange(K, dtype=np.int64) * 1_000_000
+    streams = [Stream(1, t, np.arange(K * 13, dtype=np.uint8).reshape(K, 13)), Stream(2, t[::9], [b"abc"] * len(t[::9]))]
+    kw = dict(profile="", library="t", schemas=[], channels=[("/a", "raw", 0, {}), ("/b", "raw", 0, {})], streams=streams,
+              metadata=[("m", {"k": "v"})], attachments=[("x.json", "application/json", b"{}")], chunk_size=1500, threads=2)
+    cold = write_mcap(**kw)
+    cache = ContentCache()
+    assert write_mcap(**kw, cache=cache) == cold and cache.stats()["misses"] > 3
+    assert write_mcap(**kw, cache=cache) == cold and cache.stats()["hits"] == cache.stats()["misses"]
+
+
+def test_an_encoded_chunk_holds_no_more_memory_than_its_bytes():
+    """zstandard's result keeps a buffer of the bound of the compressed size (about the body's):
+    a chunk kept in a cache, or in a file's parts, holds a copy of its exact size."""
+    import tracemalloc
+
+    from planner.export.writer import encode_chunk
+
+    K = 20000
+    rows = np.zeros((K, 100), dtype=np.uint8)  # 2.6 MB of records that compress to little
+    tracemalloc.start()
+    try:
+        c = encode_chunk([Stream(1, np.arange(K, dtype=np.int64), rows)])
+        held = tracemalloc.get_traced_memory()[0]
+    finally:
+        tracemalloc.stop()
+    assert c.uncompressed_size > 2_500_000 and held < len(c.compressed) + len(c.index) + 100_000
