@@ -45,10 +45,34 @@ from pathlib import Path
 from sqlalchemy import func, select
 
 from .db import JobRow, make_engine, now, sessions
-from .job_state import (ARTIFACT_EXT, _session, artifact_path, cache_key, cancel, claim, collect_artifacts, delete_jobs,  # noqa: F401
-                        finish_run, hand_over, settle_followers, tenant_artifact_bytes, update_run)
-from .workers import (STOP_GRACE_S, JobLimits, Stopped, WorkerProcess, _ACTIVE, _Guard, _init_worker, _uninterrupted,  # noqa: F401
-                      heartbeat_interval, stop_overdue)
+from .job_state import (  # noqa: F401
+    ARTIFACT_EXT,
+    _session,
+    artifact_path,
+    cache_key,
+    cancel,
+    claim,
+    collect_artifacts,
+    delete_jobs,
+    finish_run,
+    hand_over,
+    settle_followers,
+    tenant_artifact_bytes,
+    update_run,
+)
+from .worker_cache import artifact_sha256, compile_cache
+from .workers import (  # noqa: F401
+    _ACTIVE,
+    STOP_GRACE_S,
+    JobLimits,
+    Stopped,
+    WorkerProcess,
+    _Guard,
+    _init_worker,
+    _uninterrupted,
+    heartbeat_interval,
+    stop_overdue,
+)
 
 log = logging.getLogger("vss.jobs")
 STATES = ("queued", "running", "succeeded", "failed", "cancelled")
@@ -57,38 +81,6 @@ FINAL = ("succeeded", "failed", "cancelled")
 
 def worker_id() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
-
-
-#: This worker process's cache of compile steps, by (directory, bytes).
-_CACHES: dict = {}
-
-
-def compile_cache(artifact_dir: str | Path, max_bytes: int):
-    """The `planner.base.cache.ContentCache` of this worker process: entries in memory, and
-    the planned segments also on disk in `cache/` beside the artifact directory (shared by the
-    host's workers; not an artifact, not in any tenant's quota). None when `max_bytes` is 0."""
-    if max_bytes <= 0:
-        return None
-    key = (str(artifact_dir), int(max_bytes))
-    if key not in _CACHES:
-        from planner.base.cache import ContentCache
-
-        _CACHES.clear()
-        _CACHES[key] = ContentCache(max_bytes, Path(artifact_dir).with_name("cache"))
-    return _CACHES[key]
-
-
-_SHA256: list = []
-
-
-def artifact_sha256(data: bytes) -> str:
-    """The sha256 (hex) of an artifact, through this worker process's `Sha256Prefixes`: the
-    unchanged first chunks of a recompiled track are not hashed again."""
-    if not _SHA256:
-        from planner.base.cache import Sha256Prefixes
-
-        _SHA256.append(Sha256Prefixes(entries=2048))
-    return _SHA256[0].hexdigest(data)
 
 
 def _compile(ride_doc: dict, rig_doc: dict, progress, budget=None, cache=None) -> tuple[bytes, dict]:

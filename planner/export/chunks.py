@@ -1,7 +1,7 @@
 """A track file's chunks (issue 17): fixed sample ranges, each made from its own samples alone.
 
 The messages of a track are cut into chunks at fixed ranges of samples [a, b): `samples` per
-chunk (`track_file.CHUNK_SIZE` over the bytes of records a sample's messages take), the last
+chunk (`layout.CHUNK_SIZE` over the bytes of records a sample's messages take), the last
 chunk the rest. A chunk holds every message of its samples (all messages of one instant in one chunk, so chunks
 never overlap in time); the first one also the latched `/tf_static` and `/vss/scene` at the
 first sample. A chunk's bytes (`planner.export.writer.EncodedChunk`: compressed records and
@@ -34,17 +34,8 @@ import numpy as np
 
 from ..model.bundle import TrackBundle
 from ..model.track import Track
-from .ros_msgs import (
-    encode_imu,
-    encode_joint_states,
-    encode_marker_arrays,
-    encode_pose_stamped,
-    encode_tf,
-    encode_vector3_stamped,
-    encode_vector_pair_stamped,
-)
-from .scene import BASE_FRAME, PLATFORM_FRAME, RIDER_FRAME, moving_markers, rider_g, rider_point, static_markers
-from .track_file import (
+from .layout import (
+    CHUNK_SIZE,
     MARKER_RATE_HZ,
     TF_RATE_HZ,
     TOPIC_ACCEL,
@@ -62,6 +53,24 @@ from .track_file import (
     _decimation_step,
     _ns,
     _rig,
+)
+from .ros_msgs import (
+    encode_imu,
+    encode_joint_states,
+    encode_marker_arrays,
+    encode_pose_stamped,
+    encode_tf,
+    encode_vector3_stamped,
+    encode_vector_pair_stamped,
+)
+from .scene import (
+    BASE_FRAME,
+    PLATFORM_FRAME,
+    RIDER_FRAME,
+    moving_markers,
+    rider_g,
+    rider_point,
+    static_markers,
 )
 from .writer import _MSG_HEADER, EncodedChunk, Stream, encode_chunk
 
@@ -84,7 +93,6 @@ class TrackChunks:
     def __init__(self, bundle: TrackBundle, start_ns: int, channel_id: dict[str, int], *, zstd_level: int = 1,
                  chunk_size: int | None = None):
         from ..base.cache import Uncacheable, fingerprint
-        from . import track_file
 
         self.bundle, self.track, self.start_ns = bundle, bundle.track, int(start_ns)
         self.channel_id, self.zstd_level = dict(channel_id), int(zstd_level)
@@ -99,7 +107,7 @@ class TrackChunks:
         for s in self._streams(0, 1, latched=False):
             rate = {channel_id[TOPIC_TF]: 1 / self.steps[0], channel_id[TOPIC_MARKERS]: 1 / self.steps[1]}.get(s.channel_id, 1.0)
             per_sample += (_MSG_HEADER + s.data.shape[1]) * rate
-        self.samples = max(1, int((track_file.CHUNK_SIZE if chunk_size is None else chunk_size) // per_sample))
+        self.samples = max(1, int((CHUNK_SIZE if chunk_size is None else chunk_size) // per_sample))
         self.ranges = [(a, min(a + self.samples, n)) for a in range(0, n, self.samples)]
         self.counts = {channel_id[t]: n for t in (TOPIC_CABLES, TOPIC_POSE, TOPIC_TWIST, TOPIC_ACCEL, TOPIC_RIDER)}
         self.counts |= {channel_id[TOPIC_TF]: int(self.itf.size), channel_id[TOPIC_MARKERS]: int(self.imk.size),
