@@ -58,6 +58,11 @@ INDEX_SLACK = 1e-9
 TENSION_BLOCK = 2048
 
 
+def stop_reach(rate: float) -> int:
+    """Samples of nominal time the longest stop from a sample can pass (at `rate` Hz)."""
+    return int(np.ceil(max(STOP_TIMES_S) / 2 * rate)) + 1
+
+
 def stop_instants(T: float) -> np.ndarray:
     """Fractions of a stop of length T where it is checked (always both sides of the switches)."""
     m = int(np.clip(np.ceil(T * INSTANTS_PER_S), STOP_INSTANTS.size, 600))
@@ -69,6 +74,12 @@ class SafeStops:
     time_s: np.ndarray  # (K,) stopping time per sample (0 at rest, inf where none passed)
     distance_m: np.ndarray  # (K,) platform travel until rest [m]
     ok: np.ndarray  # (K,) bool
+
+    @classmethod
+    def concat(cls, parts: list[SafeStops]) -> SafeStops:
+        """The stops of consecutive ranges of samples, in order, as one."""
+        return cls(np.concatenate([p.time_s for p in parts]), np.concatenate([p.distance_m for p in parts]),
+                   np.concatenate([p.ok for p in parts]))
 
     def worst(self, t: np.ndarray) -> dict:
         """The longest and farthest stops and the failures, with their times and sample indices."""
@@ -156,37 +167,46 @@ class SafeStopPlan:
     J: float
     lo: float
     hi: float
+    K: int = 0  # the track's samples
+    offset: int = 0  # the sample of the tables' first row (a plan of a window of the track)
 
     @classmethod
-    def from_track(cls, rig: RigArrays, limits: dict, track, *, margin: float = 0.0) -> SafeStopPlan:
-        """`limits` as a dict; the track's time base must be uniform (verification checks it first)."""
+    def from_track(cls, rig: RigArrays, limits: dict, track, *, margin: float = 0.0, window: tuple[int, int] | None = None) -> SafeStopPlan:
+        """`limits` as a dict; the track's time base must be uniform (verification checks it first).
+        With a `window` [w0, w1) of samples: the tables of just those (each sample's with its
+        neighbours: exact from 2 samples inside a window's edge that is not the track's), for
+        the ranges [a, b) of stops with w0 ≤ a − reach − 2 (or 0) and b + reach + 4 ≤ w1 (or K):
+        the ranges' stops are the same as with the whole track's plan."""
         K = np.asarray(track.t).size
+        w0, w1 = window or (0, K)
         rate = float(track.rate_hz)
         # the nominal first derivative ℓ' and, by differences of the samples, the second and third
         # (the same for a track read back from a file)
-        speeds = np.asarray(track.speeds, dtype=float)
+        speeds = np.asarray(track.speeds, dtype=float)[w0:w1]
         accels = np.gradient(speeds, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
         jerks = np.gradient(accels, 1.0 / rate, axis=0) if K > 2 else np.zeros_like(speeds)
+        n = w1 - w0
         moving = np.flatnonzero(np.abs(speeds).max(axis=1) > MOVING_M_S)
-        reach = int(np.ceil(max(STOP_TIMES_S) / 2 * rate)) + 1
-        count = np.zeros(K + 1, dtype=np.int64)  # moving samples before each index
+        reach = stop_reach(rate)
+        count = np.zeros(n + 1, dtype=np.int64)  # moving samples before each index
         count[moving + 1] = 1
         count = np.cumsum(count)
-        need = count[1:] > count[np.maximum(np.arange(1, K + 1) - reach, 0)]  # one moving in the last `reach`
-        at_rest = np.ones(K, dtype=bool)
+        need = count[1:] > count[np.maximum(np.arange(1, n + 1) - reach, 0)]  # one moving in the last `reach`
+        at_rest = np.ones(n, dtype=bool)
         at_rest[moving] = False
-        rest_at = np.minimum.accumulate(np.where(at_rest, np.arange(K), K - 1)[::-1])[::-1]
+        # (none at or after: K − 1, which no stop's nominal sample exceeds)
+        rest_at = np.minimum.accumulate(np.where(at_rest, np.arange(w0, w1), K - 1)[::-1])[::-1]
         # the longest window between two checked instants sets the tables' depth
         longest = 2 + int(np.ceil(rate * max(np.diff(warp_states(T, stop_instants(T))[0]).max() for T in STOP_TIMES_S)))
-        pad = lambda x: np.abs(np.concatenate([x, x[-1:]]))  # noqa: E731
-        return cls(rig=rig, track=track, rate=rate, speeds=pad(speeds), accels=pad(accels), jerks=pad(jerks), moving=moving,
+        pad = (lambda x: np.abs(np.concatenate([x, x[-1:]]))) if w1 == K else np.abs  # noqa: E731
+        return cls(rig=rig, track=track, rate=rate, speeds=pad(speeds), accels=pad(accels), jerks=pad(jerks), moving=moving + w0,
                    need=need, rest_at=rest_at, reach=reach, longest=longest,
                    V=limits["cable_speed_max_m_s"], A=limits["cable_accel_max_m_s2"], J=limits["cable_jerk_max_m_s3"],
-                   lo=limits["tension_min_N"] + margin, hi=limits["tension_max_N"] - margin)
+                   lo=limits["tension_min_N"] + margin, hi=limits["tension_max_N"] - margin, K=K, offset=w0)
 
     @property
     def n_samples(self) -> int:
-        return self.rest_at.size
+        return self.K
 
     def parts(self, n: int) -> list[tuple[int, int]]:
         """Up to n contiguous sample ranges [a, b) covering the track, with equal numbers of
@@ -281,7 +301,8 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     rows = e - a + 1
     # particular tensions of the static wrench and of the velocity wrench W_v, and the track's
     # own tensions (a particular solution of the nominal wrench), only where a stop can pass
-    idx = a + np.flatnonzero(plan.need[a:e])
+    o = plan.offset  # the tables' rows are samples from o on
+    idx = a + np.flatnonzero(plan.need[a - o : e - o])
     n = plan.speeds.shape[1]
     P = np.zeros((e - a, 3, n))  # [S⁺w_s, t_n, S⁺W_v] per sample
     P[:, 1] = np.asarray(track.tensions)[a:e]
@@ -329,7 +350,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
         return np.all(np.where(valid[inv.reshape(ji.shape)], np.abs(v), 0.0) <= half + ten_eps, axis=(1, 2))
 
     # window-maximum tables of |ℓ'|, |ℓ''|, |ℓ'''| per cable, and of their maxima over the cables
-    local = [x[a : e + 1] for x in (plan.speeds, plan.accels, plan.jerks)]
+    local = [x[a - o : e + 1 - o] for x in (plan.speeds, plan.accels, plan.jerks)]
     W1t, W2t, W3t = (sparse_table(x, plan.longest).reshape(-1, n) for x in local)
     Xt = sparse_table(np.stack([x.max(axis=1) for x in local], axis=-1), plan.longest).reshape(-1, 3)  # [|ℓ'|, |ℓ''|, |ℓ'''|] per row
     localT = [np.ascontiguousarray(x.T) for x in local]  # (n, rows): the screen of the samples themselves
@@ -359,7 +380,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
             kk = todo[alive]
             # nominal samples at the instants w0..w1 (sample k is at t = k / rate), (instants, alive)
             j = np.maximum.accumulate(np.clip(np.floor(kk[None, :] + d[w0 : w1 + 1, None] * rate + INDEX_SLACK).astype(int), 0, K - 1), axis=0)
-            j = np.minimum(j, plan.rest_at[kk][None, :])  # a stop that reaches a rest of the track ends there
+            j = np.minimum(j, plan.rest_at[kk - o][None, :])  # a stop that reaches a rest of the track ends there
             ia, ib = window_rows(j[:-1] - a, j[1:] + 1 - a, rows)  # windows [j_m, j_{m+1} + 1], inclusive
             v_l = sv[w0:w1, None]  # σ̇ decreases: its window maximum is at the left instant
             a_m = np.maximum(np.abs(sa[w0:w1]), np.abs(sa[w0 + 1 : w1 + 1]))[:, None]  # σ̈ piecewise linear

@@ -25,9 +25,10 @@ import numpy as np
 
 from ..base.arrays import accelerations_of_points, dot, norms
 from ..base.parallel import blas_single_threaded
-from .checks import CheckList, _argmax2
+from .checks import CheckList
 from .memo import TRACK_ARRAYS, RangeMemo, direct
 from .rigid_body import RigArrays, transforms_from_lengths
+from .safety import msdv_step
 
 #: FK of the lengths must reproduce every platform point within this [m].
 FK_TOL_M = 1e-6
@@ -43,12 +44,12 @@ CONSISTENCY_REL = 1e-4
 ACCEL_CONSISTENCY_REL = 1e-3
 #: Sample times must match k / rate within this [s].
 TIME_TOL_S = 1e-9
-#: Per-sample checks with large temporaries (FK, equilibrium, interference) run over ranges of
-#: RANGE_SAMPLES samples, and the safe stops over ranges of STOP_RANGE_SAMPLES (both fixed
-#: ranges from sample 0, whatever the threads: the unit of an incremental verification): the
-#: memory of a long track's verification stays bounded (the report is the same for any ranges:
-#: tested).
-RANGE_SAMPLES = 32768
+#: Every per-sample check runs per block of RANGE_SAMPLES samples (a multiple of
+#: `memo.DIGEST_BLOCK`), the safe stops per block of STOP_RANGE_SAMPLES: fixed blocks from
+#: sample 0, whatever the threads, each reduced to its worst values (`_block`): the unit of an
+#: incremental verification, and the memory of a long track's verification stays bounded (the
+#: report is the same for any blocks: tested).
+RANGE_SAMPLES = 8192
 STOP_RANGE_SAMPLES = 8192
 #: Below this |vector part| a relative rotation is taken to first order [rad / 2].
 SMALL_ANGLE_RAD = 1e-12
@@ -160,43 +161,6 @@ def _fk_errors(rig: RigArrays, L: np.ndarray, P: np.ndarray) -> np.ndarray:
     return norms(P_fk - P).max(axis=-1)
 
 
-def _fk_checks(rig: RigArrays, s: _Samples, memo=direct) -> CheckList:
-    """FK of the sampled lengths (the verifier's own, `rigid_body.transforms_from_lengths`)
-    must reproduce the platform points P (per sample: by ranges, each through `memo`)."""
-    chk = CheckList(s.t)
-    e = np.concatenate([memo("fk", functools.partial(_distinct_map, s, r, lambda i: _fk_errors(rig, s.L[i], s.P[i])), r.start, r.stop,
-                             TRACK_ARRAYS) for r in sample_ranges(s.K)])
-    k = int(np.argmax(e))
-    chk.add("fk_pose", e[k], FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
-    return chk
-
-
-def _cable_checks(s: _Samples, limits: dict, chk: CheckList) -> None:
-    """Length range; cable speed, acceleration and jerk by finite differences of the lengths;
-    the sampled speeds against the lengths."""
-    L, h = s.L, s.h
-    lo = L.min(axis=0)
-    c = int(np.argmin(lo))
-    chk.add("length_min", lo[c], limits["length_min_m"], "m", kind="min", k=int(np.argmin(L[:, c])), cable=c + 1, what="shortest cable")
-    hi = L.max(axis=0)
-    c = int(np.argmax(hi))
-    chk.add("length_max", hi[c], limits["length_max_m"], "m", k=int(np.argmax(L[:, c])), cable=c + 1, what="longest cable")
-    vel = np.gradient(L, h, axis=0, edge_order=2)
-    k, c = _argmax2(np.abs(vel))
-    chk.add("cable_speed", abs(vel[k, c - 1]), limits["cable_speed_max_m_s"], "m/s", k=k, cable=c, what="cable speed (finite differences)")
-    acc = np.zeros_like(L)
-    acc[1:-1] = (L[2:] - 2 * L[1:-1] + L[:-2]) / h**2
-    k, c = _argmax2(np.abs(acc))
-    chk.add("cable_accel", abs(acc[k, c - 1]), limits["cable_accel_max_m_s2"], "m/s²", k=k, cable=c, what="cable acceleration (finite differences)")
-    jerk = np.zeros_like(L)
-    jerk[2:-1] = (L[3:] - 3 * L[2:-1] + 3 * L[1:-2] - L[:-3]) / h**3
-    k, c = _argmax2(np.abs(jerk))
-    chk.add("cable_jerk", abs(jerk[k, c - 1]), limits["cable_jerk_max_m_s3"], "m/s³", k=k, cable=c, what="cable jerk (finite differences)")
-    e = np.abs(vel - s.Ld)[1:-1]
-    k, c = _argmax2(e)
-    chk.add("speed_consistency", e[k, c - 1], h * limits["cable_accel_max_m_s2"], "m/s", k=k + 1, cable=c, what="sampled speeds match the lengths")
-
-
 def _spread(x: np.ndarray) -> np.ndarray:
     """Largest difference among the neighbours x[i±1], x[i±2] (x[i] itself excluded, so a
     corrupted sample cannot excuse itself), interior samples i = 1..K−2."""
@@ -210,44 +174,8 @@ def _spread(x: np.ndarray) -> np.ndarray:
     return out[1:-1]
 
 
-def _consistency_checks(s: _Samples, chk: CheckList) -> None:
-    """Pose derivatives match the pose samples. A central difference (x[i+1] − x[i−1]) / 2h is
-    the mean of dx over [t−h, t+h]; it can differ from dx[i] by as much as dx varies near t_i.
-    Accelerations change within a sample period, so the allowance is the largest change of dx
-    within ±2 samples (plus, for the velocities, h times that of the accelerations) and
-    CONSISTENCY_REL of the largest value. A wrong or missing term shows up far above that."""
-    h, p, q, v, om, a, al = s.h, s.p, s.q, s.v, s.om, s.a, s.al
-    fd_q = _relative_rotvecs(q[2:], q[:-2]) / (2 * h)
-    for name, fd, dx, ddx, rel_tol, unit, what in (
-        ("velocity_consistency", (p[2:] - p[:-2]) / (2 * h), v, a, CONSISTENCY_REL, "m/s", "velocity matches the positions"),
-        ("angular_velocity_consistency", fd_q, om, al, CONSISTENCY_REL, "rad/s", "angular velocity matches the orientations"),
-        ("acceleration_consistency", (v[2:] - v[:-2]) / (2 * h), a, None, ACCEL_CONSISTENCY_REL, "m/s²", "acceleration matches the velocities"),
-        ("angular_acceleration_consistency", (om[2:] - om[:-2]) / (2 * h), al, None, ACCEL_CONSISTENCY_REL, "rad/s²",
-         "angular acceleration matches the angular velocities"),
-    ):
-        local = _spread(dx) + (0.0 if ddx is None else h * _spread(ddx))
-        e = norms(fd - dx[1:-1]) - local
-        k = int(np.argmax(e))
-        chk.add(name, max(e[k], 0.0), rel_tol * (1 + np.abs(dx).max()), unit, k=k + 1, what=what + " (beyond the local variation)")
-
-
-def _rest_and_tension_checks(s: _Samples, limits: dict, chk: CheckList) -> None:
-    """Rest at both ends; tensions within their bounds and (when limited) their rate."""
-    v, om, Ld, ten = s.v, s.om, s.Ld, s.ten
-    rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())
-    chk.add("rest_at_ends", rest, REST_TOL, "m/s", k=0 if np.abs(v[0]).max() > np.abs(v[-1]).max() else s.K - 1, what="first and last sample at rest")
-    k, c = _argmax2(-ten)
-    chk.add("tension_min", ten[k, c - 1], limits["tension_min_N"], "N", kind="min", k=k, cable=c, what="lowest tension")
-    k, c = _argmax2(ten)
-    chk.add("tension_max", ten[k, c - 1], limits["tension_max_N"], "N", k=k, cable=c, what="highest tension")
-    if limits.get("tension_rate_max_N_s"):
-        rate_t = np.abs(np.diff(ten, axis=0)) * s.rate
-        k, c = _argmax2(rate_t)
-        chk.add("tension_rate", rate_t[k, c - 1], limits["tension_rate_max_N_s"], "N/s", k=k + 1, cable=c, what="tension rate")
-
-
-def _equilibrium_errors(s: _Samples, rig: RigArrays, w: slice) -> np.ndarray:
-    """‖S t − w‖ / max(‖w‖, 1) of the samples in range w."""
+def _equilibrium_errors(s: _Samples, rig: RigArrays, w) -> np.ndarray:
+    """‖S t − w‖ / max(‖w‖, 1) of the samples w (a range or indices)."""
     R, a, al, om, ten = s.R[w], s.a[w], s.al[w], s.om[w], s.ten[w]
     u = s.cables(w) / s.L_ik[w][..., None]
     S_f = (ten[:, None, :] @ u)[:, 0, :]
@@ -262,35 +190,178 @@ def _equilibrium_errors(s: _Samples, rig: RigArrays, w: slice) -> np.ndarray:
     return res / np.maximum(scale, 1.0)
 
 
-def _equilibrium_check(s: _Samples, rig: RigArrays, chk: CheckList, memo=direct) -> None:
-    """Dynamic equilibrium with the verifier's own Newton–Euler:
-    S t = [m(a_cg − g) − F ẑ ; r×(…) + I α + ω×Iω] (per sample: by ranges, through `memo`)."""
-    rel_e = np.concatenate([memo("equilibrium", functools.partial(_distinct_map, s, w, lambda i: _equilibrium_errors(s, rig, i)), w.start,
-                                 w.stop, TRACK_ARRAYS) for w in sample_ranges(s.K)])
-    k = int(np.argmax(rel_e))
-    chk.add("equilibrium", rel_e[k], EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
+#: Neighbours a block of the verification reads on each side (inside the track): the finite
+#: differences of the lengths (jerk: two before, one after), `_spread` (±2 around the central
+#: differences' ±1), the onset's gradient, the repeat test (the sample before).
+HALO = 3
+
+#: The consistency checks: name, position array, its derivative, the derivative's derivative
+#: (velocities: its change enters the allowance), relative tolerance, unit, what.
+_CONSISTENCY = (
+    ("velocity_consistency", "p", "v", "a", CONSISTENCY_REL, "m/s", "velocity matches the positions"),
+    ("angular_velocity_consistency", "q", "omega", "alpha", CONSISTENCY_REL, "rad/s", "angular velocity matches the orientations"),
+    ("acceleration_consistency", "v", "a", None, ACCEL_CONSISTENCY_REL, "m/s²", "acceleration matches the velocities"),
+    ("angular_acceleration_consistency", "omega", "alpha", None, ACCEL_CONSISTENCY_REL, "rad/s²",
+     "angular acceleration matches the angular velocities"),
+)
 
 
-def _plain_checks(s: _Samples, rig: RigArrays, limits: dict, memo=direct) -> CheckList:
-    chk = CheckList(s.t)
-    _cable_checks(s, limits, chk)
-    _consistency_checks(s, chk)
-    _rest_and_tension_checks(s, limits, chk)
-    _equilibrium_check(s, rig, chk, memo)
-    return chk
+@dataclass(frozen=True, eq=False)
+class _Track:
+    """What every block of a verification reads: the track's arrays (K, ...), the rig, the rate."""
+
+    arrays: dict
+    rig: RigArrays
+    rate: float
+    K: int
+
+    @property
+    def h(self) -> float:
+        return 1.0 / self.rate
+
+
+def _block(tr: _Track, b0: int, b1: int) -> dict:
+    """The per-sample checks of the samples [b0, b1), from them and HALO neighbours each side
+    (the track's first and last sample are its true ends), as reductions: for each check its
+    worst value with the first sample (and cable) where it occurs ((value, k, column) of
+    `safety.arg_best`), per cable for the lengths, the largest |dx| of the consistency checks'
+    derivatives, and `safety.safety_block`'s. A pure function of those samples, the rig and
+    the rate: the unit of memoization (`memo.RangeMemo`)."""
+    from .safety import arg_best, safety_block
+
+    K, h, rig = tr.K, tr.h, tr.rig
+    lo, hi = max(0, b0 - HALO), min(K, b1 + HALO)
+    w = {k: tr.arrays[k][lo:hi] for k in TRACK_ARRAYS}
+    n = hi - lo
+    inner = slice(b0 - lo, b1 - lo)
+    same = _repeats(w.values(), n)  # the window's first counts as new: per-sample results are the same
+    first = np.flatnonzero(~same)
+    inv = np.cumsum(~same) - 1
+    R = _rot(w["q"][first])
+    P = (_rotated(R, rig.attach) + w["p"][first][:, None, :])[inv]  # (n, cables, 3)
+    R = R[inv]
+    L_ik = norms(rig.anchors[None] - P)
+    s = _Samples(t=None, rate=tr.rate, h=h, p=w["p"], q=w["q"], v=w["v"], om=w["omega"], a=w["a"], al=w["alpha"], L=w["lengths"],
+                 Ld=w["speeds"], ten=w["tensions"], R=R, P=P, L_ik=L_ik, attach=rig.attach, anchors=rig.anchors, same=same)
+    out: dict = {}
+    out["ik_lengths"] = arg_best(np.abs(L_ik[inner] - s.L[inner]), b0)
+    out["fk_pose"] = arg_best(_distinct_map(s, inner, lambda i: _fk_errors(rig, s.L[i], s.P[i])), b0)
+    out["equilibrium"] = arg_best(_distinct_map(s, inner, lambda i: _equilibrium_errors(s, rig, i)), b0)
+    # the samples of the block where a check over 1..K−2 (1..K−1) applies, as window rows
+    d0, d1 = max(b0, 1) - lo, min(b1, K - 1) - lo
+    t1 = min(b1, K) - lo
+
+    def interior(x: np.ndarray, rows: int, offset: int = 0):
+        """arg_best of x (rows of the window from row `offset`) over the rows [d0, rows)."""
+        return arg_best(x[d0 - offset : rows - offset], lo + d0) if rows > d0 else None
+
+    # lengths, and cable speed, acceleration and jerk by finite differences (zero at the ends as
+    # over the whole track: the window's own ends are the track's only where lo = 0, hi = K)
+    L, Lb = s.L, s.L[inner]
+    cables = np.arange(L.shape[1])
+    kmin, kmax = np.argmin(Lb, axis=0), np.argmax(Lb, axis=0)
+    out["length_min"] = [(Lb[kmin[c], c], b0 + int(kmin[c])) for c in cables]
+    out["length_max"] = [(Lb[kmax[c], c], b0 + int(kmax[c])) for c in cables]
+    vel = np.gradient(L, h, axis=0, edge_order=2)
+    out["cable_speed"] = arg_best(np.abs(vel[inner]), b0)
+    acc = np.zeros_like(L)
+    acc[1:-1] = (L[2:] - 2 * L[1:-1] + L[:-2]) / h**2
+    out["cable_accel"] = arg_best(np.abs(acc[inner]), b0)
+    jerk = np.zeros_like(L)
+    jerk[2:-1] = (L[3:] - 3 * L[2:-1] + 3 * L[1:-2] - L[:-3]) / h**3
+    out["cable_jerk"] = arg_best(np.abs(jerk[inner]), b0)
+    out["speed_consistency"] = interior(np.abs(vel - s.Ld), d1)
+    # pose derivatives against the pose samples (central differences, rows 1..n−2 of the window)
+    for name, x, dx, ddx, *_ in _CONSISTENCY:
+        X, DX = w[x], w[dx]
+        fd = _relative_rotvecs(X[2:], X[:-2]) / (2 * h) if x == "q" else (X[2:] - X[:-2]) / (2 * h)
+        local = _spread(DX) + (0.0 if ddx is None else h * _spread(w[ddx]))
+        out[name] = interior(norms(fd - DX[1:-1]) - local, d1, 1)
+        out[name + ".scale"] = np.abs(DX[inner]).max()
+    # tensions and their rate
+    ten = s.ten
+    out["tension_min"] = arg_best(ten[inner], b0, "min")
+    out["tension_max"] = arg_best(ten[inner], b0)
+    out["tension_rate"] = arg_best(np.abs(ten[d0:t1] - ten[d0 - 1 : t1 - 1]) * tr.rate, lo + d0) if t1 > d0 else None
+    out["safety"] = safety_block(rig.safety, h=h, R=R, p=s.p, P=P, L=L_ik, omega=s.om, a=s.a, alpha=s.al, anchors=rig.anchors,
+                                 attach=rig.attach, gravity=rig.gravity, same=same, inner=inner, offset=b0, at_start=lo == 0,
+                                 at_end=hi == K, used=(K // msdv_step(tr.rate)) * msdv_step(tr.rate))
+    return out
+
+
+def _stops_of_range(rig: RigArrays, limits: dict, track, part: tuple[int, int], halo: int):
+    """The safe stops of the samples [a, b) = part, from the samples within `halo` of them."""
+    from .safestop import SafeStopPlan
+
+    K = np.asarray(track.t).size
+    window = (max(0, part[0] - halo), min(K, part[1] + halo))
+    return SafeStopPlan.from_track(rig, limits, track, window=window).solve(part)
+
+
+def _block_finite(tr: _Track, b0: int, b1: int) -> bool:
+    return all(bool(np.all(np.isfinite(x[b0:b1]))) for x in tr.arrays.values())
+
+
+def _join_blocks(chk: CheckList, parts: list[dict], limits: dict, h: float) -> None:
+    """The FK and plain checks from the blocks' reductions (in the report's order)."""
+    from .safety import first_best
+
+    def best(name: str, kind: str = "max"):
+        return first_best([pt[name] for pt in parts if pt[name] is not None], kind)
+
+    v, k, _ = best("fk_pose")
+    chk.add("fk_pose", v, FK_TOL_M, "m", k=k, what="FK of the lengths reproduces the pose (platform points)")
+    for name, kind, limit, what in (("length_min", "min", "length_min_m", "shortest cable"), ("length_max", "max", "length_max_m", "longest cable")):
+        per_cable = [first_best([pt[name][c] for pt in parts], kind) for c in range(len(parts[0][name]))]
+        values = np.array([x[0] for x in per_cable])
+        c = int(np.argmin(values) if kind == "min" else np.argmax(values))
+        chk.add(name, values[c], limits[limit], "m", kind=kind, k=per_cable[c][1], cable=c + 1, what=what)
+    for name, limit, unit, what in (("cable_speed", "cable_speed_max_m_s", "m/s", "cable speed (finite differences)"),
+                                    ("cable_accel", "cable_accel_max_m_s2", "m/s²", "cable acceleration (finite differences)"),
+                                    ("cable_jerk", "cable_jerk_max_m_s3", "m/s³", "cable jerk (finite differences)")):
+        v, k, c = best(name)
+        chk.add(name, v, limits[limit], unit, k=k, cable=c + 1, what=what)
+    v, k, c = best("speed_consistency")
+    chk.add("speed_consistency", v, h * limits["cable_accel_max_m_s2"], "m/s", k=k, cable=c + 1, what="sampled speeds match the lengths")
+    for name, _x, _dx, _ddx, rel_tol, unit, what in _CONSISTENCY:
+        v, k, _ = best(name)
+        scale = max(pt[name + ".scale"] for pt in parts)
+        chk.add(name, max(v, 0.0), rel_tol * (1 + scale), unit, k=k, what=what + " (beyond the local variation)")
+
+
+def _rest_check(arrays: dict, K: int, chk: CheckList) -> None:
+    """Rest at both ends (the first and the last sample)."""
+    v, om, Ld = arrays["v"], arrays["omega"], arrays["speeds"]
+    rest = max(np.abs(v[[0, -1]]).max(), np.abs(om[[0, -1]]).max(), np.abs(Ld[[0, -1]]).max())
+    chk.add("rest_at_ends", rest, REST_TOL, "m/s", k=0 if np.abs(v[0]).max() > np.abs(v[-1]).max() else K - 1, what="first and last sample at rest")
+
+
+def _join_tensions(chk: CheckList, parts: list[dict], limits: dict) -> None:
+    from .safety import first_best
+
+    v, k, c = first_best([pt["tension_min"] for pt in parts], "min")
+    chk.add("tension_min", v, limits["tension_min_N"], "N", kind="min", k=k, cable=c + 1, what="lowest tension")
+    v, k, c = first_best([pt["tension_max"] for pt in parts])
+    chk.add("tension_max", v, limits["tension_max_N"], "N", k=k, cable=c + 1, what="highest tension")
+    if limits.get("tension_rate_max_N_s"):
+        v, k, c = first_best([pt["tension_rate"] for pt in parts if pt["tension_rate"] is not None])
+        chk.add("tension_rate", v, limits["tension_rate_max_N_s"], "N/s", k=k, cable=c + 1, what="tension rate")
 
 
 @blas_single_threaded()
 def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = None, cache=None) -> dict[str, Any]:
     """Verify `track` (a `planner.model.track.Track` or anything with the same arrays) against
-    a rig document and limits (the keys of a rig file's `limits`). From
-    `planner.base.parallel.PARALLEL_MIN_SAMPLES` samples, FK, the safety checks and the safe
-    stops share `threads` threads (default two) with the other checks; the report is the same.
-    With a `cache` (`planner.base.cache.ContentCache`) the range checks whose samples it has
-    seen take their stored results (`memo.RangeMemo`): the report is the same."""
+    a rig document and limits (the keys of a rig file's `limits`). Every per-sample check runs
+    per fixed block of RANGE_SAMPLES samples from sample 0 (`_block`: the block and HALO
+    neighbours each side, reduced to worst values and their first places), the safe stops per
+    block of STOP_RANGE_SAMPLES (with their reach); the report joins the reductions, and is
+    the same for any blocks. From `planner.base.parallel.PARALLEL_MIN_SAMPLES` samples the
+    blocks share `threads` threads (default two); the report is the same. With a `cache`
+    (`planner.base.cache.ContentCache`) the blocks whose samples it has seen take their stored
+    results (`memo.RangeMemo`, keyed by exactly the samples a block reads): the report is the same."""
     from ..base.parallel import resolve, thread_map, threads_for
-    from .safestop import SafeStopPlan
-    from .safety import safety_checks
+    from .safestop import SafeStops, stop_reach
+    from .safety import first_best, safety_join
 
     threads = resolve(threads)
     t = np.asarray(track.t, dtype=float)
@@ -300,50 +371,41 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     h = 1.0 / rate
     rig = RigArrays.from_document(rig_doc)
     arrays = {k: np.asarray(getattr(track, k), dtype=float) for k in TRACK_ARRAYS}
-    finite = all(np.all(np.isfinite(a)) for a in arrays.values())
+    tr = _Track(arrays=arrays, rig=rig, rate=rate, K=K)
+    memo = RangeMemo(cache, arrays, (rig_doc, limits, rate)) if cache is not None else direct
+    n_threads = threads_for(K, threads)
+    blocks = [(r.start, r.stop) for r in sample_ranges(K)]
+    finite = K == 0 or all(thread_map(lambda b: memo("finite", functools.partial(_block_finite, tr, *b), b[0], b[1], TRACK_ARRAYS, b),
+                                      blocks, n_threads))
     chk.add("finite", 0.0 if finite else 1.0, 0.0, "", what="all samples finite")
     if not finite or K < 2:
         return {"ok": False, "samples": K, "duration_s": float(t[-1]) if K else 0.0, "checks": [c.to_dict() for c in chk.items]}
     dt_err = np.abs(t - np.arange(K) * h)
     chk.add("time_base", dt_err.max(), TIME_TOL_S, "s", k=int(np.argmax(dt_err)), what=f"uniform samples at {rate:g} Hz from 0")
-    memo = RangeMemo(cache, arrays, (rig_doc, limits, rate)) if cache is not None else direct
-    same = _repeats(arrays.values(), K)  # repeats of the sample before (holds): computed once
-    first = np.flatnonzero(~same)
-    inv = np.cumsum(~same) - 1
-    R = _rot(arrays["q"][first])
-    P = (_rotated(R, rig.attach) + arrays["p"][first][:, None, :])[inv]  # (K, n, 3)
-    R = R[inv]
-    L_ik = norms(rig.anchors[None] - P)
-    s = _Samples(t=t, rate=rate, h=h, p=arrays["p"], q=arrays["q"], v=arrays["v"], om=arrays["omega"], a=arrays["a"], al=arrays["alpha"],
-                 L=arrays["lengths"], Ld=arrays["speeds"], ten=arrays["tensions"], R=R, P=P, L_ik=L_ik, attach=rig.attach, anchors=rig.anchors, same=same)
-    e = np.abs(s.L_ik - s.L)
-    k, c = _argmax2(e)
-    chk.add("ik_lengths", e[k, c - 1], IK_TOL_M, "m", k=k, cable=c, what="lengths match the pose (IK)")
 
-    # FK, the plain checks, the safety checks and the safe stops (from the samples and the rig
-    # alone, in contiguous ranges) fill lists of their own, side by side in threads on long
-    # tracks; joined (and of several errors, raised) in the serial order.
-    safety_chk = CheckList(t)
-    n_threads = threads_for(K, threads)
-    plan = SafeStopPlan.from_track(rig, limits, track)
-    # the ranges of safe stops last: they are the smallest items, so the threads end together
-    stop_parts = plan.fixed_parts(STOP_RANGE_SAMPLES)
-    halo = plan.reach + 5  # what a range of stops reads beyond itself: its stops' reach, the differences of the speeds
+    stop_parts = [(a, min(K, a + STOP_RANGE_SAMPLES)) for a in range(0, K, STOP_RANGE_SAMPLES)]
+    halo = stop_reach(rate) + 5  # what a range of stops reads beyond itself: its stops' reach, the differences of the speeds
+    # the blocks, then the ranges of safe stops (the smallest items last, so the threads end together)
     parts = (
-        functools.partial(_plain_checks, s, rig, limits, memo),
-        lambda: safety_checks(safety_chk, rig.safety, h=h, R=R, p=s.p, P=P, d=None, L=s.L_ik, omega=s.om,  # rider, dose, interference
-                              a=s.a, alpha=s.al, anchors=rig.anchors, attach=rig.attach, gravity=rig.gravity, ranges=sample_ranges(K),
-                              same=same, memo=memo),
-        functools.partial(_fk_checks, rig, s, memo),
-        *(functools.partial(memo, "safe_stops", functools.partial(plan.solve, part), part[0] - halo, part[1] + halo,
-                            ("speeds", "q", "p", "v", "omega", "tensions"), part) for part in stop_parts),
+        *(functools.partial(memo, "block", functools.partial(_block, tr, b0, b1), b0 - HALO, b1 + HALO, TRACK_ARRAYS, (b0, b1, K))
+          for b0, b1 in blocks),
+        *(functools.partial(memo, "safe_stops", functools.partial(_stops_of_range, rig, limits, track, part, halo), part[0] - halo,
+                            part[1] + halo, ("speeds", "q", "p", "v", "omega", "tensions"), part) for part in stop_parts),
     )
-    plain_chk, safety_report, fk_chk, *stop_results = thread_map(lambda part: part(), parts, n_threads)
-    chk.items += fk_chk.items + plain_chk.items + safety_chk.items
+    results = thread_map(lambda part: part(), parts, n_threads)
+    block_parts, stop_results = results[: len(blocks)], results[len(blocks):]
+
+    v, k, c = first_best([pt["ik_lengths"] for pt in block_parts])
+    chk.add("ik_lengths", v, IK_TOL_M, "m", k=k, cable=c + 1, what="lengths match the pose (IK)")
+    _join_blocks(chk, block_parts, limits, h)
+    _rest_check(arrays, K, chk)
+    _join_tensions(chk, block_parts, limits)
+    v, k, _ = first_best([pt["equilibrium"] for pt in block_parts])
+    chk.add("equilibrium", v, EQUILIBRIUM_REL_TOL, "", k=k, what="dynamic equilibrium ‖S t − w‖/‖w‖")
+    safety_report = safety_join(chk, rig.safety, h, blocks, [pt["safety"] for pt in block_parts])
 
     # a safe stop from every sample
-    stops = plan.join(stop_parts, stop_results)
-    worst = stops.worst(t)
+    worst = SafeStops.concat(stop_results).worst(t)
     k = worst["first_failure_index"] if worst["failed_samples"] else worst["at_index"]
     chk.add("safe_stop", worst["failed_samples"], 0, "samples", k=k,
             what=f"samples without a safe stop within the cable and tension limits (longest stop {worst['max_stop_time_s']:.3f} s at "
