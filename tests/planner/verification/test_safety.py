@@ -217,3 +217,69 @@ def test_coherent_minimum_is_exact_along_a_motion(seed):
     got2 = coherent_minimum(lambda k, j: segment_distances(a[k, I[j]], b[k, I[j]], a[k, J[j]], b[k, J[j]]),
                             lambda k0: (m := np.maximum(displacements(a, k0), displacements(b, k0)))[:, I] + m[:, J], K, 3, stride=25)
     assert got2.min() == exact2.min() and np.argmin(got2) == np.argmin(exact2) and np.all(got2 <= exact2 + 1e-12)
+
+
+# -- reductions by blocks (the verification by blocks, issue 17) ---------------------------------
+
+
+@st.composite
+def _split(draw, n: int):
+    """Fixed-size blocks from 0 (as the verification cuts them) or arbitrary cuts: [(b0, b1)]."""
+    if draw(st.booleans()):
+        size = draw(st.integers(1, max(1, n)))
+        return [(a, min(n, a + size)) for a in range(0, n, size)]
+    cuts = sorted(set(draw(st.lists(st.integers(1, max(1, n - 1)), max_size=8))) - {0, n}) if n > 1 else []
+    edges = [0, *cuts, n]
+    return [(a, b) for a, b in zip(edges[:-1], edges[1:])]
+
+
+@st.composite
+def _blocked_array(draw):
+    n = draw(st.integers(1, 60))
+    cols = draw(st.sampled_from([None, 1, 3]))
+    shape = (n,) if cols is None else (n, cols)
+    # few distinct values (ties) and now and then a NaN: numpy's argmax order decides
+    x = draw(arrays(np.float64, shape, elements=st.sampled_from([-1.0, 0.0, 0.5, 2.0, -0.0, np.nan] if draw(st.booleans()) else [0.0, 1.0, 2.0])))
+    return x, draw(_split(n))
+
+
+@settings(max_examples=300, deadline=None)
+@given(_blocked_array(), st.sampled_from(["max", "min"]))
+def test_the_worst_of_blocks_is_the_worst_of_the_whole_array(case, kind):
+    """Max (min) with the first index over blocks in order: exactly numpy's argmax (argmin) over
+    the whole array, row-major with the column, ties and NaNs included."""
+    from planner.verification.safety import arg_best, first_best
+
+    x, blocks = case
+    v, k, c = first_best([arg_best(x[b0:b1], b0, kind) for b0, b1 in blocks], kind)
+    i = int(np.argmax(x) if kind == "max" else np.argmin(x))
+    want = (i, None) if x.ndim == 1 else divmod(i, x.shape[1])
+    assert (k, c) == want
+    assert np.array_equal(v, x.flat[i], equal_nan=True)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(1, 80).flatmap(lambda n: st.tuples(arrays(bool, n), _split(n))))
+def test_the_longest_run_of_blocks_is_that_of_the_whole_mask(case):
+    """The envelope's longest run and its start from the blocks' run summaries: exactly
+    `longest_runs` over the whole mask (runs across any number of blocks, all-True blocks)."""
+    from planner.verification.safety import join_runs, longest_runs, run_summary
+
+    mask, blocks = case
+    n, k = join_runs(blocks, [run_summary(mask[b0:b1], b0) for b0, b1 in blocks])
+    longest, start = longest_runs(mask, 0.001)
+    assert (float(n * 0.001) if n else 0.0, k if n else -1) == (longest, start)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(1, 200).flatmap(lambda n: st.tuples(arrays(np.float64, (n, 3), elements=st.floats(-50, 50)), _split(n))),
+       st.sampled_from([1, 3, 20]))
+def test_the_dose_means_of_blocks_are_those_of_the_whole_track(case, step):
+    """The block means of G for the dose, from the blocks' pieces (groups shared by two or more
+    blocks put together): the same array, to the bit, as over the whole track."""
+    from planner.verification.safety import dose_pieces, group_means, join_dose
+
+    x, blocks = case
+    used = (x.shape[0] // step) * step
+    got = join_dose([p for b0, b1 in blocks for p in dose_pieces(x[b0:b1], b0, used, step)], step, 3)
+    assert np.array_equal(got, group_means(x[:used], step))

@@ -173,3 +173,164 @@ def test_orientation_differences_match_scipy():
     for q1 in (Rotation.random(2000, random_state=4).as_quat(), near, -near, -q0):
         want = (Rotation.from_quat(q1) * Rotation.from_quat(q0).inv()).as_rotvec()
         np.testing.assert_allclose(_relative_rotvecs(q1, q0), want, rtol=0, atol=1e-12)
+
+
+# -- the verification by blocks (issue 17) -------------------------------------------------------
+
+#: sha256 of json.dumps(report, sort_keys=True) of car_chicane's track and three tampered ones,
+#: recorded with the whole-track verifier of planner 0.8.0 (before the blocks): the blocks give
+#: the same reports to the bit. (When the golden tracks are recorded anew, so are these: from
+#: `_one_block`, which is that whole-track computation.)
+WHOLE_TRACK_REPORTS = {
+    "good": "34ccdafe6fbdf0ab94cba90b86b186836d03aa39236bc5da5773f3cc5bfd05e6",
+    "tension": "701ec5a11daabdf5d93188d94f4c3fd39fa4e5fc2ef6b00cf99c09e2211c1f88",
+    "scaled": "a28d896942b8349d9528edda487e71663ee745336cde4a10f3565a7abd7d4ad5",
+    "lengths": "56fcde988c6d45a9488a86113665c7e52d118f5c85d3af28489ac393067a1fc3",
+}
+
+
+def _report(track, rig_doc, limits, **kw) -> str:
+    import json
+
+    return json.dumps(verify_track(track, rig_doc, limits, **kw), sort_keys=True)
+
+
+def _one_block(monkeypatch, track, rig_doc, limits) -> str:
+    """The report with one block and one range of stops over the whole track: the whole-track
+    computation (every window is the track, its ends the track's ends)."""
+    import planner.verification.verify as verify
+
+    with monkeypatch.context() as m:
+        m.setattr(verify, "RANGE_SAMPLES", 10**9)
+        m.setattr(verify, "STOP_RANGE_SAMPLES", 10**9)
+        return _report(track, rig_doc, limits, threads=1)
+
+
+def _set(track, field, k, col, fn):
+    a = np.array(getattr(track, field), dtype=float)
+    a[k, col] = fn(a[k, col])
+    return track.replace(**{field: a})
+
+
+def test_the_blocks_give_the_whole_track_reports(good, monkeypatch):
+    import hashlib
+
+    import planner.verification.verify as verify
+
+    track, rig_doc, limits = good
+    tracks = {"good": track, "tension": _set(track, "tensions", 900, 2, lambda x: 5.0),
+              "scaled": track.replace(tensions=track.tensions * (1 + 1e-3)), "lengths": _set(track, "lengths", 700, 0, lambda x: x + 1e-5)}
+    monkeypatch.setattr(verify, "RANGE_SAMPLES", 1024)  # several blocks on the 3.9 s track
+    monkeypatch.setattr(verify, "STOP_RANGE_SAMPLES", 1024)
+    for name, tr in tracks.items():
+        rep = _report(tr, rig_doc, limits)
+        assert hashlib.sha256(rep.encode()).hexdigest() == WHOLE_TRACK_REPORTS[name], name
+        assert rep == _one_block(monkeypatch, tr, rig_doc, limits)
+
+
+@pytest.fixture(scope="module")
+def long_track(good):
+    """car_chicane's track after a hold of 6192 samples at its first pose: 10107 samples, moving
+    across the first block boundary (8192) of the default blocks."""
+    track, rig_doc, limits = good
+    n = 8192 - 2000
+    arrays = {k: np.concatenate([np.repeat(np.asarray(getattr(track, k))[:1], n, axis=0), np.asarray(getattr(track, k))])
+              for k in ("p", "q", "v", "omega", "a", "alpha", "lengths", "speeds", "accels", "jerks", "tensions")}
+    K = track.n_samples + n
+    long = track.replace(t=np.arange(K) / track.rate_hz, segment=np.zeros(0, dtype=int), **arrays)
+    assert K > 8192 + 1000 and np.abs(np.asarray(long.speeds)[8185:8200]).max() > 1e-3
+    return long, rig_doc, limits
+
+
+def test_a_cache_threads_and_an_edit_keep_the_report(long_track, monkeypatch):
+    """The same report to the bit with one thread or two, with and without a cache, cold and
+    warm, and, after an edit of a block in the middle (of the small blocks), from the cache's
+    other blocks as from none; the warm runs compute nothing."""
+    import planner.base.parallel
+    import planner.verification.memo as memo
+    import planner.verification.verify as verify
+    from planner.base.cache import ContentCache
+
+    monkeypatch.setattr(planner.base.parallel, "PARALLEL_MIN_SAMPLES", 0)
+    track, rig_doc, limits = long_track
+    cold = _report(track, rig_doc, limits, threads=1)
+    assert _report(track, rig_doc, limits, threads=2) == cold
+    cache = ContentCache()
+    assert _report(track, rig_doc, limits, cache=cache, threads=2) == cold
+    filled = cache.stats()["misses"]
+    assert _report(track, rig_doc, limits, cache=cache, threads=1) == cold
+    assert cache.stats()["misses"] == filled
+    for size in (2048, 8192):  # blocks of 2048 and 8192 (the default): an edit inside one of them
+        monkeypatch.setattr(verify, "RANGE_SAMPLES", size)
+        monkeypatch.setattr(verify, "STOP_RANGE_SAMPLES", size)
+        monkeypatch.setattr(memo, "DIGEST_BLOCK", min(size, 8192))
+        cache = ContentCache()
+        _report(track, rig_doc, limits, cache=cache)
+        for edit in (lambda x: x * (1 + 1e-7), lambda x: 5.0):  # passing, failing
+            k = 6200 if size < 8192 else 8192 + 300  # inside the block [6144, 8192) of 2048, [8192, K) of 8192
+            edited = _set(track, "tensions", slice(k, k + 200), 4, edit)
+            before = cache.stats()["misses"]
+            assert _report(edited, rig_doc, limits, cache=cache) == _report(edited, rig_doc, limits)
+            # that block (its checks and its finiteness) and the ranges of stops that reach it
+            assert 0 < cache.stats()["misses"] - before <= 2 + 3
+
+
+@pytest.mark.parametrize("k", [8191, 8192])
+@pytest.mark.parametrize(
+    "field, col, fn, expect",
+    [
+        ("lengths", 0, lambda x: x + 1e-5, {"ik_lengths": (0,), "fk_pose": (0,)}),
+        ("lengths", 2, lambda x: x + 1e-3, {"cable_accel": (0,), "cable_jerk": (0, 1)}),
+        ("speeds", 4, lambda x: x + 0.5, {"speed_consistency": (0,)}),
+        ("p", 2, lambda x: x + 1e-4, {"velocity_consistency": (-1, 1), "ik_lengths": (0,)}),
+        ("p", 2, lambda x: x - 10.0, {"floor_clearance": (0,)}),
+        ("q", 0, lambda x: x + 1e-3, {"angular_velocity_consistency": (-1, 1)}),
+        ("v", 0, lambda x: x + 0.1, {"velocity_consistency": (0,)}),
+        ("omega", 1, lambda x: x + 0.1, {"angular_velocity_consistency": (0,)}),
+        ("a", 0, lambda x: x + 50.0, {"acceleration_consistency": (0,), "equilibrium": (0,), "rider_onset": (-1, 1)}),
+        ("alpha", 2, lambda x: x + 50.0, {"angular_acceleration_consistency": (0,), "equilibrium": (0,)}),
+        ("tensions", 3, lambda x: 5.0, {"tension_min": (0,), "equilibrium": (0,), "tension_rate": (0, 1)}),
+        ("tensions", 3, lambda x: 9000.0, {"tension_max": (0,)}),
+        ("speeds", 0, lambda x: 50.0, {"safe_stop": None, "speed_consistency": (0,)}),
+    ],
+)
+def test_a_sample_corrupted_at_a_block_boundary_is_caught_where_it_is(long_track, monkeypatch, k, field, col, fn, expect):
+    """A corrupted sample at the last of the first block (8191) or the first of the second
+    (8192) fails each per-sample check that reads it, at that sample (or the neighbours whose
+    differences it enters), and the report is that of the whole track, to the bit."""
+    import json
+
+    track, rig_doc, limits = long_track
+    limits = limits | {"tension_rate_max_N_s": 1e5}
+    broken = _set(track, field, k, col, fn)
+    rep = _report(broken, rig_doc, limits, threads=2)
+    assert rep == _one_block(monkeypatch, broken, rig_doc, limits)
+    checks = {c["name"]: c for c in json.loads(rep)["checks"]}
+    for name, offsets in expect.items():
+        c = checks[name]
+        if name != "tension_rate":
+            assert not c["ok"], c
+        if offsets is not None:
+            assert round(c["time_s"] * track.rate_hz) - k in offsets, (name, c)
+            if field in ("lengths", "speeds", "tensions") and name in ("ik_lengths", "speed_consistency", "tension_min", "tension_max"):
+                assert c["cable"] == col + 1
+
+
+def test_a_rider_envelope_run_across_block_boundaries_is_measured_whole(long_track, monkeypatch):
+    """Runs of G beyond a (tightened) envelope that cross the boundaries of blocks: the same
+    longest run and start as over the whole track, for blocks of several sizes."""
+    import json
+
+    from planner.model.safety import SafetyFile
+
+    import planner.verification.verify as verify
+
+    track, rig_doc, limits = long_track
+    env = SafetyFile().model_dump(mode="json")["envelope"]
+    env = env | {"z": {"max": [[0.0, 1.0005], [0.5, 1.0002]], "min": [[0.0, 0.9995]]}, "x": {"max": [[0.0, 0.01]], "min": [[0.0, -0.01]]}}
+    rig_doc = rig_doc | {"safety": rig_doc["safety"] | {"envelope": env}}
+    whole = _one_block(monkeypatch, track, rig_doc, limits)
+    assert {"rider_gx", "rider_gz"} <= {c["name"] for c in json.loads(whole)["checks"] if not c["ok"]}
+    for size in (8192, 997, 100, 19):
+        monkeypatch.setattr(verify, "RANGE_SAMPLES", size)
+        assert _report(track, rig_doc, limits) == whole, size
