@@ -33,6 +33,7 @@ any track, including one read back from an MCAP file.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -115,6 +116,14 @@ def warp_states(T: float | np.ndarray, f: np.ndarray) -> tuple[np.ndarray, ...]:
     return d, np.maximum(v, 0.0), acc * np.ones_like(tau), j * np.ones_like(tau)
 
 
+@functools.cache
+def stop_profile(T: float) -> tuple[np.ndarray, ...]:
+    """`warp_states` at the checked instants of a stop of length T (computed once; read-only)."""
+    out = warp_states(T, stop_instants(T))
+    [x.setflags(write=False) for x in out]
+    return out
+
+
 def sparse_table(x: np.ndarray, longest: int) -> np.ndarray:
     """Range-maximum table along axis 0 for windows of up to `longest` rows: level L holds
     max(x[i : i + 2^L]) (clipped at the end); (levels, *x.shape)."""
@@ -173,10 +182,8 @@ class SafeStopPlan:
     @classmethod
     def from_track(cls, rig: RigArrays, limits: dict, track, *, margin: float = 0.0, window: tuple[int, int] | None = None) -> SafeStopPlan:
         """`limits` as a dict; the track's time base must be uniform (verification checks it first).
-        With a `window` [w0, w1) of samples: the tables of just those (each sample's with its
-        neighbours: exact from 2 samples inside a window's edge that is not the track's), for
-        the ranges [a, b) of stops with w0 ≤ a − reach − 2 (or 0) and b + reach + 4 ≤ w1 (or K):
-        the ranges' stops are the same as with the whole track's plan."""
+        With a `window` [w0, w1): the tables of just those samples, for ranges [a, b) of stops with
+        w0 ≤ a − reach − 2 (or 0), b + reach + 4 ≤ w1 (or K): their stops are the whole track's."""
         K = np.asarray(track.t).size
         w0, w1 = window or (0, K)
         rate = float(track.rate_hz)
@@ -197,7 +204,7 @@ class SafeStopPlan:
         # (none at or after: K − 1, which no stop's nominal sample exceeds)
         rest_at = np.minimum.accumulate(np.where(at_rest, np.arange(w0, w1), K - 1)[::-1])[::-1]
         # the longest window between two checked instants sets the tables' depth
-        longest = 2 + int(np.ceil(rate * max(np.diff(warp_states(T, stop_instants(T))[0]).max() for T in STOP_TIMES_S)))
+        longest = 2 + int(np.ceil(rate * max(np.diff(stop_profile(T)[0]).max() for T in STOP_TIMES_S)))
         pad = (lambda x: np.abs(np.concatenate([x, x[-1:]]))) if w1 == K else np.abs  # noqa: E731
         return cls(rig=rig, track=track, rate=rate, speeds=pad(speeds), accels=pad(accels), jerks=pad(jerks), moving=moving + w0,
                    need=need, rest_at=rest_at, reach=reach, longest=longest,
@@ -361,7 +368,7 @@ def _stops_in_range(plan: SafeStopPlan, a: int, b: int) -> SafeStops:
     for T in STOP_TIMES_S:
         if todo.size == 0:
             break
-        d, sv, sa, sj = warp_states(T, stop_instants(T))  # the same for every sample
+        d, sv, sa, sj = stop_profile(T)  # the same for every sample
         m = d.size
         # the first window holds the sample itself, so its own |ℓ'|, |ℓ''|, |ℓ'''| are lower
         # bounds of that window's maxima: whoever fails the first window with them fails it

@@ -147,9 +147,9 @@ def first_best(items, kind: str = "max"):
             best = it
             continue
         b, v = best[0], it[0]
-        if b != b:
+        if np.isnan(b):
             break
-        if v != v or (v > b if kind == "max" else v < b):
+        if np.isnan(v) or (v > b if kind == "max" else v < b):
             best = it
     return best
 
@@ -247,11 +247,11 @@ def join_dose(pieces: list, step: int, m: int) -> np.ndarray:
 
 
 def safety_block(sf: SafetyFile, *, h, R, p, P, L, omega, a, alpha, anchors, attach, gravity, same, inner: slice, offset: int,
-                 at_start: bool, at_end: bool, used: int) -> dict:
+                 used: int) -> dict:
     """The rider, dose and interference reductions of one block of samples: the arrays are
     those of the block's window (the block `inner` of it, at sample `offset`, with at least one
-    neighbour each side unless `at_start` / `at_end` of the track), `same` its repeats (holds;
-    the window's first counts as new), `used` the samples the dose reads."""
+    neighbour each side where it is not at the track's first or last sample), `same` its
+    repeats (holds; the window's first counts as new), `used` the samples the dose reads."""
     G = rider_g_from_samples(R, omega, a, alpha, sf.rider_point_m, gravity)
     onset = np.abs(np.gradient(G, h, axis=0))[inner]  # one neighbour each side, the track's ends as np.gradient's
     G = G[inner]

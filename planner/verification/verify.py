@@ -10,6 +10,15 @@ the planner's physics, tested against it), finite differences of the samples for
 acceleration and jerk, the safe-stop certificate (`safestop`), the rider, dose and
 interference checks (`safety`, `interference`).
 
+By blocks (issue 17): every per-sample check runs per fixed block of RANGE_SAMPLES samples from
+sample 0, reading the block and HALO neighbours each side (the track's first and last samples
+are its only true ends), and keeps reductions only: each check's worst value with the first
+sample (and cable) where it occurs, the envelope's runs at the block's edges, the dose's block
+means (`_block`, `safety.safety_block`). The report joins them (`safety.first_best`: the first
+of the largest over the blocks in order is numpy's argmax over the whole track), so it is the
+whole track's, to the bit. A block is memoized by exactly the samples it reads (`memo`), so a
+recompile after an edit computes the blocks and ranges of safe stops that read the edit.
+
 Report: {"ok", "samples", "duration_s", "checks": [{"name", "ok", "enforced", "worst", "limit",
 "margin", "unit", "time_s", "cable", "message"}], "safe_stop": {...}, "safety": {...}}; `ok` is
 the AND of the enforced checks (all of them today; the key stays for readers of the format).
@@ -80,13 +89,12 @@ def _relative_rotvecs(q1: np.ndarray, q0: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class _Samples:
-    """A track's arrays as the checks read them, and what several checks compute from them once:
-    t (K,) [s], rate [Hz], h = 1/rate [s]; p, v, a (K, 3) of P, q (K, 4), omega, alpha (K, 3), in {B};
-    L, Ld, ten (K, n): sampled lengths, speeds, tensions; R (K, 3, 3) from q; P = r + p the
-    attachment points (r (K, n, 3) the rotated attachments), L_ik = |d| with d = anchors − P
-    (r and d by range: `rotated`, `cables`)."""
+    """The arrays of a block's window of samples as the checks read them, and what several
+    checks compute from them once: rate [Hz], h = 1/rate [s]; p, v, a (k, 3) of P, q (k, 4),
+    omega, alpha (k, 3), in {B}; L, Ld, ten (k, n): sampled lengths, speeds, tensions; R (k, 3, 3)
+    from q; P = r + p the attachment points (r (k, n, 3) the rotated attachments), L_ik = |d|
+    with d = anchors − P (r and d by range: `rotated`, `cables`)."""
 
-    t: np.ndarray
     rate: float
     h: float
     p: np.ndarray
@@ -103,11 +111,7 @@ class _Samples:
     L_ik: np.ndarray
     attach: np.ndarray
     anchors: np.ndarray
-    same: np.ndarray  # (K,) bool: every array of the sample equals the one before (holds)
-
-    @property
-    def K(self) -> int:
-        return self.t.size
+    same: np.ndarray  # (k,) bool: every array of the sample equals the one before (holds)
 
     def distinct(self, w: slice) -> tuple[np.ndarray, np.ndarray]:
         """The samples of range w that are not repeats of the one before (the range's first
@@ -241,7 +245,7 @@ def _block(tr: _Track, b0: int, b1: int) -> dict:
     P = (_rotated(R, rig.attach) + w["p"][first][:, None, :])[inv]  # (n, cables, 3)
     R = R[inv]
     L_ik = norms(rig.anchors[None] - P)
-    s = _Samples(t=None, rate=tr.rate, h=h, p=w["p"], q=w["q"], v=w["v"], om=w["omega"], a=w["a"], al=w["alpha"], L=w["lengths"],
+    s = _Samples(rate=tr.rate, h=h, p=w["p"], q=w["q"], v=w["v"], om=w["omega"], a=w["a"], al=w["alpha"], L=w["lengths"],
                  Ld=w["speeds"], ten=w["tensions"], R=R, P=P, L_ik=L_ik, attach=rig.attach, anchors=rig.anchors, same=same)
     out: dict = {}
     out["ik_lengths"] = arg_best(np.abs(L_ik[inner] - s.L[inner]), b0)
@@ -284,8 +288,7 @@ def _block(tr: _Track, b0: int, b1: int) -> dict:
     out["tension_max"] = arg_best(ten[inner], b0)
     out["tension_rate"] = arg_best(np.abs(ten[d0:t1] - ten[d0 - 1 : t1 - 1]) * tr.rate, lo + d0) if t1 > d0 else None
     out["safety"] = safety_block(rig.safety, h=h, R=R, p=s.p, P=P, L=L_ik, omega=s.om, a=s.a, alpha=s.al, anchors=rig.anchors,
-                                 attach=rig.attach, gravity=rig.gravity, same=same, inner=inner, offset=b0, at_start=lo == 0,
-                                 at_end=hi == K, used=(K // msdv_step(tr.rate)) * msdv_step(tr.rate))
+                                 attach=rig.attach, gravity=rig.gravity, same=same, inner=inner, offset=b0, used=(K // msdv_step(tr.rate)) * msdv_step(tr.rate))
     return out
 
 

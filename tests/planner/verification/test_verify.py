@@ -322,8 +322,7 @@ def test_a_rider_envelope_run_across_block_boundaries_is_measured_whole(long_tra
     import json
 
     from planner.model.safety import SafetyFile
-
-    import planner.verification.verify as verify
+    from planner.verification import verify
 
     track, rig_doc, limits = long_track
     env = SafetyFile().model_dump(mode="json")["envelope"]
