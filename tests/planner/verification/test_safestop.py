@@ -158,6 +158,11 @@ def test_safe_stops_are_the_shortest_plain_certificate_in_any_split(compiled_rid
     assert fixed[0][0] == 0 and fixed[-1][1] == tr.t.size and all(b - a == 1000 for a, b in fixed[:-1])
     whole_fixed = plan.join(fixed, [plan.solve(p) for p in fixed])
     np.testing.assert_array_equal(whole_fixed.distance_m, whole.distance_m)
+    # each range from a plan of just its window (the verification's blocks of stops): the same
+    K, halo = tr.t.size, plan.reach + 5
+    windowed = [SafeStopPlan.from_track(_arrays(c.rig), lim, tr, window=(max(0, a - halo), min(K, b + halo))).solve((a, b)) for a, b in fixed]
+    for a in ("time_s", "distance_m", "ok"):
+        np.testing.assert_array_equal(np.concatenate([getattr(r, a) for r in windowed]), getattr(whole, a))
     assert whole.ok.all() == (tight is None)  # a tight limit leaves some samples without a stop
     assert len(np.unique(whole.time_s)) > 8  # short and long stops
     # the oracle's wrenches: the planner's statics, from the samples

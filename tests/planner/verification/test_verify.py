@@ -333,3 +333,24 @@ def test_a_rider_envelope_run_across_block_boundaries_is_measured_whole(long_tra
     for size in (8192, 997, 100, 19):
         monkeypatch.setattr(verify, "RANGE_SAMPLES", size)
         assert _report(track, rig_doc, limits) == whole, size
+
+
+@pytest.mark.parametrize("tight", [None, "jerk"])
+def test_blocks_and_ranges_of_stops_inside_a_long_track_give_its_report(long_track, monkeypatch, tight):
+    """Blocks and ranges of stops of 1024 samples on the 10107-sample track: windows of stops
+    (the range and the stops' reach each side) that end inside the track on both sides, with
+    stops that pass, get long or fail (a tightened jerk limit): the whole track's report."""
+    import json
+
+    from planner.verification import verify
+
+    track, rig_doc, limits = long_track
+    if tight == "jerk":
+        jerk = np.abs(np.gradient(np.gradient(np.asarray(track.speeds), 1e-3, axis=0), 1e-3, axis=0)).max()
+        limits = limits | {"cable_jerk_max_m_s3": float(jerk) * 0.8}
+    whole = _one_block(monkeypatch, track, rig_doc, limits)
+    monkeypatch.setattr(verify, "RANGE_SAMPLES", 1024)
+    monkeypatch.setattr(verify, "STOP_RANGE_SAMPLES", 1024)
+    assert _report(track, rig_doc, limits) == whole
+    stops = json.loads(whole)["safe_stop"]
+    assert (stops["failed_samples"] > 0) == (tight == "jerk") and stops["max_stop_time_s"] > 0.05
