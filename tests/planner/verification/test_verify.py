@@ -354,3 +354,13 @@ def test_blocks_and_ranges_of_stops_inside_a_long_track_give_its_report(long_tra
     assert _report(track, rig_doc, limits) == whole
     stops = json.loads(whole)["safe_stop"]
     assert (stops["failed_samples"] > 0) == (tight == "jerk") and stops["max_stop_time_s"] > 0.05
+
+
+@pytest.mark.parametrize("K", [8193, 8194, 8196, 8212])
+def test_a_last_block_of_a_few_samples_gives_the_whole_track_report(long_track, monkeypatch, K):
+    """A track cut so that its last block has 1, 2, 4 or 20 samples (its window reaches back
+    into the block before; the dose's last group ends in it or not): the whole track's report."""
+    track, rig_doc, limits = long_track
+    cut = track.replace(**{k: np.asarray(getattr(track, k))[:K] for k in ("t", "p", "q", "v", "omega", "a", "alpha", "lengths", "speeds",
+                                                                          "accels", "jerks", "tensions")})
+    assert _report(cut, rig_doc, limits) == _one_block(monkeypatch, cut, rig_doc, limits)
