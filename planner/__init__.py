@@ -11,4 +11,4 @@ Public entry points: `planner.rigs.load_rig`, `planner.model.ride.load_ride`,
 physics in `planner.physics` (kinematics, statics, distribution, feasibility).
 """
 
-__version__ = "0.8.0"
+__version__ = "0.9.0"
