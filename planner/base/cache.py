@@ -11,10 +11,11 @@ one without (tested).
 `ContentCache` keeps entries pickled (a cached value can never be changed through a result that
 was handed out) in memory, least recently used first out beyond `max_bytes`, and optionally on
 disk (one file per entry, written atomically, bounded by the same number of bytes, oldest access
-first out). The disk tier is for steps whose result is small beside its cost (planned segments);
-the bulky per-sample steps stay in memory (`disk=False`). A value nothing can change (bytes,
-and frozen dataclasses and tuples of them: a track file's chunks) may be kept as itself
-(`shared=True`, memory tier only): every hit hands out that one object, without a copy.
+first out). The disk tier is for steps whose result is small beside its cost (planned segments,
+the verification's blocks) or costly to make again (a track file's compressed chunks); the
+bulky per-sample steps that are quick to recompute stay in memory (`disk=False`). A value nothing can change (bytes,
+and frozen dataclasses and tuples of them: a track file's chunks) may be kept as itself in
+the memory tier (`shared=True`): every hit there hands out that one object, without a copy.
 Several processes may share a directory: an entry another process evicted, or a damaged file,
 is a miss. Thread-safe. Disk entries are pickles: the directory must be writable by the planner's own user alone (the service's data
 directory is), as anyone who can write there can run code in the process that reads it.
@@ -237,23 +238,21 @@ class ContentCache:
 
     def put(self, key: str, value: Any, *, disk: bool = True, shared: bool = False) -> None:
         """Store `value` under `key` (a value that cannot be pickled is not stored). `shared`:
-        keep the value itself in the memory tier (never on disk) and hand it out to every hit;
-        only for values nothing can change (bytes, frozen dataclasses and tuples of them). It
-        accounts for `value.nbytes` when it has one, else its pickle's length."""
+        keep the value itself in the memory tier and hand it out to every hit; only for values
+        nothing can change (bytes, frozen dataclasses and tuples of them). It accounts for
+        `value.nbytes` when it has one, else its pickle's length. With `disk` (and a
+        directory) the pickle goes to the disk tier too, shared or not."""
+        blob = None
+        if not shared or getattr(value, "nbytes", None) is None or (disk and self.directory is not None):
+            try:
+                blob = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+            except (TypeError, AttributeError, pickle.PicklingError):
+                return
         if shared:
             nbytes = getattr(value, "nbytes", None)
-            if nbytes is None:
-                try:
-                    nbytes = len(pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL))
-                except (TypeError, AttributeError, pickle.PicklingError):
-                    return
-            self._remember(key, _Shared(value, nbytes))
-            return
-        try:
-            blob = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
-        except (TypeError, AttributeError, pickle.PicklingError):
-            return
-        self._remember(key, blob)
+            self._remember(key, _Shared(value, len(blob) if nbytes is None else nbytes))
+        else:
+            self._remember(key, blob)
         if disk and self.directory is not None and len(blob) <= self.max_bytes:
             self._write(key, blob)
 

@@ -28,7 +28,8 @@ class HelpFormatter(argparse.RawDescriptionHelpFormatter):
 
 
 #: The memory tier of `vss compile --cache`: one process gains nothing from keeping its own
-#: samples, only the small steps it meets twice (the look-ahead's keyframe checks).
+#: samples, only the small steps it meets twice (the look-ahead's keyframe checks); what a
+#: later process reuses is on disk.
 CLI_MEMORY_BYTES = 16 * 2**20
 
 

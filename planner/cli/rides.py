@@ -162,9 +162,10 @@ def register(sub) -> None:
                    help="threads to plan and verify with (default $VSS_THREADS, else 2; in a batch, the cores per "
                         "process; the track is the same for any N)")
     p.add_argument("--cache", default=None, metavar="DIR",
-                   help="keep the planned segments in DIR (content-addressed, at most $VSS_CACHE_BYTES, default 512 MiB, "
-                        "least recently used out): a recompile replans only segments whose inputs changed; the track is "
-                        "byte-identical to one without; a batch's processes share DIR")
+                   help="keep the planned segments, the verification's blocks and the track's chunks in DIR (content-addressed, "
+                        "at most $VSS_CACHE_BYTES, default 512 MiB, least recently used out): a recompile replans, "
+                        "verifies and encodes only what an edit reaches; the track is byte-identical to one without; a "
+                        "batch's processes share DIR")
     p.set_defaults(func=cmd_compile)
 
     p = add_command(sub, "verify", "re-verify an MCAP track from its own contents (exit 3 if it fails)",

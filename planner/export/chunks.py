@@ -177,7 +177,7 @@ class TrackChunks:
             return self.make(i)
         a, b = self.ranges[i]
         # (kept as itself: an EncodedChunk is frozen bytes; a hit is handed out without a copy)
-        return cache.memo(STEP, self._inputs(a, b), lambda: self.make(i), disk=False, shared=True)
+        return cache.memo(STEP, self._inputs(a, b), lambda: self.make(i), shared=True)
 
     def encoded(self, cache=None, threads: int | None = None) -> Iterator[EncodedChunk]:
         """Every chunk in order, made in `threads` threads a few ahead of the taking (the same

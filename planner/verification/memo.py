@@ -65,7 +65,7 @@ class RangeMemo:
         return (self.context, name, lo, hi, extra, tuple((n, tuple(self._digest(n, a, b) for a, b in pieces)) for n in arrays))
 
     def __call__(self, name: str, compute: Callable[[], R], lo: int, hi: int, arrays: tuple[str, ...], extra: Any = ()) -> R:
-        return self.cache.memo(f"verification.{name}", self.key(name, lo, hi, arrays, extra), compute, disk=False)
+        return self.cache.memo(f"verification.{name}", self.key(name, lo, hi, arrays, extra), compute)
 
 
 def direct(name: str, compute: Callable[[], R], lo: int, hi: int, arrays: tuple[str, ...], extra: Any = ()) -> R:

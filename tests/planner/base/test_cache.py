@@ -72,21 +72,21 @@ def test_memory_tier_is_lru_bounded_and_hands_out_copies():
     assert small.get("a") is MISS and small.get("b") is not MISS and small.memory_bytes <= 1500
 
 
-def test_a_shared_value_is_handed_out_itself_and_kept_in_memory_only(tmp_path):
-    """`shared=True`: for values nothing can change (a track file's chunks), no copy per hit."""
-    from dataclasses import dataclass
+@dataclasses.dataclass(frozen=True)
+class Frozen:
+    data: bytes
 
-    @dataclass(frozen=True)
-    class Frozen:
-        data: bytes
+    @property
+    def nbytes(self):
+        return len(self.data)
 
-        @property
-        def nbytes(self):
-            return len(self.data)
 
+def test_a_shared_value_is_handed_out_itself(tmp_path):
+    """`shared=True`: for values nothing can change (a track file's chunks), no copy per hit
+    from the memory tier; the disk tier holds its pickle (with `disk`), for another process."""
     c = ContentCache(max_bytes=3000, directory=tmp_path)
     v = Frozen(b"x" * 1000)
-    assert c.memo("step", (1,), lambda: v, shared=True) is v
+    assert c.memo("step", (1,), lambda: v, shared=True, disk=False) is v
     assert c.memo("step", (1,), lambda: None, shared=True) is v and c.get(step_key("step", 1)) is v
     assert c.memory_bytes == 1000 and c.stats()["hits"] == 2 and not list(tmp_path.rglob("*.pkl"))
     for k in (2, 3):
@@ -97,6 +97,10 @@ def test_a_shared_value_is_handed_out_itself_and_kept_in_memory_only(tmp_path):
     assert c.get(step_key("step", 5)) == (b"ab", 3)
     c.put("huge", Frozen(b"h" * 5000), shared=True)  # larger than the bound: not kept
     assert c.get("huge") is MISS
+    w = Frozen(b"w" * 100)
+    assert c.memo("step", (6,), lambda: w, shared=True) is w  # disk=True: its pickle on disk too
+    other = ContentCache(max_bytes=3000, directory=tmp_path)
+    assert other.get(step_key("step", 6)) == w
 
 
 def test_memo_stores_results_not_errors_nor_uncacheable_inputs():
