@@ -13,8 +13,9 @@ _CACHES: dict = {}
 
 def compile_cache(artifact_dir: str | Path, max_bytes: int):
     """The `planner.base.cache.ContentCache` of this worker process: entries in memory, and
-    the planned segments also on disk in `cache/` beside the artifact directory (shared by the
-    host's workers; not an artifact, not in any tenant's quota). None when `max_bytes` is 0."""
+    the planned segments, the verification's blocks and the tracks' chunks also on disk in
+    `cache/` beside the artifact directory (shared by the host's workers; not an artifact, not
+    in any tenant's quota). None when `max_bytes` is 0."""
     if max_bytes <= 0:
         return None
     key = (str(artifact_dir), int(max_bytes))
