@@ -60,7 +60,7 @@ from .job_state import (  # noqa: F401
     tenant_artifact_bytes,
     update_run,
 )
-from .worker_cache import artifact_sha256, compile_cache
+from .worker_cache import compile_cache, stage_artifact
 from .workers import (  # noqa: F401
     _ACTIVE,
     STOP_GRACE_S,
@@ -186,7 +186,6 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
     """Run, verify and store one job of either kind under claim `token`. Runs in a worker
     process; returns the final state."""
     from planner.base.errors import VssError
-    from planner.export.track_file import write_atomic
     from planner.pipeline import overall_progress
     from planner.pipeline.compile import Budget
 
@@ -231,18 +230,23 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
             data, report = _compile(ride_doc, rig_doc, progress, budget, compile_cache(artifact_dir, lim.cache_bytes))
         _ACTIVE["storing"] = True  # from here on the guard lets the store finish (its limits still fail the job)
         t_store = time.perf_counter()
-        sha = artifact_sha256(data)
-        if lim.max_artifact_bytes is not None:
-            with _uninterrupted(), _session(db_url) as s:
-                used = tenant_artifact_bytes(s, tenant)
-                known = s.scalar(select(func.count()).select_from(JobRow).where(JobRow.tenant_id == tenant, JobRow.artifact_sha256 == sha))
-            if not known and used + len(data) > lim.max_artifact_bytes:
-                return finish(state="failed", stage="failed", error={
-                    "error": "QuotaExceeded", "message": f"the artifact of {len(data)} bytes would take the tenant's stored artifacts to "
-                    f"{used + len(data)} bytes, over the quota of {lim.max_artifact_bytes} (VSS_MAX_ARTIFACT_BYTES): delete rides or jobs"})
-        path = artifact_path(Path(artifact_dir), sha, kind)
-        if not path.is_file():
-            write_atomic(path, data)
+        sha, staged = stage_artifact(Path(artifact_dir), kind, data)
+        try:
+            if lim.max_artifact_bytes is not None:
+                with _uninterrupted(), _session(db_url) as s:
+                    used = tenant_artifact_bytes(s, tenant)
+                    known = s.scalar(select(func.count()).select_from(JobRow).where(JobRow.tenant_id == tenant, JobRow.artifact_sha256 == sha))
+                if not known and used + len(data) > lim.max_artifact_bytes:
+                    return finish(state="failed", stage="failed", error={
+                        "error": "QuotaExceeded", "message": f"the artifact of {len(data)} bytes would take the tenant's stored "
+                        f"artifacts to {used + len(data)} bytes, over the quota of {lim.max_artifact_bytes} (VSS_MAX_ARTIFACT_BYTES): "
+                        f"delete rides or jobs"})
+            path = artifact_path(Path(artifact_dir), sha, kind)
+            if not path.is_file():
+                path.parent.mkdir(parents=True, exist_ok=True)
+                os.replace(staged, path)  # atomic: the artifact appears whole or not at all
+        finally:
+            staged.unlink(missing_ok=True)  # (not renamed: over the quota, or the artifact was there)
         if "timings_s" in report:
             report["timings_s"]["store"] = round(time.perf_counter() - t_store, 4)
         extra = {}

@@ -147,6 +147,20 @@ def write_atomic(path: str | Path, data: bytes | Callable[[BinaryIO], object]) -
     """Write `data` (bytes, or a function that writes them to a binary file) to `path`
     atomically (temp file beside it, fsync, rename), creating missing parent directories. The file gets mode 0666 less the umask (0644 under the usual umask),
     like any file a program creates: a player running as another user can read it."""
+    path = Path(path)
+    tmp = staged_file(path, data)
+    try:
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    return path
+
+
+def staged_file(path: str | Path, data: bytes | Callable[[BinaryIO], object]) -> Path:
+    """The temp file `write_atomic` renames to `path`: beside it (missing parent directories
+    created), named for its writer (host and pid, for a sweeper of dead writers' leftovers),
+    `data` written and fsynced; the caller renames it into place (or removes it)."""
     import secrets
     import socket
 
@@ -170,12 +184,10 @@ def write_atomic(path: str | Path, data: bytes | Callable[[BinaryIO], object]) -
                 f.write(data)
             f.flush()
             os.fsync(f.fileno())
-        os.replace(tmp, path)
     except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        tmp.unlink(missing_ok=True)
         raise
-    return path
+    return tmp
 
 
 def _records(p: Path) -> tuple[str | None, dict[str, list[bytes]], dict[str, dict[str, str]], dict[str, bytes]]:

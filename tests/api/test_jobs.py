@@ -91,3 +91,22 @@ def test_a_rides_job_goes_to_the_worker_that_compiled_it_last(tmp_path):
     assert [job_ride[j] for j in b.handed] == [ids[1]]
     assert [job_ride[j] for j in a.handed] == [ids[2], ids[0]]
     assert (a.last_ride, b.last_ride) == (ids[0], ids[1])
+
+
+def test_a_staged_artifact_is_hashed_written_and_named_for_its_writer(tmp_path):
+    """`stage_artifact`: the sha256 of the bytes (hashlib's, the second time resumed after
+    the shared prefix) and an fsynced temp file in the store holding them, named so that the
+    sweeper of dead writers' leftovers knows it; nothing under an artifact's name yet."""
+    import hashlib
+
+    from api.job_state import artifact_path
+    from api.worker_cache import stage_artifact
+
+    data = os.urandom(3 * 2**20 + 123)
+    for blob in (data, data[: 2 * 2**20] + b"edited"):
+        sha, tmp = stage_artifact(tmp_path, "compile", blob)
+        assert sha == hashlib.sha256(blob).hexdigest()
+        assert tmp.read_bytes() == blob and tmp.name.startswith(".new.mcap.") and tmp.parent.parent == tmp_path
+        assert not artifact_path(tmp_path, sha).exists()
+        assert sweep_temp_files(tmp_path, lease_s=3600) == 0  # its writer (this process) is alive
+        tmp.unlink()
