@@ -85,3 +85,22 @@ def test_sampled_path_passes_through_its_samples_at_rest_at_both_ends():
     for k in (0, -1):
         assert np.abs(ps.dp[k]).max() < 1e-9 and np.abs(ps.ddp[k]).max() < 1e-9 and np.abs(ps.w[k]).max() < 1e-9
     _fd_check(path, np.linspace(0.05, 3.95, 17))
+
+
+def test_a_shared_spline_is_the_one_built_before_for_the_same_inputs():
+    """`SplinePath.shared`: equal inputs (by value, not identity) give the path built before;
+    any other input, or other ends, a path of its own; the shared one evaluates as a new one."""
+    P = np.array([[0.0, 0.0, 1.5], [0.2, 0.1, 1.6], [0.3, -0.1, 1.5]])
+    R = rotations_from_euler_zyx(np.radians([[0, 0, 0], [5, 2, 0], [-3, 4, 1]]))
+    knots = chord_knots(P, R)
+    a = SplinePath.shared(knots, P, R)
+    assert SplinePath.shared(knots.copy(), P.copy(), R.copy()) is a
+    assert SplinePath.shared(knots, P, R, ends="rest") is not a
+    moved = P.copy()
+    moved[1, 0] += 1e-9
+    assert SplinePath.shared(knots, moved, R) is not a
+    s = np.linspace(0.0, a.s_end, 7)
+    fresh = SplinePath(knots, P, R).evaluate(s)
+    got = a.evaluate(s)
+    for f in ("p", "dp", "ddp", "R", "w", "dw"):
+        np.testing.assert_array_equal(getattr(got, f), getattr(fresh, f))
