@@ -99,20 +99,16 @@ def chunk_record(c: EncodedChunk) -> bytes:
 
 
 def encoded_chunk(body: bytes, log_time: np.ndarray, channel: np.ndarray, offset: np.ndarray, channel_order: list[int],
-                  zstd_level: int = 1, compress=None) -> EncodedChunk:
+                  zstd_level: int = 1) -> EncodedChunk:
     """The chunk of the message records `body` (in time order; message k at `offset[k]`
     with `log_time[k]` on channel `channel[k]`): compressed, and its message indexes, the
-    channels in `channel_order`. `compress` (body → (compressed, crc32, size)) replaces the
-    compression (a cache of it)."""
+    channels in `channel_order`."""
     import zstandard
 
-    if compress is None:
-        # (a copy of exactly its size: zstandard's result keeps the buffer of the compressed
-        # size's bound, about the body's size, and a chunk may be kept in a cache or a file's parts)
-        comp = memoryview(zstandard.ZstdCompressor(level=zstd_level).compress(body)).tobytes()
-        body_crc, size = zlib.crc32(body), len(body)
-    else:
-        comp, body_crc, size = compress(body)
+    # (a copy of exactly its size: zstandard's result keeps the buffer of the compressed
+    # size's bound, about the body's size, and a chunk may be kept in a cache or a file's parts)
+    comp = memoryview(zstandard.ZstdCompressor(level=zstd_level).compress(body)).tobytes()
+    body_crc, size = zlib.crc32(body), len(body)
     present = set(np.unique(channel).tolist())
     counts, parts = [], []
     for cid in (c for c in channel_order if c in present):
@@ -156,13 +152,11 @@ def write_mcap(
     zstd_level: int = 1,
     threads: int | None = None,
     out: BinaryIO | None = None,
-    cache=None,
 ) -> bytes | None:
     """Streams of messages as MCAP (see `write_chunks`), cut into chunks of about `chunk_size`
     bytes of records at instants. Chunks are compressed in `threads` threads (default:
-    `planner.base.parallel.default_threads()`); the bytes are the same for any number. With a
-    `cache` (`planner.base.cache.ContentCache`), a chunk whose records it has seen takes its
-    compressed bytes from there (keyed by the records' digest: the same bytes)."""
+    `planner.base.parallel.default_threads()`); the bytes are the same for any number. (A
+    track's chunks are reused by the samples they hold: `planner.export.chunks`.)"""
     from ..base.parallel import map_ahead, resolve
 
     threads = resolve(threads)
@@ -190,22 +184,11 @@ def write_mcap(
         start = stop
     channel_order = list(dict.fromkeys(s.channel_id for s in streams))
 
-    def compress_cached(body: bytes) -> tuple[bytes, int, int]:
-        import zstandard
-
-        from ..base.cache import digest
-
-        return cache.memo("export.chunk", (zstd_level, len(body), digest(body)),
-                          lambda: (memoryview(zstandard.ZstdCompressor(level=zstd_level).compress(body)).tobytes(),
-                                   zlib.crc32(body), len(body)),
-                          disk=False)
-
     def encoded(bound: tuple[int, int]) -> EncodedChunk:
         a, b = bound
         base = ends[a - 1] if a else 0
         offs = np.concatenate([[0], ends[a : b - 1] - base]).astype(np.int64)
-        return encoded_chunk(recs.body(a, b), t_sorted[a:b], ch_sorted[a:b], offs, channel_order, zstd_level,
-                             compress=None if cache is None else compress_cached)
+        return encoded_chunk(recs.body(a, b), t_sorted[a:b], ch_sorted[a:b], offs, channel_order, zstd_level)
 
     # chunks are compressed independently (side by side in threads: zstd and crc32 release the
     # GIL), a few ahead of the writing, and written in order: the same bytes for any number
@@ -249,7 +232,7 @@ def write_chunks(
     )
 
     as_bytes = out is None
-    out = _Parts() if as_bytes else _Counting(out)
+    out = _Counting(out)
     rb = RecordBuilder()
     crc = zlib.crc32(MAGIC)
     out.write(MAGIC)
@@ -341,15 +324,20 @@ def write_chunks(
     return out.getvalue() if as_bytes else None
 
 
-class _Parts:
-    """Writes kept as a list of the objects written (no copy until `getvalue` joins them)."""
+class _Counting:
+    """Writes with `tell` counted from where writing began (offsets in the file are from its
+    start: the file is written from position 0): to a binary file, or (None) kept as a list of
+    the objects written, joined only by `getvalue`."""
 
-    def __init__(self):
+    def __init__(self, f: BinaryIO | None = None):
+        self._f, self._pos = f, 0
         self._parts: list[bytes] = []
-        self._pos = 0
 
     def write(self, data) -> int:
-        self._parts.append(data)
+        if self._f is None:
+            self._parts.append(data)
+        else:
+            self._f.write(data)
         self._pos += len(data)
         return len(data)
 
@@ -358,19 +346,3 @@ class _Parts:
 
     def getvalue(self) -> bytes:
         return b"".join(self._parts)
-
-
-class _Counting:
-    """A binary file's writes with `tell` counted from where writing began (offsets in the
-    file are from its start: the file is written from position 0)."""
-
-    def __init__(self, f: BinaryIO):
-        self._f, self._pos = f, 0
-
-    def write(self, data) -> int:
-        self._f.write(data)
-        self._pos += len(data)
-        return len(data)
-
-    def tell(self) -> int:
-        return self._pos

@@ -131,20 +131,6 @@ def test_an_encoded_chunk_is_the_mcap_librarys_chunk_record_and_its_indexes():
     assert (c.start_time, c.end_time) == (7, 49007)
 
 
-def test_a_cache_of_compressed_chunks_gives_the_same_bytes():
-    from planner.base.cache import ContentCache
-
-    K = 400
-    t = np.arange(K, dtype=np.int64) * 1_000_000
-    streams = [Stream(1, t, np.arange(K * 13, dtype=np.uint8).reshape(K, 13)), Stream(2, t[::9], [b"abc"] * len(t[::9]))]
-    kw = dict(profile="", library="t", schemas=[], channels=[("/a", "raw", 0, {}), ("/b", "raw", 0, {})], streams=streams,
-              metadata=[("m", {"k": "v"})], attachments=[("x.json", "application/json", b"{}")], chunk_size=1500, threads=2)
-    cold = write_mcap(**kw)
-    cache = ContentCache()
-    assert write_mcap(**kw, cache=cache) == cold and cache.stats()["misses"] > 3
-    assert write_mcap(**kw, cache=cache) == cold and cache.stats()["hits"] == cache.stats()["misses"]
-
-
 def test_an_encoded_chunk_holds_no_more_memory_than_its_bytes():
     """zstandard's result keeps a buffer of the bound of the compressed size (about the body's):
     a chunk kept in a cache, or in a file's parts, holds a copy of its exact size."""
