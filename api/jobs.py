@@ -25,8 +25,8 @@ takes its outcome; cancelling the computing job hands the computation to its old
 Artifacts are written atomically (temp file, fsync, rename) under their sha256, so no partial
 file can ever be served, and removed once no job references them.
 
-Here: the work of each kind, `run_job` and the dispatcher; the statements on the jobs table
-are `api.job_state`, the worker processes and their guard `api.workers`.
+Here: `run_job` and the dispatcher; the work of each kind is `api.job_work`, the statements on
+the jobs table are `api.job_state`, the worker processes and their guard `api.workers`.
 """
 
 from __future__ import annotations
@@ -60,6 +60,7 @@ from .job_state import (  # noqa: F401
     tenant_artifact_bytes,
     update_run,
 )
+from .job_work import _compile, _cue, _workspace
 from .worker_cache import compile_cache, stage_artifact
 from .workers import (  # noqa: F401
     _ACTIVE,
@@ -83,69 +84,6 @@ def worker_id() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def _compile(ride_doc: dict, rig_doc: dict, progress, budget=None, cache=None) -> tuple[bytes, dict]:
-    """A compile job's work: the verified MCAP and the report (with what the cache served)."""
-    from planner.export import bundle_mcap_bytes
-    from planner.model.ride import RideFile
-    from planner.pipeline import compile_ride
-    from planner.rigs import load_rig
-
-    ride = RideFile.model_validate(ride_doc)
-    before = cache.stats() if cache is not None else None
-    compiled = compile_ride(ride, rig=load_rig(rig_doc), progress=progress, budget=budget, cache=cache)
-    progress("export", 0.0)
-    t0 = time.perf_counter()
-    data = bundle_mcap_bytes(compiled.bundle, cache=cache)
-    timings = {k: round(v, 4) for k, v in compiled.timings_s.items() if k != "compile_total"}
-    timings["export"] = round(time.perf_counter() - t0, 4)
-    summary = compiled.summary()
-    report = {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": summary["segments"],
-              "verification": compiled.verification, "timings_s": timings}
-    if cache is not None:
-        after = cache.stats()
-        report["cache"] = {"hits": after["hits"] - before["hits"], "misses": after["misses"] - before["misses"]}
-    return data, report
-
-
-def read_telemetry(params: dict):
-    """The `planner.cueing.Telemetry` of a cue request (`api.models.CueRequest` as a dict); an
-    InputError naming the line or message and the column if it cannot be read."""
-    import base64
-    import binascii
-
-    from planner.base.errors import InputError
-    from planner.cueing.telemetry import telemetry_from_csv_text
-    from planner.cueing.telemetry_mcap import telemetry_from_mcap_bytes
-
-    if params["format"] == "csv":
-        if params.get("topic"):
-            raise InputError("topic names a topic of an MCAP; this telemetry is CSV", location="topic")
-        return telemetry_from_csv_text(params["telemetry"], source="telemetry")
-    try:
-        data = base64.b64decode(params["telemetry"], validate=True)
-    except (binascii.Error, ValueError):
-        raise InputError("format mcap: telemetry must be the MCAP file in base64", location="telemetry") from None
-    return telemetry_from_mcap_bytes(data, topic=params.get("topic"), source="telemetry")
-
-
-def _cue(params: dict, rig_doc: dict, progress, budget=None) -> tuple[bytes, dict]:
-    """A cue job's work: the verified MCAP of the cued ride, and the report (the compile's, the
-    scorecard, the ride document to store)."""
-    from planner.cueing import CueOptions, cue_ride
-    from planner.export import bundle_mcap_bytes
-    from planner.rigs import load_rig
-
-    tel = read_telemetry(params)
-    opts = CueOptions(method=params["method"], output_rate_hz=params["output_rate_hz"], rig=rig_doc.get("name", "williams2007"))
-    res = cue_ride(tel, name=params["name"], options=opts, progress=progress, rig=load_rig(rig_doc))
-    progress("export", 0.0)
-    compiled = res.compiled
-    data = bundle_mcap_bytes(compiled.bundle)
-    ride = res.ride.model_dump(mode="json") | {"rig": params["rig"]}
-    return data, {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": compiled.summary()["segments"],
-                  "verification": compiled.verification, "scorecard": res.scorecard, "ride": ride}
-
-
 def _store_ride(db_url: str, tenant: str, doc: dict) -> str:
     """Store a cued ride as a new ride of the tenant (revision 1); its id."""
     from planner.model.ride import RideFile, ride_sha256
@@ -161,27 +99,6 @@ def _store_ride(db_url: str, tenant: str, doc: dict) -> str:
         return row.id
 
 
-def _workspace(params: dict, rig_doc: dict, progress) -> tuple[bytes, dict]:
-    """A workspace job's work: the plot and the map's summary."""
-    from planner.rigs.loading import load_rig
-    from planner.tools.workspace import WorkspaceSpec, workspace_png
-
-    ws = WorkspaceSpec.model_validate(params).compute(load_rig(rig_doc), progress=progress)
-    progress("plot", 0.0)
-    return workspace_png(ws), {**ws.summary(), "feasible_mask": _packed_mask(ws.feasible)}
-
-
-def _packed_mask(feasible) -> dict:
-    """The map's feasible cells for the authoring tool's 3-D view: numpy.packbits (MSB first) of
-    the (nx, ny, nz) boolean grid in C order, base64 (125 000 cells → 21 kB)."""
-    import base64
-
-    import numpy as np
-
-    return {"encoding": "base64 packbits, C order (x, y, z), MSB first", "shape": list(feasible.shape),
-            "data": base64.b64encode(np.packbits(np.asarray(feasible, dtype=bool).ravel())).decode("ascii")}
-
-
 def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dict | None = None) -> str:
     """Run, verify and store one job of either kind under claim `token`. Runs in a worker
     process; returns the final state."""
@@ -190,6 +107,7 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
     from planner.pipeline.compile import Budget
 
     lim = JobLimits(**(limits or {}))
+    t_job = time.perf_counter()
     _ACTIVE.clear()
     with _session(db_url) as s:  # by its claim: a job cancelled meanwhile may have handed it to a follower
         job = s.scalar(select(JobRow).where(JobRow.run_token == token, JobRow.state == "running"))
@@ -226,20 +144,23 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
         elif kind == "cue":
             data, report = _cue(params or {}, rig_doc, progress)
         else:
-            budget = Budget(max_duration_s=lim.max_duration_s, max_samples=lim.max_samples, max_memory_mb=lim.max_memory_mb)
+            budget = Budget(max_duration_s=lim.max_duration_s, max_samples=lim.max_samples, max_memory_mb=lim.max_memory_mb,
+                            reserved_mb=lim.cache_bytes / 2**20)  # (its memory tier counts in the process's memory)
             data, report = _compile(ride_doc, rig_doc, progress, budget, compile_cache(artifact_dir, lim.cache_bytes))
-        _ACTIVE["storing"] = True  # from here on the guard lets the store finish (its limits still fail the job)
-        t_store = time.perf_counter()
-        sha, staged = stage_artifact(Path(artifact_dir), kind, data)
+        def stored(f) -> None:  # from the artifact's last byte on, the guard lets the store finish (its limits still fail the job)
+            data(f) if callable(data) else f.write(data)
+            _ACTIVE["storing"] = True
+
+        sha, staged, size = stage_artifact(Path(artifact_dir), kind, stored)
         try:
             if lim.max_artifact_bytes is not None:
                 with _uninterrupted(), _session(db_url) as s:
                     used = tenant_artifact_bytes(s, tenant)
                     known = s.scalar(select(func.count()).select_from(JobRow).where(JobRow.tenant_id == tenant, JobRow.artifact_sha256 == sha))
-                if not known and used + len(data) > lim.max_artifact_bytes:
+                if not known and used + size > lim.max_artifact_bytes:
                     return finish(state="failed", stage="failed", error={
-                        "error": "QuotaExceeded", "message": f"the artifact of {len(data)} bytes would take the tenant's stored "
-                        f"artifacts to {used + len(data)} bytes, over the quota of {lim.max_artifact_bytes} (VSS_MAX_ARTIFACT_BYTES): "
+                        "error": "QuotaExceeded", "message": f"the artifact of {size} bytes would take the tenant's stored "
+                        f"artifacts to {used + size} bytes, over the quota of {lim.max_artifact_bytes} (VSS_MAX_ARTIFACT_BYTES): "
                         f"delete rides or jobs"})
             path = artifact_path(Path(artifact_dir), sha, kind)
             if not path.is_file():
@@ -247,12 +168,14 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
                 os.replace(staged, path)  # atomic: the artifact appears whole or not at all
         finally:
             staged.unlink(missing_ok=True)  # (not renamed: over the quota, or the artifact was there)
-        if "timings_s" in report:
-            report["timings_s"]["store"] = round(time.perf_counter() - t_store, 4)
+        if "written_at" in report:  # the store: from the file's last byte to its name (fsync, the hash's end, the quota,
+            # the rename); the job: from its claim
+            report["timings_s"] |= {"store": round(time.perf_counter() - report.pop("written_at"), 4),
+                                    "total": round(time.perf_counter() - t_job, 4)}
         extra = {}
         if kind == "cue":  # the cued ride becomes a ride of the tenant
             extra = {"ride_id": _store_ride(db_url, tenant, report["ride"]), "revision": 1}
-        return finish(state="succeeded", progress=1.0, stage="done", artifact_sha256=sha, artifact_size=len(data),
+        return finish(state="succeeded", progress=1.0, stage="done", artifact_sha256=sha, artifact_size=size,
                       report=json.loads(json.dumps(report, default=float)), **extra)
     except Stopped as exc:
         return exc.state

@@ -30,35 +30,87 @@ def compile_cache(artifact_dir: str | Path, max_bytes: int):
 _SHA256: list = []
 
 
-def artifact_sha256(data: bytes) -> str:
-    """The sha256 (hex) of an artifact, through this worker process's `Sha256Prefixes`: the
-    unchanged first chunks of a recompiled track are not hashed again."""
+def _sha256_prefixes():
+    """This worker process's `Sha256Prefixes`: the unchanged first chunks of a recompiled
+    track are not hashed again."""
     if not _SHA256:
         from planner.base.cache import Sha256Prefixes
 
         _SHA256.append(Sha256Prefixes(entries=2048))
-    return _SHA256[0].hexdigest(data)
+    return _SHA256[0]
 
 
 #: Where an artifact is written before its name (its sha256) is known: a directory of the store.
 STAGING_DIR = "staging"
 
 
-def stage_artifact(artifact_dir: Path, kind: str, data: bytes) -> tuple[str, Path]:
-    """The artifact's sha256 and a temp file of the store holding `data`, fsynced, for the
-    caller to rename to its name: hashed (`artifact_sha256`) and written side by side in two
-    threads (both release the GIL), so the store costs the longer of the two, not their sum."""
-    from concurrent.futures import ThreadPoolExecutor
+class _HashedFile:
+    """A binary file whose bytes are also fed to a sha256 stream by a second thread (hashing
+    releases the GIL), as they are written: the hash costs the writer no time but the hand-over."""
 
+    def __init__(self, f, stream):
+        import queue
+        import threading
+
+        self._f, self._stream, self.size = f, stream, 0
+        self._q: queue.SimpleQueue = queue.SimpleQueue()
+        self._failed: list[BaseException] = []
+        self._thread = threading.Thread(target=self._hash, name="vss-hash", daemon=True)
+        self._thread.start()
+
+    def _hash(self) -> None:
+        while (data := self._q.get()) is not None:
+            if not self._failed:
+                try:
+                    self._stream.update(data)
+                except BaseException as exc:  # noqa: BLE001  (raised by hexdigest, in the writer's thread)
+                    self._failed.append(exc)
+
+    def write(self, data) -> int:
+        self._f.write(data)
+        self._q.put(data if isinstance(data, bytes) else bytes(data))
+        self.size += len(data)
+        return len(data)
+
+    def hexdigest(self) -> str:
+        self.close()
+        if self._failed:
+            raise self._failed[0]
+        return self._stream.hexdigest()
+
+    def close(self) -> None:
+        if self._thread.is_alive():
+            self._q.put(None)
+            self._thread.join()
+
+
+def stage_artifact(artifact_dir: Path, kind: str, data) -> tuple[str, Path, int]:
+    """The artifact's sha256, a temp file of the store holding it (fsynced, for the caller to
+    rename to its name) and its size. `data`: the bytes, or a function writing them to a binary
+    file (a track file is written as its verification runs: `planner.export.write_verified`);
+    hashed as written, by this worker's `Sha256Prefixes` in a second thread, so the store costs
+    the longer of the two, not their sum."""
     from planner.export.track_file import staged_file
 
     from .job_state import ARTIFACT_EXT
 
-    with ThreadPoolExecutor(1, thread_name_prefix="vss-hash") as pool:
-        sha = pool.submit(artifact_sha256, data)
-        tmp = staged_file(artifact_dir / STAGING_DIR / f"new.{ARTIFACT_EXT[kind]}", data)
+    box: list[_HashedFile] = []
+
+    def write(f) -> None:
+        hf = _HashedFile(f, _sha256_prefixes().stream())
+        box.append(hf)
         try:
-            return sha.result(), tmp
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
+            data(hf) if callable(data) else hf.write(data)
+        finally:
+            hf.close()
+
+    try:
+        tmp = staged_file(artifact_dir / STAGING_DIR / f"new.{ARTIFACT_EXT[kind]}", write)
+    finally:
+        for hf in box:
+            hf.close()
+    try:
+        return box[0].hexdigest(), tmp, box[0].size
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise

@@ -8,8 +8,9 @@ times), each recompiled through the cache and checked byte for byte against a co
 the edited ride. Then through the service: `vss serve` on a temporary SQLite data directory with
 one worker process; the ride is stored and compiled once (the worker warms up), then each edit is
 PUT and compiled, timed from the compile request to `succeeded` with the MCAP stored (target
-≤ 1.0 s), with the job's own seconds per stage (its report's `timings_s`; the rest of the
-wall time is the service's: the request, the queue, the database). Prints per-stage seconds,
+≤ 1.0 s), with the job's own seconds per stage (its report's `timings_s`: the export writes
+the store's staged file, the store is from its last byte to its name, total the job in its
+worker; the rest of the wall time is the service's: the request, the queue, the database). Prints per-stage seconds,
 what the cache served, and the ratios to cold.
 """
 
@@ -113,7 +114,7 @@ def through_service(doc: dict, edits: list[int]) -> None:
             print(f"service: edit keyframes[{i:>2}] {s:7.2f} s   submit → succeeded, MCAP stored ({hit.get('hits')} steps reused, "
                   f"{hit.get('misses')} computed); target 1.0 s: {'met' if s <= 1.0 else 'MISSED'}   "
                   + "  ".join(f"{k} {v:.2f}" for k, v in stages.items())
-                  + (f"  service {s - sum(stages.values()):.2f}" if stages else ""))
+                  + (f"  service {s - stages['total']:.2f}" if "total" in stages else f"  service {s - sum(stages.values()):.2f}"))
     finally:
         proc.terminate()
         proc.wait(timeout=30)

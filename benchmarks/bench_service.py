@@ -126,16 +126,19 @@ def healthz_under_load(url: str, duration: int, clients: int = 40) -> dict:
 
 MEMORY_PROBE = """
 import json, resource, sys, time
-from api.jobs import _compile
+from api.job_work import _compile
 from planner.model.ride import ride_from_document
 seconds, rate = float(sys.argv[1]), float(sys.argv[2])
 doc = {"format": "vss-ride/1", "name": "mem", "output_rate_hz": rate,
        "keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"motion": "sine", "duration": seconds, "amplitude": [0.05, 0, 0.05, 2, 0, 0],
                       "omega_rad_s": [0.5, 0, 0.7, 0.6, 0, 0]}]}
 t = time.perf_counter()
-data, report = _compile(ride_from_document(doc).model_dump(mode="json"), __import__("planner.rigs.loading", fromlist=["x"]).load_rig("williams2007").to_json_dict(), lambda s, f: None)
+write, report = _compile(ride_from_document(doc).model_dump(mode="json"), __import__("planner.rigs.loading", fromlist=["x"]).load_rig("williams2007").to_json_dict(), lambda s, f: None)
+with open(sys.argv[3], "wb") as f:  # as the store does: the track file streamed to a staged file
+    write(f)
+    size = f.tell()
 print(json.dumps({"samples": report["samples"], "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
-                  "seconds": time.perf_counter() - t, "mcap_mb": len(data) / 2**20}))
+                  "seconds": time.perf_counter() - t, "mcap_mb": size / 2**20}))
 """
 
 
@@ -143,9 +146,11 @@ def compile_memory(rate_hz: float = 1000.0, lengths=(30.0, 120.0)) -> list[dict]
     """Peak RSS of a compile (as a job runs it, the MCAP bytes included) for tracks of `lengths`
     seconds at `rate_hz`, each in a fresh process."""
     out = []
-    for sec in lengths:
-        p = subprocess.run([sys.executable, "-c", MEMORY_PROBE, str(sec), str(rate_hz)], capture_output=True, text=True, cwd=ROOT, check=True)
-        out.append(json.loads(p.stdout.strip().splitlines()[-1]) | {"track_s": sec})
+    with tempfile.TemporaryDirectory(prefix="vss-bench-mem-") as d:
+        for sec in lengths:
+            p = subprocess.run([sys.executable, "-c", MEMORY_PROBE, str(sec), str(rate_hz), str(Path(d) / "track.mcap")],
+                               capture_output=True, text=True, cwd=ROOT, check=True)
+            out.append(json.loads(p.stdout.strip().splitlines()[-1]) | {"track_s": sec})
     return out
 
 
@@ -172,7 +177,15 @@ def main() -> None:
     ap.add_argument("--duration", type=int, default=10)
     ap.add_argument("--connections", type=int, nargs="+", default=[4, 16])
     ap.add_argument("--jobs", type=int, default=20)
+    ap.add_argument("--memory-only", action="store_true", help="only the peak memory of compiles (the cost model)")
+    ap.add_argument("--lengths", type=float, nargs="+", default=[30.0, 120.0], help="track seconds of the memory probes")
     args = ap.parse_args()
+    if not args.memory_only:
+        throughput(args)
+    memory(args.lengths)
+
+
+def throughput(args) -> None:
     tmp = Path(tempfile.mkdtemp())
     p, url = start(0, tmp)
     try:
@@ -204,7 +217,10 @@ def main() -> None:
         finally:
             p.terminate()
             p.wait()
-    mem = compile_memory()
+
+
+def memory(lengths: list[float]) -> None:
+    mem = compile_memory(lengths=tuple(lengths))
     (a, b) = mem[0], mem[-1]
     per_sample = (b["rss_mb"] - a["rss_mb"]) * 2**20 / (b["samples"] - a["samples"])
     base = a["rss_mb"] - per_sample * a["samples"] / 2**20

@@ -14,7 +14,8 @@ from planner.tools.workspace import WorkspaceSpec
 from ..db import JobRow
 from ..deps import PrincipalDep, SessionDep, SettingsDep
 from ..http import none_match
-from ..jobs import FINAL, artifact_path, cancel, collect_artifacts, delete_jobs, read_telemetry
+from ..job_work import read_telemetry
+from ..jobs import FINAL, artifact_path, cancel, collect_artifacts, delete_jobs
 from ..models import CueRequest, JobOut
 from ..openapi import binary, errors, headers
 from ..problems import Problem, problem_response

@@ -345,11 +345,11 @@ def memo(cache: ContentCache | None, name: str, inputs: tuple, compute: Callable
 class Sha256Prefixes:
     """SHA-256 of byte strings that share prefixes with earlier ones, without hashing those
     prefixes again: the hash state after every whole `piece`-byte prefix is kept in memory (the
-    last `entries` of them), found by a BLAKE3 chain over the pieces (key₀ = BLAKE3 of the first
-    piece, keyᵢ = BLAKE3(keyᵢ₋₁ ‖ BLAKE3 of piece i), so equal keys mean equal prefixes), and
-    the hash resumes after the longest prefix it knows. SHA-256 runs at ~0.2–0.3 GB/s here and
+    last `entries` of them), found by a BLAKE3 chain over the pieces (keyᵢ = BLAKE3(keyᵢ₋₁ ‖
+    BLAKE3 of piece i) from an empty key₋₁, so equal keys mean equal prefixes), and the hash
+    resumes after the longest prefix it knows (as the bytes come: `stream`). SHA-256 runs at ~0.2–0.3 GB/s here and
     BLAKE3 at ~3 GB/s: a recompiled track whose first chunks are unchanged is hashed in what its
-    changed tail costs. The digests are hashlib's (tested). Thread-safe."""
+    changed tail costs. The digests are hashlib's (tested). Thread-safe (a stream is one thread's)."""
 
     def __init__(self, piece: int = 1 << 20, entries: int = 8192):
         self.piece, self.entries = int(piece), int(entries)
@@ -359,29 +359,89 @@ class Sha256Prefixes:
         self.hashed_bytes = 0
 
     def hexdigest(self, data) -> str:
+        s = self.stream()
+        s.update(data)
+        return s.hexdigest()
+
+    def stream(self) -> _Sha256Stream:
+        """An incremental hash (`update(bytes)` any number of times, then `hexdigest()`):
+        a known prefix is resumed as it is met, so bytes can be hashed as they are written."""
+        return _Sha256Stream(self)
+
+    def _known(self, key: bytes):
+        with self._lock:
+            state = self._states.get(key)
+            if state is not None:
+                self._states.move_to_end(key)
+            return state
+
+    def _keep(self, key: bytes, state) -> None:
+        with self._lock:
+            self._states[key] = state
+            while len(self._states) > self.entries:
+                self._states.popitem(last=False)
+
+
+class _Sha256Stream:
+    """`Sha256Prefixes.stream()`: whole pieces are chained (BLAKE3) as they come; while their
+    prefix is known its state is taken, and after an unknown piece up to `AHEAD` more are held
+    unhashed (a longer prefix may be known beyond an evicted one) before hashing resumes from
+    the last known state; from then on every piece is hashed and its state kept."""
+
+    AHEAD = 8
+
+    def __init__(self, owner: Sha256Prefixes):
         import hashlib
 
-        mv = memoryview(data).cast("B")
-        P = self.piece
-        n = len(mv) // P
-        keys, key = [], b""
-        for i in range(n):
-            key = blake3.blake3(key + blake3.blake3(mv[i * P : (i + 1) * P]).digest()).digest()
-            keys.append(key)
-        h, start = hashlib.sha256(), 0
-        with self._lock:
-            for i in range(n - 1, -1, -1):
-                state = self._states.get(keys[i])
-                if state is not None:
-                    self._states.move_to_end(keys[i])
-                    h, start = state.copy(), i + 1
-                    break
-        for i in range(start, n):
-            h.update(mv[i * P : (i + 1) * P])
-            with self._lock:
-                self._states[keys[i]] = h.copy()
-                while len(self._states) > self.entries:
-                    self._states.popitem(last=False)
-        h.update(mv[n * P :])
-        self.hashed_bytes = len(mv) - start * P
+        self._o, self._buf, self._key = owner, bytearray(), b""
+        self._h = hashlib.sha256()  # the state after the prefix known or hashed so far
+        self._pending: list[tuple[bytes, bytes]] = []  # (key, piece) after it, not hashed yet
+        self._diverged = False
+        self._hashed = 0
+
+    def update(self, data) -> None:
+        mv, P = memoryview(data).cast("B"), self._o.piece
+        i = 0
+        if self._buf:
+            i = min(P - len(self._buf), len(mv))
+            self._buf += mv[:i]
+            if len(self._buf) < P:
+                return
+            self._piece(bytes(self._buf))
+            self._buf = bytearray()
+        while len(mv) - i >= P:
+            self._piece(mv[i : i + P])
+            i += P
+        self._buf += mv[i:]
+
+    def _piece(self, piece) -> None:
+        self._key = key = blake3.blake3(self._key + blake3.blake3(piece).digest()).digest()
+        if not self._diverged:
+            state = self._o._known(key)
+            if state is not None:
+                self._h, self._pending = state.copy(), []
+                return
+            self._pending.append((key, bytes(piece)))
+            if len(self._pending) <= self.AHEAD:
+                return
+            self._flush()
+            return
+        self._hash(key, piece)
+
+    def _hash(self, key: bytes, piece) -> None:
+        self._h.update(piece)
+        self._hashed += len(piece)
+        self._o._keep(key, self._h.copy())
+
+    def _flush(self) -> None:
+        self._diverged = True
+        for key, piece in self._pending:
+            self._hash(key, piece)
+        self._pending = []
+
+    def hexdigest(self) -> str:
+        self._flush()
+        h = self._h.copy()
+        h.update(self._buf)
+        self._o.hashed_bytes = self._hashed + len(self._buf)
         return h.hexdigest()

@@ -133,13 +133,18 @@ def _mcap_arguments(bundle: TrackBundle, start_time_ns: int, threads: int | None
                 metadata=metadata, attachments=attachments)
 
 
-def write_bundle(bundle: TrackBundle, path: str | Path, *, start_time_ns: int = 0, threads: int | None = None, cache=None) -> Path:
+def write_bundle(bundle: TrackBundle, path: str | Path | BinaryIO, *, start_time_ns: int = 0, threads: int | None = None,
+                 cache=None) -> Path | BinaryIO:
     """Write a verified track bundle's MCAP atomically (temp file, fsync, rename), streamed to
-    the file (the same bytes as `bundle_mcap_bytes`, never all in memory). With a `cache`
-    (`planner.base.cache.ContentCache`), chunks it has seen are not made again."""
+    the file (the same bytes as `bundle_mcap_bytes`, never all in memory); or, given a binary
+    file instead of a path, to that file from its position (the service's staged file). With a
+    `cache` (`planner.base.cache.ContentCache`), chunks it has seen are not made again."""
     from .writer import write_chunks
 
     arguments = _mcap_arguments(bundle, start_time_ns, threads, cache)  # (refuses before any file is made)
+    if not isinstance(path, (str, os.PathLike)):
+        write_chunks(**arguments, out=path)
+        return path
     return write_atomic(path, lambda f: write_chunks(**arguments, out=f))
 
 

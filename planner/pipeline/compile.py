@@ -38,21 +38,24 @@ from .segments import Segment, build_segments
 
 
 #: What a compile holds in memory per track sample (arrays of the track, tensions, verification
-#: temporaries, the MCAP bytes), and what it needs besides (imports, solvers) [bytes];
-#: measured by benchmarks/bench_service.py (README "Cost model").
-BYTES_PER_SAMPLE = 7_800
-BASE_BYTES = 400 * 2**20
+#: temporaries, the track file's chunks), and what it needs besides (imports, solvers) [bytes]:
+#: upper bounds of what benchmarks/bench_service.py measures (README "Cost model": 205 MB +
+#: 2.2 KB per sample from 30 000 to 900 000 samples, planner 0.9.0), with a quarter to spare.
+BYTES_PER_SAMPLE = 2_800
+BASE_BYTES = 300 * 2**20
 
 
 @dataclass(frozen=True)
 class Budget:
     """Bounds on one compile's cost, checked after the segments are timed and before any
     sampling: the planned duration [s], the samples (duration × rate) and the estimated
-    memory [MB] (`BASE_BYTES + BYTES_PER_SAMPLE` per sample). None: unbounded."""
+    memory [MB] (`BASE_BYTES + BYTES_PER_SAMPLE` per sample, plus `reserved_mb` the process
+    holds besides: a service worker's cache). None: unbounded."""
 
     max_duration_s: float | None = None
     max_samples: int | None = None
     max_memory_mb: float | None = None
+    reserved_mb: float = 0.0
 
     @staticmethod
     def memory_mb(samples: int) -> float:
@@ -67,10 +70,11 @@ class Budget:
         if self.max_samples is not None and samples > self.max_samples:
             errors.append({"loc": "output_rate_hz", "msg": f"the planned track has {samples} samples ({duration_s:.1f} s at {rate_hz:g} Hz), "
                                                            f"over the limit of {self.max_samples}"})
-        mem = self.memory_mb(samples)
+        mem = self.memory_mb(samples) + self.reserved_mb
         if self.max_memory_mb is not None and mem > self.max_memory_mb:
-            errors.append({"loc": "output_rate_hz", "msg": f"compiling {samples} samples needs about {mem:.0f} MB, over the limit of "
-                                                           f"{self.max_memory_mb:g} MB"})
+            beside = f" (with the {self.reserved_mb:.0f} MB the worker's cache may hold)" if self.reserved_mb else ""
+            errors.append({"loc": "output_rate_hz", "msg": f"compiling {samples} samples needs about {mem:.0f} MB{beside}, over the "
+                                                           f"limit of {self.max_memory_mb:g} MB"})
         if errors:
             raise BudgetError(errors, duration_s=duration_s, samples=samples, memory_mb=mem)
 

@@ -6,6 +6,8 @@ import subprocess
 import sys
 import time
 
+import pytest
+
 from api.jobs import sweep_temp_files
 from planner.export.track_file import write_atomic
 
@@ -95,18 +97,36 @@ def test_a_rides_job_goes_to_the_worker_that_compiled_it_last(tmp_path):
 
 def test_a_staged_artifact_is_hashed_written_and_named_for_its_writer(tmp_path):
     """`stage_artifact`: the sha256 of the bytes (hashlib's, the second time resumed after
-    the shared prefix) and an fsynced temp file in the store holding them, named so that the
-    sweeper of dead writers' leftovers knows it; nothing under an artifact's name yet."""
+    the shared prefix), given whole or written by a function in writes of any size, its size,
+    and an fsynced temp file in the store holding them, named so that the sweeper of dead
+    writers' leftovers knows it; nothing under an artifact's name yet. A writer that fails
+    leaves no file."""
     import hashlib
 
     from api.job_state import artifact_path
-    from api.worker_cache import stage_artifact
+    from api.worker_cache import STAGING_DIR, stage_artifact
 
     data = os.urandom(3 * 2**20 + 123)
-    for blob in (data, data[: 2 * 2**20] + b"edited"):
-        sha, tmp = stage_artifact(tmp_path, "compile", blob)
-        assert sha == hashlib.sha256(blob).hexdigest()
-        assert tmp.read_bytes() == blob and tmp.name.startswith(".new.mcap.") and tmp.parent.parent == tmp_path
-        assert not artifact_path(tmp_path, sha).exists()
-        assert sweep_temp_files(tmp_path, lease_s=3600) == 0  # its writer (this process) is alive
-        tmp.unlink()
+
+    def in_pieces(blob):
+        def write(f):
+            for i in range(0, len(blob), 300_001):
+                f.write(memoryview(blob)[i : i + 300_001])
+        return write
+
+    for blob in (data, data[: 2 * 2**20] + b"edited", data[: 2**20 + 5] + b"again"):
+        for given in (blob, in_pieces(blob)):
+            sha, tmp, size = stage_artifact(tmp_path, "compile", given)
+            assert sha == hashlib.sha256(blob).hexdigest() and size == len(blob)
+            assert tmp.read_bytes() == blob and tmp.name.startswith(".new.mcap.") and tmp.parent.parent == tmp_path
+            assert not artifact_path(tmp_path, sha).exists()
+            assert sweep_temp_files(tmp_path, lease_s=3600) == 0  # its writer (this process) is alive
+            tmp.unlink()
+
+    def failing(f):
+        f.write(data[:12345])
+        raise OSError("disk full")
+
+    with pytest.raises(OSError, match="disk full"):
+        stage_artifact(tmp_path, "compile", failing)
+    assert list((tmp_path / STAGING_DIR).iterdir()) == []

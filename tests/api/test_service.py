@@ -256,8 +256,9 @@ def test_an_edited_ride_recompiles_from_the_workers_cache_to_the_cold_bytes(serv
     assert job["state"] == "succeeded", job["error"]
     assert job["report"]["cache"]["hits"] >= 1  # at least the unchanged first move
     stages = job["report"]["timings_s"]  # where the job's time went
-    assert set(stages) == {"segments_and_timing", "sampling_and_tensions", "verification", "export", "store"}
+    assert set(stages) == {"segments_and_timing", "sampling_and_tensions", "verification", "export", "store", "total"}
     assert all(v >= 0 for v in stages.values())
+    assert stages["total"] >= sum(v for k, v in stages.items() if k != "total") - 1e-3  # (one after the other, in the worker)
     # (the track's sha256 below is resumed from the unchanged prefix of the first compile's)
     cold = bundle_mcap_bytes(compile_ride(RideFile.model_validate(edited)).bundle)
     assert hashlib.sha256(cold).hexdigest() == job["track_sha256"]

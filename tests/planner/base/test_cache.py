@@ -209,6 +209,32 @@ def test_sha256_prefixes_are_hashlibs(seed, n, cut, tail):
     assert hp.hexdigest(a) == hashlib.sha256(a).hexdigest()
 
 
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(0, 9000), cut=st.integers(0, 9000), writes=st.lists(st.integers(1, 2500), min_size=1, max_size=12))
+def test_a_sha256_stream_in_any_writes_is_hashlibs_and_resumes_a_known_prefix(seed, n, cut, writes):
+    """Bytes hashed as they are written, in writes of any size: hashlib's digest; a second
+    string sharing a prefix resumes after its whole known pieces, as `hexdigest` does."""
+    import hashlib
+
+    from planner.base.cache import Sha256Prefixes
+
+    rng = np.random.default_rng(seed)
+    a = rng.integers(0, 256, n, dtype=np.uint8).tobytes()
+    b = a[: min(cut, n)] + rng.integers(0, 256, 3000, dtype=np.uint8).tobytes()
+    hp = Sha256Prefixes(piece=1000, entries=64)
+    assert hp.hexdigest(a) == hashlib.sha256(a).hexdigest()
+    s, pos, k = hp.stream(), 0, 0
+    while pos < len(b):
+        step = writes[k % len(writes)]
+        s.update(b[pos : pos + step])
+        pos, k = pos + step, k + 1
+    assert s.hexdigest() == hashlib.sha256(b).hexdigest()
+    same = 0
+    while same + 1000 <= min(len(a), len(b)) and a[same : same + 1000] == b[same : same + 1000]:
+        same += 1000
+    assert hp.hashed_bytes == len(b) - same
+
+
 def test_sha256_prefixes_forget_beyond_their_entries():
     import hashlib
 
