@@ -147,6 +147,7 @@ def run_job(job_id: str, token: str, db_url: str, artifact_dir: str, limits: dic
             budget = Budget(max_duration_s=lim.max_duration_s, max_samples=lim.max_samples, max_memory_mb=lim.max_memory_mb,
                             reserved_mb=lim.cache_bytes / 2**20)  # (its memory tier counts in the process's memory)
             data, report = _compile(ride_doc, rig_doc, progress, budget, compile_cache(artifact_dir, lim.cache_bytes))
+
         def stored(f) -> None:  # from the artifact's last byte on, the guard lets the store finish (its limits still fail the job)
             data(f) if callable(data) else f.write(data)
             _ACTIVE["storing"] = True

@@ -87,9 +87,10 @@ class _HashedFile:
 def stage_artifact(artifact_dir: Path, kind: str, data) -> tuple[str, Path, int]:
     """The artifact's sha256, a temp file of the store holding it (fsynced, for the caller to
     rename to its name) and its size. `data`: the bytes, or a function writing them to a binary
-    file (a track file is written as its verification runs: `planner.export.write_verified`);
+    file (a track file: `planner.export.write_bundle` streams it there, never whole in memory);
     hashed as written, by this worker's `Sha256Prefixes` in a second thread, so the store costs
-    the longer of the two, not their sum."""
+    the longer of the two, not their sum (what the hash has not reached yet is held by
+    reference: the writer's own bytes objects)."""
     from planner.export.track_file import staged_file
 
     from .job_state import ARTIFACT_EXT
@@ -104,11 +105,7 @@ def stage_artifact(artifact_dir: Path, kind: str, data) -> tuple[str, Path, int]
         finally:
             hf.close()
 
-    try:
-        tmp = staged_file(artifact_dir / STAGING_DIR / f"new.{ARTIFACT_EXT[kind]}", write)
-    finally:
-        for hf in box:
-            hf.close()
+    tmp = staged_file(artifact_dir / STAGING_DIR / f"new.{ARTIFACT_EXT[kind]}", write)
     try:
         return box[0].hexdigest(), tmp, box[0].size
     except BaseException:

@@ -347,9 +347,10 @@ class Sha256Prefixes:
     prefixes again: the hash state after every whole `piece`-byte prefix is kept in memory (the
     last `entries` of them), found by a BLAKE3 chain over the pieces (keyᵢ = BLAKE3(keyᵢ₋₁ ‖
     BLAKE3 of piece i) from an empty key₋₁, so equal keys mean equal prefixes), and the hash
-    resumes after the longest prefix it knows (as the bytes come: `stream`). SHA-256 runs at ~0.2–0.3 GB/s here and
-    BLAKE3 at ~3 GB/s: a recompiled track whose first chunks are unchanged is hashed in what its
-    changed tail costs. The digests are hashlib's (tested). Thread-safe (a stream is one thread's)."""
+    resumes after the longest prefix it knows (also as the bytes come: `stream`). SHA-256 runs
+    at ~0.2–0.3 GB/s here and BLAKE3 at ~3 GB/s: a recompiled track whose first chunks are
+    unchanged is hashed in what its changed tail costs. The digests are hashlib's (tested).
+    Thread-safe (a stream is one thread's)."""
 
     def __init__(self, piece: int = 1 << 20, entries: int = 8192):
         self.piece, self.entries = int(piece), int(entries)
