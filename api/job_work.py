@@ -57,21 +57,25 @@ def read_telemetry(params: dict):
     return telemetry_from_mcap_bytes(data, topic=params.get("topic"), source="telemetry")
 
 
-def _cue(params: dict, rig_doc: dict, progress, budget=None) -> tuple[bytes, dict]:
-    """A cue job's work: the verified MCAP of the cued ride, and the report (the compile's, the
-    scorecard, the ride document to store)."""
+def _cue(params: dict, rig_doc: dict, progress, budget=None) -> tuple[Callable, dict]:
+    """A cue job's work: a function writing the verified MCAP of the cued ride to a file (as a
+    compile's, streamed), and the report (the compile's, the scorecard, the ride document to
+    store)."""
     from planner.cueing import CueOptions, cue_ride
-    from planner.export import bundle_mcap_bytes
+    from planner.export import write_bundle
     from planner.rigs import load_rig
 
     tel = read_telemetry(params)
     opts = CueOptions(method=params["method"], output_rate_hz=params["output_rate_hz"], rig=rig_doc.get("name", "williams2007"))
     res = cue_ride(tel, name=params["name"], options=opts, progress=progress, rig=load_rig(rig_doc))
-    progress("export", 0.0)
     compiled = res.compiled
-    data = bundle_mcap_bytes(compiled.bundle)
+
+    def write(f) -> None:
+        progress("export", 0.0)
+        write_bundle(compiled.bundle, f)
+
     ride = res.ride.model_dump(mode="json") | {"rig": params["rig"]}
-    return data, {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": compiled.summary()["segments"],
+    return write, {"duration_s": compiled.duration, "samples": compiled.track.n_samples, "segments": compiled.summary()["segments"],
                   "verification": compiled.verification, "scorecard": res.scorecard, "ride": ride}
 
 
