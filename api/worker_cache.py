@@ -5,7 +5,9 @@ each per process; nothing here is shared with another process but the cache's di
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import BinaryIO
 
 #: This worker process's cache of compile steps, by (directory, bytes).
 _CACHES: dict = {}
@@ -84,10 +86,10 @@ class _HashedFile:
             self._thread.join()
 
 
-def stage_artifact(artifact_dir: Path, kind: str, data) -> tuple[str, Path, int]:
+def stage_artifact(artifact_dir: Path, kind: str, write: Callable[[BinaryIO], object]) -> tuple[str, Path, int]:
     """The artifact's sha256, a temp file of the store holding it (fsynced, for the caller to
-    rename to its name) and its size. `data`: the bytes, or a function writing them to a binary
-    file (a track file: `planner.export.write_bundle` streams it there, never whole in memory);
+    rename to its name) and its size. `write` writes the artifact to a binary file (a track
+    file: `planner.export.write_bundle` streams it there, never whole in memory);
     hashed as written, by this worker's `Sha256Prefixes` in a second thread, so the store costs
     the longer of the two, not their sum (what the hash has not reached yet is held by
     reference: the writer's own bytes objects)."""
@@ -97,15 +99,15 @@ def stage_artifact(artifact_dir: Path, kind: str, data) -> tuple[str, Path, int]
 
     box: list[_HashedFile] = []
 
-    def write(f) -> None:
+    def hashed(f) -> None:
         hf = _HashedFile(f, _sha256_prefixes().stream())
         box.append(hf)
         try:
-            data(hf) if callable(data) else hf.write(data)
+            write(hf)
         finally:
             hf.close()
 
-    tmp = staged_file(artifact_dir / STAGING_DIR / f"new.{ARTIFACT_EXT[kind]}", write)
+    tmp = staged_file(artifact_dir / STAGING_DIR / f"new.{ARTIFACT_EXT[kind]}", hashed)
     try:
         return box[0].hexdigest(), tmp, box[0].size
     except BaseException:

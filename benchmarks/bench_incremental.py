@@ -10,8 +10,8 @@ one worker process; the ride is stored and compiled once (the worker warms up), 
 PUT and compiled, timed from the compile request to `succeeded` with the MCAP stored (target
 ≤ 1.0 s), with the job's own seconds per stage (its report's `timings_s`: the export writes
 the store's staged file, the store is from its last byte to its name, total the job in its
-worker; the rest of the wall time is the service's: the request, the queue, the database). Prints per-stage seconds,
-what the cache served, and the ratios to cold.
+worker; the rest of the wall time is the service's: the request, the queue, the database).
+Prints per-stage seconds, what the cache served, and the ratios to cold.
 """
 
 from __future__ import annotations

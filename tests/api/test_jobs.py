@@ -97,7 +97,7 @@ def test_a_rides_job_goes_to_the_worker_that_compiled_it_last(tmp_path):
 
 def test_a_staged_artifact_is_hashed_written_and_named_for_its_writer(tmp_path):
     """`stage_artifact`: the sha256 of the bytes (hashlib's, the second time resumed after
-    the shared prefix), given whole or written by a function in writes of any size, its size,
+    the shared prefix), written whole or in writes of any size, its size,
     and an fsynced temp file in the store holding them, named so that the sweeper of dead
     writers' leftovers knows it; nothing under an artifact's name yet. A writer that fails
     leaves no file."""
@@ -115,7 +115,7 @@ def test_a_staged_artifact_is_hashed_written_and_named_for_its_writer(tmp_path):
         return write
 
     for blob in (data, data[: 2 * 2**20] + b"edited", data[: 2**20 + 5] + b"again"):
-        for given in (blob, in_pieces(blob)):
+        for given in (lambda f, blob=blob: f.write(blob), in_pieces(blob)):
             sha, tmp, size = stage_artifact(tmp_path, "compile", given)
             assert sha == hashlib.sha256(blob).hexdigest() and size == len(blob)
             assert tmp.read_bytes() == blob and tmp.name.startswith(".new.mcap.") and tmp.parent.parent == tmp_path
