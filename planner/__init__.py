@@ -11,4 +11,8 @@ Public entry points: `planner.rigs.load_rig`, `planner.model.ride.load_ride`,
 physics in `planner.physics` (kinematics, statics, distribution, feasibility).
 """
 
-__version__ = "0.9.0"
+from .base.dispatch import pin as _pin_cpu_dispatch
+
+_pin_cpu_dispatch()  # first, before numpy is imported: the same track bytes on every x86-64 machine
+
+__version__ = "0.9.1"

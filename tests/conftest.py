@@ -2,6 +2,8 @@ import json
 import os
 from pathlib import Path
 
+import planner  # noqa: F401  (first: it pins numpy's CPU dispatch before numpy is imported)
+
 import numpy as np
 import pytest
 from hypothesis import settings

@@ -178,14 +178,15 @@ def test_orientation_differences_match_scipy():
 # -- the verification by blocks (issue 17) -------------------------------------------------------
 
 #: sha256 of json.dumps(report, sort_keys=True) of car_chicane's track and three tampered ones,
-#: recorded with the whole-track verifier of planner 0.8.0 (before the blocks): the blocks give
-#: the same reports to the bit. (When the golden tracks are recorded anew, so are these: from
+#: recorded with the whole-track verifier of planner 0.8.0 (before the blocks), and again for
+#: 0.9.1 (the CPU dispatch pinned at x86-64-v3, `planner.base.dispatch`): the blocks give the
+#: same reports to the bit. (When the golden tracks are recorded anew, so are these: from
 #: `_one_block`, which is that whole-track computation.)
 WHOLE_TRACK_REPORTS = {
-    "good": "34ccdafe6fbdf0ab94cba90b86b186836d03aa39236bc5da5773f3cc5bfd05e6",
-    "tension": "701ec5a11daabdf5d93188d94f4c3fd39fa4e5fc2ef6b00cf99c09e2211c1f88",
-    "scaled": "a28d896942b8349d9528edda487e71663ee745336cde4a10f3565a7abd7d4ad5",
-    "lengths": "56fcde988c6d45a9488a86113665c7e52d118f5c85d3af28489ac393067a1fc3",
+    "good": "d9611749e51b70211d0fce321643bf08eb5e538c30d6864731404847a3d736de",
+    "tension": "6d6de5cf726e2163ab5fe5a4a5f5fd640d98d58f9e5c3aa762f6e06078cce9fb",
+    "scaled": "a7cd6d457cca8f1d49ba6e028d4dd839da30a957abfcaab328adf27c7776f0c0",
+    "lengths": "4a90a78f4485b0d02574bc162527f69d9a5c1b17998ef4dd294113896d5f56e4",
 }
 
 
@@ -247,7 +248,6 @@ def test_a_cache_threads_and_an_edit_keep_the_report(long_track, monkeypatch):
     warm, and, after an edit of a block in the middle (of the small blocks), from the cache's
     other blocks as from none; the warm runs compute nothing."""
     import planner.base.parallel
-    import planner.verification.memo as memo
     import planner.verification.verify as verify
     from planner.base.cache import ContentCache
 
@@ -263,7 +263,6 @@ def test_a_cache_threads_and_an_edit_keep_the_report(long_track, monkeypatch):
     for size in (2048, 8192):  # blocks of 2048 and 8192 (the default): an edit inside one of them
         monkeypatch.setattr(verify, "RANGE_SAMPLES", size)
         monkeypatch.setattr(verify, "STOP_RANGE_SAMPLES", size)
-        monkeypatch.setattr(memo, "DIGEST_BLOCK", min(size, 8192))
         cache = ContentCache()
         _report(track, rig_doc, limits, cache=cache)
         for edit in (lambda x: x * (1 + 1e-7), lambda x: 5.0):  # passing, failing
