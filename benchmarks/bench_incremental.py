@@ -7,8 +7,8 @@ In one process: the cold compile + export, the same ride again through a filled 
 times), each recompiled through the cache and checked byte for byte against a cold compile of
 the edited ride. Then through the service: `vss serve` on a temporary SQLite data directory with
 one worker process; the ride is stored and compiled once (the worker warms up), then each edit is
-PUT and compiled, timed from the compile request to `succeeded` with the MCAP stored (target
-≤ 1.0 s), with the job's own seconds per stage (its report's `timings_s`: the export writes
+PUT and compiled, timed from the compile request to `succeeded` with the MCAP stored, as a long
+poll of the job sees it (`GET /v1/jobs/{id}?wait_s=30`; target ≤ 1.0 s), with the job's own seconds per stage (its report's `timings_s`: the export writes
 the store's staged file, the store is from its last byte to its name, total the job in its
 worker; the rest of the wall time is the service's: the request, the queue, the database).
 Prints per-stage seconds, what the cache served, and the ratios to cold.
@@ -93,11 +93,10 @@ def through_service(doc: dict, edits: list[int]) -> None:
         def compile_and_wait(rid: str) -> tuple[float, dict]:
             t0 = time.perf_counter()
             loc = c.post(f"/v1/rides/{rid}/compile").headers["location"]
-            while True:
-                job = c.get(loc).json()
+            while True:  # a long poll: the service answers when the job ends
+                job = c.get(loc, params={"wait_s": 30}).json()
                 if job["state"] in ("succeeded", "failed", "cancelled"):
                     return time.perf_counter() - t0, job
-                time.sleep(0.02)
 
         r = c.post("/v1/rides", json=doc)
         rid, tag = r.json()["id"], r.headers["etag"]

@@ -120,10 +120,40 @@ def list_jobs(session: SessionDep, who: PrincipalDep, ride_id: Annotated[str | N
     return [job_out(session, j) for j in session.scalars(q.order_by(JobRow.created, JobRow.id).limit(limit).offset(offset))]
 
 
-@router.get("/v1/jobs/{job_id}", response_model=JobOut, responses=errors(404))
-def get_job(job_id: str, session: SessionDep, who: PrincipalDep):
-    """State, progress and stage; the report of a succeeded job, the reason of a failed one."""
-    return job_out(session, _job(session, who, job_id))
+#: The longest a request may wait for a job to finish [s], and how often it looks meanwhile:
+#: every POLL_S for the first FAST_S (a recompile after an edit takes about a second), then
+#: less often, up to SLOW_S between looks.
+MAX_WAIT_S = 30.0
+POLL_S, FAST_S, SLOW_S = 0.02, 3.0, 0.25
+
+
+@router.get("/v1/jobs/{job_id}", response_model=JobOut, responses=errors(404, 422))
+async def get_job(job_id: str, request: Request, who: PrincipalDep, wait_s: Annotated[float, Query(
+        ge=0, le=MAX_WAIT_S, description="wait up to this many seconds for the job to finish (succeeded, failed or cancelled) "
+        "before answering: the job as it is then (a long poll: a client learns of the end within tens of milliseconds, "
+        "without polling itself)")] = 0.0):
+    """State, progress and stage; the report of a succeeded job, the reason of a failed one.
+    With `wait_s`, the answer comes when the job finishes or the seconds are over, whichever is
+    first (or when the client goes away)."""
+    import asyncio
+    import time
+
+    from starlette.concurrency import run_in_threadpool
+
+    Session = request.app.state.Session
+
+    def read() -> JobOut:
+        with Session() as s:
+            return job_out(s, _job(s, who, job_id))
+
+    out = await run_in_threadpool(read)
+    start = time.monotonic()
+    while out.state not in FINAL and (left := start + wait_s - time.monotonic()) > 0:
+        await asyncio.sleep(min(left, POLL_S if time.monotonic() - start < FAST_S else SLOW_S))
+        if await request.is_disconnected():
+            break
+        out = await run_in_threadpool(read)
+    return out
 
 
 @router.delete("/v1/jobs/{job_id}", response_model=JobOut, responses={

@@ -80,10 +80,9 @@ def test_the_generated_client_does_the_authoring_round_trip(server, vss_client):
         assert stale.status_code == 412 and isinstance(stale.parsed, Problem) and stale.parsed.status == 412
         job = compile_ride.sync_detailed(ride.id, client=c)
         assert job.status_code == 202 and isinstance(job.parsed, JobOut) and job.headers["location"] == f"/v1/jobs/{job.parsed.id}"
-        deadline = time.time() + 120
-        while (j := get_job.sync(job.parsed.id, client=c)).state.value not in ("succeeded", "failed", "cancelled"):
+        deadline = time.time() + 120  # a long poll through the generated client: it answers when the job is done
+        while (j := get_job.sync(job.parsed.id, client=c, wait_s=20.0)).state.value not in ("succeeded", "failed", "cancelled"):
             assert time.time() < deadline
-            time.sleep(0.2)
         assert j.state.value == "succeeded", j.error
         assert j.report.verification.ok and j.report.samples > 0
         track = download_track.sync_detailed(j.id, client=c)

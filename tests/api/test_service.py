@@ -172,6 +172,30 @@ def test_cancel(server):
     assert c.get(f"/v1/jobs/{jid}").status_code == 404 and c.delete(f"/v1/jobs/{jid}").status_code == 404
 
 
+def test_a_long_poll_answers_when_the_job_finishes(server):
+    """`wait_s`: one request sees the job from queued to its end (without it the same GET would
+    answer at once, queued or running); a finished job, or one cancelled meanwhile, answers at
+    once; a wait beyond the bound, or negative, is a 422 naming the parameter."""
+    c = server.client()
+    rid = c.post("/v1/rides", json=dict(SMALL_RIDE, name="long poll")).json()["id"]
+    jid = c.post(f"/v1/rides/{rid}/compile").json()["id"]
+    assert c.get(f"/v1/jobs/{jid}").json()["state"] in ("queued", "running")  # (a compile takes seconds)
+    job = c.get(f"/v1/jobs/{jid}", params={"wait_s": 30}, timeout=60).json()
+    assert job["state"] == "succeeded" and job["track_sha256"], job
+    assert c.get(f"/v1/jobs/{jid}", params={"wait_s": 30}).json() == job
+    doc = dict(SMALL_RIDE, name="long poll, cancelled", output_rate_hz=1000, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]},
+               {"motion": "sine", "duration": 60, "amplitude": [0, 0, 0.2, 5, 0, 0], "omega_rad_s": [0, 0, 1, 1, 0, 0]}])
+    long = c.post(f"/v1/rides/{c.post('/v1/rides', json=doc).json()['id']}/compile").json()["id"]
+    import threading
+
+    threading.Timer(1.0, lambda: server.client().delete(f"/v1/jobs/{long}")).start()
+    assert c.get(f"/v1/jobs/{long}", params={"wait_s": 30}, timeout=60).json()["state"] == "cancelled"
+    for bad in (31, -1, "soon"):
+        r = c.get(f"/v1/jobs/{jid}", params={"wait_s": bad})
+        assert r.status_code == 422 and "wait_s" in r.text, r.text
+    assert c.get("/v1/jobs/nope", params={"wait_s": 1}).status_code == 404
+
+
 def test_analysis_matches_the_paper(server):
     c = server.client()
     ik = c.post("/v1/analysis/ik", json={"pose": [0.2, 0.6, 1.5, 15, 10, 5]}).json()

@@ -170,17 +170,23 @@ export class Api {
   // jobs ---------------------------------------------------------------------
   compile(rideId: string) { return this.post<Job>(`/v1/rides/${encodeURIComponent(rideId)}/compile`); }
   workspace(rig: string, body: unknown) { return this.post<Job>(`/v1/rigs/${encodeURIComponent(rig)}/workspace`, body); }
-  job(id: string, signal?: AbortSignal) { return this.get<Job>(`/v1/jobs/${encodeURIComponent(id)}`, { signal }); }
+  /** The job; with `waitS`, a long poll: the service answers when the job ends or after that many seconds. */
+  job(id: string, signal?: AbortSignal, waitS = 0) {
+    return this.get<Job>(`/v1/jobs/${encodeURIComponent(id)}${waitS > 0 ? `?wait_s=${waitS}` : ""}`, { signal });
+  }
   jobs(query: string) { return this.get<Job[]>(`/v1/jobs?${query}`); }
   cancelJob(id: string) { return this.request<Job>("DELETE", `/v1/jobs/${encodeURIComponent(id)}`); }
 
-  /** Poll a job until it is final; `onUpdate` sees every state. */
-  async waitJob(id: string, onUpdate: (j: Job) => void, signal?: AbortSignal, intervalMs = 150): Promise<Job> {
+  /** Until the job ends: long polls of `waitS` seconds (the end is seen within tens of milliseconds of it,
+   * the progress in between refreshed each `waitS`), each answer given to `onUpdate`. */
+  async waitJob(id: string, onUpdate: (j: Job) => void, signal?: AbortSignal, waitS = 0.5): Promise<Job> {
     for (;;) {
-      const j = (await this.job(id, signal)).data;
+      const t0 = Date.now();
+      const j = (await this.job(id, signal, waitS)).data;
       onUpdate(j);
       if (j.state === "succeeded" || j.state === "failed" || j.state === "cancelled") return j;
-      await sleep(intervalMs, signal);
+      // (an answer at once, from a proxy that drops the query, say: polled at 150 ms, not in a tight loop)
+      if (Date.now() - t0 < 100) await sleep(150, signal);
     }
   }
 }
