@@ -146,14 +146,19 @@ async def get_job(job_id: str, request: Request, who: PrincipalDep, wait_s: Anno
         with Session() as s:
             return job_out(s, _job(s, who, job_id))
 
+    def ended() -> bool:  # a look at the job's own state alone (a follower ends with its lead)
+        with Session() as s:
+            return s.scalar(select(JobRow.state).where(JobRow.id == job_id)) in FINAL + (None,)
+
     out = await run_in_threadpool(read)
     start = time.monotonic()
-    while out.state not in FINAL and (left := start + wait_s - time.monotonic()) > 0:
+    if out.state in FINAL or wait_s <= 0:
+        return out
+    while (left := start + wait_s - time.monotonic()) > 0:
         await asyncio.sleep(min(left, POLL_S if time.monotonic() - start < FAST_S else SLOW_S))
-        if await request.is_disconnected():
+        if await request.is_disconnected() or await run_in_threadpool(ended):
             break
-        out = await run_in_threadpool(read)
-    return out
+    return await run_in_threadpool(read)
 
 
 @router.delete("/v1/jobs/{job_id}", response_model=JobOut, responses={

@@ -53,12 +53,12 @@ def _numpy_names() -> str:
 
 def pin() -> None:
     """Set the two variables (unless set) on an x86-64 CPU; a warning if numpy was imported
-    before with loops above x86-64-v3 in use (its choice is made: tracks may then differ in
-    their last bits from other machines')."""
+    before, with loops above x86-64-v3 in use and no NPY_DISABLE_CPU_FEATURES of the user's
+    (numpy's choice is made: tracks may then differ in their last bits from other machines')."""
     if platform.machine().lower() not in ("x86_64", "amd64"):
         return
     if "numpy" in sys.modules:
-        if not pinned():
+        if "NPY_DISABLE_CPU_FEATURES" not in os.environ and not pinned():  # (a set variable is a choice made)
             import warnings
 
             warnings.warn("numpy was imported before the planner and uses its AVX-512 loops: track files may differ in their last "

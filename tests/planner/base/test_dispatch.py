@@ -46,11 +46,17 @@ def test_a_variable_already_set_is_left_as_it_is():
 @x86
 def test_numpy_imported_first_with_avx512_loops_is_warned_about(monkeypatch):
     monkeypatch.setattr(dispatch, "pinned", lambda: False)
+    monkeypatch.delenv("NPY_DISABLE_CPU_FEATURES", raising=False)
     with pytest.warns(RuntimeWarning, match="AVX-512"):
         dispatch.pin()
-    monkeypatch.setattr(dispatch, "pinned", lambda: True)
     import warnings
 
+    monkeypatch.setenv("NPY_DISABLE_CPU_FEATURES", "")  # the user's own choice: nothing to say
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        dispatch.pin()
+    monkeypatch.delenv("NPY_DISABLE_CPU_FEATURES")
+    monkeypatch.setattr(dispatch, "pinned", lambda: True)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         dispatch.pin()  # numpy is imported here, pinned: nothing to say
