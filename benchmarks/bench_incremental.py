@@ -21,6 +21,7 @@ import copy
 import hashlib
 import os
 import secrets
+import statistics
 import sys
 import tempfile
 import time
@@ -103,17 +104,22 @@ def through_service(doc: dict, edits: list[int]) -> None:
         first_s, job = compile_and_wait(rid)
         assert job["state"] == "succeeded", job
         print(f"service: first compile      {first_s:7.2f} s   (warm worker, empty cache)")
+        times = []
         for n, i in enumerate(edits):
             r = c.put(f"/v1/rides/{rid}", json=edited(doc, i, n), headers={"If-Match": tag})
             tag = r.headers["etag"]
             s, job = compile_and_wait(rid)
             assert job["state"] == "succeeded", job
+            times.append(s)
             hit = job["report"].get("cache", {})
             stages = job["report"].get("timings_s") or {}
             print(f"service: edit keyframes[{i:>2}] {s:7.2f} s   submit → succeeded, MCAP stored ({hit.get('hits')} steps reused, "
                   f"{hit.get('misses')} computed); target 1.0 s: {'met' if s <= 1.0 else 'MISSED'}   "
                   + "  ".join(f"{k} {v:.2f}" for k, v in stages.items())
                   + (f"  service {s - stages['total']:.2f}" if "total" in stages else f"  service {s - sum(stages.values()):.2f}"))
+        if times:
+            print(f"service: {len(times)} edits        median {statistics.median(times):.2f} s, min {min(times):.2f}, max {max(times):.2f}; "
+                  f"{sum(t <= 1.0 for t in times)} of {len(times)} within 1.0 s")
     finally:
         proc.terminate()
         proc.wait(timeout=30)
