@@ -1,7 +1,7 @@
 """The jerk-limited stage: a third-order time scaling by sequential linear programs (HiGHS
-through `highspy`, kept warm between the solves of one problem: `lp_highs`; CasADi's `conic`
-and scipy's `linprog` solve the same LPs as oracles), warm-started from TOPP-RA's optimum, on
-a `ThirdOrderProblem`."""
+through `highspy`, kept warm between the solves of one problem: `lp_highs`; CasADi's `conic`,
+cold, for a move whose warm path loses its way (`WarmPathLost`); scipy's `linprog` solves the
+same LPs as an oracle), warm-started from TOPP-RA's optimum, on a `ThirdOrderProblem`."""
 
 from __future__ import annotations
 
@@ -44,18 +44,15 @@ BINDING_REL = 1e-6
 #: it): without this term the LP's vertex solutions chatter in s̈ at the grid's own frequency.
 TV_WEIGHT = 1e-4
 
-#: The LP solver of the jerk-limited stage. CasADi's conic interface to HiGHS, solved cold;
-#: `"highs"` (highspy kept warm, faster per LP) stays an option: its optima are as optimal, but
-#: not the same vertices. These LPs have nearly flat optimal faces; a warm and a cold dual
-#: simplex stop at different vertices within HiGHS's tolerance (ṡ² up to 3e-4 apart, s̈ far
-#: more), and the SLP (binding caps, the reconstruction's peaks and the refinement rounds they
-#: drive) takes them down different paths. On random spline ride 12 and on a 1000-point grid
-#: warm highspy's path reached a refinement round whose first LP is infeasible (linprog agrees;
-#: CasADi's status handling is sound, it never met those LPs): its round-0 profile there peaks
-#: at ~280× the target (the onset) inside one interval, so the round scales that interval's
-#: rate bounds to 0.35 %, below the onset rows' constant terms. Tighter tolerances do not cure
-#: it (see `lp_highs`).
-LP_SOLVER = "casadi"
+#: The LP solver of the jerk-limited stage: `"highs"`, highspy kept warm (each re-solve starts
+#: from the last basis), with CasADi's cold conic (`"casadi"`) as the fallback. Their optima
+#: are as optimal but not the same vertices (these LPs have nearly flat optimal faces), and the
+#: SLP can take them down different paths: on random spline ride 12 and a 1000-point grid warm
+#: highspy's path once reached a refinement round whose first LP is infeasible (linprog agrees;
+#: its round-0 profile peaked at ~280× the onset target inside one interval, and the round
+#: scaled that interval's rate bounds below the onset rows' constant terms; tighter tolerances
+#: do not cure it, see `lp_highs`). Such a move (`WarmPathLost`) is timed on CasADi's path.
+LP_SOLVER = "highs"
 
 class _ThirdOrderLP:
     """The linearised problem as one sparse LP over z = [x_0..x_N, u_0..u_N, v_0..v_{N−1}]
@@ -286,7 +283,7 @@ WARM_ITER = 1
 
 def third_order_timing(
     prob: ThirdOrderProblem, x_start: np.ndarray, *, solver: str = LP_SOLVER, x_warm: np.ndarray | None = None, max_iter: int | None = None,
-    lp: _ThirdOrderLP | None = None, r_scale: np.ndarray | None = None, m_scale: np.ndarray | None = None,
+    lp: _ThirdOrderLP | None = None, r_scale: np.ndarray | None = None, m_scale: np.ndarray | None = None, strict: bool = False,
 ) -> tuple[SmoothTimeScaling, dict]:
     """Jerk-limited (third-order) rest-to-rest timing by sequential linear programming.
 
@@ -299,7 +296,8 @@ def third_order_timing(
     `x_warm` (a previous solution of a nearby problem) starts the caps just above it instead;
     `lp` reuses a built LP of the same problem, with its rate and midpoint bounds scaled per
     interval by `r_scale`, `m_scale`.
-    Returns the best iterate and solver statistics.
+    Returns the best iterate and solver statistics. With `strict`, a warm-started timing whose
+    first LP has no solution raises `WarmPathLost` instead of lowering the caps.
     """
     s = prob.s
     if lp is None:
@@ -329,6 +327,8 @@ def third_order_timing(
         if z is None:
             if best is not None or halvings == CAP_HALVINGS:
                 break
+            if strict and x_warm is not None:
+                raise WarmPathLost("a refinement round's first LP has no solution")
             # no iterate yet: lower caps loosen the rate rows (r_max / √c) and keep x = 0 inside
             halvings += 1
             cap = 0.5 * cap
@@ -360,10 +360,36 @@ PEAK_POINTS = 12
 REFINE_ROUNDS = 4
 
 
+class WarmPathLost(Exception):
+    """Warm highspy's SLP reached a refinement LP without a solution (see LP_SOLVER)."""
+
+
 def jerk_limited(
     rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
     n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = LP_SOLVER, rider: RiderLimits | None = None,
     tension_reference: float | None = None,
+) -> tuple[SmoothTimeScaling, dict]:
+    """`_jerk_limited` with `solver`; on warm highspy (the default) a move that raises
+    `WarmPathLost` is timed on CasADi's path instead (`stats["solver"]` says which)."""
+    kw = dict(tension_margin=tension_margin, limit_fraction=limit_fraction, jerk_fraction=jerk_fraction, n_points=n_points,
+              optimal=optimal, rider=rider, tension_reference=tension_reference)
+    if solver == "highs":
+        try:
+            return _jerk_limited(rig, path, limits, solver="highs", strict=True, **kw)
+        except WarmPathLost:
+            solver = "casadi"
+            with _LOADING:  # (CasADi's plugin is loaded by one thread at a time)
+                load_lp_solver("casadi")
+    return _jerk_limited(rig, path, limits, solver=solver, **kw)
+
+
+_LOADING = threading.Lock()
+
+
+def _jerk_limited(
+    rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
+    n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = LP_SOLVER, rider: RiderLimits | None = None,
+    tension_reference: float | None = None, strict: bool = False,
 ) -> tuple[SmoothTimeScaling, dict]:
     """The jerk-limited rest-to-rest scaling of `path` (cable speed, acceleration and jerk,
     tension feasibility with dynamics) on `jerk_grid_for(path, n_points)`, warm-started from the
@@ -396,12 +422,12 @@ def jerk_limited(
     scale = np.ones(N)
     a_scale = np.ones(N)
     frac = (np.arange(PEAK_POINTS) + 0.5) / PEAK_POINTS
-    stats: dict = {"rounds": 0, "lp_solves": 0}
+    stats: dict = {"rounds": 0, "lp_solves": 0, "solver": solver}
     lp = _ThirdOrderLP(prob, solver, envelope_ceiling(prob, x_topp))
     sc = None
     for rnd in range(REFINE_ROUNDS + 1):
         sc, st = third_order_timing(prob, x_topp, solver=solver, x_warm=None if rnd == 0 else sc.sd**2,
-                                    max_iter=None if rnd == 0 else WARM_ITER, lp=lp, r_scale=scale, m_scale=a_scale)
+                                    max_iter=None if rnd == 0 else WARM_ITER, lp=lp, r_scale=scale, m_scale=a_scale, strict=strict)
         stats["lp_solves"] += st["iterations"]
         stats.update(rows_kept=st["rows_kept"], rows_total=st["rows_total"], rounds=rnd + 1)
         t = (sc.t[:-1, None] + frac[None, :] * np.diff(sc.t)[:, None]).ravel()

@@ -186,3 +186,28 @@ def test_casadi_matrix_from_csc_is_casadis_own_conversion():
         D = _dm_from_csc(M)
         assert D.sparsity() == ca.DM(A).sparsity()
         np.testing.assert_allclose(np.array(D.full()), A.toarray(), rtol=1e-15, atol=1e-15)
+
+
+def test_a_move_whose_warm_path_loses_its_way_is_timed_on_casadis_path(monkeypatch):
+    """Warm highspy first; when a refinement round's first LP has no solution (as on random
+    spline ride 12), the whole move is timed on CasADi's cold path: exactly what `solver="casadi"`
+    gives, and the stats say so. Forced here by refusing the first LP of a refinement round."""
+    import planner.trajectory.jerk as jerk
+
+    opt = time_optimal(RIG, PATH, LIM, tension_margin=MARGIN, limit_fraction=0.99)
+    kw = dict(tension_margin=MARGIN, limit_fraction=0.99, optimal=opt, jerk_fraction=0.5)  # (a tight jerk: refinement rounds)
+    warm, ws = jerk_limited(RIG, PATH, LIM, **kw)
+    cold, cs = jerk_limited(RIG, PATH, LIM, solver="casadi", **kw)
+    assert ws["solver"] == "highs" and cs["solver"] == "casadi" and ws["rounds"] > 1
+    assert warm.duration == pytest.approx(cold.duration, rel=2e-3)  # (the same duration, by another path)
+    real = jerk.third_order_timing
+
+    def lost(prob, x_start, **k):
+        if k.get("x_warm") is not None and k.get("solver") == "highs":
+            k["lp"].solve = lambda *a: None  # a refinement round whose LPs have no solution
+        return real(prob, x_start, **k)
+
+    monkeypatch.setattr(jerk, "third_order_timing", lost)
+    fell, fs = jerk_limited(RIG, PATH, LIM, **kw)
+    assert fs["solver"] == "casadi" and fs == cs
+    assert np.array_equal(fell.t, cold.t) and np.array_equal(fell.sd, cold.sd)

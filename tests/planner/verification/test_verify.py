@@ -179,14 +179,15 @@ def test_orientation_differences_match_scipy():
 
 #: sha256 of json.dumps(report, sort_keys=True) of car_chicane's track and three tampered ones,
 #: recorded with the whole-track verifier of planner 0.8.0 (before the blocks), and again for
-#: 0.9.1 (the CPU dispatch pinned at x86-64-v3, `planner.base.dispatch`): the blocks give the
-#: same reports to the bit. (When the golden tracks are recorded anew, so are these: from
-#: `_one_block`, which is that whole-track computation.)
+#: 0.9.1 (the CPU dispatch pinned at x86-64-v3, `planner.base.dispatch`) and 0.10.0 (the track
+#: of warm highspy's timing): the blocks give the same reports to the bit. (When the golden
+#: tracks are recorded anew, so are these: from `_one_block`, which is that whole-track
+#: computation.)
 WHOLE_TRACK_REPORTS = {
-    "good": "d9611749e51b70211d0fce321643bf08eb5e538c30d6864731404847a3d736de",
-    "tension": "6d6de5cf726e2163ab5fe5a4a5f5fd640d98d58f9e5c3aa762f6e06078cce9fb",
-    "scaled": "a7cd6d457cca8f1d49ba6e028d4dd839da30a957abfcaab328adf27c7776f0c0",
-    "lengths": "4a90a78f4485b0d02574bc162527f69d9a5c1b17998ef4dd294113896d5f56e4",
+    "good": "8e0428238f5d163407bb46b41875b30e132addcac92b4e7b578ce76d3a80d868",
+    "tension": "73e9e9931b826d081b67c8b7fa3800c58abf93fdb0cbc1018b94471b609f2a1a",
+    "scaled": "8f931402192a77925be9449a31e2a7fe4b14761d59383f6284e9463dfa66cf28",
+    "lengths": "4731a1b2cedb43399e08f9026d7a922b91908f440ac628a7f8f149decd903909",
 }
 
 
