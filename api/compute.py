@@ -7,6 +7,7 @@ from __future__ import annotations
 import asyncio
 import json
 import logging
+import os
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from functools import lru_cache
@@ -18,13 +19,13 @@ log = logging.getLogger("vss.compute")
 ANALYSIS_TIMEOUT_S = 30.0
 
 
-def _init() -> None:
+def _init(parent: int) -> None:
     import signal
 
     from .workers import _init_worker
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _init_worker()
+    _init_worker(parent)
     import scipy.linalg  # noqa: F401  (scipy's own OpenBLAS too)
     from threadpoolctl import threadpool_limits
 
@@ -65,7 +66,7 @@ class AnalysisPool:
     def start(self) -> None:
         import multiprocessing as mp
 
-        self._pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=_init)
+        self._pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=_init, initargs=(os.getpid(),))
         for _ in range(self.workers):  # start them now (in the background), not on the first request
             self._pool.submit(_noop)
 

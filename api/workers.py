@@ -156,13 +156,15 @@ def _raise_in_helper_threads(main: int) -> None:
 PARENT_POLL_S = 1.0
 
 
-def _init_worker() -> None:
+def _init_worker(parent: int) -> None:
     """In each worker process: ignore ^C (the runner stops its workers), stop signals from the
     job guard, and exit when the runner is gone (killed, or exited without reaping its
-    workers): an orphan would hold its memory for ever, and its job is requeued anyway."""
+    workers): an orphan would hold its memory for ever, and its job is requeued anyway.
+    `parent` is the pid of the process that started this one, as it told it: a runner killed
+    while this process was still starting is gone already (`os.getppid()` read here would be
+    the pid that adopted the orphan, which never goes)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGUSR1, _on_stop_signal)
-    parent = os.getppid()
 
     def watch() -> None:
         while os.getppid() == parent:
@@ -172,9 +174,9 @@ def _init_worker() -> None:
     threading.Thread(target=watch, name="vss-parent-watch", daemon=True).start()
 
 
-def _worker_main(conn) -> None:
+def _worker_main(conn, parent: int) -> None:
     """A worker process: run the jobs the runner sends, one at a time, until told to exit."""
-    _init_worker()
+    _init_worker(parent)
     try:  # warm: a job (and a process started anew after a stop) should not wait for the imports
         import planner.export.track_file  # noqa: F401
         import planner.pipeline.compile  # noqa: F401
@@ -222,7 +224,7 @@ class WorkerProcess:
 
     def start(self) -> None:
         self.conn, child = self._ctx.Pipe()
-        self.proc = self._ctx.Process(target=_worker_main, args=(child,), name="vss-worker", daemon=True)
+        self.proc = self._ctx.Process(target=_worker_main, args=(child, os.getpid()), name="vss-worker", daemon=True)
         self.proc.start()
         child.close()
         self.job = None

@@ -130,3 +130,17 @@ def test_a_staged_artifact_is_hashed_written_and_named_for_its_writer(tmp_path):
     with pytest.raises(OSError, match="disk full"):
         stage_artifact(tmp_path, "compile", failing)
     assert list((tmp_path / STAGING_DIR).iterdir()) == []
+
+
+def test_a_worker_whose_runner_died_while_it_started_exits():
+    """A worker process is told its runner's pid: if the runner was killed while the worker was
+    still starting (its parent is then the process that adopted it), it exits at once instead of
+    waiting for a parent that never goes (an orphan found after a crash test held its memory)."""
+    gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True).stdout.strip()
+    code = f"import time; from api.workers import _init_worker; _init_worker({gone}); time.sleep(60)"
+    t0 = time.monotonic()
+    p = subprocess.run([sys.executable, "-c", code], timeout=60)
+    assert p.returncode == 0 and time.monotonic() - t0 < 30
+    alive = subprocess.Popen([sys.executable, "-c", f"import time; from api.workers import _init_worker; _init_worker({os.getpid()}); "
+                              "time.sleep(3); print('still here', flush=True)"], stdout=subprocess.PIPE, text=True)
+    assert alive.communicate(timeout=60)[0].strip() == "still here"  # its runner lives: it stays
