@@ -35,7 +35,8 @@ OMEGA_MAX_RAD_S = 1000.0
 TENSION_MAX_N = 1.0e7
 #: Largest `planning.grid_points`. The jerk-limited stage solves sequential LPs on this grid
 #: (3 variables per point, a constraint row per point and cable): its cost grows faster than
-#: linearly, about 3 s per segment at 300 points, 13 s at 600 and 42 s at 1000 on one core (README "Cost model").
+#: linearly: about 2 s per segment at 300 points, 5.5 s at 600 and 11 s at 1000 on one core
+#: (planner 0.10.0's warm LPs; 3, 13 and 42 s before) (README "Cost model").
 GRID_POINTS_MAX = 1000
 
 

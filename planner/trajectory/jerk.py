@@ -370,13 +370,13 @@ def jerk_limited(
     tension_reference: float | None = None,
 ) -> tuple[SmoothTimeScaling, dict]:
     """`_jerk_limited` with `solver`; on warm highspy (the default) a move that raises
-    `WarmPathLost` is timed on CasADi's path instead (`stats["solver"]` says which)."""
+    `WarmPathLost` or `TimingFailed` is timed on CasADi's path instead (`stats["solver"]`)."""
     kw = dict(tension_margin=tension_margin, limit_fraction=limit_fraction, jerk_fraction=jerk_fraction, n_points=n_points,
               optimal=optimal, rider=rider, tension_reference=tension_reference)
     if solver == "highs":
         try:
             return _jerk_limited(rig, path, limits, solver="highs", strict=True, **kw)
-        except WarmPathLost:
+        except (WarmPathLost, TimingFailed):  # (CasADi's path may time what the warm one could not)
             solver = "casadi"
             with _LOADING:  # (CasADi's plugin is loaded by one thread at a time)
                 load_lp_solver("casadi")

@@ -1,8 +1,9 @@
 """Issue 16 over a real server: every accepted job has a bounded cost and tells the truth.
 
-One worker process, a 3 s lease, a 25 s wall-time limit, 3 s of track at most, 3 queued
-computations per tenant. The long ride plans two segments on a 1000-point grid (about 40 s of
-jerk-limited timing each on one core, with no progress report in between)."""
+One worker process, a 3 s lease, a 6 s wall-time limit, 3 s of track at most, 3 queued
+computations per tenant. The long ride plans two segments on a 1000-point grid (about 12 s of
+jerk-limited timing each on one core with planner 0.10.0's warm LPs, 40 s before; with no
+progress report in between)."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ import pytest
 from tests.api.conftest import BACKENDS, SMALL_RIDE, make_server, wait_job
 
 pytestmark = pytest.mark.slow  # long computations on purpose (the container's fast suite leaves them out)
-MAX_SECONDS = 25
+MAX_SECONDS = 6
 LONG = dict(SMALL_RIDE, name="long", planning={"grid_points": 1000},
             keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.3, 0.2, 1.8, 10, 5, 0]}, {"pose": [-0.2, 0.1, 1.6, -5, 0, 5], "stop": True},
                        {"pose": [0.2, -0.1, 1.7, 5, 0, 5]}, {"pose": [0, 0, 1.5, 0, 0, 0]}])
@@ -67,7 +68,7 @@ def test_planned_duration_is_bounded_before_sampling(tight):
 
 
 def test_a_silent_long_computation_keeps_its_lease_and_meets_its_wall_time(tight):
-    """No progress report for far longer than the 3 s lease: heartbeats keep the job (attempt 1,
+    """No progress report for twice the 3 s lease: heartbeats keep the job (attempt 1,
     never 'went silent'); the wall-time limit fails it with the reason, and the computation
     stops (the next job runs right after)."""
     c = tight.client()
