@@ -8,9 +8,10 @@ times), each recompiled through the cache and checked byte for byte against a co
 the edited ride. Then through the service: `vss serve` on a temporary SQLite data directory with
 one worker process; the ride is stored and compiled once (the worker warms up), then each edit is
 PUT and compiled, timed from the compile request to `succeeded` with the MCAP stored, as a long
-poll of the job sees it (`GET /v1/jobs/{id}?wait_s=30`; target ≤ 1.0 s), with the job's own seconds per stage (its report's `timings_s`: the export writes
-the store's staged file, the store is from its last byte to its name, total the job in its
-worker; the rest of the wall time is the service's: the request, the queue, the database).
+poll of the job sees it (`GET /v1/jobs/{id}?wait_s=30`; target ≤ 1.0 s), with the job's own
+seconds per stage (its report's `timings_s`: the export writes the store's staged file, the
+store is from its last byte to its name, total the job in its worker; the rest of the wall
+time is the service's: the request, the queue, the database), and a summary of the edits.
 Prints per-stage seconds, what the cache served, and the ratios to cold.
 """
 

@@ -5,7 +5,8 @@ the planner version and the versions of the packages that shape them.
 
 Run it in the commit that changes the bytes (and bumps the planner version), and say in the
 commit message why the bytes changed. The bytes are those of an x86-64-v3 machine
-(`planner.base.dispatch`: numpy's and OpenBLAS's CPU dispatch pinned there, recorded too). `test_every_sample_ride_gives_its_golden_track` checks it.
+(`planner.base.dispatch`: numpy's and OpenBLAS's CPU dispatch pinned there, recorded too).
+`test_every_sample_ride_gives_its_golden_track` checks it.
 """
 
 from __future__ import annotations
@@ -30,12 +31,9 @@ def main() -> None:
     for p in RIDES:
         sha[p.stem] = hashlib.sha256(bundle_mcap_bytes(compile_ride(load_ride(p)).bundle)).hexdigest()
         print(f"{p.stem}: {sha[p.stem]}")
-    import os
+    from planner.base.dispatch import active
 
-    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
-
-    dispatch = {"numpy": [f for f in __cpu_dispatch__ if __cpu_features__.get(f)], "openblas": os.environ.get("OPENBLAS_CORETYPE")}
-    doc = {"planner_version": __version__, "recorded_with": {k: version(k) for k in PACKAGES} | {"cpu_dispatch": dispatch}, "sha256": sha}
+    doc = {"planner_version": __version__, "recorded_with": {k: version(k) for k in PACKAGES} | {"cpu_dispatch": active()}, "sha256": sha}
     PATH.write_text(json.dumps(doc, indent=2) + "\n")
     print(f"wrote {PATH.relative_to(ROOT)}")
 

@@ -70,8 +70,14 @@ def pin() -> None:
         os.environ.setdefault("OPENBLAS_CORETYPE", OPENBLAS_CORE)
 
 
+def active() -> dict:
+    """What numpy (imported) and OpenBLAS run: numpy's dispatch targets in use, OpenBLAS's
+    kernels as set (None: its own choice)."""
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+
+    return {"numpy": [f for f in __cpu_dispatch__ if __cpu_features__.get(f)], "openblas": os.environ.get("OPENBLAS_CORETYPE")}
+
+
 def pinned() -> bool:
     """True when numpy (imported) runs no loop above x86-64-v3."""
-    from numpy._core._multiarray_umath import __cpu_features__
-
-    return not any(__cpu_features__.get(name) for name in NUMPY_ABOVE_V3.split() + NUMPY_ABOVE_V3_BEFORE_2_4.split())
+    return not set(active()["numpy"]) & set(NUMPY_ABOVE_V3.split() + NUMPY_ABOVE_V3_BEFORE_2_4.split())

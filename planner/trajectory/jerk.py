@@ -364,6 +364,9 @@ class WarmPathLost(Exception):
     """Warm highspy's SLP reached a refinement LP without a solution (see LP_SOLVER)."""
 
 
+_LOADING = threading.Lock()
+
+
 def jerk_limited(
     rig: Rig, path: PosePath, limits: Limits, *, tension_margin: float, limit_fraction: float, jerk_fraction: float = 0.97,
     n_points: int | None = None, optimal: TimeScaling | None = None, solver: str = LP_SOLVER, rider: RiderLimits | None = None,
@@ -381,9 +384,6 @@ def jerk_limited(
             with _LOADING:  # (CasADi's plugin is loaded by one thread at a time)
                 load_lp_solver("casadi")
     return _jerk_limited(rig, path, limits, solver=solver, **kw)
-
-
-_LOADING = threading.Lock()
 
 
 def _jerk_limited(

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import threading
 
 import numpy as np
 import pytest
@@ -186,8 +187,6 @@ def test_a_long_poll_answers_when_the_job_finishes(server):
     doc = dict(SMALL_RIDE, name="long poll, cancelled", output_rate_hz=1000, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]},
                {"motion": "sine", "duration": 60, "amplitude": [0, 0, 0.2, 5, 0, 0], "omega_rad_s": [0, 0, 1, 1, 0, 0]}])
     long = c.post(f"/v1/rides/{c.post('/v1/rides', json=doc).json()['id']}/compile").json()["id"]
-    import threading
-
     threading.Timer(1.0, lambda: server.client().delete(f"/v1/jobs/{long}")).start()
     assert c.get(f"/v1/jobs/{long}", params={"wait_s": 30}, timeout=60).json()["state"] == "cancelled"
     for bad in (31, -1, "soon"):

@@ -15,12 +15,10 @@ from planner.base import dispatch
 x86 = pytest.mark.skipif(platform.machine().lower() not in ("x86_64", "amd64"), reason="the pin is for x86-64 CPUs")
 
 PROBE = """
-import json, os, sys
+import json, os
 import planner
-import numpy
 from planner.base.dispatch import pinned
-print(json.dumps({"npy": os.environ.get("NPY_DISABLE_CPU_FEATURES"), "blas": os.environ.get("OPENBLAS_CORETYPE"), "pinned": pinned(),
-                  "numpy_first": "numpy" in sys.modules}))
+print(json.dumps({"npy": os.environ.get("NPY_DISABLE_CPU_FEATURES"), "blas": os.environ.get("OPENBLAS_CORETYPE"), "pinned": pinned()}))
 """
 
 
