@@ -1,6 +1,7 @@
 """End-to-end compile of a generated 180 s ride with 60 keyframes at 1 kHz.
 
     python benchmarks/bench_compile.py [--rate 1000] [--out /tmp/bench_180s.mcap] [--threads N] [--serial]
+                                       [--parallel processes|threads]
 
 Prints per-stage and end-to-end times, peak memory (max RSS) and the MCAP size, and for the
 planned runs the jerk-limited durations relative to TOPP-RA's optimum. The ride alternates
@@ -56,6 +57,8 @@ def main() -> None:
     ap.add_argument("--out", default="/tmp/bench_180s.mcap")
     ap.add_argument("--threads", type=int, default=None, help="compile threads (default: the planner's, 2)")
     ap.add_argument("--serial", action="store_true", help="also compile in one thread and compare")
+    ap.add_argument("--parallel", choices=("processes", "threads"), default="processes",
+                    help="the compile's workers, as `vss compile --parallel` (default processes, as the CLI)")
     args = ap.parse_args()
 
     t_import = time.perf_counter()
@@ -69,7 +72,7 @@ def main() -> None:
     t0 = time.perf_counter()
     ride = ride_from_document(make_ride(args.rate))
     t1 = time.perf_counter()
-    compiled = compile_ride(ride, threads=args.threads)
+    compiled = compile_ride(ride, threads=args.threads, processes=args.parallel == "processes")
     t2 = time.perf_counter()
     path = write_bundle(compiled.bundle, args.out)
     t3 = time.perf_counter()
@@ -81,7 +84,7 @@ def main() -> None:
           f"{compiled.duration:.3f} s, {compiled.track.n_samples} samples at {args.rate:g} Hz")
     from planner.base.parallel import resolve
 
-    print(f"{'stage':28s} {'seconds':>9s}   ({resolve(args.threads)} threads)")
+    print(f"{'stage':28s} {'seconds':>9s}   ({resolve(args.threads)} {args.parallel})")
     print(f"{'imports':28s} {t0 - t_import:9.3f}")
     print(f"{'parse':28s} {t1 - t0:9.3f}")
     for k, v in compiled.timings_s.items():

@@ -6,18 +6,28 @@ from __future__ import annotations
 import numpy as np
 
 
+def _components(x: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The three components of the 3-vectors along `axis` of x, as views (np.moveaxis's
+    argument checks cost more than the products for the planner's small batches)."""
+    head = (slice(None),) * (axis % x.ndim)
+    return x[head + (0,)], x[head + (1,)], x[head + (2,)]
+
+
 def cross(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
     """Cross products of 3-vectors along `axis` of each operand (as `dot`): np.cross computed
     component-wise into one array, which is several times faster for large batches of small
-    vectors."""
-    a = np.moveaxis(np.asarray(a, dtype=float), axis, 0)
-    b = np.moveaxis(np.asarray(b, dtype=float), axis, 0)
-    out = np.empty((3,) + np.broadcast_shapes(a.shape[1:], b.shape[1:]))
+    vectors. (The result is a view of a component-major array with the components moved to
+    `axis`.)"""
+    a = _components(np.asarray(a, dtype=float), axis)
+    b = _components(np.asarray(b, dtype=float), axis)
+    out = np.empty((3,) + np.broadcast_shapes(a[0].shape, b[0].shape))
     for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
         o = out[i, ...]  # (a view even for single vectors)
         np.multiply(a[j], b[k], out=o)
         o -= a[k] * b[j]
-    return np.moveaxis(out, 0, axis)
+    n = out.ndim
+    at = axis % n
+    return out.transpose(tuple(range(1, at + 1)) + (0,) + tuple(range(at + 1, n)))
 
 
 def dot(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
@@ -26,8 +36,9 @@ def dot(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
     product array of np.sum(a * b, axis): 1.5 to 4 times faster on the planner's batches of
     3-vectors; the same sums to rounding (einsum adds along an axis contiguous in memory in
     its own order)."""
-    a = np.moveaxis(np.asarray(a, dtype=float), axis, -1)
-    b = np.moveaxis(np.asarray(b, dtype=float), axis, -1)
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if axis != -1:
+        a, b = np.moveaxis(a, axis, -1), np.moveaxis(b, axis, -1)
     return np.einsum("...i,...i->...", a, b)
 
 

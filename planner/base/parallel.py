@@ -1,17 +1,21 @@
-"""Threads for the compile's large batched steps.
+"""Threads, or forked processes, for the compile's large batched steps.
 
-numpy releases the GIL in its array loops and CasADi in its solvers, so two threads do nearly
-two cores' work on the steps that dominate a long ride. Every split here is over independent
-items (segments, samples, checks), so results do not depend on the number of threads.
-(Worker threads do not inherit a caller's `np.errstate`; nothing here relies on one.)
+numpy releases the GIL in its array loops and CasADi in its solvers, so threads share the
+cores on the steps whose work is in large arrays (sampling, tensions). Where much of a step is
+Python (the planned moves' timing, the verification's blocks and safe stops), threads wait on
+the GIL and processes forked from this one (`fork_pool`, `fork_map`) do the work of two cores
+instead (measured: README "Tests and benchmarks"). Every split here is over independent items
+(segments, samples, checks), so results do not depend on the number of threads or processes.
+(Workers do not inherit a caller's `np.errstate`; nothing here relies on one.)
 """
 
 from __future__ import annotations
 
 import contextlib
+import multiprocessing
 import os
-from concurrent.futures import ThreadPoolExecutor
-from typing import Callable, Iterable, Iterator, TypeVar
+from concurrent.futures import BrokenExecutor, ProcessPoolExecutor, ThreadPoolExecutor
+from typing import Callable, Iterable, Iterator, Sequence, TypeVar
 
 import numpy as np
 
@@ -97,6 +101,90 @@ def map_ahead(fn: Callable[[T], R], items: Iterable[T], threads: int, ahead: int
             yield result
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+class ChildFailed(Exception):
+    """A step raised in a forked worker process. Its own error is not sent back (it need not
+    pickle): the caller runs the step again in place, where it raises that error itself."""
+
+
+def _in_child(fn, *args):
+    try:
+        return fn(*args)
+    except Exception as exc:  # noqa: BLE001  (any error: the step is run again in the parent)
+        raise ChildFailed(f"{type(exc).__name__}: {exc}") from None
+
+
+def fork_available() -> bool:
+    """Whether worker processes can be forked from this one (POSIX), not only spawned."""
+    return "fork" in multiprocessing.get_all_start_methods()
+
+
+_INHERITED: Sequence[Callable[[], object]] = ()
+
+
+def _child_init(fns: Sequence[Callable[[], object]] = ()) -> None:
+    """A forked worker's start: `fns` kept, and its own stdout and stderr (to nothing: a worker
+    reports only by its results), so that it never takes a stream lock another thread of the
+    parent (a progress bar's) may have held at the fork, not even to flush at its exit."""
+    import sys
+
+    global _INHERITED
+    _INHERITED = fns
+    sys.stdout = sys.stderr = open(os.devnull, "w")  # noqa: SIM115  (the worker's until it exits)
+
+
+class _ForkPool(ProcessPoolExecutor):
+    def submit(self, fn, /, *args, **kwargs):
+        return super().submit(_in_child, fn, *args, **kwargs)
+
+
+def fork_pool(workers: int) -> ProcessPoolExecutor:
+    """An executor of `workers` processes forked from this one at its first submit (nothing is
+    imported again). `submit(fn, *args)` pickles fn and args to a worker and its result back;
+    a step that raised there fails with `ChildFailed`. For steps whose inputs are small beside
+    their work (a planned move's path); shut it down like any executor."""
+    return _ForkPool(workers, mp_context=multiprocessing.get_context("fork"), initializer=_child_init)
+
+
+def _run_inherited(i: int):
+    return _in_child(_INHERITED[i])
+
+
+def fork_map(fns: Sequence[Callable[[], R]], workers: int) -> list[R]:
+    """[f() for f in fns] in `workers` processes forked from this one, which inherit `fns` and
+    all they reach (closures over a whole track are not copied: only the results travel back,
+    pickled). Results in order. An item that failed in its process (or whose process died) is
+    run again here, in order, so the error raised is the earliest item's own, as in one thread;
+    then the items not started are dropped. No process outlives the call. Without fork (or for
+    one worker or item) the items run here, in order."""
+    fns = list(fns)
+    if workers <= 1 or len(fns) < 2 or not fork_available():
+        return [f() for f in fns]
+    pool = ProcessPoolExecutor(min(workers, len(fns)), mp_context=multiprocessing.get_context("fork"), initializer=_child_init,
+                               initargs=(fns,))  # (fork: fns reach the workers by inheritance, not pickled)
+    try:
+        futures = [pool.submit(_run_inherited, i) for i in range(len(fns))]
+        out: list[R] = []
+        for fn, fut in zip(fns, futures):
+            try:
+                out.append(fut.result())
+            except (ChildFailed, BrokenExecutor):
+                out.append(fn())
+        return out
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def shared_zeros(shape: int | tuple[int, ...], dtype=float) -> np.ndarray:
+    """An array of zeros in memory shared with the processes forked after this call (anonymous
+    shared pages): what a `fork_map` item writes into it, this process reads, nothing pickled."""
+    import mmap
+
+    shape = (shape,) if isinstance(shape, int) else tuple(shape)
+    count = int(np.prod(shape, dtype=np.int64))
+    buf = mmap.mmap(-1, max(1, count * np.dtype(dtype).itemsize))
+    return np.frombuffer(buf, dtype=dtype, count=count).reshape(shape)
 
 
 def sample_chunks(K: int, threads: int) -> list[slice]:

@@ -34,7 +34,7 @@ def cmd_compile(args) -> int:
         cache = ContentCache.from_env(args.cache, memory_bytes=CLI_MEMORY_BYTES)
     try:
         with _progress(not args.quiet) as cb:
-            compiled = compile_ride(ride, progress=cb, threads=args.threads, cache=cache)
+            compiled = compile_ride(ride, progress=cb, threads=args.threads, cache=cache, processes=args.parallel == "processes")
             cb("export", 0.0)
             out = write_bundle(compiled.bundle, output, start_time_ns=start, threads=args.threads, cache=cache)
     except VssError as exc:
@@ -92,7 +92,7 @@ def cmd_verify(args) -> int:
     from ..export import verify_mcap
 
     rig_doc, limits = _given_rig_and_limits(args)
-    rep = verify_mcap(args.file, rig_doc=rig_doc, limits=limits)
+    rep = verify_mcap(args.file, rig_doc=rig_doc, limits=limits, processes=True)
     if args.json:
         _print_json(rep)
     else:
@@ -124,7 +124,7 @@ def cmd_plot(args) -> int:
 
         ride = load_ride(src)
         with _progress(not args.quiet) as cb:
-            compiled = compile_ride(ride, progress=cb)
+            compiled = compile_ride(ride, progress=cb, processes=True)
         track, rig, title, names = compiled.track, compiled.rig, ride.name, compiled.bundle.cable_names
     files = plot_track(track, rig, out_dir, title=title, cable_names=names)
     if args.json:
@@ -161,6 +161,10 @@ def register(sub) -> None:
     p.add_argument("--threads", type=int, default=None, metavar="N",
                    help="threads to plan and verify with (default $VSS_THREADS, else 2; in a batch, the cores per "
                         "process; the track is the same for any N)")
+    p.add_argument("--parallel", choices=("processes", "threads"), default="processes",
+                   help="what the N share the work as: processes forked from this one (default: the planned moves' timing "
+                        "and the verification are mostly Python, which threads take turns at) or threads (always in a "
+                        "batch, and with --cache); the track is the same")
     p.add_argument("--cache", default=None, metavar="DIR",
                    help="keep the planned segments, the verification's blocks and the track's chunks in DIR (content-addressed, "
                         "at most $VSS_CACHE_BYTES, default 512 MiB, least recently used out): a recompile replans, "

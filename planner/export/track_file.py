@@ -316,12 +316,13 @@ def read_bundle(path: str | Path, *, rig_doc: dict | None = None, limits: dict |
     )
 
 
-def verify_mcap(path: str | Path, *, rig_doc: dict | None = None, limits: dict | None = None) -> dict[str, Any]:
+def verify_mcap(path: str | Path, *, rig_doc: dict | None = None, limits: dict | None = None, processes: bool = False) -> dict[str, Any]:
     """Re-verify a file from its own contents (the report of `verify_bundle`, with the file and
-    the ride hash); `rig_doc` and `limits` replace the file's (see `read_bundle`)."""
+    the ride hash); `rig_doc` and `limits` replace the file's (see `read_bundle`); `processes`:
+    `verify_bundle`'s (forked workers instead of threads, the same report)."""
     from ..verification.verify import verify_bundle
 
     bundle = read_bundle(path, rig_doc=rig_doc, limits=limits)
     against = {"rig": "file" if rig_doc is None else "given",
                "limits": "given" if limits is not None else ("file" if rig_doc is None else "the given rig's")}
-    return verify_bundle(bundle) | {"file": str(path), "ride_sha256": bundle.ride_sha256, "checked_against": against}
+    return verify_bundle(bundle, processes=processes) | {"file": str(path), "ride_sha256": bundle.ride_sha256, "checked_against": against}

@@ -16,13 +16,14 @@ there until then (an error names the earliest possible arrival when it cannot ma
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Any
 
 from .. import __version__
 from ..base.cache import ContentCache
 from ..base.errors import InputError, VerificationError
-from ..base.parallel import blas_single_threaded
+from ..base.parallel import blas_single_threaded, fork_map
 from ..base.parallel import resolve as resolve_threads
 from ..model.bundle import TrackBundle
 from ..model.limits import Limits
@@ -147,6 +148,7 @@ def compile_ride(
     threads: int | None = None,
     budget: Budget | None = None,
     cache: ContentCache | None = None,
+    processes: bool = False,
 ) -> CompiledRide:
     """Ride → verified track. Raises `InputError`, `InfeasibleError` or `VerificationError`.
 
@@ -156,7 +158,12 @@ def compile_ride(
     With a `cache` (`planner.base.cache.ContentCache`), every costly step whose exact inputs it
     has seen (planned segments, sampled segments, ranges of the verification) takes the result
     stored then, so a recompile after an edit redoes only what the edit reaches; the track and
-    its report are those of a compile without one.
+    its report are those of a compile without one. With `processes` (and no `cache`: its
+    results would stay in the workers), the steps that are mostly Python (the planned moves'
+    timing, the verification's blocks and safe stops) run in `threads` processes forked from
+    this one instead of threads (`planner.base.parallel`): faster on a cold compile, the same
+    result; for a process that may fork, such as the CLI's. (The sampling forks too, into
+    shared memory.)
     The ride's `limits` may only tighten the rig's (`Limits.for_ride`)."""
     import time
 
@@ -190,16 +197,18 @@ def compile_ride(
                          location="planning.tension_reference_N")
     progress("segments", 0.0)
     threads = resolve_threads(threads)
-    segments = build_segments(ride, rig, limits, progress=progress, threads=threads, cache=cache)
-    check_envelope_runs(ctx, segments, cache)  # what spans the whole ride: before sampling
-    check_dose(ctx, segments, cache)
+    processes = processes and cache is None
+    segments = build_segments(ride, rig, limits, progress=progress, threads=threads, cache=cache, processes=processes)
+    # what spans the whole ride, before sampling (with `processes` side by side; the first one's error first)
+    ride_checks = (functools.partial(check_envelope_runs, ctx, segments, cache), functools.partial(check_dose, ctx, segments, cache))
+    fork_map(ride_checks, threads if processes else 1)
     clock["segments_and_timing"] = time.perf_counter() - t0
     if budget is not None:
         budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)
     t1 = time.perf_counter()
     progress("sampling", 0.0)
     track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref,
-                             cache=cache)
+                             cache=cache, processes=processes)
     progress("tensions", 1.0)
     clock["sampling_and_tensions"] = time.perf_counter() - t1
     bundle = TrackBundle(track=track, rig_doc=rig.to_json_dict(), limits=limits.to_dict(), ride_doc=ride.model_dump(mode="json"),
@@ -209,7 +218,7 @@ def compile_ride(
 
         t3 = time.perf_counter()
         progress("verification", 0.0)
-        bundle = bundle.with_verification(verify_bundle(bundle, threads=threads, cache=cache))
+        bundle = bundle.with_verification(verify_bundle(bundle, threads=threads, cache=cache, processes=processes))
         clock["verification"] = time.perf_counter() - t3
         if not bundle.verified:
             bad = [c for c in bundle.verification["checks"] if not c["ok"]]

@@ -76,21 +76,26 @@ def _is_stop(items, i: int) -> bool:
 
 
 def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop, threads: int = 1,
-                   cache: ContentCache | None = None) -> list[Segment]:
+                   cache: ContentCache | None = None, processes: bool = False) -> list[Segment]:
     """The ride's segments with their timings (see the module docstring).
 
     With `threads` > 1 the costly steps (planned moves, checks of authored segments, PTP moves)
-    run ahead in that many threads (`_Ahead`); the segments, and any error, are the same as
-    with one. With a `cache`, a costly step whose exact inputs it has seen returns the result
+    run ahead in that many threads (`_Ahead`), or with `processes` in that many processes forked
+    from this one (`planner.base.parallel.fork_pool`); the segments, and any error, are the same
+    as with one. With a `cache`, a costly step whose exact inputs it has seen returns the result
     it stored then (`_cached`): the same segments again."""
     if threads <= 1:
         return _build_segments(ride, Context(rig, limits, ride.planning), progress, _cached(_in_place, cache), cache)
     from concurrent.futures import ThreadPoolExecutor
 
+    from ..base.parallel import fork_available, fork_pool
     from ..trajectory.jerk import load_lp_solver
 
-    load_lp_solver()  # (before the threads: loading a solver from two at once is not known to be safe)
-    pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
+    load_lp_solver()  # (before the threads, and forks: loading a solver from two at once is not known to be safe)
+    if processes and fork_available():
+        pool = fork_pool(threads)
+    else:
+        pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
     ctx = Context(rig, limits, ride.planning)  # one for both passes: the steps are keyed by its identity
     try:
         ahead = _Ahead(pool)

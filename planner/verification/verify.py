@@ -352,17 +352,18 @@ def _join_tensions(chk: CheckList, parts: list[dict], limits: dict) -> None:
 
 
 @blas_single_threaded()
-def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = None, cache=None) -> dict[str, Any]:
+def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = None, cache=None, processes: bool = False) -> dict[str, Any]:
     """Verify `track` (a `planner.model.track.Track` or anything with the same arrays) against
     a rig document and limits (the keys of a rig file's `limits`). Every per-sample check runs
     per fixed block of RANGE_SAMPLES samples from sample 0 (`_block`: the block and HALO
     neighbours each side, reduced to worst values and their first places), the safe stops per
     block of STOP_RANGE_SAMPLES (with their reach); the report joins the reductions, and is
     the same for any blocks. From `planner.base.parallel.PARALLEL_MIN_SAMPLES` samples the
-    blocks share `threads` threads (default two); the report is the same. With a `cache`
+    blocks share `threads` threads (default two), or with `processes` (and no `cache`) that many
+    processes forked from this one (`planner.base.parallel.fork_map`); the report is the same. With a `cache`
     (`planner.base.cache.ContentCache`) the blocks whose samples it has seen take their stored
     results (`memo.RangeMemo`, keyed by exactly the samples a block reads): the report is the same."""
-    from ..base.parallel import resolve, thread_map, threads_for
+    from ..base.parallel import fork_map, resolve, thread_map, threads_for
     from .safestop import SafeStops, stop_reach
     from .safety import first_best, safety_join
 
@@ -395,7 +396,10 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
         *(functools.partial(memo, "safe_stops", functools.partial(_stops_of_range, rig, limits, track, part, halo), part[0] - halo,
                             part[1] + halo, ("speeds", "q", "p", "v", "omega", "tensions"), part) for part in stop_parts),
     )
-    results = thread_map(lambda part: part(), parts, n_threads)
+    if processes and cache is None:
+        results = fork_map(parts, n_threads)
+    else:
+        results = thread_map(lambda part: part(), parts, n_threads)
     block_parts, stop_results = results[: len(blocks)], results[len(blocks):]
 
     v, k, c = first_best([pt["ik_lengths"] for pt in block_parts])
@@ -418,7 +422,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
             "safe_stop": worst, "safety": safety_report}
 
 
-def verify_bundle(bundle, *, threads: int | None = None, cache=None) -> dict[str, Any]:
+def verify_bundle(bundle, *, threads: int | None = None, cache=None, processes: bool = False) -> dict[str, Any]:
     """The verification report of a `planner.model.bundle.TrackBundle`: its track against its
     own rig document and limits (what a track file carries), nothing else."""
-    return verify_track(bundle.track, bundle.rig_doc, bundle.limits, threads=threads, cache=cache)
+    return verify_track(bundle.track, bundle.rig_doc, bundle.limits, threads=threads, cache=cache, processes=processes)

@@ -1,12 +1,14 @@
-"""planner.base.parallel: the planner's own threads, and BLAS kept to one thread beside them."""
+"""planner.base.parallel: the planner's own threads and forked processes, and BLAS kept to one
+thread beside them."""
 
 import threadpoolctl
 
+import os
 import threading
 
 import pytest
 
-from planner.base.parallel import blas_single_threaded, map_ahead
+from planner.base.parallel import ChildFailed, blas_single_threaded, fork_map, fork_pool, map_ahead, shared_zeros
 
 
 def _blas_threads() -> list[int]:
@@ -72,3 +74,62 @@ def test_map_ahead_keeps_order_bounds_the_work_ahead_and_raises_in_place(threads
     with pytest.raises(ValueError):
         list(gen)
     assert list(map_ahead(fn, range(5), threads)) == [0, 1, 4, 9, 16]
+
+
+class _Unpicklable(Exception):
+    """An error that cannot travel back from a worker process (keyword-only arguments)."""
+
+    def __init__(self, *, item):
+        super().__init__(f"item {item}")
+        self.item, self.pid = item, os.getpid()
+
+
+def test_fork_map_runs_in_other_processes_in_order_and_writes_shared_memory():
+    out = shared_zeros((6, 2))
+    parent = os.getpid()
+
+    def item(i):
+        def run():
+            out[i] = (i, os.getpid())  # seen by the parent: shared pages
+            return i * i, os.getpid()
+        return run
+
+    got = fork_map([item(i) for i in range(6)], 2)
+    assert [g[0] for g in got] == [0, 1, 4, 9, 16, 25]
+    pids = {g[1] for g in got}
+    assert parent not in pids and 1 <= len(pids) <= 2
+    assert out[:, 0].tolist() == list(range(6)) and set(out[:, 1].astype(int)) == pids
+
+
+def test_fork_map_raises_the_earliest_failing_items_own_error_from_the_parent():
+    """The errors of items 3 and 5 cannot be pickled: each is run again here, in order, so the
+    error raised is item 3's own, raised in this process."""
+
+    def item(i):
+        def run():
+            if i in (3, 5):
+                raise _Unpicklable(item=i)
+            return i
+        return run
+
+    with pytest.raises(_Unpicklable) as e:
+        fork_map([item(i) for i in range(8)], 2)
+    assert e.value.item == 3 and e.value.pid == os.getpid()
+    assert fork_map([item(i) for i in (0, 1, 2)], 1) == [0, 1, 2]  # one worker: here, in order
+
+
+def _square_or_fail(x):
+    if x < 0:
+        raise _Unpicklable(item=x)
+    return x * x, os.getpid()
+
+
+def test_a_fork_pools_steps_are_pickled_to_workers_and_failures_come_back_as_child_failed():
+    pool = fork_pool(2)
+    try:
+        ok, bad = pool.submit(_square_or_fail, 7), pool.submit(_square_or_fail, -1)
+        assert ok.result()[0] == 49 and ok.result()[1] != os.getpid()
+        with pytest.raises(ChildFailed, match="_Unpicklable: item -1"):
+            bad.result()
+    finally:
+        pool.shutdown(wait=True)

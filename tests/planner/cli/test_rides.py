@@ -27,7 +27,21 @@ def test_compile_verify_plot(tmp_path):
     assert all((tmp_path / "plots" / n).stat().st_size > 10_000 for n in names)
 
 
+def test_compile_in_processes_or_threads_writes_the_same_bytes(tmp_path):
+    """`--parallel processes` (the default: forked workers) and `--parallel threads`."""
+    src = str(ROOT / "rides" / "roller_coaster_crest.yaml")
+    outs = [tmp_path / f"{how}.mcap" for how in ("processes", "threads")]
+    for out in outs:
+        p = vss("compile", src, "-o", str(out), "--parallel", out.stem, "--quiet")
+        assert p.returncode == 0, p.stderr
+    assert outs[0].read_bytes() == outs[1].read_bytes()
+    p = vss("compile", src, "-o", str(outs[0]), "--parallel", "fork")
+    assert p.returncode == 2 and "invalid choice: 'fork'" in p.stderr
+
+
 def test_infeasible_ride_writes_no_mcap_and_a_report(tmp_path):
+    """(Its authored segment's check fails in a forked worker, then again in the process,
+    which names it.)"""
     import yaml
 
     ride = tmp_path / "bad.yaml"
