@@ -124,14 +124,18 @@ _INHERITED: Sequence[Callable[[], object]] = ()
 
 
 def _child_init(fns: Sequence[Callable[[], object]] = ()) -> None:
-    """A forked worker's start: `fns` kept, and its own stdout and stderr (to nothing: a worker
+    """A forked worker's start: `fns` kept; its own stdout and stderr (to nothing: a worker
     reports only by its results), so that it never takes a stream lock another thread of the
-    parent (a progress bar's) may have held at the fork, not even to flush at its exit."""
+    parent (a progress bar's) may have held at the fork, not even to flush at its exit; and
+    Ctrl-C left to the parent, which stops the workers (`terminate_workers`): a worker that
+    Ctrl-C killed first would have its items run again in the parent."""
+    import signal
     import sys
 
     global _INHERITED
     _INHERITED = fns
     sys.stdout = sys.stderr = open(os.devnull, "w")  # noqa: SIM115  (the worker's until it exits)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 class _ForkPool(ProcessPoolExecutor):
@@ -147,6 +151,18 @@ def fork_pool(workers: int) -> ProcessPoolExecutor:
     return _ForkPool(workers, mp_context=multiprocessing.get_context("fork"), initializer=_child_init)
 
 
+def terminate_workers(pool) -> None:
+    """Stop a process pool's workers now, running items and all (on Ctrl-C or an error, rather
+    than waiting for what they run); nothing for a thread pool. Shut the pool down after."""
+    if not isinstance(pool, ProcessPoolExecutor):
+        return
+    if hasattr(pool, "terminate_workers"):  # Python 3.14
+        pool.terminate_workers()
+        return
+    for proc in list((getattr(pool, "_processes", None) or {}).values()):
+        proc.terminate()
+
+
 def _run_inherited(i: int):
     return _in_child(_INHERITED[i])
 
@@ -156,8 +172,8 @@ def fork_map(fns: Sequence[Callable[[], R]], workers: int) -> list[R]:
     all they reach (closures over a whole track are not copied: only the results travel back,
     pickled). Results in order. An item that failed in its process (or whose process died) is
     run again here, in order, so the error raised is the earliest item's own, as in one thread;
-    then the items not started are dropped. No process outlives the call. Without fork (or for
-    one worker or item) the items run here, in order."""
+    on an error (or Ctrl-C) here the workers are stopped at once. No process outlives the call.
+    Without fork (or for one worker or item) the items run here, in order."""
     fns = list(fns)
     if workers <= 1 or len(fns) < 2 or not fork_available():
         return [f() for f in fns]
@@ -172,6 +188,9 @@ def fork_map(fns: Sequence[Callable[[], R]], workers: int) -> list[R]:
             except (ChildFailed, BrokenExecutor):
                 out.append(fn())
         return out
+    except BaseException:
+        terminate_workers(pool)
+        raise
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
 

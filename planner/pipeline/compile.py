@@ -23,7 +23,7 @@ from typing import Any
 from .. import __version__
 from ..base.cache import ContentCache
 from ..base.errors import InputError, VerificationError
-from ..base.parallel import blas_single_threaded, fork_map
+from ..base.parallel import blas_single_threaded, fork_map, threads_for
 from ..base.parallel import resolve as resolve_threads
 from ..model.bundle import TrackBundle
 from ..model.limits import Limits
@@ -160,10 +160,10 @@ def compile_ride(
     stored then, so a recompile after an edit redoes only what the edit reaches; the track and
     its report are those of a compile without one. With `processes` (and no `cache`: its
     results would stay in the workers), the steps that are mostly Python (the planned moves'
-    timing, the verification's blocks and safe stops) run in `threads` processes forked from
-    this one instead of threads (`planner.base.parallel`): faster on a cold compile, the same
-    result; for a process that may fork, such as the CLI's. (The sampling forks too, into
-    shared memory.)
+    timing, the ride-spanning rider checks, the sampling into shared memory, the verification's
+    blocks and safe stops) run in `threads` processes forked from this one instead of threads
+    (`planner.base.parallel`): faster on a cold compile, the same result; for a process that
+    may fork, such as the CLI's (not a server's worker that holds a cache).
     The ride's `limits` may only tighten the rig's (`Limits.for_ride`)."""
     import time
 
@@ -199,9 +199,10 @@ def compile_ride(
     threads = resolve_threads(threads)
     processes = processes and cache is None
     segments = build_segments(ride, rig, limits, progress=progress, threads=threads, cache=cache, processes=processes)
-    # what spans the whole ride, before sampling (with `processes` side by side; the first one's error first)
+    # what spans the whole ride, before sampling (with `processes`, for a long ride, side by side; the first one's error first)
     ride_checks = (functools.partial(check_envelope_runs, ctx, segments, cache), functools.partial(check_dose, ctx, segments, cache))
-    fork_map(ride_checks, threads if processes else 1)
+    samples = int((segments[-1].end if segments else 0.0) * ride.output_rate_hz) + 1
+    fork_map(ride_checks, threads_for(samples, threads) if processes else 1)
     clock["segments_and_timing"] = time.perf_counter() - t0
     if budget is not None:
         budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)

@@ -88,7 +88,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         return _build_segments(ride, Context(rig, limits, ride.planning), progress, _cached(_in_place, cache), cache)
     from concurrent.futures import ThreadPoolExecutor
 
-    from ..base.parallel import fork_available, fork_pool
+    from ..base.parallel import fork_available, fork_pool, terminate_workers
     from ..trajectory.jerk import load_lp_solver
 
     load_lp_solver()  # (before the threads, and forks: loading a solver from two at once is not known to be safe)
@@ -106,7 +106,10 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
             pass
         ahead.dry = False
         return _build_segments(ride, ctx, progress, call, cache)
-    finally:  # also on Ctrl-C: drop the queued steps, wait only for the running ones
+    except BaseException:  # (an error, Ctrl-C: forked workers stopped at once, not after their running steps)
+        terminate_workers(pool)
+        raise
+    finally:  # also on Ctrl-C: drop the queued steps, wait only for the running ones (threads)
         pool.shutdown(wait=True, cancel_futures=True)
 
 

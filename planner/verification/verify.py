@@ -359,10 +359,11 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     neighbours each side, reduced to worst values and their first places), the safe stops per
     block of STOP_RANGE_SAMPLES (with their reach); the report joins the reductions, and is
     the same for any blocks. From `planner.base.parallel.PARALLEL_MIN_SAMPLES` samples the
-    blocks share `threads` threads (default two), or with `processes` (and no `cache`) that many
-    processes forked from this one (`planner.base.parallel.fork_map`); the report is the same. With a `cache`
-    (`planner.base.cache.ContentCache`) the blocks whose samples it has seen take their stored
-    results (`memo.RangeMemo`, keyed by exactly the samples a block reads): the report is the same."""
+    blocks share `threads` threads (default two), or with `processes` (and no `cache`) that
+    many processes forked from this one (`planner.base.parallel.fork_map`); the report is the
+    same. With a `cache` (`planner.base.cache.ContentCache`) the blocks whose samples it has
+    seen take their stored results (`memo.RangeMemo`, keyed by exactly the samples a block
+    reads): the report is the same."""
     from ..base.parallel import fork_map, resolve, thread_map, threads_for
     from .safestop import SafeStops, stop_reach
     from .safety import first_best, safety_join

@@ -133,3 +133,27 @@ def test_a_fork_pools_steps_are_pickled_to_workers_and_failures_come_back_as_chi
             bad.result()
     finally:
         pool.shutdown(wait=True)
+
+
+def test_an_error_stops_the_workers_at_once_not_after_their_running_items():
+    """Item 0 fails (in its worker, then here); item 1 would run for a minute: its worker is
+    stopped, not waited for (so Ctrl-C, which raises here too, stops a compile promptly)."""
+    import time
+
+    state = shared_zeros(2)  # [pid of item 1's worker, 1 once it finished]
+
+    def slow():
+        state[0] = os.getpid()
+        time.sleep(60)
+        state[1] = 1
+
+    def fail():
+        while not state[0]:  # (item 1 is running)
+            time.sleep(0.01)
+        raise _Unpicklable(item=0)
+
+    with pytest.raises(_Unpicklable):
+        fork_map([fail, slow], 2)
+    assert state[0] and not state[1]
+    with pytest.raises(ProcessLookupError):
+        os.kill(int(state[0]), 0)
