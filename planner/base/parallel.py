@@ -195,17 +195,6 @@ def fork_map(fns: Sequence[Callable[[], R]], workers: int) -> list[R]:
         pool.shutdown(wait=True, cancel_futures=True)
 
 
-def shared_zeros(shape: int | tuple[int, ...], dtype=float) -> np.ndarray:
-    """An array of zeros in memory shared with the processes forked after this call (anonymous
-    shared pages): what a `fork_map` item writes into it, this process reads, nothing pickled."""
-    import mmap
-
-    shape = (shape,) if isinstance(shape, int) else tuple(shape)
-    count = int(np.prod(shape, dtype=np.int64))
-    buf = mmap.mmap(-1, max(1, count * np.dtype(dtype).itemsize))
-    return np.frombuffer(buf, dtype=dtype, count=count).reshape(shape)
-
-
 def sample_chunks(K: int, threads: int) -> list[slice]:
     """Contiguous slices covering range(K): one, or `threads` from PARALLEL_MIN_SAMPLES samples."""
     n = threads_for(K, threads)

@@ -160,10 +160,10 @@ def compile_ride(
     stored then, so a recompile after an edit redoes only what the edit reaches; the track and
     its report are those of a compile without one. With `processes` (and no `cache`: its
     results would stay in the workers), the steps that are mostly Python (the planned moves'
-    timing, the ride-spanning rider checks, the sampling into shared memory, the verification's
-    blocks and safe stops) run in `threads` processes forked from this one instead of threads
-    (`planner.base.parallel`): faster on a cold compile, the same result; for a process that
-    may fork, such as the CLI's (not a server's worker that holds a cache).
+    timing, the ride-spanning rider checks, the verification's blocks and safe stops) run in
+    `threads` processes forked from this one instead of threads (`planner.base.parallel`):
+    faster on a cold compile, the same result; for a process that may fork, such as the CLI's
+    (not a server's worker that holds a cache).
     The ride's `limits` may only tighten the rig's (`Limits.for_ride`)."""
     import time
 
@@ -209,7 +209,7 @@ def compile_ride(
     t1 = time.perf_counter()
     progress("sampling", 0.0)
     track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref,
-                             cache=cache, processes=processes)
+                             cache=cache)
     progress("tensions", 1.0)
     clock["sampling_and_tensions"] = time.perf_counter() - t1
     bundle = TrackBundle(track=track, rig_doc=rig.to_json_dict(), limits=limits.to_dict(), ride_doc=ride.model_dump(mode="json"),

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
 
 from ..base.cache import ContentCache, memo
 from ..base.errors import InfeasibleError
-from ..base.parallel import fork_map, sample_chunks, shared_zeros, thread_map, threads_for
+from ..base.parallel import sample_chunks, thread_map, threads_for
 from ..model.limits import Limits
 from ..model.rig import Rig
 from ..model.track import Track
@@ -26,33 +24,27 @@ TICK_SLACK = 1e-9
 PAST_END_S = 1e-12
 
 def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, threads: int = 1, limits: Limits | None = None,
-                    margin: float = 0.0, t_ref: float | None = None, cache: ContentCache | None = None,
-                    processes: bool = False) -> Track:
+                    margin: float = 0.0, t_ref: float | None = None, cache: ContentCache | None = None) -> Track:
     """Sample the ride at `rate_hz` from t = 0; the end is padded at rest to the next tick
     (the segments in `threads` threads). With `limits`, also the tensions, from the same path
     samples: the bounded QP (continuous in time) within [t_min + margin, t_max − margin] around
     `t_ref`; samples where the timing grid left no margin fall back to the plain bounds. Raises
     `InfeasibleError` at the first sample without tensions in the plain bounds. With a `cache`,
     a segment sampled before on the same ticks (same path, timing, start and tick times) takes
-    its rows from there (memory only: they are large and cheap beside a plan). With `processes`
-    (and no `cache`) the segments are sampled in `threads` processes forked from this one,
-    writing their rows into shared memory (`planner.base.parallel.fork_map`): the same track."""
+    its rows from there (memory only: they are large and cheap beside a plan)."""
     total = segments[-1].end if segments else 0.0
     K = int(np.ceil(total * rate_hz - TICK_SLACK)) + 1
     t = np.arange(K) / rate_hz
     starts = np.array([s.start for s in segments])
     idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(segments) - 1)
     n = rig.n_cables
-    processes = processes and cache is None and threads_for(K, threads) > 1
-    zeros = shared_zeros if processes else np.zeros  # (the rows' arrays: shared with forked workers, which write them)
-    out = {k: zeros((K, 3)) for k in ("p", "v", "a", "omega", "alpha")}
-    q = zeros((K, 4))
-    Lk = zeros((K, n))
-    Ld = zeros((K, n))
-    Ldd = zeros((K, n))
-    tensions = zeros((K, n))
-    feasible = zeros(K, dtype=bool)
-    feasible[:] = True
+    out = {k: np.zeros((K, 3)) for k in ("p", "v", "a", "omega", "alpha")}
+    q = np.zeros((K, 4))
+    Lk = np.zeros((K, n))
+    Ld = np.zeros((K, n))
+    Ldd = np.zeros((K, n))
+    tensions = np.zeros((K, n))
+    feasible = np.ones(K, dtype=bool)
     bounds = np.searchsorted(idx, np.arange(len(segments) + 1))  # idx is sorted
     # the final tick(s) past the end: at rest at the final pose
     past = t > total + PAST_END_S
@@ -88,10 +80,7 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
         if limits is not None:
             tensions[sel], feasible[sel] = got["tensions"], got["feasible"]
 
-    if processes:
-        fork_map([functools.partial(one, seg) for seg in segments], threads)
-    else:
-        thread_map(one, segments, threads_for(K, threads))
+    thread_map(one, segments, threads_for(K, threads))
     if not feasible.all():
         _tension_infeasible(limits, segments, t, idx, int(np.flatnonzero(~feasible)[0]))
     for name in ("v", "a", "omega", "alpha"):

@@ -1,6 +1,7 @@
 """planner.base.parallel: the planner's own threads and forked processes, and BLAS kept to one
 thread beside them."""
 
+import numpy as np
 import threadpoolctl
 
 import os
@@ -8,7 +9,14 @@ import threading
 
 import pytest
 
-from planner.base.parallel import ChildFailed, blas_single_threaded, fork_map, fork_pool, map_ahead, shared_zeros
+from planner.base.parallel import ChildFailed, blas_single_threaded, fork_map, fork_pool, map_ahead
+
+
+def _shared(n: int):
+    """n floats in memory shared with forked processes."""
+    import mmap
+
+    return np.frombuffer(mmap.mmap(-1, 8 * n), dtype=float)
 
 
 def _blas_threads() -> list[int]:
@@ -84,13 +92,13 @@ class _Unpicklable(Exception):
         self.item, self.pid = item, os.getpid()
 
 
-def test_fork_map_runs_in_other_processes_in_order_and_writes_shared_memory():
-    out = shared_zeros((6, 2))
+def test_fork_map_runs_in_other_processes_in_order():
+    out = _shared(12).reshape(6, 2)
     parent = os.getpid()
 
     def item(i):
         def run():
-            out[i] = (i, os.getpid())  # seen by the parent: shared pages
+            out[i] = (i, os.getpid())  # (what the workers ran, seen here)
             return i * i, os.getpid()
         return run
 
@@ -140,7 +148,7 @@ def test_an_error_stops_the_workers_at_once_not_after_their_running_items():
     stopped, not waited for (so Ctrl-C, which raises here too, stops a compile promptly)."""
     import time
 
-    state = shared_zeros(2)  # [pid of item 1's worker, 1 once it finished]
+    state = _shared(2)  # [pid of item 1's worker, 1 once it finished]
 
     def slow():
         state[0] = os.getpid()

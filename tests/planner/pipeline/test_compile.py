@@ -339,10 +339,10 @@ os.register_at_fork(after_in_parent=lambda: _FORKS.append(1))
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["roller_coaster_crest", "ptp_tour"])
 def test_a_compile_in_forked_processes_gives_the_golden_track_and_report(compiled_rides, name, monkeypatch):
-    """`processes=True` (the CLI's default): the planned moves, the sampling and the
-    verification in forked workers (planned and authored moves, a PTP tour; every per-sample
-    step split, as for a long ride). The same bytes as the golden track, the same report as in
-    threads."""
+    """`processes=True` (the CLI's default): the planned moves, the ride-spanning checks and
+    the verification in forked workers (planned and authored moves, a PTP tour; every
+    per-sample step split, as for a long ride). The same bytes as the golden track, the same
+    report as in threads."""
     import hashlib
 
     import planner.base.parallel as parallel
@@ -351,7 +351,7 @@ def test_a_compile_in_forked_processes_gives_the_golden_track_and_report(compile
     monkeypatch.setattr(parallel, "PARALLEL_MIN_SAMPLES", 1000)
     forks = len(_FORKS)
     forked = compile_ride(load_ride(ROOT / "rides" / f"{name}.yaml"), threads=2, processes=True)
-    assert len(_FORKS) - forks == 4 * 2  # two workers each: the timing, the ride-spanning checks, the sampling, the verification
+    assert len(_FORKS) - forks == 3 * 2  # two workers each: the timing, the ride-spanning checks, the verification
     assert hashlib.sha256(mcap_bytes_of(forked)).hexdigest() == GOLDEN["sha256"][name]
     assert forked.verification == compiled_rides[name].verification
 
