@@ -12,7 +12,7 @@ PYTEST_ARGS ?=
 HOST ?= 127.0.0.1
 PORT ?= 8000
 
-.PHONY: all venv serve test test-fast bench clean
+.PHONY: all venv bytecode serve test test-fast bench clean
 
 all: test
 
@@ -24,18 +24,26 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-serve: $(STAMP)
+# the project's own bytecode, kept current (0.1 s when it is): pip compiles what it installs into
+# site-packages, not an editable project, and where PYTHONDONTWRITEBYTECODE is set (containers,
+# some CI machines) every process would compile planner/ and api/ from source again, 0.15-0.3 s
+# of each `vss` start and of each worker the service spawns. Python checks each file against its
+# source, so a stale one is compiled afresh, never used.
+bytecode: $(STAMP)
+	@$(PY) -m compileall -q planner api >/dev/null
+
+serve: bytecode
 	$(VSS) serve --host $(HOST) --port $(PORT)
 
 # the load tests run on their own, after the rest (their latency would not mean much beside it)
-test: $(STAMP)
+test: bytecode
 	$(PY) -m pytest -n 2 --dist loadgroup -m "not load" $(PYTEST_ARGS)
 	$(PY) -m pytest -p no:xdist -m load $(PYTEST_ARGS)
 
-test-fast: $(STAMP)
+test-fast: bytecode
 	$(PY) -m pytest -x -q -m "not slow" $(PYTEST_ARGS)
 
-bench: $(STAMP)
+bench: bytecode
 	$(PY) benchmarks/bench_statics.py
 	$(PY) benchmarks/bench_compile.py
 	$(PY) benchmarks/bench_workspace.py
@@ -43,3 +51,4 @@ bench: $(STAMP)
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis build *.egg-info
+	find planner api -name __pycache__ -prune -exec rm -rf {} +
