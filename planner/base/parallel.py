@@ -116,8 +116,12 @@ def _in_child(fn, *args):
 
 
 def fork_available() -> bool:
-    """Whether worker processes can be forked from this one (POSIX), not only spawned."""
-    return "fork" in multiprocessing.get_all_start_methods()
+    """Whether workers are forked from this process: on Linux only. (macOS can fork, but a
+    process that has used its system frameworks, Accelerate under numpy among them, is not
+    safe to fork: Python spawns there by default since 3.8; elsewhere the steps run in threads.)"""
+    import sys
+
+    return sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
 
 
 _INHERITED: Sequence[Callable[[], object]] = ()

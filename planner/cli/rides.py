@@ -162,9 +162,9 @@ def register(sub) -> None:
                    help="threads to plan and verify with (default $VSS_THREADS, else 2; in a batch, the cores per "
                         "process; the track is the same for any N)")
     p.add_argument("--parallel", choices=("processes", "threads"), default="processes",
-                   help="what the N share the work as: processes forked from this one (default: the planned moves' timing "
-                        "and the verification are mostly Python, which threads take turns at) or threads (always in a "
-                        "batch, and with --cache); the track is the same")
+                   help="what the N share the work as: processes forked from this one (default, on Linux: the planned "
+                        "moves' timing and the verification are mostly Python, which threads take turns at) or threads "
+                        "(always in a batch, with --cache and off Linux); the track is the same")
     p.add_argument("--cache", default=None, metavar="DIR",
                    help="keep the planned segments, the verification's blocks and the track's chunks in DIR (content-addressed, "
                         "at most $VSS_CACHE_BYTES, default 512 MiB, least recently used out): a recompile replans, "

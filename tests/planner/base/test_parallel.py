@@ -9,7 +9,7 @@ import threading
 
 import pytest
 
-from planner.base.parallel import ChildFailed, blas_single_threaded, fork_map, fork_pool, map_ahead
+from planner.base.parallel import ChildFailed, blas_single_threaded, fork_available, fork_map, fork_pool, map_ahead
 
 
 def _shared(n: int):
@@ -165,3 +165,12 @@ def test_an_error_stops_the_workers_at_once_not_after_their_running_items():
     assert state[0] and not state[1]
     with pytest.raises(ProcessLookupError):
         os.kill(int(state[0]), 0)
+
+
+def test_workers_are_forked_on_linux_only_and_run_in_place_elsewhere(monkeypatch):
+    import sys
+
+    assert fork_available() == sys.platform.startswith("linux")
+    monkeypatch.setattr(sys, "platform", "darwin")  # (macOS: forking after Accelerate is not safe)
+    assert not fork_available()
+    assert fork_map([os.getpid, os.getpid], 2) == [os.getpid()] * 2
