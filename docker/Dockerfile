@@ -26,7 +26,7 @@ COPY docs ./docs
 # (the project's bytecode made here: the editable install does not, and PYTHONDONTWRITEBYTECODE
 # would have every process compile planner/ and api/ again)
 RUN /opt/venv/bin/pip install --quiet --no-deps -e . && /opt/venv/bin/python -m compileall -q planner api >/dev/null \
- && (cd tests/node && npm ci --no-audit --no-fund --silent)
+ && (cd tests/node && npm ci --no-audit --no-fund --silent && touch node_modules/.vss-npm-ci-done)
 ENV PATH=/opt/venv/bin:$PATH VSS_DATA_DIR=/data
 VOLUME /data
 EXPOSE 8000

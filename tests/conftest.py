@@ -67,3 +67,21 @@ def ride_doc(**over):
     }
     doc.update(over)
     return doc
+
+
+def npm_ci_once(folder: Path, timeout: float = 600) -> None:
+    """`npm ci` in `folder` (from its lock file) unless a complete install is there: one test
+    process at a time (an exclusive lock beside it), so that a test in another xdist worker never
+    runs a tool while this one is half installed; done is a stamp written after npm's success."""
+    import fcntl
+    import subprocess
+
+    stamp = folder / "node_modules" / ".vss-npm-ci-done"
+    with open(folder / ".npm-ci.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if stamp.exists():
+            return
+        p = subprocess.run(["npm", "ci", "--prefix", str(folder), "--no-audit", "--no-fund", "--silent"], capture_output=True, text=True,
+                           timeout=timeout)
+        assert p.returncode == 0, p.stdout + p.stderr
+        stamp.write_text("npm ci done\n")

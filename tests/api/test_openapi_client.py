@@ -18,6 +18,7 @@ from pathlib import Path
 import pytest
 
 from tests.api.conftest import SMALL_RIDE
+from tests.conftest import npm_ci_once
 
 HERE = Path(__file__).resolve().parent
 CONFIG = """\
@@ -128,10 +129,7 @@ def test_redocly_lint(spec, tmp_path):
     if shutil.which("npm") is None:
         pytest.skip("npm is not installed (.ci/run installs Node.js)")
     folder = HERE.parent / "openapi"
-    if not (folder / "node_modules" / ".bin" / "redocly").exists():
-        p = subprocess.run(["npm", "ci", "--prefix", str(folder), "--no-audit", "--no-fund", "--silent"], capture_output=True, text=True,
-                           timeout=600)
-        assert p.returncode == 0, p.stdout + p.stderr
+    npm_ci_once(folder)  # (both database parameters may run at once, in two workers)
     (tmp_path / "openapi.json").write_text(json.dumps(spec))
     env = dict(os.environ, REDOCLY_TELEMETRY="off", REDOCLY_SUPPRESS_UPDATE_NOTICE="true", NO_UPDATE_NOTIFIER="1")
     p = subprocess.run([str(folder / "node_modules" / ".bin" / "redocly"), "lint", "--config", str(folder / "redocly.yaml"),

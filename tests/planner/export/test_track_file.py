@@ -10,7 +10,7 @@ import pytest
 
 from planner.base.errors import VerificationError
 from planner.export import bundle_mcap_bytes, read_bundle, verify_mcap, write_bundle
-from tests.conftest import ROOT
+from tests.conftest import ROOT, npm_ci_once
 
 NODE_DIR = ROOT / "tests" / "node"
 
@@ -147,8 +147,7 @@ def test_every_topic_decodes_with_the_humble_and_jazzy_type_stores(exported):
 def _node_ready() -> bool:
     if shutil.which("node") is None:
         pytest.skip("node is not installed")  # .ci/run installs it; a dev box may not have it
-    if not (NODE_DIR / "node_modules" / "@mcap" / "core").is_dir():
-        subprocess.run(["npm", "ci", "--prefix", str(NODE_DIR), "--no-audit", "--no-fund"], check=True, capture_output=True, timeout=600)
+    npm_ci_once(NODE_DIR)
     return True
 
 
