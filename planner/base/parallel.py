@@ -147,12 +147,13 @@ class _ForkPool(ProcessPoolExecutor):
         return super().submit(_in_child, fn, *args, **kwargs)
 
 
-def fork_pool(workers: int) -> ProcessPoolExecutor:
+def fork_pool(workers: int, inherit: Sequence[Callable[[], object]] = ()) -> ProcessPoolExecutor:
     """An executor of `workers` processes forked from this one at its first submit (nothing is
     imported again). `submit(fn, *args)` pickles fn and args to a worker and its result back;
     a step that raised there fails with `ChildFailed`. For steps whose inputs are small beside
-    their work (a planned move's path); shut it down like any executor."""
-    return _ForkPool(workers, mp_context=multiprocessing.get_context("fork"), initializer=_child_init)
+    their work (a planned move's path); shut it down like any executor. The workers inherit
+    `inherit` (by the fork, not pickled: what `fork_map` runs)."""
+    return _ForkPool(workers, mp_context=multiprocessing.get_context("fork"), initializer=_child_init, initargs=(tuple(inherit),))
 
 
 def terminate_workers(pool) -> None:
@@ -168,7 +169,7 @@ def terminate_workers(pool) -> None:
 
 
 def _run_inherited(i: int):
-    return _in_child(_INHERITED[i])
+    return _INHERITED[i]()
 
 
 def fork_map(fns: Sequence[Callable[[], R]], workers: int) -> list[R]:
@@ -181,8 +182,7 @@ def fork_map(fns: Sequence[Callable[[], R]], workers: int) -> list[R]:
     fns = list(fns)
     if workers <= 1 or len(fns) < 2 or not fork_available():
         return [f() for f in fns]
-    pool = ProcessPoolExecutor(min(workers, len(fns)), mp_context=multiprocessing.get_context("fork"), initializer=_child_init,
-                               initargs=(fns,))  # (fork: fns reach the workers by inheritance, not pickled)
+    pool = fork_pool(min(workers, len(fns)), inherit=fns)
     try:
         futures = [pool.submit(_run_inherited, i) for i in range(len(fns))]
         out: list[R] = []
@@ -197,6 +197,14 @@ def fork_map(fns: Sequence[Callable[[], R]], workers: int) -> list[R]:
         raise
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def call_all(fns: Sequence[Callable[[], R]], workers: int, *, processes: bool = False) -> list[R]:
+    """[f() for f in fns] in `workers` processes forked from this one (`fork_map`), or threads
+    (`thread_map`): results in order, the earliest item's error raised, either way."""
+    if processes:
+        return fork_map(fns, workers)
+    return thread_map(lambda f: f(), fns, workers)
 
 
 def sample_chunks(K: int, threads: int) -> list[slice]:

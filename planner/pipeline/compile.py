@@ -23,7 +23,7 @@ from typing import Any
 from .. import __version__
 from ..base.cache import ContentCache
 from ..base.errors import InputError, VerificationError
-from ..base.parallel import blas_single_threaded, fork_map, threads_for
+from ..base.parallel import blas_single_threaded, call_all, threads_for
 from ..base.parallel import resolve as resolve_threads
 from ..model.bundle import TrackBundle
 from ..model.limits import Limits
@@ -202,7 +202,7 @@ def compile_ride(
     # what spans the whole ride, before sampling (with `processes`, for a long ride, side by side; the first one's error first)
     ride_checks = (functools.partial(check_envelope_runs, ctx, segments, cache), functools.partial(check_dose, ctx, segments, cache))
     samples = int((segments[-1].end if segments else 0.0) * ride.output_rate_hz) + 1
-    fork_map(ride_checks, threads_for(samples, threads) if processes else 1)
+    call_all(ride_checks, threads_for(samples, threads) if processes else 1, processes=processes)
     clock["segments_and_timing"] = time.perf_counter() - t0
     if budget is not None:
         budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)

@@ -364,7 +364,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     same. With a `cache` (`planner.base.cache.ContentCache`) the blocks whose samples it has
     seen take their stored results (`memo.RangeMemo`, keyed by exactly the samples a block
     reads): the report is the same."""
-    from ..base.parallel import fork_map, resolve, thread_map, threads_for
+    from ..base.parallel import call_all, resolve, thread_map, threads_for
     from .safestop import SafeStops, stop_reach
     from .safety import first_best, safety_join
 
@@ -397,10 +397,7 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
         *(functools.partial(memo, "safe_stops", functools.partial(_stops_of_range, rig, limits, track, part, halo), part[0] - halo,
                             part[1] + halo, ("speeds", "q", "p", "v", "omega", "tensions"), part) for part in stop_parts),
     )
-    if processes and cache is None:
-        results = fork_map(parts, n_threads)
-    else:
-        results = thread_map(lambda part: part(), parts, n_threads)
+    results = call_all(parts, n_threads, processes=processes and cache is None)
     block_parts, stop_results = results[: len(blocks)], results[len(blocks):]
 
     v, k, c = first_best([pt["ik_lengths"] for pt in block_parts])
