@@ -1,5 +1,7 @@
+import itertools
 import json
 import os
+import socket
 from pathlib import Path
 
 import planner  # noqa: F401  (first: it pins numpy's CPU dispatch before numpy is imported)
@@ -17,6 +19,32 @@ def _shared() -> Path:
             return Path(cand)
     # fallback: a copy kept in the repo so a clone without ../shared still tests the numbers
     return ROOT / "tests" / "data"
+
+
+#: Loopback ports for the servers the tests start: a block per xdist worker, below Linux's
+#: ephemeral range (32768-60999, where bind(0) and outgoing connections draw from).
+PORT_BASE, PORT_BLOCK = 20000, 1000
+_ports = itertools.count()
+
+
+def free_port() -> int:
+    """A loopback port no other test process is handed: this xdist worker's block, counted up
+    (a port in use by something else is skipped). bind(0)'s choice is free only at that moment:
+    the server binds it a second or more later, once Python has started, and CI once saw another
+    worker's server bind the same port meanwhile, so a readiness check reached the wrong server.
+    A server restarted on its own port (a crash test) cannot lose it either."""
+    worker = os.environ.get("PYTEST_XDIST_WORKER", "gw0")
+    index = int(worker[2:]) if worker[2:].isdigit() else 0
+    base = PORT_BASE + PORT_BLOCK * (index % 12)
+    for _ in range(PORT_BLOCK):
+        port = base + next(_ports) % PORT_BLOCK
+        with socket.socket() as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return port
+    raise RuntimeError(f"no free loopback port in {base}-{base + PORT_BLOCK - 1}")
 
 
 settings.register_profile("ci", max_examples=150, deadline=None, derandomize=True)
