@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from sqlalchemy import func, select
-from sqlalchemy.exc import IntegrityError
+from sqlalchemy.exc import DBAPIError, IntegrityError
 
 from .db import ACTIVE, JobRow
 from .job_state import artifact_path, cache_key, tenant_artifact_bytes
@@ -16,6 +16,8 @@ from .problems import Problem
 
 #: Times a submission is tried again when a concurrent one queued the same computation first.
 RECORD_ATTEMPTS = 3
+#: PostgreSQL's deadlock_detected and serialization_failure: the transaction is safe to run again.
+RETRY_SQLSTATES = ("40P01", "40001")
 
 
 @dataclass(frozen=True)
@@ -49,6 +51,10 @@ def record_jobs(session, who, settings, specs: list[JobSpec], *, group_id: str |
             return jobs
         except IntegrityError:  # another request queued one of these computations meanwhile: follow it
             session.rollback()
+        except DBAPIError as exc:  # PostgreSQL broke a deadlock (this group's leads, a cancel's) by failing this side
+            session.rollback()
+            if getattr(exc.orig, "sqlstate", None) not in RETRY_SQLSTATES:
+                raise
         except Problem:
             session.rollback()
             raise
@@ -59,19 +65,38 @@ def _record_one(session, who, settings, spec: JobSpec, *, group_id: str | None, 
     key = cache_key(spec.doc, spec.rig_doc, spec.kind)
     base = dict(tenant_id=who.tenant_id, kind=spec.kind, cache_key=key, rig_doc=spec.rig_doc, group_id=group_id, group_index=index,
                 **spec.fields)
+    for _ in range(RECORD_ATTEMPTS):
+        # (looked for again after the lead: one that ended between the two looks left its artifact)
+        job = _reuse(session, settings, base) or _follow(session, base) or _reuse(session, settings, base) or JobRow(**base)
+        session.add(job)
+        session.flush()  # a later spec with the same input follows this one
+        if job.follows is None or session.scalar(select(JobRow.state).where(JobRow.id == job.follows)) in ACTIVE:
+            return job
+        # SQLite: the lead ended between the look-up and the INSERT (which took the write lock
+        # only then), and its followers were settled without this one: look again, now alone
+        session.delete(job)
+        session.flush()
+    raise Problem(503, "Busy", "the job could not be recorded; retry", headers={"Retry-After": "1"})
+
+
+def _reuse(session, settings, base: dict) -> JobRow | None:
+    """A job that takes the artifact of the tenant's earliest succeeded job with this input, if its file is there."""
     prev = session.scalar(
-        select(JobRow).where(JobRow.tenant_id == who.tenant_id, JobRow.cache_key == key, JobRow.state == "succeeded")
+        select(JobRow).where(JobRow.tenant_id == base["tenant_id"], JobRow.cache_key == base["cache_key"], JobRow.state == "succeeded")
         .order_by(JobRow.created).limit(1))
-    if prev is not None and prev.artifact_sha256 and artifact_path(settings.artifact_dir, prev.artifact_sha256, spec.kind).is_file():
-        job = JobRow(**base, state="succeeded", progress=1.0, stage="done", artifact_sha256=prev.artifact_sha256,
-                     artifact_size=prev.artifact_size, report=prev.report, reused_from=prev.reused_from or prev.id)
-    else:
-        lead = session.scalar(select(JobRow).where(JobRow.tenant_id == who.tenant_id, JobRow.cache_key == key,
-                                                   JobRow.follows.is_(None), JobRow.state.in_(ACTIVE)).limit(1))
-        job = JobRow(**base, follows=lead.id, stage="queued") if lead is not None else JobRow(**base)
-    session.add(job)
-    session.flush()  # a later spec with the same input follows this one
-    return job
+    if prev is None or not prev.artifact_sha256 or not artifact_path(settings.artifact_dir, prev.artifact_sha256, base["kind"]).is_file():
+        return None
+    return JobRow(**base, state="succeeded", progress=1.0, stage="done", artifact_sha256=prev.artifact_sha256,
+                  artifact_size=prev.artifact_size, report=prev.report, reused_from=prev.reused_from or prev.id)
+
+
+def _follow(session, base: dict) -> JobRow | None:
+    """A job that follows the active computation of this input, if there is one. The lead is read
+    FOR SHARE (PostgreSQL): it cannot end, nor be handed over, until this transaction commits,
+    so the statement that settles its followers sees this one."""
+    lead = session.scalar(select(JobRow).where(JobRow.tenant_id == base["tenant_id"], JobRow.cache_key == base["cache_key"],
+                                               JobRow.follows.is_(None), JobRow.state.in_(ACTIVE)).limit(1).with_for_update(read=True))
+    return JobRow(**base, follows=lead.id, stage="queued") if lead is not None else None
 
 
 def check_quotas(session, who, settings, *, adding: int = 1) -> None:

@@ -1,0 +1,98 @@
+"""api/submit.py on a real SQLite file and a real PostgreSQL server: a job submitted while the
+computation of its input ends takes that computation's outcome. It is never left queued behind
+a lead that has ended (CI once saw one of 20 equal submissions wait forever that way), nor
+queued as a second computation of the same input."""
+
+from __future__ import annotations
+
+import threading
+
+import pytest
+from sqlalchemy import event
+
+from api.db import JobRow, make_engine, migrate, sessions
+from api.job_state import artifact_path, claim, finish_run
+from api.security import Principal, ensure_tenant
+from api.settings import Settings
+from api.submit import JobSpec, record_jobs
+from tests.api.conftest import BACKENDS, _postgres_db
+
+SPEC = JobSpec(kind="workspace", rig_doc={"name": "test-rig"}, doc={"grid": 5})
+
+
+@pytest.fixture(params=BACKENDS)
+def db(request, tmp_path):
+    if request.param == "postgresql":
+        url, cleanup = _postgres_db()
+    else:
+        url, cleanup = f"sqlite:///{tmp_path / 'vss.db'}", lambda: None
+    migrate(url)
+    engine = make_engine(url)
+    yield url, engine
+    engine.dispose()
+    cleanup()
+
+
+#: The moments at which the lead ends: right after the submission looked for a stored artifact
+#: (none yet), and right after it found the lead active (before it records its follower).
+MOMENTS = {"after the artifact look-up": lambda sql: "ORDER BY jobs.created" in sql,
+           "after the lead look-up": lambda sql: "follows IS NULL" in sql and "count(" not in sql}
+
+
+@pytest.mark.parametrize("moment", MOMENTS)
+def test_a_job_recorded_while_its_lead_ends_takes_the_leads_outcome(db, tmp_path, moment):
+    url, engine = db
+    Session = sessions(engine)
+    settings = Settings(data_dir=tmp_path / "data", database_url=url)
+    with Session() as s:
+        who = Principal(tenant_id=ensure_tenant(s, "studio").id, tenant_name="studio")
+        s.commit()
+        (lead,) = record_jobs(s, who, settings, [SPEC])
+        token = claim(s, lead.id, "test:1")
+        s.commit()
+    sha = "ab" * 32
+    path = artifact_path(settings.artifact_dir, sha, SPEC.kind)
+    path.parent.mkdir(parents=True)
+    path.write_bytes(b"map")
+
+    worker_engine = make_engine(url)  # the worker's own connections
+
+    def end_the_lead():
+        with sessions(worker_engine)() as s:
+            assert finish_run(s, token, state="succeeded", progress=1.0, stage="done", artifact_sha256=sha, artifact_size=3)
+            s.commit()
+
+    worker = threading.Thread(target=end_the_lead)
+    looked_up = []
+
+    def after_lead_lookup(conn, cursor, statement, *_):
+        if not looked_up and MOMENTS[moment](statement):
+            looked_up.append(statement)
+            worker.start()
+            worker.join(1.0)  # PostgreSQL: the lead's row is locked until the submission commits
+
+    event.listen(engine, "after_cursor_execute", after_lead_lookup)
+    try:
+        with Session() as s:
+            (job,) = record_jobs(s, who, settings, [SPEC])
+            job_id = job.id
+    finally:
+        event.remove(engine, "after_cursor_execute", after_lead_lookup)
+    worker.join(30)
+    worker_engine.dispose()
+    assert looked_up and not worker.is_alive()
+    with Session() as s:
+        row = s.get(JobRow, job_id)
+        assert (row.state, row.artifact_sha256, row.reused_from) == ("succeeded", sha, lead.id), (row.state, row.follows)
+
+
+def test_equal_submissions_make_one_computation_and_follow_it(db, tmp_path):
+    url, engine = db
+    Session = sessions(engine)
+    settings = Settings(data_dir=tmp_path / "data", database_url=url)
+    with Session() as s:
+        who = Principal(tenant_id=ensure_tenant(s, "studio").id, tenant_name="studio")
+        s.commit()
+        first, second = record_jobs(s, who, settings, [SPEC, SPEC])
+        (third,) = record_jobs(s, who, settings, [SPEC])
+        assert first.follows is None and second.follows == first.id and third.follows == first.id
