@@ -89,9 +89,8 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     from concurrent.futures import ThreadPoolExecutor
 
     from ..base.parallel import fork_available, fork_pool, terminate_workers
-    from ..trajectory.jerk import load_lp_solver
 
-    load_lp_solver()  # (before the threads, and forks: loading a solver from two at once is not known to be safe)
+    _load_step_modules()
     if processes and fork_available():
         pool = fork_pool(threads)
     else:
@@ -111,6 +110,22 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         raise
     finally:  # also on Ctrl-C: drop the queued steps, wait only for the running ones (threads)
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _load_step_modules() -> None:
+    """Import what the costly steps import at their first use, before the threads start and the
+    workers fork: the LP solver (loading one from two threads at once is not known to be safe),
+    toppra, the paths' splines and the PTP moves' rotations. Each forked worker would import
+    them again (0.2-0.3 s of CPU apiece, beside the same imports here), and imports from several
+    threads at once queue for the import lock anyway."""
+    import scipy.interpolate  # noqa: F401
+    import scipy.spatial.transform  # noqa: F401
+
+    from ..trajectory.jerk import load_lp_solver
+    from ..trajectory.toppra_import import import_toppra
+
+    load_lp_solver()
+    import_toppra()
 
 
 def _cached(call, cache: ContentCache | None):
