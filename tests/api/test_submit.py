@@ -6,6 +6,7 @@ queued as a second computation of the same input."""
 from __future__ import annotations
 
 import threading
+from dataclasses import dataclass
 
 import pytest
 from sqlalchemy import event
@@ -20,15 +21,29 @@ from tests.api.conftest import BACKENDS, _postgres_db
 SPEC = JobSpec(kind="workspace", rig_doc={"name": "test-rig"}, doc={"grid": 5})
 
 
+@dataclass(frozen=True)
+class Db:
+    url: str
+    engine: object
+    Session: object
+    settings: Settings
+    who: Principal
+
+
 @pytest.fixture(params=BACKENDS)
 def db(request, tmp_path):
+    """A fresh database with tenant 'studio', its sessions and the service's settings on it."""
     if request.param == "postgresql":
         url, cleanup = _postgres_db()
     else:
         url, cleanup = f"sqlite:///{tmp_path / 'vss.db'}", lambda: None
     migrate(url)
     engine = make_engine(url)
-    yield url, engine
+    Session = sessions(engine)
+    with Session() as s:
+        who = Principal(tenant_id=ensure_tenant(s, "studio").id, tenant_name="studio")
+        s.commit()
+    yield Db(url, engine, Session, Settings(data_dir=tmp_path / "data", database_url=url), who)
     engine.dispose()
     cleanup()
 
@@ -40,13 +55,9 @@ MOMENTS = {"after the artifact look-up": lambda sql: "ORDER BY jobs.created" in 
 
 
 @pytest.mark.parametrize("moment", MOMENTS)
-def test_a_job_recorded_while_its_lead_ends_takes_the_leads_outcome(db, tmp_path, moment):
-    url, engine = db
-    Session = sessions(engine)
-    settings = Settings(data_dir=tmp_path / "data", database_url=url)
+def test_a_job_recorded_while_its_lead_ends_takes_the_leads_outcome(db, moment):
+    Session, settings, who = db.Session, db.settings, db.who
     with Session() as s:
-        who = Principal(tenant_id=ensure_tenant(s, "studio").id, tenant_name="studio")
-        s.commit()
         (lead,) = record_jobs(s, who, settings, [SPEC])
         token = claim(s, lead.id, "test:1")
         s.commit()
@@ -55,7 +66,7 @@ def test_a_job_recorded_while_its_lead_ends_takes_the_leads_outcome(db, tmp_path
     path.parent.mkdir(parents=True)
     path.write_bytes(b"map")
 
-    worker_engine = make_engine(url)  # the worker's own connections
+    worker_engine = make_engine(db.url)  # the worker's own connections
 
     def end_the_lead():
         with sessions(worker_engine)() as s:
@@ -71,13 +82,13 @@ def test_a_job_recorded_while_its_lead_ends_takes_the_leads_outcome(db, tmp_path
             worker.start()
             worker.join(1.0)  # PostgreSQL: the lead's row is locked until the submission commits
 
-    event.listen(engine, "after_cursor_execute", after_lead_lookup)
+    event.listen(db.engine, "after_cursor_execute", after_lead_lookup)
     try:
         with Session() as s:
             (job,) = record_jobs(s, who, settings, [SPEC])
             job_id = job.id
     finally:
-        event.remove(engine, "after_cursor_execute", after_lead_lookup)
+        event.remove(db.engine, "after_cursor_execute", after_lead_lookup)
     worker.join(30)
     worker_engine.dispose()
     assert looked_up and not worker.is_alive()
@@ -86,13 +97,8 @@ def test_a_job_recorded_while_its_lead_ends_takes_the_leads_outcome(db, tmp_path
         assert (row.state, row.artifact_sha256, row.reused_from) == ("succeeded", sha, lead.id), (row.state, row.follows)
 
 
-def test_equal_submissions_make_one_computation_and_follow_it(db, tmp_path):
-    url, engine = db
-    Session = sessions(engine)
-    settings = Settings(data_dir=tmp_path / "data", database_url=url)
-    with Session() as s:
-        who = Principal(tenant_id=ensure_tenant(s, "studio").id, tenant_name="studio")
-        s.commit()
-        first, second = record_jobs(s, who, settings, [SPEC, SPEC])
-        (third,) = record_jobs(s, who, settings, [SPEC])
+def test_equal_submissions_make_one_computation_and_follow_it(db):
+    with db.Session() as s:
+        first, second = record_jobs(s, db.who, db.settings, [SPEC, SPEC])
+        (third,) = record_jobs(s, db.who, db.settings, [SPEC])
         assert first.follows is None and second.follows == first.id and third.follows == first.id
