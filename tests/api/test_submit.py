@@ -6,10 +6,11 @@ queued as a second computation of the same input."""
 from __future__ import annotations
 
 import threading
+import time
 from dataclasses import dataclass
 
 import pytest
-from sqlalchemy import event
+from sqlalchemy import event, text
 
 from api.db import JobRow, make_engine, migrate, sessions
 from api.job_state import artifact_path, claim, finish_run
@@ -102,3 +103,38 @@ def test_equal_submissions_make_one_computation_and_follow_it(db):
         first, second = record_jobs(s, db.who, db.settings, [SPEC, SPEC])
         (third,) = record_jobs(s, db.who, db.settings, [SPEC])
         assert first.follows is None and second.follows == first.id and third.follows == first.id
+
+
+def test_a_submission_that_deadlocks_is_recorded_again(db):
+    """A group's submission holds one lead FOR SHARE and waits for the other, which another
+    transaction holds while it waits to update the first (a cancel of both, in the other
+    order): PostgreSQL fails one side to break the cycle, and the submission, failed, runs again."""
+    if not db.url.startswith("postgresql"):
+        pytest.skip("SQLite takes one writer at a time: no cycle of row locks")
+    specs = [JobSpec(kind="workspace", rig_doc={"name": "test-rig"}, doc={"grid": g}) for g in (1, 2)]
+    with db.Session() as s:
+        l1, l2 = record_jobs(s, db.who, db.settings, specs)
+    deadlocks = []
+    event.listen(db.engine, "handle_error", lambda ctx: deadlocks.append(getattr(ctx.original_exception, "sqlstate", None)))
+    other = make_engine(db.url)
+    out = {}
+
+    def submit():
+        with db.Session() as s:
+            out["jobs"] = [(j.follows, j.state) for j in record_jobs(s, db.who, db.settings, specs)]
+
+    submission = threading.Thread(target=submit)
+    with other.connect() as holder, other.connect() as watcher:
+        holder.execute(text("SET deadlock_timeout = '30s'"))  # the submission's detector (1 s) breaks the cycle
+        holder.execute(text("SELECT 1 FROM jobs WHERE id = :id FOR UPDATE"), {"id": l2.id})
+        submission.start()
+        deadline = time.time() + 20
+        while time.time() < deadline and not watcher.scalar(text(
+                "SELECT count(*) FROM pg_stat_activity WHERE wait_event_type = 'Lock' AND query LIKE '%FOR SHARE%'")):
+            time.sleep(0.05)
+        holder.execute(text("UPDATE jobs SET note = 'held' WHERE id = :id"), {"id": l1.id})  # waits for the submission: a cycle
+        holder.commit()
+    submission.join(30)
+    other.dispose()
+    assert "40P01" in deadlocks
+    assert out["jobs"] == [(l1.id, "queued"), (l2.id, "queued")]
