@@ -108,33 +108,49 @@ def test_equal_submissions_make_one_computation_and_follow_it(db):
 def test_a_submission_that_deadlocks_is_recorded_again(db):
     """A group's submission holds one lead FOR SHARE and waits for the other, which another
     transaction holds while it waits to update the first (a cancel of both, in the other
-    order): PostgreSQL fails one side to break the cycle, and the submission, failed, runs again."""
+    order): PostgreSQL fails the submission to break the cycle, and the submission runs again."""
     if not db.url.startswith("postgresql"):
         pytest.skip("SQLite takes one writer at a time: no cycle of row locks")
     specs = [JobSpec(kind="workspace", rig_doc={"name": "test-rig"}, doc={"grid": g}) for g in (1, 2)]
     with db.Session() as s:
         l1, l2 = record_jobs(s, db.who, db.settings, specs)
+    other = make_engine(db.url)
+    held, go = threading.Event(), threading.Event()
+
+    def hold():  # the other transaction: the second lead, then (once told) an update of the first
+        with other.connect() as c:
+            c.execute(text("SET deadlock_timeout = '30s'"))  # the submission's detector (1 s) finds the cycle first
+            c.execute(text("SELECT 1 FROM jobs WHERE id = :id FOR UPDATE"), {"id": l2.id})
+            held.set()
+            go.wait(20)
+            c.execute(text("UPDATE jobs SET note = 'held' WHERE id = :id"), {"id": l1.id})
+            c.commit()
+
+    def waiting(watcher, sql_start: str) -> bool:
+        return bool(watcher.scalar(text("SELECT count(*) FROM pg_stat_activity WHERE wait_event_type = 'Lock' AND query LIKE :q"),
+                                   {"q": sql_start + "%"}))
+
+    def first_lead_locked(conn, cursor, statement, *_):  # the submission holds the first lead: the other waits for it
+        if "FOR SHARE" in statement and not go.is_set():
+            go.set()
+            with other.connect() as watcher:
+                deadline = time.time() + 20
+                while time.time() < deadline and not waiting(watcher, "UPDATE jobs SET note"):
+                    time.sleep(0.02)
+
     deadlocks = []
     event.listen(db.engine, "handle_error", lambda ctx: deadlocks.append(getattr(ctx.original_exception, "sqlstate", None)))
-    other = make_engine(db.url)
-    out = {}
-
-    def submit():
+    event.listen(db.engine, "after_cursor_execute", first_lead_locked)
+    holder = threading.Thread(target=hold)
+    holder.start()
+    assert held.wait(20)
+    try:
         with db.Session() as s:
-            out["jobs"] = [(j.follows, j.state) for j in record_jobs(s, db.who, db.settings, specs)]
-
-    submission = threading.Thread(target=submit)
-    with other.connect() as holder, other.connect() as watcher:
-        holder.execute(text("SET deadlock_timeout = '30s'"))  # the submission's detector (1 s) breaks the cycle
-        holder.execute(text("SELECT 1 FROM jobs WHERE id = :id FOR UPDATE"), {"id": l2.id})
-        submission.start()
-        deadline = time.time() + 20
-        while time.time() < deadline and not watcher.scalar(text(
-                "SELECT count(*) FROM pg_stat_activity WHERE wait_event_type = 'Lock' AND query LIKE '%FOR SHARE%'")):
-            time.sleep(0.05)
-        holder.execute(text("UPDATE jobs SET note = 'held' WHERE id = :id"), {"id": l1.id})  # waits for the submission: a cycle
-        holder.commit()
-    submission.join(30)
-    other.dispose()
-    assert "40P01" in deadlocks
-    assert out["jobs"] == [(l1.id, "queued"), (l2.id, "queued")]
+            jobs = [(j.follows, j.state) for j in record_jobs(s, db.who, db.settings, specs)]
+    finally:
+        event.remove(db.engine, "after_cursor_execute", first_lead_locked)
+        go.set()
+        holder.join(30)
+        other.dispose()
+    assert deadlocks == ["40P01"] and not holder.is_alive()
+    assert jobs == [(l1.id, "queued"), (l2.id, "queued")]
