@@ -158,7 +158,8 @@ def main() -> None:
           f"(median of {args.runs}; aim < 1000 ms)")
     print(f"Compile clicked -> job succeeded (seen): {(m['verified'] - m['click']) / 1000:.2f} s (the service's compile)")
     print(f"job succeeded -> plots drawn: {(m['drawn'] - m['verified']) / 1000:.2f} s (aim < 1 s): download {m['timings']['download_ms']:.0f} ms, "
-          f"decode {m['timings']['decode_ms']:.0f} ms, worker total {m['timings']['total_ms']:.0f} ms, plots built {m['plotsMs']:.0f} ms")
+          f"decode {m['timings']['decode_ms']:.0f} ms, worker total {m['timings']['total_ms']:.0f} ms (its start and the reply's delivery: "
+          f"{m['timings']['ready_ms'] - m['timings']['total_ms'] - m['plotsMs']:.0f} ms more), plots built {m['plotsMs']:.0f} ms")
     tot = lambda c: sum(c.values())  # noqa: E731
     print(f"Compile clicked -> plots drawn: {(m['drawn'] - m['click']) / 1000:.2f} s; Chromium's CPU over it {tot(cpu_drawn) - tot(cpu_click):.2f} s "
           f"(waiting for the job included)")

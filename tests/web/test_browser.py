@@ -211,6 +211,20 @@ def test_edit_compile_verify_play_plot_and_download(page, web, tmp_path):
         page.get_by_role("link", name="Download report").click()
     assert json.loads(Path(rep.value.path()).read_text())["ok"] is True
 
+    # an edit compiled again: its track loads in the worker that the first compile started
+    # (started with that compile, ahead of its track), and is the new job's file
+    first_job = page.evaluate("() => window.__vss.store.track.jobId")
+    page.get_by_label("keyframes[0].pose[0]").fill("0.2")
+    page.get_by_test_id("dirty").wait_for()
+    compile_and_wait(page)
+    assert page.get_by_test_id("verified").inner_text() == "verified"
+    page.wait_for_function(f"() => window.__vss.store.track && window.__vss.store.track.jobId !== {json.dumps(first_job)}")
+    second = page.evaluate("() => ({starts: window.__vss.store.trackWorkerStarts, sha: window.__vss.store.track.sha256, "
+                           "job: window.__vss.store.track.jobId})")
+    with web.client() as c:
+        assert second["sha"] == c.get(f"/v1/jobs/{second['job']}").json()["track_sha256"]
+    assert second["starts"] == 1, second
+
 
 def test_infeasible_edits_show_at_their_keyframe(page, web):
     """A pose outside the workspace is flagged before any compile, and the compile's error lands

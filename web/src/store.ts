@@ -89,6 +89,8 @@ export class EditorStore extends Emitter {
   schema: Record<string, unknown> | null = null;
   private draftTimer: ReturnType<typeof setTimeout> | null = null;
   private worker: Worker | null = null;
+  private workerBusy = false; // a track is loading in `worker`
+  trackWorkerStarts = 0; // track workers started (one serves every load that finds it idle)
   private abort: AbortController | null = null;
   private clientErrorsCache: { v: number; errs: FieldError[] } = { v: -1, errs: [] };
 
@@ -319,6 +321,7 @@ export class EditorStore extends Emitter {
     const abort = (this.abort = new AbortController());
     this.compileState = { ...IDLE, phase: "saving", stage: "saving", startedAt: performance.now() };
     this.emit();
+    if (!this.worker) this.trackWorker(); // started now, it is ready (zstd, readers) when the track is
     if (this.dirty || this.clientErrors.length) {
       const ok = await this.save();
       if (!ok) { this.compileState = { ...IDLE, phase: "error", message: this.banner?.text ?? this.conflict?.message ?? "save failed" }; this.emit(); return; }
@@ -383,18 +386,29 @@ export class EditorStore extends Emitter {
 
   // ------------------------------------------------------------------ track
 
+  /** The idle track worker, else a new one (a worker still loading a track is stopped: its
+   *  track is not wanted any more). A worker serves load after load: its start, its zstd and
+   *  its readers' imports are paid once, while the first compile runs. */
+  private trackWorker(): Worker {
+    if (this.worker && !this.workerBusy) return this.worker;
+    this.worker?.terminate();
+    this.workerBusy = false;
+    this.trackWorkerStarts += 1;
+    return (this.worker = new Worker(new URL("./trackWorker.ts", import.meta.url), { type: "module" }));
+  }
+
   loadTrack(job: Job): void {
     if (!job.track_url) return;
-    this.worker?.terminate();
-    const w = (this.worker = new Worker(new URL("./trackWorker.ts", import.meta.url), { type: "module" }));
+    const w = this.trackWorker();
+    this.workerBusy = true;
     const t0 = performance.now();
     this.trackLoading = { stage: "download", fraction: 0 };
     this.emit();
     w.onmessage = (ev: MessageEvent<WorkerReply>) => {
+      if (this.worker !== w) return;
       const m = ev.data;
       if (m.type === "progress") { this.trackLoading = { stage: m.stage, fraction: m.fraction }; this.progress.emit(); return; }
-      w.terminate();
-      if (this.worker === w) this.worker = null;
+      this.workerBusy = false;
       this.trackLoading = null;
       if (m.type === "error") { this.banner = { kind: "error", text: `Track: ${m.message}` }; this.emit(); return; }
       if (this.track) { URL.revokeObjectURL(this.track.url); URL.revokeObjectURL(this.track.reportUrl); }
@@ -410,7 +424,15 @@ export class EditorStore extends Emitter {
       };
       this.emit();
     };
-    w.onerror = (e) => { this.trackLoading = null; this.banner = { kind: "error", text: `Track worker: ${e.message}` }; this.emit(); };
+    w.onerror = (e) => {
+      if (this.worker !== w) return;
+      w.terminate();
+      this.worker = null;
+      this.workerBusy = false;
+      this.trackLoading = null;
+      this.banner = { kind: "error", text: `Track worker: ${e.message}` };
+      this.emit();
+    };
     w.postMessage({ url: job.track_url, key: this.api.key });
   }
 

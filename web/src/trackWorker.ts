@@ -11,6 +11,10 @@ import type { LoadRequest, WorkerReply } from "./trackTypes";
 
 const post = (m: WorkerReply, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
 
+// loaded as the worker starts (when a compile starts: ready when its track is), once for every load
+void loadZstd(zstdWasmUrl);
+void foxgloveGeneric().catch(() => undefined); // (a failure shows at the load that needs it)
+
 self.onmessage = async (ev: MessageEvent<LoadRequest>) => {
   const req = ev.data;
   const t0 = performance.now();

@@ -60,6 +60,8 @@ export function Editor({ api, id }: { api: Api; id: string }) {
   useEffect(() => { probe.request(rigRef, ghostPose && ghostPose.every(Number.isFinite) ? ghostPose : null, margin); }, [poseKey, rigRef, margin]);
 
   // ------------------------------------------------------------ the track: plots, path, playback
+  const phase = store.compileState.phase; // the plots' code fetched while a compile runs: ready when its track is
+  useEffect(() => { if (phase === "saving" || phase === "queued" || phase === "running") void import("./Plots"); }, [phase]);
   const track = store.track;
   useEffect(() => {
     if (!track || !plotsRoot.current) return;
