@@ -226,6 +226,21 @@ def test_edit_compile_verify_play_plot_and_download(page, web, tmp_path):
     assert second["starts"] == 1, second
 
 
+def test_a_track_worker_that_cannot_start_is_reported_not_waited_for(page, web):
+    """The track worker starts with the compile, ahead of its track: when its script cannot load
+    (a service upgraded under an open tab), the track's load starts another and says it failed,
+    instead of waiting for a worker that is gone."""
+    doc = sample(web, "ptp_tour")
+    doc["name"] = "e2e no worker"
+    open_ride(page, web, new_ride(web, doc))
+    page.context.route("**/trackWorker-*.js", lambda route: route.abort())
+    compile_and_wait(page)
+    assert page.get_by_test_id("verified").inner_text() == "verified"
+    page.get_by_text("Track worker:").wait_for(timeout=30_000)
+    assert page.evaluate("() => window.__vss.store.trackWorkerStarts") == 2
+    assert page.evaluate("() => window.__vss.store.track") is None
+
+
 def test_infeasible_edits_show_at_their_keyframe(page, web):
     """A pose outside the workspace is flagged before any compile, and the compile's error lands
     on its row; an authored segment that is too fast offers 'use the minimum', which verifies."""

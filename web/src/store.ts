@@ -394,7 +394,20 @@ export class EditorStore extends Emitter {
     this.worker?.terminate();
     this.workerBusy = false;
     this.trackWorkerStarts += 1;
-    return (this.worker = new Worker(new URL("./trackWorker.ts", import.meta.url), { type: "module" }));
+    const w = (this.worker = new Worker(new URL("./trackWorker.ts", import.meta.url), { type: "module" }));
+    // from its start (a worker started ahead may fail before any load: the next load starts another)
+    w.onerror = (e) => {
+      if (this.worker !== w) return;
+      w.terminate();
+      this.worker = null;
+      const loading = this.workerBusy;
+      this.workerBusy = false;
+      if (!loading) return;
+      this.trackLoading = null;
+      this.banner = { kind: "error", text: `Track worker: ${e.message}` };
+      this.emit();
+    };
+    return w;
   }
 
   loadTrack(job: Job): void {
@@ -422,15 +435,6 @@ export class EditorStore extends Emitter {
         limits: JSON.parse(m.track.meta.limits ?? "{}"), jobId: job.id, revision: job.revision,
         timings: { ...m.timings, ready_ms: performance.now() - t0 },
       };
-      this.emit();
-    };
-    w.onerror = (e) => {
-      if (this.worker !== w) return;
-      w.terminate();
-      this.worker = null;
-      this.workerBusy = false;
-      this.trackLoading = null;
-      this.banner = { kind: "error", text: `Track worker: ${e.message}` };
       this.emit();
     };
     w.postMessage({ url: job.track_url, key: this.api.key });
