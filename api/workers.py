@@ -163,8 +163,11 @@ def _init_worker(parent: int) -> None:
     `parent` is the pid of the process that started this one, as it told it: a runner killed
     while this process was still starting is gone already (`os.getppid()` read here would be
     the pid that adopted the orphan, which never goes)."""
+    from planner.base.memory import keep_freed_memory
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGUSR1, _on_stop_signal)
+    keep_freed_memory()  # (a spawned interpreter: freed arrays' memory kept for the next job's)
 
     def watch() -> None:
         while os.getppid() == parent:

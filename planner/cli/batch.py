@@ -106,7 +106,10 @@ def _worker_init() -> None:
     # the parent prints; a worker's own output would interleave with it
     import signal
 
+    from ..base.memory import keep_freed_memory
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C: the parent stops the batch
+    keep_freed_memory()  # (a spawned interpreter: the CLI's setting is not inherited)
 
 
 def run_batch(args, start_ns: int) -> int:

@@ -59,7 +59,9 @@ def _register_commands(sub) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     from ..base.errors import VssError
+    from ..base.memory import keep_freed_memory
 
+    keep_freed_memory()  # (a program of the project's: freed arrays' memory kept for the next ones)
     parser = build_parser()
     args = parser.parse_args(argv)
     args.vss_parser = parser
