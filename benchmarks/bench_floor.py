@@ -16,9 +16,9 @@ that the planner's code can only call:
   wrapper (which takes the constraints' parameters over the grid), without the planner's
   constraint code that it calls back. Its solves run inside toppra's Python loop over the grid
   and are not counted: a lower bound.
-* **zstd**: compressing the file's chunks again at the file's level (two cores at best halve it).
+* **zstd**: compressing the file's chunks again at the export's level (two cores at best halve it).
 * **write and fsync**: the file's bytes written to a new file in the output's directory and
-  fsynced (what makes the file durable before it gets its name).
+  fsynced by the export's own `staged_file` (what makes the file durable before it gets its name).
 
 The cold floor is start and imports + (HiGHS + toppra's solver + zstd) / 2 + write and fsync:
 a bound that a planner with every per-sample computation, record and check free of cost would
@@ -83,49 +83,55 @@ def solver_seconds(ride) -> tuple[tuple[float, int], tuple[float, int], object]:
 def zstd_seconds(path: Path) -> tuple[float, int, int]:
     """CPU seconds to compress the file's chunk records again (their uncompressed bytes), the
     records' bytes and their compressed bytes."""
+    import inspect
+
     import zstandard
     from mcap.records import Chunk
     from mcap.stream_reader import StreamReader
 
+    from planner.export.chunks import TrackChunks
+
+    level = inspect.signature(TrackChunks).parameters["zstd_level"].default  # (the export's own level)
     bodies = []
     with open(path, "rb") as f:
         for rec in StreamReader(f, skip_magic=False, emit_chunks=True).records:
             if isinstance(rec, Chunk):
                 bodies.append(zstandard.ZstdDecompressor().decompress(rec.data, max_output_size=rec.uncompressed_size))
     c0 = time.process_time()
-    out = sum(len(zstandard.ZstdCompressor(level=1).compress(b)) for b in bodies)
+    out = sum(len(zstandard.ZstdCompressor(level=level).compress(b)) for b in bodies)
     return time.process_time() - c0, sum(map(len, bodies)), out
 
 
 def write_fsync_s(data: bytes, directory: Path, runs: int) -> list[float]:
+    """Seconds to write `data` to a new file of `directory` and fsync it, as the export's own
+    `staged_file` does before the file gets its name."""
+    from planner.export.track_file import staged_file
+
     out = []
     for _ in range(runs):
-        fd, name = tempfile.mkstemp(dir=directory)
         t0 = time.perf_counter()
-        with os.fdopen(fd, "wb") as f:
-            for i in range(0, len(data), 1 << 20):
-                f.write(data[i : i + (1 << 20)])
-            f.flush()
-            os.fsync(f.fileno())
+        staged = staged_file(directory / "floor.mcap", data)
         out.append(time.perf_counter() - t0)
-        os.unlink(name)
+        staged.unlink()
     return out
 
 
 def digests_s(track, runs: int) -> float:
-    """Seconds to hash the track's arrays once (BLAKE3, as the cache's keys do)."""
+    """Seconds to hash the arrays the verification's keys read, once (BLAKE3, as the cache's keys
+    do): the median of `runs`."""
     import numpy as np
 
     from planner.base.cache import digest
+    from planner.verification.memo import TRACK_ARRAYS
 
-    arrays = [np.ascontiguousarray(getattr(track, f)) for f in ("p", "q", "v", "omega", "a", "alpha", "lengths", "speeds", "tensions")]
-    best = []
+    arrays = [np.ascontiguousarray(getattr(track, f)) for f in TRACK_ARRAYS]
+    seconds = []
     for _ in range(runs):
         t0 = time.perf_counter()
         for a in arrays:
             digest(memoryview(a).cast("B"))
-        best.append(time.perf_counter() - t0)
-    return statistics.median(best)
+        seconds.append(time.perf_counter() - t0)
+    return statistics.median(seconds)
 
 
 def main() -> None:
@@ -141,11 +147,12 @@ def main() -> None:
 
     ride = ride_from_document(make_ride(args.rate))
     highs, topp, compiled = solver_seconds(ride)
-    out_dir = Path(args.out).parent if args.out else Path(tempfile.mkdtemp(prefix="vss-floor-"))
-    path = write_bundle(compiled.bundle, args.out or out_dir / "bench_180s.mcap")
-    z_s, raw, comp = zstd_seconds(path)
-    data = path.read_bytes()
-    wf = write_fsync_s(data, out_dir, args.runs)
+    with tempfile.TemporaryDirectory(prefix="vss-floor-") as tmp:  # (removed after, unless --out names the file)
+        out_dir = Path(args.out).parent if args.out else Path(tmp)
+        path = write_bundle(compiled.bundle, args.out or out_dir / "bench_180s.mcap")
+        z_s, raw, comp = zstd_seconds(path)
+        data = path.read_bytes()
+        wf = write_fsync_s(data, out_dir, args.runs)
     dig = digests_s(compiled.track, args.runs)
     planned = [s for s in compiled.segments if s.kind == "move" and not s.authored]
     lps = sum(s.stats["lp_solves"] for s in planned)
