@@ -155,8 +155,8 @@ class Planning(_Frozen):
     grid_points: int | None = Field(
         default=None, ge=20, le=GRID_POINTS_MAX,
         description=f"timing grid points per segment (default from the path length: 150-1500 for the time-optimal stage, "
-        f"100-600 for the jerk-limited one); at most {GRID_POINTS_MAX}: the jerk-limited stage's cost grows faster than linearly "
-        "with it (README, cost model)",
+        f"100-600 for the jerk-limited one; the time-optimal stage never uses fewer than its default); at most {GRID_POINTS_MAX}: "
+        "the jerk-limited stage's cost grows faster than linearly with it (README, cost model)",
     )
     jerk_fraction: float = Field(
         default=0.97, gt=0.5, le=1.0, description="plan cable jerk to this fraction of its limit"

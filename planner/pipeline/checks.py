@@ -294,19 +294,25 @@ STRETCH_TOL = 0.005
 
 
 def _stretch(ctx: Context, path: PosePath, place: Place) -> float | None:
-    """The smallest factor k ≤ MAX_STRETCH (to STRETCH_TOL) with which s = t / k meets every limit.
+    """The smallest factor k ≤ MAX_STRETCH (to STRETCH_TOL) with which s = t / k meets every
+    check and keeps the cable speed and acceleration within `planning.limit_fraction` of their
+    limits and the jerk within `planning.jerk_fraction` (the margin a planned move keeps: a
+    stretch is the planner's timing, and at the limits themselves the samples between the
+    checked instants can pass them: by 1.5e-6 m/s in a random ride's verification).
 
     Under s = t/k the cable speed, acceleration and jerk are exactly L'/k, L''/k², L'''/k³, so
     the kinematic limits give k in closed form; only the tension margin (the wrench is
-    B/k² + C) needs the search, from there."""
-    limits = ctx.limits
+    B/k² + C) needs the search, from there (every k searched is at least that one)."""
+    limits, opts = ctx.limits, ctx.opts
 
     def ok(k: float) -> bool:
         return not timed_violations(ctx, path, TimeScaling.stretched(path.s_end, k), place)
 
     _, L1, L2, L3 = cable_jerk_terms_from_path(ctx.rig, path, check_instants(path, TimeScaling.identity(path.s_end)))
-    k = max(1.0, float(np.abs(L1).max()) / limits.cable_speed_max_m_s, float(np.sqrt(np.abs(L2).max() / limits.cable_accel_max_m_s2)),
-            float(np.cbrt(np.abs(L3).max() / limits.cable_jerk_max_m_s3)))
+    f, fj = opts.limit_fraction, opts.jerk_fraction
+    k = max(1.0, float(np.abs(L1).max()) / (f * limits.cable_speed_max_m_s),
+            float(np.sqrt(np.abs(L2).max() / (f * limits.cable_accel_max_m_s2))),
+            float(np.cbrt(np.abs(L3).max() / (fj * limits.cable_jerk_max_m_s3))))
     if k > MAX_STRETCH:
         return None
     if k > 1.0 and ok(k):

@@ -201,6 +201,8 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
             p_from = start.p[0] if start is not None else _pose(items[0])[0]
             r_from = start.R[0] if start is not None else _pose(items[0])[1]
             requested = None if it.t is None else it.t + delay - t_now
+            if requested is not None and requested <= TIME_EPS_S:
+                raise _not_after_start(i, it.t, len(segs), t_now)
             path, opt = call(_ptp, (ctx, p_from, r_from, pos_i, rot_i, requested),
                              (Place(len(segs), tuple(run), t_now, f"the PTP move into keyframes[{i}]"),))
             add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else opt)
@@ -256,6 +258,15 @@ def _authored_timing(path: PosePath, factor: float) -> TimeScaling:
     return TimeScaling.identity(path.s_end) if factor == 1.0 else TimeScaling.stretched(path.s_end, factor)
 
 
+def _not_after_start(i: int, t: float, segment: int, t_start: float) -> InfeasibleError:
+    """A keyframe time at or before the start of the segment into it (the ride arrives there later)."""
+    return InfeasibleError(
+        f"keyframes[{i}].t = {t:.3f} s is not after the segment start at {t_start:.3f} s",
+        report=report("requested time too short", segment=segment, keyframe=i, constraint="keyframe time",
+                      value=float(t), limit=t_start, time_s=t_start),
+    )
+
+
 def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: float, call=_in_place) -> None:
     items = ride.keyframes
     if len(run) < 2:
@@ -281,11 +292,7 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
     if all(timed):
         times = np.array([items[k].t for k in run[1:]], dtype=float) + delay - t_start
         if times[0] <= TIME_EPS_S:
-            raise InfeasibleError(
-                f"keyframes[{run[1]}].t = {items[run[1]].t:.3f} s is not after the segment start at {t_start:.3f} s",
-                report=report("requested time too short", segment=seg_index, keyframe=run[1], constraint="keyframe time",
-                               value=float(items[run[1]].t), limit=t_start, time_s=t_start),
-            )
+            raise _not_after_start(run[1], items[run[1]].t, seg_index, t_start)
         path = SplinePath.shared(np.concatenate([[0.0], times]), P, R, ends="rest")
         k = call(_check_authored, (ctx, path), (Place(seg_index, tuple(run), t_start), "move"), guess=1.0)
         add("move", run, path, _authored_timing(path, k), True, stretch=k)

@@ -1,11 +1,11 @@
 """The jerk-limited stage: a third-order time scaling by sequential linear programs (HiGHS
 through `highspy`, kept warm between the solves of one problem: `lp_highs`; CasADi's `conic`,
 cold, for a move whose warm path loses its way (`WarmPathLost`); scipy's `linprog` solves the
-same LPs as an oracle), warm-started from TOPP-RA's optimum, on a `ThirdOrderProblem`."""
+same LPs as an oracle: both in `lp_cold`), warm-started from TOPP-RA's optimum, on a
+`ThirdOrderProblem`."""
 
 from __future__ import annotations
 
-import contextlib
 import functools
 import threading
 
@@ -15,6 +15,7 @@ from ..model.limits import Limits
 from ..model.rig import Rig
 from .canonical import ThirdOrderProblem, TimingFailed
 from .constraints import cable_rates_at_times
+from .lp_cold import casadi_guard, dm_from_csc, solve_lp_scipy
 from .path import PosePath
 from .rider import RiderLimits
 from .scaling import SmoothTimeScaling, TimeScaling
@@ -164,7 +165,7 @@ class _ThirdOrderLP:
                 self._highs = WarmLP(self.A)
             return self._highs.solve(g, lba, uba, lbx, ubx)
         if self.solver == "scipy":
-            return _solve_lp_scipy(self.A, g, lba, uba, lbx, ubx, self.m_eq)
+            return solve_lp_scipy(self.A, g, lba, uba, lbx, ubx, self.m_eq)
         return self._solve_casadi(g, lba, uba, lbx, ubx)
 
     def lp_data(self, c: np.ndarray, x_cap: np.ndarray, sd_ref: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -187,9 +188,9 @@ class _ThirdOrderLP:
     def _solve_casadi(self, g, lba, uba, lbx, ubx):
         import casadi as ca
 
-        with _casadi_guard():
+        with casadi_guard():
             if self._casadi is None:
-                A = _dm_from_csc(self.A)
+                A = dm_from_csc(self.A)
                 self._A_dm = A
                 # HiGHS's presolve costs more than it saves on these small LPs (measured: the same
                 # optima, a fifth less time)
@@ -199,27 +200,6 @@ class _ThirdOrderLP:
             if not self._casadi.stats().get("success", False):
                 return None
             return np.asarray(r["x"]).ravel()
-
-
-def _dm_from_csc(A):
-    """A CasADi DM from a scipy CSC matrix through its index arrays (ten times faster than
-    `casadi.DM(A)`, which walks the scipy object)."""
-    import casadi as ca
-
-    A = A.tocsc(copy=True)
-    A.sum_duplicates()  # canonical: sorted row indices, no duplicates
-    return ca.DM(ca.Sparsity(A.shape[0], A.shape[1], A.indptr.tolist(), A.indices.tolist()), A.data.tolist())
-
-
-@functools.cache
-def _casadi_guard():
-    """What CasADi calls run under: nothing where its build makes symbolics thread-safe (the
-    wheels of 3.8.2 are built with CASADI_WITH_THREADSAFE_SYMBOLICS), else one lock for all threads."""
-    import casadi as ca
-
-    if "CASADI_WITH_THREADSAFE_SYMBOLICS" in ca.CasadiMeta.compiler_flags():
-        return contextlib.nullcontext()
-    return threading.Lock()
 
 
 @functools.cache
@@ -232,22 +212,6 @@ def load_lp_solver(solver: str = LP_SOLVER) -> None:
         import casadi as ca
 
         ca.conic("load_highs", "highs", {"a": ca.Sparsity.dense(1, 1), "h": ca.Sparsity(1, 1)})
-
-
-def _solve_lp_scipy(A, g, lba, uba, lbx, ubx, m_eq):
-    """The same LP through scipy's HiGHS (an independent oracle for the CasADi path in tests)."""
-    import scipy.sparse as sp
-    from scipy.optimize import linprog
-
-    A = sp.csr_matrix(A)
-    eq = np.arange(m_eq)
-    ineq = np.arange(m_eq, A.shape[0])
-    up = ineq[np.isfinite(uba[ineq])]
-    lo = ineq[np.isfinite(lba[ineq])]
-    A_ub = sp.vstack([A[up], -A[lo]])
-    b_ub = np.concatenate([uba[up], -lba[lo]])
-    res = linprog(g, A_ub=A_ub, b_ub=b_ub, A_eq=A[eq], b_eq=uba[eq], bounds=list(zip(lbx, ubx)), method="highs")
-    return res.x if res.status == 0 else None
 
 
 #: Caps never exceed TOPP-RA's ṡ² by more than this factor. The time-optimal profile is the
@@ -279,6 +243,9 @@ WARM_DELTA = 0.04
 #: caps are not: warm highspy's path on random spline ride 12, timed then 2.8× slower than CasADi's).
 CAP_HALVINGS = 6
 WARM_ITER = 1
+#: An iterate longer than this [s] is at rest between two nodes (ṡ = 0 at both: on a grid too
+#: coarse for the jerk limit where TOPP-RA's profile touches zero, every iterate is): no timing.
+MAX_TIMING_S = 1e6
 
 
 def third_order_timing(
@@ -314,6 +281,7 @@ def third_order_timing(
     best_T = np.inf
     history = []
     halvings = 0
+    stalled = False
     while len(history) < (max_iter or SLP_MAX_ITER):
         cap_ref = np.maximum(cap, X_FLOOR)
         sd_ref = np.sqrt(np.maximum(cap_ref[:-1], cap_ref[1:]))
@@ -335,6 +303,9 @@ def third_order_timing(
             continue
         x, u = np.clip(z[:n1], 0.0, None), z[n1 : 2 * n1]
         T = SmoothTimeScaling.from_nodes(s, x, u).duration
+        if not T <= MAX_TIMING_S:  # (a profile at rest between nodes: no timing, and no start for the next caps)
+            stalled = True
+            break
         history.append(T)
         if T < best_T:
             improved = (best_T - T) / T if np.isfinite(best_T) else np.inf
@@ -348,7 +319,8 @@ def third_order_timing(
         cap = np.minimum(ceiling, x * (1 + np.where(binding, TRUST_GROWTH, delta)))
         delta *= 0.5
     if best is None:
-        raise TimingFailed("the jerk-limited linear programs found no timing")
+        raise TimingFailed(f"the jerk-limited linear programs found no timing that keeps moving on a grid of {n1} points (a finer "
+                           "planning.grid_points may find one)" if stalled else "the jerk-limited linear programs found no timing")
     x, u = best
     stats = {"iterations": len(history), "durations_s": history, "rows_kept": lp.rows_kept, "rows_total": lp.rows_total}
     return SmoothTimeScaling.from_nodes(s, x, u), stats

@@ -17,9 +17,13 @@ from .scaling import TimeScaling
 
 
 def grid_for(path: PosePath, n_points: int | None) -> np.ndarray:
-    if n_points is None:
-        n_points = int(np.clip(120 * path.s_end + 100, 150, 1500))
-    return np.linspace(0.0, path.s_end, n_points + 1)
+    """TOPP-RA's grid: `n_points` intervals, never fewer than its default for the path's length
+    (150–1500). On a coarser grid the interpolation discretisation's profile can dip to rest
+    where the path allows speed (random ride: ṡ² 3e-7 at 60 intervals, 0 at 29, 0.05 at its
+    default), and the jerk-limited stage, whose caps it sets, follows it: 7.6 s and 9061 s for
+    a move of 2.35 s."""
+    default = int(np.clip(120 * path.s_end + 100, 150, 1500))
+    return np.linspace(0.0, path.s_end, max(default, n_points or 0) + 1)
 
 
 def time_optimal(

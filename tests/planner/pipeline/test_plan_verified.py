@@ -53,6 +53,43 @@ def test_an_authored_segment_without_a_safe_stop_fails_early_with_its_minimum_du
     assert stretched.bundle.verified and stretched.segments[0].stretch == pytest.approx(rep["stretch_factor"])
 
 
+#: Found by random rides over every option of the ride format (not the suite's generator):
+#: an authored segment played stretched, its stretch at the very speed limit (the samples passed
+#: it by 1.5e-6 m/s and lost 3 safe stops); a planned move on a coarse grid.
+STRETCHED = {"format": "vss-ride/1", "name": "fuzz-1011", "output_rate_hz": 100.0,
+             "limits": {"cable_speed_max_m_s": 0.282, "cable_accel_max_m_s2": 1.967},
+             "planning": {"limit_fraction": 0.7957101680264299, "grid_points": 180, "stretch_infeasible": True},
+             "keyframes": [{"pose": [-0.3907, 0.1854, 1.1668, 2.7132, -2.9239, 3.508], "t": 0.0},
+                           {"pose": [-0.1294, -0.1961, 1.4265, -9.4641, -4.9261, 7.6422], "t": 4.553},
+                           {"pose": [-0.393, 0.2841, 1.0732, -1.391, -2.4953, 6.216], "stop": True, "t": 8.389},
+                           {"pose": [-0.2779, -0.2738, 1.5821, 11.5904, -0.36, 3.7478]}]}
+COARSE = {"format": "vss-ride/1", "name": "fuzz-1077", "output_rate_hz": 333.3,
+          "keyframes": [{"pose": [0.0289, 0.1038, 1.6293, -6.9969, -3.6379, -3.3531]},
+                        {"pose": [-0.2604, -0.1622, 1.2219, -9.3372, 5.4991, 11.4947]},
+                        {"pose": [-0.3153, 0.2328, 1.6132, -5.3067, 8.0148, 0.5877]},
+                        {"pose": [0.0064, 0.0384, 1.2231, -10.2642, 0.8861, -3.8136], "hold": 0.301}]}
+
+
+def test_a_stretched_segment_keeps_the_margin_of_a_planned_one():
+    c = compile_ride(ride_from_document(STRETCHED), threads=1)
+    assert c.bundle.verified
+    seg = c.segments[0]
+    assert seg.stretch > 1.0 and c.segments[1].stretch == 1.0
+    worst = {k["name"]: k["worst"] for k in c.verification["checks"]}
+    assert worst["cable_speed"] <= 0.7957101680264299 * 0.282 * (1 + 1e-4)
+
+
+@pytest.mark.parametrize("grid_points", [20, 40])
+def test_a_coarse_grid_times_a_move_about_as_the_default_one(grid_points):
+    """On 20 to 60 intervals TOPP-RA's profile dipped to rest inside this move (ṡ² 0 to 3e-7),
+    and the jerk-limited stage followed it: no timing at 20 and 29 (a crash: its 1e300 s
+    overflowed), 9061 s at 40, 7.6 s at 60, for the 2.35 s of the default grid. TOPP-RA's grid
+    is now never coarser than its default."""
+    default = compile_ride(ride_from_document(COARSE), threads=1).segments[0].duration
+    c = compile_ride(ride_from_document(COARSE | {"planning": {"grid_points": grid_points}}), threads=1)
+    assert c.bundle.verified and default <= c.segments[0].duration < 1.25 * default
+
+
 def test_a_path_that_leaves_the_static_workspace_is_named_not_mistimed(rig):
     """Random sine ride 25 starts and ends at feasible poses, but its motion passes where the
     platform cannot be held: named before any timing, with the pose, the margin and the

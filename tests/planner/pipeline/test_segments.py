@@ -1,4 +1,4 @@
-"""The segment build of sampled motions (`motion: samples`, issue 19)."""
+"""The segment build: sampled motions (`motion: samples`, issue 19), keyframe times the ride arrives after."""
 
 import numpy as np
 import pytest
@@ -45,3 +45,16 @@ def test_an_infeasible_sampled_motion_names_itself_and_the_stretch():
         compile_ride(ride_from_document(doc), threads=1)
     r = ei.value.report
     assert "the motion" in str(ei.value) and r["segment"] == 0 and r["stretch_factor"] > 1
+
+
+@pytest.mark.parametrize("interpolation", ["spline", "ptp"])
+def test_a_keyframe_time_before_its_segment_starts_names_the_keyframe_and_the_start(interpolation):
+    # the untimed move into keyframes[1] ends after 0.3 s, where keyframes[2] wants to be already
+    doc = ride_doc(keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0], "t": 0}, {"pose": [0.2, 0.1, 1.6, 5, 3, 0], "stop": True},
+                              {"pose": [0.0, 0.1, 1.4, 0, 0, 0], "t": 0.3, "interpolation": interpolation}])
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride_from_document(doc), threads=1)
+    r = ei.value.report
+    assert str(ei.value).startswith("keyframes[2].t = 0.300 s is not after the segment start at ")
+    assert r["kind"] == "requested time too short" and r["keyframe"] == 2 and r["segment"] == 1
+    assert r["value"] == 0.3 and r["limit"] > 0.3 and r["time_s"] == r["limit"]

@@ -172,7 +172,7 @@ def test_casadi_matrix_from_csc_is_casadis_own_conversion():
     import casadi as ca
     import scipy.sparse as sp
 
-    from planner.trajectory.jerk import _dm_from_csc
+    from planner.trajectory.lp_cold import dm_from_csc
 
     rng = np.random.default_rng(0)
     rows, cols, vals = rng.integers(0, 50, 400), rng.integers(0, 30, 400), rng.normal(size=400)
@@ -183,7 +183,7 @@ def test_casadi_matrix_from_csc_is_casadis_own_conversion():
     raw = sp.csc_matrix((vals[order], rows[order], np.concatenate([[0], np.cumsum(counts)])), shape=(50, 30))
     assert not raw.has_canonical_format
     for M in (A, sp.coo_matrix((vals, (rows, cols)), shape=(50, 30)), raw):
-        D = _dm_from_csc(M)
+        D = dm_from_csc(M)
         assert D.sparsity() == ca.DM(A).sparsity()
         np.testing.assert_allclose(np.array(D.full()), A.toarray(), rtol=1e-15, atol=1e-15)
 
@@ -211,3 +211,17 @@ def test_a_move_whose_warm_path_loses_its_way_is_timed_on_casadis_path(monkeypat
     fell, fs = jerk_limited(RIG, PATH, LIM, **kw)
     assert fs["solver"] == "casadi" and fs == cs
     assert np.array_equal(fell.t, cold.t) and np.array_equal(fell.sd, cold.sd)
+
+
+@pytest.mark.parametrize("solver", ["highs", "casadi"])
+def test_a_profile_at_rest_inside_the_path_is_no_timing(solver):
+    """Caps of zero at two interior nodes leave every LP only profiles at rest between them
+    (the platform never arrives): that is no timing (`TimingFailed`, naming the grid), not a
+    duration of 1e300 s whose pieces overflow."""
+    from planner.trajectory.canonical import TimingFailed
+
+    prob, x0 = _problem_and_start()
+    x0 = x0.copy()
+    x0[40:42] = 0.0
+    with pytest.raises(TimingFailed, match=rf"keeps moving on a grid of {prob.s.size} points"):
+        third_order_timing(prob, x0, solver=solver)

@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from planner.trajectory.jerk import _dm_from_csc, _ThirdOrderLP
+from planner.trajectory.jerk import _ThirdOrderLP
+from planner.trajectory.lp_cold import dm_from_csc
 from planner.trajectory.lp_highs import WarmLP
 
 DATA = Path(__file__).parent / "data" / "spline12_segment2_lps.npz"
@@ -161,7 +162,7 @@ def test_casadi_reports_success_only_at_an_optimum(lps):
     import casadi as ca
 
     A, _, d = lps
-    Adm = _dm_from_csc(A)
+    Adm = dm_from_csc(A)
     s = ca.conic("t", "highs", {"a": Adm.sparsity(), "h": ca.Sparsity(A.shape[1], A.shape[1])},
                  {"error_on_fail": False, "highs": {"output_flag": False, "presolve": "off", "simplex_iteration_limit": 5}})
     g, lba, uba, lbx, ubx = d[1]

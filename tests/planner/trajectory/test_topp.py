@@ -83,11 +83,11 @@ def test_casadi_runs_under_one_lock_unless_its_build_is_thread_safe(monkeypatch)
 
     import casadi
 
-    from planner.trajectory import jerk as timing
+    from planner.trajectory import lp_cold as timing
 
-    timing._casadi_guard.cache_clear()
+    timing.casadi_guard.cache_clear()
     try:
         monkeypatch.setattr(casadi.CasadiMeta, "compiler_flags", staticmethod(lambda: "-DWITH_DL"))
-        assert isinstance(timing._casadi_guard(), type(threading.Lock()))
+        assert isinstance(timing.casadi_guard(), type(threading.Lock()))
     finally:
-        timing._casadi_guard.cache_clear()
+        timing.casadi_guard.cache_clear()
