@@ -16,6 +16,7 @@ import os
 import time
 from pathlib import Path
 
+import planner  # noqa: F401  (first: its CPU dispatch pin, before numpy is imported)
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,8 +1,11 @@
-"""Rides nobody tuned: compile seeded random rides of every kind (tests/random_rides.py) and
-print the success rate, why the others were refused, compile times, and the distribution of
-the planned moves' durations relative to the TOPP-RA optimum of the same constraints.
+"""Rides nobody tuned: compile seeded random rides of every kind (tests/random_rides.py: the
+four kinds, and "any", a ride over every option of the format) and print the success rate,
+why the others were refused, compile times, and the distribution of the planned moves'
+durations relative to the TOPP-RA optimum of the same constraints. A refusal the planner calls
+its own defect, a track that fails verification, or an error that is not the planner's own
+(a crash) is printed with its seed and counted apart: there should be none.
 
-    python benchmarks/bench_random_rides.py [--per-kind 16] [--seed 1000] [--rate 100]
+    python benchmarks/bench_random_rides.py [--per-kind 16] [--seed 1000] [--rate 100] [--kinds spline ptp sine authored any]
 """
 
 from __future__ import annotations
@@ -19,28 +22,39 @@ def main() -> None:
     ap.add_argument("--per-kind", type=int, default=16)
     ap.add_argument("--seed", type=int, default=1000, help="first seed (the test suite's rides are 1000 on)")
     ap.add_argument("--rate", type=float, default=100.0, help="output rate [Hz]")
+    ap.add_argument("--kinds", nargs="+", default=None, help="the kinds of ride (default: all, any included)")
     args = ap.parse_args()
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    import planner  # noqa: F401  (first: its CPU dispatch pin, before numpy is imported)
     import numpy as np
 
-    from planner.base.errors import VssError
+    from planner.base.errors import VerificationError, VssError
     from planner.model.ride import ride_from_document
     from planner.pipeline import compile_ride
     from planner.rigs import load_rig
-    from tests.random_rides import KINDS, authored_at_pace, random_ride
+    from tests.random_rides import KINDS, any_ride, authored_at_pace, random_ride
 
     rig = load_rig("williams2007")
-    outcome: dict[str, collections.Counter] = {k: collections.Counter() for k in KINDS}
+    kinds = args.kinds or [*KINDS, "any"]
+    make = {"authored": lambda seed: authored_at_pace(rig, seed, rate_hz=args.rate), "any": lambda seed: any_ride(rig, seed, rate_hz=args.rate)}
+    outcome: dict[str, collections.Counter] = {k: collections.Counter() for k in kinds}
     ratios: list[float] = []
     seconds: list[float] = []
-    for kind in KINDS:
+    faults: list[str] = []
+    for kind in kinds:
         for seed in range(args.seed, args.seed + args.per_kind):
-            doc = authored_at_pace(rig, seed, rate_hz=args.rate) if kind == "authored" else random_ride(rig, seed, kind, rate_hz=args.rate)
+            doc = make[kind](seed) if kind in make else random_ride(rig, seed, kind, rate_hz=args.rate)
             t0 = time.perf_counter()
             try:
                 c = compile_ride(ride_from_document(doc), threads=1)
             except VssError as exc:
                 outcome[kind][f"{type(exc).__name__}: {getattr(exc, 'report', {}).get('kind', '')}"] += 1
+                if isinstance(exc, VerificationError) or "internal planner defect" in str(exc):
+                    faults.append(f"{kind} {seed}: {exc}")
+                continue
+            except Exception as exc:  # noqa: BLE001  (not the planner's own error: a crash)
+                outcome[kind][f"crash: {type(exc).__name__}"] += 1
+                faults.append(f"{kind} {seed}: crash: {exc!r}")
                 continue
             finally:
                 seconds.append(time.perf_counter() - t0)
@@ -51,6 +65,9 @@ def main() -> None:
     print(f"random rides: {ok} of {total} verified ({100 * ok / total:.0f} %), at {args.rate:g} Hz, one thread")
     for kind, c in outcome.items():
         print(f"  {kind:9s} " + ", ".join(f"{k} {v}" for k, v in c.most_common()))
+    print(f"planner faults (defects, failed verifications, crashes): {len(faults)}")
+    for f in faults:
+        print(f"  {f[:400]}")
     s = np.array(seconds)
     print(f"compile time per ride: median {np.median(s):.2f} s, p90 {np.quantile(s, 0.9):.2f} s, max {s.max():.2f} s")
     if ratios:

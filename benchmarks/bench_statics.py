@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import time
 
+import planner  # noqa: F401  (first: its CPU dispatch pin, before numpy is imported)
 import numpy as np
 
 

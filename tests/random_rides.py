@@ -83,3 +83,80 @@ def authored_at_pace(rig, seed: int, pace: float = 2.5, *, rate_hz: float = 200.
     for k, tk in zip(doc["keyframes"][1:], t[1:]):
         k["t"] = round(float(tk), 3)
     return doc
+
+
+def any_ride(rig, seed: int, *, rate_hz: float | None = None) -> dict:
+    """A ride over every option of the ride format, deterministic in `seed`, as an author who
+    reads the schema might write it: tightened limits, planning options (margins, fractions,
+    coarse grids, the stretch of authored segments), transitions from and to home, sine and
+    sampled motions, runs with keyframe times (some too early), holds, stops, PTP moves, and now
+    and then a pose anywhere in a larger box (maybe unreachable or outside the workspace). Not
+    every one can be compiled; each either verifies or is refused naming its place."""
+    rng = np.random.default_rng(seed)
+    rate = rate_hz if rate_hz is not None else float(rng.choice([100.0, 250.0, 333.3, 500.0, 1000.0]))
+    doc: dict = {"format": "vss-ride/1", "name": f"random-any-{seed}", "rig": "williams2007", "output_rate_hz": rate}
+    if rng.uniform() < 0.4:
+        ranges = (("cable_speed_max_m_s", 0.2, 1.0), ("cable_accel_max_m_s2", 0.5, 4.0), ("cable_jerk_max_m_s3", 2.0, 40.0),
+                  ("tension_rate_max_N_s", 2000.0, 40000.0))
+        doc["limits"] = {k: round(float(rng.uniform(lo, hi)), 3) for k, lo, hi in ranges if rng.uniform() < 0.5}
+    planning: dict = {}
+    if rng.uniform() < 0.6:
+        for key, draw in (("tension_margin_N", lambda: float(rng.choice([0.0, 5.0, 50.0]))), ("limit_fraction", lambda: float(rng.uniform(0.6, 1.0))),
+                          ("jerk_fraction", lambda: float(rng.uniform(0.6, 1.0)))):
+            if rng.uniform() < 0.5:
+                planning[key] = draw()
+        if rng.uniform() < 0.3:
+            planning["grid_points"] = int(rng.integers(20, 200))
+        if rng.uniform() < 0.8:
+            planning["stretch_infeasible"] = True
+    if rng.uniform() < 0.3:
+        planning |= {"limit_fraction": 1.0, "jerk_fraction": 1.0}
+    if planning:
+        doc["planning"] = planning
+    if rng.uniform() < 0.3:
+        doc["transitions"] = {"from_home": bool(rng.uniform() < 0.5), "to_home": bool(rng.uniform() < 0.5)}
+    wild = rng.uniform() < 0.3
+
+    def pose() -> list[float]:
+        if wild and rng.uniform() < 0.15:
+            return [round(float(v), 4) for v in [*rng.uniform(-1.2, 1.2, 2), rng.uniform(0.3, 2.6), *rng.uniform(-35, 35, 3)]]
+        return feasible_pose(rig, rng, margin=float(rng.choice([5.0, 30.0, MARGIN_N])))
+
+    kfs: list[dict] = [{"pose": pose()}]
+    t = 0.0
+    timed = rng.uniform() < 0.25
+    if timed:
+        kfs[0]["t"] = 0.0
+    for _ in range(int(rng.integers(1, 9))):
+        r = rng.uniform()
+        if r < 0.12:
+            d = float(rng.uniform(1.0, 6.0))
+            kfs.append({"motion": "sine", "duration": d, "ramp": float(rng.uniform(0.1, d / 2)),
+                        "amplitude": [round(float(a), 4) for a in (*rng.uniform(0, 0.06, 3), *rng.uniform(0, 4, 3))],
+                        "omega_rad_s": [round(float(w), 3) for w in rng.uniform(0.2, 4.0, 6)],
+                        "phase_deg": [round(float(p), 2) for p in rng.uniform(-180, 180, 6)]})
+            t += d
+        elif r < 0.2:
+            hz = float(rng.choice([10.0, 50.0, 100.0]))
+            tt = np.arange(int(rng.integers(int(hz) + 2, int(6 * hz)))) / hz
+            amp, w = np.array([*rng.uniform(0, 0.05, 3), *rng.uniform(0, 3, 3)]), rng.uniform(0.3, 3.0, 6)
+            poses = ((np.sin(np.pi * tt / tt[-1]) ** 2)[:, None] * amp * np.sin(np.outer(tt, w))).round(4)
+            poses[0] = 0.0
+            kfs.append({"motion": "samples", "rate_hz": hz, "poses": poses.tolist()})
+            t += tt[-1]
+        else:
+            kf: dict = {"pose": pose()}
+            if rng.uniform() < 0.3:
+                kf["interpolation"] = "ptp"
+            if rng.uniform() < 0.15:
+                kf["hold"] = round(float(rng.uniform(0, 2)), 3)
+            if rng.uniform() < 0.15:
+                kf["stop"] = True
+            if timed and rng.uniform() < 0.6:
+                t += float(rng.uniform(0.3, 6.0))
+                kf["t"] = round(t, 3)
+            kfs.append(kf)
+    if len(kfs) == 1:
+        kfs[0]["hold"] = 1.0
+    doc["keyframes"] = kfs
+    return doc
