@@ -9,7 +9,7 @@ max, against its step period), and the scorecards side by side (specific-force a
 velocity RMSE and correlation per axis, false-cue seconds, delay, rider MSDV).
 """
 
-from __future__ import annotations
+from __future__ import annotations  # noqa: I001  (the planner before numpy: its CPU dispatch pin)
 
 import argparse
 import os

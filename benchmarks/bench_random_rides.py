@@ -25,7 +25,7 @@ def main() -> None:
     ap.add_argument("--kinds", nargs="+", default=None, help="the kinds of ride (default: all, any included)")
     args = ap.parse_args()
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-    import planner  # noqa: F401  (first: its CPU dispatch pin, before numpy is imported)
+    import planner  # noqa: F401, I001  (first: its CPU dispatch pin, before numpy is imported)
     import numpy as np
 
     from planner.base.errors import VerificationError, VssError

@@ -7,7 +7,7 @@ feasibility test, and the ratio against per-pose loops (scipy Rotation + numpy f
 scipy least_squares for FK, scipy SLSQP for the bounded QP, scipy linprog for feasibility).
 """
 
-from __future__ import annotations
+from __future__ import annotations  # noqa: I001  (the planner before numpy: its CPU dispatch pin)
 
 import argparse
 import time

@@ -7,7 +7,7 @@ Prints seconds per map (best of two), the per-stage split, the volumes, and how 
 faster the batched exact facet test is than one linprog per point (extrapolated from --loop).
 """
 
-from __future__ import annotations
+from __future__ import annotations  # noqa: I001  (the planner before numpy: its CPU dispatch pin)
 
 import argparse
 import time

@@ -65,7 +65,34 @@ RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), 
 
 def _plan_move(ctx: Context, path: PosePath, place: Place):
     """TOPP-RA's optimum, then the jerk-limited timing warm-started from it, checked against
-    every limit (retried at lower fractions of the limits when the check fails)."""
+    every limit (retried at lower fractions of the limits when the check fails). A move whose
+    retries all keep the rider beyond an envelope level for longer than it allows (where its
+    path's own G is at or beyond a sustained level, a tilt, slower only dwells there longer) is
+    planned once more letting G there go up to just below the next level (`RiderLimits.hurry`)."""
+    opts = ctx.opts
+    got, problems = _retried(ctx, path, place, ctx.rider)
+    hurried = ctx.rider.hurrying()
+    if got is None and hurried is not None and any(v.constraint.startswith("rider G") and v.constraint.endswith("for [s]") for v in problems):
+        try:
+            got, _ = _retried(ctx, path, place, hurried)
+        except InfeasibleError:  # (not timed at all so: the first planning's violations say more)
+            got = None
+    if got is not None:
+        return got
+    p0 = problems[0]
+    cable = f" cable {p0.cable}" if p0.cable else ""
+    raise InfeasibleError(
+        f"{place.name()}: internal planner defect — the path passed every check no timing can fix, yet the jerk-limited "
+        f"timing still breaks {p0.constraint}{cable} ({p0.value:.3f} vs limit {p0.limit} at t = {p0.time_s:.3f} s) even planned at "
+        f"{opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the speed and acceleration limits and "
+        f"{opts.jerk_fraction * RETRY_FRACTIONS[-1][1]:.0%} of the jerk limit; please report the ride",
+        report=report("timing failed", segment=place.segment, keyframe=place.first, violations=[v.to_dict() for v in problems], **p0.to_dict()),
+    )
+
+
+def _retried(ctx: Context, path: PosePath, place: Place, rider):
+    """(timing, optimum, stats) of the first of RETRY_FRACTIONS whose jerk-limited timing passes
+    every check, planned with `rider`, or None; and the last attempt's violations."""
     rig, limits, opts = ctx.rig, ctx.limits, ctx.opts
     problems: list[Violation] = []
     optimum = None  # TOPP-RA at the ride's own fraction: what the result is compared with
@@ -74,11 +101,11 @@ def _plan_move(ctx: Context, path: PosePath, place: Place):
         try:
             if optimum is None:
                 optimum = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction,
-                                       n_points=opts.grid_points, rider=ctx.rider)
+                                       n_points=opts.grid_points, rider=rider)
             opt = optimum if attempt == 0 else time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
-                                                            n_points=opts.grid_points, rider=ctx.rider)
+                                                            n_points=opts.grid_points, rider=rider)
             ts, stats = jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
-                                     jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt, rider=ctx.rider,
+                                     jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt, rider=rider,
                                      tension_reference=ctx.tension_reference)
         except TimingFailed as exc:
             raise InfeasibleError(
@@ -89,13 +116,5 @@ def _plan_move(ctx: Context, path: PosePath, place: Place):
         mids = 0.5 * (ts.t[1:] + ts.t[:-1])
         problems = timed_violations(ctx, path, ts, place, tension_times=np.concatenate([ts.t, mids]))
         if not problems:
-            return ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j}
-    p0 = problems[0]
-    cable = f" cable {p0.cable}" if p0.cable else ""
-    raise InfeasibleError(
-        f"{place.name()}: internal planner defect — the path passed every check no timing can fix, yet the jerk-limited "
-        f"timing still breaks {p0.constraint}{cable} ({p0.value:.3f} vs limit {p0.limit} at t = {p0.time_s:.3f} s) even planned at "
-        f"{opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the speed and acceleration limits and "
-        f"{opts.jerk_fraction * RETRY_FRACTIONS[-1][1]:.0%} of the jerk limit; please report the ride",
-        report=report("timing failed", segment=place.segment, keyframe=place.first, violations=[v.to_dict() for v in problems], **p0.to_dict()),
-    )
+            return (ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, "hurried": rider.hurry}), []
+    return None, problems

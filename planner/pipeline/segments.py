@@ -55,7 +55,7 @@ class Segment:
             "start_s": self.start,
             "duration_s": self.duration,
             "timing": ("authored" if self.stretch == 1.0 else "authored, stretched") if self.authored else (
-                "jerk-limited" if self.kind in ("move", "ptp") else "fixed"),
+                ("jerk-limited, hurried" if (self.stats or {}).get("hurried") else "jerk-limited") if self.kind in ("move", "ptp") else "fixed"),
             "optimal_duration_s": self.optimal_duration,
             "ratio_to_optimal": None if not self.optimal_duration else self.duration / self.optimal_duration,
             "stretch_factor": self.stretch,

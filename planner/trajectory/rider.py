@@ -18,7 +18,7 @@ jerk-limited stage. The verifier computes G from the samples with its own code.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -31,13 +31,21 @@ from .path import PathSample, PosePath
 class RiderLimits:
     """The rider envelope as the timing plans it: the rider point ρ (3,) in {P} [m], gravity
     [m/s²], the levels of G per axis that hold for any duration, lo (3,) ≤ G ≤ hi (3,) [g], and
-    the onset limit |dG/dt| ≤ onset_max [g/s]."""
+    the onset limit |dG/dt| ≤ onset_max [g/s]. `next_lo`, `next_hi` (3,) [g]: just inside the
+    envelope's next levels beyond those (STATIC_HEADROOM_G short of them; the levels themselves
+    where there is none), which bound G with `hurry` where a level was moved to the path's own
+    static G (`rider_canonical_from_path`): a timing that keeps the moved level there may dwell
+    beyond the sustained one longer than the envelope allows, one that may go up to the next
+    level passes sooner."""
 
     point: np.ndarray
     gravity: float
     lo: np.ndarray
     hi: np.ndarray
     onset_max: float
+    next_lo: np.ndarray | None = None
+    next_hi: np.ndarray | None = None
+    hurry: bool = False
 
     @classmethod
     def from_safety(cls, safety, gravity: float) -> RiderLimits:
@@ -47,8 +55,18 @@ class RiderLimits:
         env = safety.envelope
         hi = np.array([min(g for _, g in env[ax].max) for ax in "xyz"])
         lo = np.array([max(g for _, g in env[ax].min) for ax in "xyz"])
+        next_hi = np.array([min((g - STATIC_HEADROOM_G for _, g in env[ax].max if g - STATIC_HEADROOM_G > h), default=h)
+                            for ax, h in zip("xyz", hi)])
+        next_lo = np.array([max((g + STATIC_HEADROOM_G for _, g in env[ax].min if g + STATIC_HEADROOM_G < h), default=h)
+                            for ax, h in zip("xyz", lo)])
         return cls(point=np.asarray(safety.rider_point_m, dtype=float), gravity=float(gravity), lo=lo, hi=hi,
-                   onset_max=float(safety.onset_max_g_s))
+                   onset_max=float(safety.onset_max_g_s), next_lo=next_lo, next_hi=next_hi)
+
+    def hurrying(self) -> RiderLimits | None:
+        """These limits with `hurry`, or None where that bounds nothing more (no next level)."""
+        if self.hurry or self.next_hi is None or (np.array_equal(self.next_hi, self.hi) and np.array_equal(self.next_lo, self.lo)):
+            return None
+        return replace(self, hurry=True)
 
 
 def specific_force_terms_from_path(ps: PathSample, rider: RiderLimits, *, third: bool = False) -> tuple[np.ndarray, ...]:
@@ -74,11 +92,15 @@ def rider_canonical_from_path(ps: PathSample, rider: RiderLimits):
     """The rider envelope in canonical form at path samples: (a, b, c) (N, 3) with
     G = a u + b x + c, and (F, g) (N, 6, 3), (N, 6): lo ≤ G ≤ hi. Where the path's own static
     G (c) is beyond a level, that level is moved to it (the pose itself is the author's choice:
-    a held one is checked before any timing, a passed one by the envelope's durations)."""
+    a held one is checked before any timing, a passed one by the envelope's durations), and
+    with `rider.hurry` up to just below the envelope's next level there (`RiderLimits`)."""
     A, B, C = specific_force_terms_from_path(ps, rider)
     a, b, c = (_in_rider_frame(ps.R, x) for x in (A, B, C))
     hi = np.maximum(rider.hi, c + STATIC_HEADROOM_G)
     lo = np.minimum(rider.lo, c - STATIC_HEADROOM_G)
+    if rider.hurry:  # where the level was moved: up to (just below) the next one
+        hi = np.where(hi > rider.hi, np.maximum(hi, rider.next_hi), hi)
+        lo = np.where(lo < rider.lo, np.minimum(lo, rider.next_lo), lo)
     F = np.broadcast_to(np.concatenate([np.eye(3), -np.eye(3)]), (c.shape[0], 6, 3))
     return a, b, c, F, np.concatenate([hi, -lo], axis=1)
 

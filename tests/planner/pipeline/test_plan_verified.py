@@ -70,6 +70,33 @@ COARSE = {"format": "vss-ride/1", "name": "fuzz-1077", "output_rate_hz": 333.3,
                         {"pose": [0.0064, 0.0384, 1.2231, -10.2642, 0.8861, -3.8136], "hold": 0.301}]}
 
 
+TILTED = {"format": "vss-ride/1", "name": "fuzz-3056", "output_rate_hz": 100.0,
+          "limits": {"cable_speed_max_m_s": 0.753, "cable_jerk_max_m_s3": 18.34, "tension_rate_max_N_s": 25059.521},
+          "planning": {"limit_fraction": 1.0, "jerk_fraction": 1.0},
+          "keyframes": [{"pose": [0.2963, 0.0425, 1.7931, 2.2123, 8.3854, -8.1568]},
+                        {"pose": [-0.2669, 0.3785, 1.8658, -6.5916, -0.0838, -0.544]},
+                        {"pose": [0.4515, 0.9409, 1.2213, -13.2397, 10.3292, 27.2876], "stop": True},
+                        {"pose": [0.1243, -0.2007, 1.7543, -6.7055, -3.6455, 2.6513]},
+                        {"pose": [-0.0335, 0.171, 1.5199, -6.8914, 5.3217, -11.3453]},
+                        {"pose": [-0.2162, -0.0793, 1.4187, 9.9866, -7.089, 9.6024]},
+                        {"pose": [-0.2262, 0.3359, 1.1387, -3.4394, -3.0417, -8.5615]},
+                        {"pose": [0.0893, 0.3609, 1.4308, -7.1764, 3.2117, 6.2985], "hold": 1.06}]}
+
+
+def test_a_move_out_of_a_tilt_beyond_a_sustained_rider_level_hurries_through_it():
+    """Keyframes[2] is rolled 27°: the rider's static Gy there is beyond the envelope's
+    sustained 0.4 g (allowed 2.0 s). Planned within the sustained levels (moved to the static G
+    where that is beyond them) the move out of it dwelt above 0.4 g for 3.2 s, and every slower
+    retry longer (to 4.1 s): refused as a planner defect (0.10.0). Planned again with G there up
+    to just below the next level (0.6 g, allowed 0.2 s) it passes sooner, and verifies."""
+    c = compile_ride(ride_from_document(TILTED), threads=1)
+    assert c.bundle.verified
+    assert [s.stats.get("hurried") for s in c.segments if s.kind == "move"] == [False, True]
+    assert [s.describe()["timing"] for s in c.segments if s.kind == "move"] == ["jerk-limited", "jerk-limited, hurried"]
+    worst = {k["name"]: k for k in c.verification["checks"]}
+    assert worst["rider_gy"]["ok"]
+
+
 def test_a_stretched_segment_keeps_the_margin_of_a_planned_one():
     c = compile_ride(ride_from_document(STRETCHED), threads=1)
     assert c.bundle.verified

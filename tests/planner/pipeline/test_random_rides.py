@@ -24,9 +24,10 @@ AUTHORED_REASONS = PATH_REASONS | {"authored timing infeasible"}
 #: ... and of a ride over every option: a keyframe time the ride reaches only later, a PTP move
 #: asked to be shorter than it can be, a held pose beyond the rider envelope for too long.
 ANY_REASONS = AUTHORED_REASONS | {"requested time too short", "ptp infeasible", "held pose outside the rider envelope"}
-#: Seeds of rides over every option of the ride format (`any_ride`): a run of them, and one that
-#: planner 0.10.0 failed on (a crash of its coarse-grid timing).
-ANY_SEEDS = (*range(2000, 2032), 2298)
+#: Seeds of rides over every option of the ride format (`any_ride`): a run of them, and two that
+#: planner 0.10.0 failed on (a crash of its coarse-grid timing; a move out of a tilt beyond the
+#: rider's sustained Gy refused as a planner defect).
+ANY_SEEDS = (*range(2000, 2032), 2231, 2298)
 
 
 def _compile(doc):
@@ -63,22 +64,10 @@ def test_random_ride_compiles_or_names_what_no_timing_can_fix(rig, kind, seed):
 def test_a_ride_over_every_option_verifies_or_is_refused_naming_its_place(rig, seed):
     """Stretched authored segments, coarse grids, limit fractions of 1, motions, transitions,
     early keyframe times, poses anywhere. What such rides found is in test_plan_verified and
-    test_segments; of these seeds 2027 and 2298 found two of them (planner 0.10.0: "asked -9.196 s", a crash)."""
+    test_segments; of these seeds 2027, 2231 and 2298 found three of them (planner 0.10.0: "asked -9.196 s", a planner
+    defect, a crash)."""
     doc = any_ride(rig, seed, rate_hz=RATE_HZ)
     _compiles_or_names_its_place(doc, seed)
-
-
-@pytest.mark.slow
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="the rider envelope is planned by its sustained levels only")
-def test_a_move_that_dwells_beyond_a_sustained_rider_level_is_timed(rig):
-    """Known limit (planner 0.10.1): random ride any-2231 stops at a pose tilted 21-25 degrees,
-    where the rider's static Gy is beyond the envelope's 0.4 g, which it allows for 2.0 s. The
-    timing keeps G within the sustained levels (moved to the static G where that is beyond), so
-    it cannot hurry through with more G for less time; every retry, slower, stays 2.22-2.29 s
-    above 0.4 g, and the move is refused as a planner defect. A timing that passes the tilt at
-    a higher level for its shorter time may exist; finding it needs the envelope's durations in
-    the plan."""
-    _compiles_or_names_its_place(any_ride(rig, 2231, rate_hz=RATE_HZ), 2231)
 
 
 def _compiles_or_names_its_place(doc: dict, seed: int) -> None:
