@@ -36,8 +36,11 @@ from .telemetry import Telemetry
 from .washout import WashoutParams, washout
 
 #: Decimals the samples are written with, metres and degrees (README: the spline interpolates,
-#: so quantisation noise ε becomes jerk of about 30 ε rate³).
-DECIMALS_M, DECIMALS_DEG = 7, 6
+#: so quantisation noise ε becomes jerk of about 30 ε rate³, and acceleration that differences
+#: of the velocities do not follow: at 1e-7 m and 1e-6°, a cue of constant telemetry, its MPC's
+#: 1 mm of heave drift at 100 Hz, failed the verifier's acceleration consistency, 1.12e-3 against
+#: 1.01e-3 m/s²; at 1e-9 m it verifies).
+DECIMALS_M, DECIMALS_DEG = 9, 8
 SHRINK = 0.8
 SHRINK_MIN = 0.3
 MAX_TRIES = 16

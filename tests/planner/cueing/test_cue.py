@@ -32,6 +32,18 @@ def _mild(seconds=10.0):
     return Telemetry(t=t, specific_force=f, angular_velocity=w, source="mild")
 
 
+@pytest.mark.parametrize("method", ["washout", "mpc"])
+def test_a_vehicle_at_rest_is_cued_and_verifies(method):
+    """Constant telemetry (a parked vehicle, 21 s at 200 Hz): the MPC drifts 1 mm in heave, and
+    with its poses written to 1e-7 m the spline through them failed the verifier's acceleration
+    consistency at 100 Hz (1.12e-3 against 1.01e-3 m/s²), a planner defect the cue did not
+    catch; written to 1e-9 m it verifies (found by random telemetry)."""
+    t = 97.62437057077041 + np.arange(4189) / 200.0
+    tel = Telemetry(t=t, specific_force=np.tile([0.0, 0.0, 9.80665], (t.size, 1)), angular_velocity=np.zeros((t.size, 3)), source="parked")
+    res = cue_ride(tel, name="parked", options=CueOptions(method=method, output_rate_hz=100.0))
+    assert res.compiled.bundle.verified and res.scale == 1.0
+
+
 def test_a_run_far_beyond_the_rig_is_scaled_down_until_it_verifies():
     res = cue_ride(_harsh(), name="harsh", options=CueOptions(output_rate_hz=200))
     assert res.compiled.bundle.verified
