@@ -138,6 +138,39 @@ class CompiledRide:
         }
 
 
+#: The verifier's checks of the track's derivatives against differences of its own samples.
+SAMPLE_CONSISTENCY_CHECKS = frozenset({"velocity_consistency", "angular_velocity_consistency", "acceleration_consistency",
+                                       "angular_acceleration_consistency"})
+
+
+def _samples_unresolved(ride: RideFile, segments, bad: list[dict]):
+    """An InfeasibleError when every failed check is one of SAMPLE_CONSISTENCY_CHECKS and fails
+    inside an authored `motion: samples` item: the spline through the author's samples varies
+    faster than the output rate resolves (their quantisation, at small motions: the cue of a
+    parked vehicle written to 1e-7 m failed so). That is the motion as authored, not a planner
+    defect; else None (the defect is reported as such)."""
+    from ..base.errors import InfeasibleError
+    from ..model.ride import SamplesMotion
+    from .context import report
+
+    h = 1.0 / ride.output_rate_hz
+    where = []
+    for c in bad:
+        t = c.get("time_s")
+        seg = next((g for g in segments if g.kind == "motion" and t is not None and g.start - h <= t <= g.end + h), None)
+        if c["name"] not in SAMPLE_CONSISTENCY_CHECKS or seg is None or not isinstance(ride.keyframes[seg.items[0]], SamplesMotion):
+            return None
+        where.append(seg)
+    c, seg = bad[0], where[0]
+    return InfeasibleError(
+        f"segment {seg.index} (the motion, keyframes[{seg.items[0]}]): the spline through its samples varies faster than "
+        f"{ride.output_rate_hz:g} Hz resolves: {c['message']}. To fix: write its poses to more decimals (1e-9 m and 1e-8 deg), "
+        f"smooth them, or raise output_rate_hz",
+        report=report("samples unresolved at the output rate", segment=seg.index, keyframe=seg.items[0], constraint=c["name"],
+                      value=c["worst"], limit=c["limit"], time_s=c["time_s"]),
+    )
+
+
 @blas_single_threaded()
 def compile_ride(
     ride: RideFile,
@@ -223,6 +256,9 @@ def compile_ride(
         clock["verification"] = time.perf_counter() - t3
         if not bundle.verified:
             bad = [c for c in bundle.verification["checks"] if not c["ok"]]
+            unresolved = _samples_unresolved(ride, segments, bad)
+            if unresolved is not None:
+                raise unresolved
             raise VerificationError(
                 "internal planner defect: the sampled track failed its independent verification although every segment "
                 "passed the planner's own checks (please report the ride): " + "; ".join(c["message"] for c in bad),

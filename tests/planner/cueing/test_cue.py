@@ -38,10 +38,29 @@ def test_a_vehicle_at_rest_is_cued_and_verifies(method):
     with its poses written to 1e-7 m the spline through them failed the verifier's acceleration
     consistency at 100 Hz (1.12e-3 against 1.01e-3 m/s²), a planner defect the cue did not
     catch; written to 1e-9 m it verifies (found by random telemetry)."""
-    t = 97.62437057077041 + np.arange(4189) / 200.0
-    tel = Telemetry(t=t, specific_force=np.tile([0.0, 0.0, 9.80665], (t.size, 1)), angular_velocity=np.zeros((t.size, 3)), source="parked")
-    res = cue_ride(tel, name="parked", options=CueOptions(method=method, output_rate_hz=100.0))
+    res = cue_ride(_parked(), name="parked", options=CueOptions(method=method, output_rate_hz=100.0))
     assert res.compiled.bundle.verified and res.scale == 1.0
+
+
+def test_samples_the_output_rate_cannot_resolve_are_the_motions_not_a_planner_defect(monkeypatch):
+    """The same cue written as before (1e-7 m, 1e-6°): compile_ride refuses the motion as
+    authored (InfeasibleError naming it and the check), not as a planner defect, so the cue
+    scales it down like any infeasible motion until it verifies."""
+    from planner.cueing import cue
+
+    monkeypatch.setattr(cue, "DECIMALS_M", 7)
+    monkeypatch.setattr(cue, "DECIMALS_DEG", 6)
+    res = cue_ride(_parked(), name="parked", options=CueOptions(method="mpc", output_rate_hz=100.0))
+    first = res.tries[0]
+    assert not first["ok"] and first["check"] == "acceleration_consistency"
+    assert first["message"].startswith("segment 0 (the motion, keyframes[1]): the spline through its samples varies faster than 100 Hz")
+    assert res.compiled.bundle.verified and 0 < res.scale < 1
+
+
+def _parked() -> Telemetry:
+    """A parked vehicle: 21 s of constant telemetry at 200 Hz (found as random telemetry)."""
+    t = 97.62437057077041 + np.arange(4189) / 200.0
+    return Telemetry(t=t, specific_force=np.tile([0.0, 0.0, 9.80665], (t.size, 1)), angular_velocity=np.zeros((t.size, 3)), source="parked")
 
 
 def test_a_run_far_beyond_the_rig_is_scaled_down_until_it_verifies():

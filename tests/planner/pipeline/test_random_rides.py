@@ -22,8 +22,10 @@ RATE_HZ = 100.0
 PATH_REASONS = {"path outside the feasible workspace", "keyframe not wrench-feasible", "length out of range"}
 AUTHORED_REASONS = PATH_REASONS | {"authored timing infeasible"}
 #: ... and of a ride over every option: a keyframe time the ride reaches only later, a PTP move
-#: asked to be shorter than it can be, a held pose beyond the rider envelope for too long.
-ANY_REASONS = AUTHORED_REASONS | {"requested time too short", "ptp infeasible", "held pose outside the rider envelope"}
+#: asked to be shorter than it can be, a held pose beyond the rider envelope for too long, sampled
+#: poses whose spline the output rate does not resolve.
+ANY_REASONS = AUTHORED_REASONS | {"requested time too short", "ptp infeasible", "held pose outside the rider envelope",
+                                   "samples unresolved at the output rate"}
 #: Seeds of rides over every option of the ride format (`any_ride`): a run of them, and two that
 #: planner 0.10.0 failed on (a crash of its coarse-grid timing; a move out of a tilt beyond the
 #: rider's sustained Gy refused as a planner defect).
