@@ -10,9 +10,6 @@ import numpy as np
 
 from ..base.units import DIVISOR_FLOOR
 
-#: Below this (relative to the speeds) a piece's acceleration change is none: the trapezoid rule.
-QUADRATIC_REL_TOL = 1e-12
-
 
 @dataclass(frozen=True, eq=False)
 class TimeScaling:
@@ -137,16 +134,20 @@ class SmoothTimeScaling:
     @classmethod
     def from_nodes(cls, s: np.ndarray, x: np.ndarray, u: np.ndarray) -> SmoothTimeScaling:
         """Knot times from (s, ṡ = √x, s̈ = u): each Δt solves Δs = Δt (ṡ₀ + ṡ₁)/2 − Δt² (s̈₁ − s̈₀)/12
-        (the trapezoid rule with its end correction, exact when s is a quartic in t)."""
+        (the trapezoid rule with its end correction, exact when s is a quartic in t), as the
+        smaller root of da Δt² − (vs/2) Δt + Δs = 0 written 2 Δs / (vs/2 + √disc): the textbook
+        (vs/2 − √disc) / (2 da) cancels where da is small beside vs (a random ride's piece: Δs
+        off by 2.5e-7 of 3.7e-3, and the quintic through the knots swung s̈ from 0.003 to −0.024
+        inside it, which the verifier's acceleration consistency refused); the trapezoid rule
+        where there is no root."""
         sd = np.sqrt(np.clip(x, 0.0, None))
         ds = np.diff(s)
         vs = sd[:-1] + sd[1:]
         da = (u[1:] - u[:-1]) / 12.0
         disc = vs**2 / 4 - 4 * da * ds
         trap = 2 * ds / np.maximum(vs, DIVISOR_FLOOR)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            root = (vs / 2 - np.sqrt(np.maximum(disc, 0.0))) / (2 * da)
-        dt = np.where((np.abs(da) > QUADRATIC_REL_TOL * np.maximum(vs, QUADRATIC_REL_TOL)) & (disc >= 0) & (root > 0), root, trap)
+        denom = vs / 2 + np.sqrt(np.maximum(disc, 0.0))
+        dt = np.where((disc >= 0) & (denom > DIVISOR_FLOOR), 2 * ds / np.maximum(denom, DIVISOR_FLOOR), trap)
         return cls(s=np.asarray(s, float), sd=sd, sdd=np.asarray(u, float), t=np.concatenate([[0.0], np.cumsum(dt)]))
 
     def at_time(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -26,10 +26,10 @@ AUTHORED_REASONS = PATH_REASONS | {"authored timing infeasible"}
 #: poses whose spline the output rate does not resolve.
 ANY_REASONS = AUTHORED_REASONS | {"requested time too short", "ptp infeasible", "held pose outside the rider envelope",
                                    "samples unresolved at the output rate"}
-#: Seeds of rides over every option of the ride format (`any_ride`): a run of them, and two that
-#: planner 0.10.0 failed on (a crash of its coarse-grid timing; a move out of a tilt beyond the
-#: rider's sustained Gy refused as a planner defect).
-ANY_SEEDS = (*range(2000, 2032), 2231, 2298)
+#: Seeds of rides over every option of the ride format (`any_ride`): a run of them, and three that
+#: earlier planners failed on (0.10.0: a crash of its coarse-grid timing, a move out of a tilt
+#: beyond the rider's sustained Gy refused as a planner defect; 0.10.2: a knot time that cancelled).
+ANY_SEEDS = (*range(2000, 2032), 2231, 2298, 7157)
 
 
 def _compile(doc):

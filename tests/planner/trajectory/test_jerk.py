@@ -225,3 +225,19 @@ def test_a_profile_at_rest_inside_the_path_is_no_timing(solver):
     x0[40:42] = 0.0
     with pytest.raises(TimingFailed, match=rf"keeps moving on a grid of {prob.s.size} points"):
         third_order_timing(prob, x0, solver=solver)
+
+
+def test_knot_times_keep_the_quintic_pieces_as_smooth_as_their_nodes():
+    """A cruise at ṡ ≈ 0.527 with s̈ rising by 5e-7 per node (a random ride's planned move): the
+    knot times solve the trapezoid rule with its end correction without cancelling, so the
+    quintic through (s, ṡ, s̈) at the knots keeps s̈ between its nodes' values (the textbook root
+    made one piece's Δs 2.5e-7 off, and s̈ swung to −0.024 inside it)."""
+    n = 153
+    ds = 0.5572585574954627 / (n - 1)
+    u = np.linspace(0.00316, 0.00323, n)
+    x = 0.2775 + np.concatenate([[0.0], np.cumsum(ds * (u[:-1] + u[1:]))])  # the LP's node equations, exactly
+    sc = SmoothTimeScaling.from_nodes(np.arange(n) * ds, x, u)
+    t = np.linspace(0.0, sc.duration, 20 * n)
+    sdd = sc.at_time(t)[2]
+    assert u.min() - 1e-6 <= sdd.min() and sdd.max() <= u.max() + 1e-6
+    np.testing.assert_allclose(sc.s[1:] - sc.s[:-1], np.diff(sc.at_time(sc.t)[0]), rtol=0, atol=1e-15)

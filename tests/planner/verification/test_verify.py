@@ -179,15 +179,16 @@ def test_orientation_differences_match_scipy():
 
 #: sha256 of json.dumps(report, sort_keys=True) of car_chicane's track and three tampered ones,
 #: recorded with the whole-track verifier of planner 0.8.0 (before the blocks), and again for
-#: 0.9.1 (the CPU dispatch pinned at x86-64-v3, `planner.base.dispatch`) and 0.10.0 (the track
-#: of warm highspy's timing): the blocks give the same reports to the bit. (When the golden
+#: 0.9.1 (the CPU dispatch pinned at x86-64-v3, `planner.base.dispatch`), 0.10.0 (the track
+#: of warm highspy's timing) and 0.10.3 (knot times without cancellation): the blocks give the
+#: same reports to the bit. (When the golden
 #: tracks are recorded anew, so are these: from `_one_block`, which is that whole-track
 #: computation.)
 WHOLE_TRACK_REPORTS = {
-    "good": "8e0428238f5d163407bb46b41875b30e132addcac92b4e7b578ce76d3a80d868",
-    "tension": "73e9e9931b826d081b67c8b7fa3800c58abf93fdb0cbc1018b94471b609f2a1a",
-    "scaled": "8f931402192a77925be9449a31e2a7fe4b14761d59383f6284e9463dfa66cf28",
-    "lengths": "4731a1b2cedb43399e08f9026d7a922b91908f440ac628a7f8f149decd903909",
+    "good": "4067ee65a469fd60bd0dddd697e358ef2121ecb5782c7e88b083f07e09519057",
+    "tension": "25965381ee2dbcb15facd0224c1f31dddf90e30cf336bef2543505389db36690",
+    "scaled": "e8a2e84dd027b06db557786a26550607fd4b1bc73c56f2a3b70bc01598d225db",
+    "lengths": "71292e2043f4af1db378442556e1a09c6431f70b34bbdd6d1aa1e98732e95ff3",
 }
 
 
