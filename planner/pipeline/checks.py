@@ -225,6 +225,15 @@ def _longest_run(mask: np.ndarray) -> tuple[int, int]:
     return int(ends[k] - starts[k]), int(starts[k])
 
 
+#: How a rider-envelope level held too long is named (`Violation.constraint`), and its test.
+ENVELOPE_RUN = "rider G{axis} {side} {g:g} g for [s]"
+
+
+def is_envelope_run(v: Violation) -> bool:
+    """Whether `v` is a rider-envelope level held longer than the envelope allows."""
+    return v.constraint.startswith("rider G") and v.constraint.endswith(" g for [s]")
+
+
 def _rider_violations(ctx: Context, t: np.ndarray, G: np.ndarray, dG: np.ndarray, place: Place) -> list[Violation]:
     """The rider envelope (per axis and side, each level for at most its time, measured one
     instant long) and the onset limit at the instants t."""
@@ -236,8 +245,8 @@ def _rider_violations(ctx: Context, t: np.ndarray, G: np.ndarray, dG: np.ndarray
             for allowed, g in getattr(sf.envelope[ax], side):
                 run, start = _longest_run(G[:, i] > g if side == "max" else G[:, i] < g)
                 if run and (run + 1) * dt > allowed:
-                    out.append(Violation(f"rider G{ax} {'above' if side == 'max' else 'below'} {g:g} g for [s]", None, run * dt, allowed,
-                                         float(place.t_start + t[start])))
+                    out.append(Violation(ENVELOPE_RUN.format(axis=ax, side="above" if side == "max" else "below", g=g), None, run * dt,
+                                         allowed, float(place.t_start + t[start])))
     k, c = np.unravel_index(int(np.argmax(np.abs(dG))), dG.shape)
     if abs(dG[k, c]) > sf.onset_max_g_s:
         out.append(Violation(f"rider onset |dG{'xyz'[c]}/dt| [g/s]", None, float(abs(dG[k, c])), sf.onset_max_g_s, float(place.t_start + t[k])))

@@ -138,19 +138,16 @@ class CompiledRide:
         }
 
 
-#: The verifier's checks of the track's derivatives against differences of its own samples.
-SAMPLE_CONSISTENCY_CHECKS = frozenset({"velocity_consistency", "angular_velocity_consistency", "acceleration_consistency",
-                                       "angular_acceleration_consistency"})
-
-
 def _samples_unresolved(ride: RideFile, segments, bad: list[dict]):
-    """An InfeasibleError when every failed check is one of SAMPLE_CONSISTENCY_CHECKS and fails
+    """An InfeasibleError when every failed check is one of the verifier's consistency checks of
+    the track's derivatives against its samples (`verify.CONSISTENCY_CHECKS`) and fails
     inside an authored `motion: samples` item: the spline through the author's samples varies
     faster than the output rate resolves (their quantisation, at small motions: the cue of a
     parked vehicle written to 1e-7 m failed so). That is the motion as authored, not a planner
     defect; else None (the defect is reported as such)."""
     from ..base.errors import InfeasibleError
     from ..model.ride import SamplesMotion
+    from ..verification.verify import CONSISTENCY_CHECKS
     from .context import report
 
     h = 1.0 / ride.output_rate_hz
@@ -158,7 +155,7 @@ def _samples_unresolved(ride: RideFile, segments, bad: list[dict]):
     for c in bad:
         t = c.get("time_s")
         seg = next((g for g in segments if g.kind == "motion" and t is not None and g.start - h <= t <= g.end + h), None)
-        if c["name"] not in SAMPLE_CONSISTENCY_CHECKS or seg is None or not isinstance(ride.keyframes[seg.items[0]], SamplesMotion):
+        if c["name"] not in CONSISTENCY_CHECKS or seg is None or not isinstance(ride.keyframes[seg.items[0]], SamplesMotion):
             return None
         where.append(seg)
     c, seg = bad[0], where[0]

@@ -11,7 +11,7 @@ from ..trajectory.jerk import jerk_limited
 from ..trajectory.path import PosePath
 from ..trajectory.scaling import TimeScaling
 from ..trajectory.topp import time_optimal
-from .checks import _check_path_only, timed_violations
+from .checks import _check_path_only, is_envelope_run, timed_violations
 from .context import Context, Place, Violation, report
 
 
@@ -72,7 +72,7 @@ def _plan_move(ctx: Context, path: PosePath, place: Place):
     opts = ctx.opts
     got, problems = _retried(ctx, path, place, ctx.rider)
     hurried = ctx.rider.hurrying()
-    if got is None and hurried is not None and any(v.constraint.startswith("rider G") and v.constraint.endswith("for [s]") for v in problems):
+    if got is None and hurried is not None and any(is_envelope_run(v) for v in problems):
         try:
             got, _ = _retried(ctx, path, place, hurried)
         except InfeasibleError:  # (not timed at all so: the first planning's violations say more)

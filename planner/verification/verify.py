@@ -208,6 +208,8 @@ _CONSISTENCY = (
     ("angular_acceleration_consistency", "omega", "alpha", None, ACCEL_CONSISTENCY_REL, "rad/s²",
      "angular acceleration matches the angular velocities"),
 )
+#: The names of those checks (what a track fails when its derivatives do not match its samples).
+CONSISTENCY_CHECKS = tuple(c[0] for c in _CONSISTENCY)
 
 
 @dataclass(frozen=True, eq=False)

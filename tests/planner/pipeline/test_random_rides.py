@@ -66,15 +66,10 @@ def test_random_ride_compiles_or_names_what_no_timing_can_fix(rig, kind, seed):
 def test_a_ride_over_every_option_verifies_or_is_refused_naming_its_place(rig, seed):
     """Stretched authored segments, coarse grids, limit fractions of 1, motions, transitions,
     early keyframe times, poses anywhere. What such rides found is in test_plan_verified and
-    test_segments; of these seeds 2027, 2231 and 2298 found three of them (planner 0.10.0: "asked -9.196 s", a planner
-    defect, a crash)."""
-    doc = any_ride(rig, seed, rate_hz=RATE_HZ)
-    _compiles_or_names_its_place(doc, seed)
-
-
-def _compiles_or_names_its_place(doc: dict, seed: int) -> None:
+    test_segments; of these seeds 2027, 2231 and 2298 found three of them on planner 0.10.0
+    ("asked -9.196 s", a planner defect, a crash), 7157 one on 0.10.2 (a knot time)."""
     try:
-        c = _compile(doc)
+        c = _compile(any_ride(rig, seed, rate_hz=RATE_HZ))
     except VerificationError as exc:
         pytest.fail(f"any {seed}: {exc}")
     except InfeasibleError as exc:
