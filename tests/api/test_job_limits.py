@@ -2,8 +2,9 @@
 
 One worker process, a 3 s lease, a 6 s wall-time limit, 3 s of track at most, 3 queued
 computations per tenant. The long ride plans two segments on a 1000-point grid (about 12 s of
-jerk-limited timing each on one core with planner 0.10.0's warm LPs, 40 s before; with no
-progress report in between)."""
+jerk-limited timing each on one core with planner 0.10.0's warm LPs, 40 s before, 4.5 s on the
+quick machine of 2026-12-25; with no progress report in between), in one thread: the two in
+turn (two threads planned them side by side in 4.5 s there, inside the 6 s limit)."""
 
 from __future__ import annotations
 
@@ -29,7 +30,7 @@ def tiny(i: int) -> dict:
 @pytest.fixture(scope="module", params=BACKENDS)
 def tight(request, tmp_path_factory):
     srv, cleanup = make_server(tmp_path_factory.mktemp(f"tight-{request.param}"), request.param, VSS_WORKERS=1, VSS_JOB_LEASE_S=3,
-                               VSS_JOB_MAX_SECONDS=MAX_SECONDS, VSS_MAX_RIDE_DURATION_S=3, VSS_MAX_QUEUED_JOBS=3)
+                               VSS_JOB_MAX_SECONDS=MAX_SECONDS, VSS_MAX_RIDE_DURATION_S=3, VSS_MAX_QUEUED_JOBS=3, VSS_THREADS=1)
     srv.extra["backend"] = request.param
     srv.start()
     yield srv
