@@ -8,6 +8,9 @@ margin: positions x, y in ±0.4 m, z in 1.05–1.9 m, angles within ±12°. Kind
 - "sine": a start pose, a canned sine motion, a final pose;
 - "authored": every keyframe timed at a generous pace (`pace` × the TOPP-RA optimum of the
   same path, at least 2).
+
+`random_rig` makes rigs nobody tuned for them: the paper rig scaled, its anchors moved apart
+(cables that shared an anchor become a pair that can touch), other masses, CGs and limits.
 """
 
 from __future__ import annotations
@@ -159,4 +162,44 @@ def any_ride(rig, seed: int, *, rate_hz: float | None = None) -> dict:
     if len(kfs) == 1:
         kfs[0]["hold"] = 1.0
     doc["keyframes"] = kfs
+    return doc
+
+
+def random_rig(seed: int) -> dict:
+    """A rig document, deterministic in `seed`: the paper rig's ceiling triangle (and height),
+    platform and floor triangles scaled by 0.8–1.25, about half its anchors moved by a few
+    centimetres each, mass 60–160 kg with a CG up to ~5 cm off, its inertia in proportion, and
+    limits anywhere in a plausible range. Not every one passes the rig's own checks at home."""
+    import copy
+    from importlib import resources
+
+    import yaml
+
+    base = yaml.safe_load(resources.files("planner.rigs").joinpath("williams2007.yaml").read_text())
+    rng = np.random.default_rng(seed)
+    doc = copy.deepcopy(base)
+    doc["name"] = f"random-rig-{seed}"
+    s_top, s_plat, s_floor = rng.uniform(0.8, 1.25, 3)
+    for i, c in enumerate(doc["cables"]):
+        a, b = np.array(c["anchor_m"]), np.array(c["attachment_m"])
+        if i < 6:
+            a[:2] *= s_top
+            a[2] *= rng.uniform(0.9, 1.15) if i % 2 == 0 else 1.0
+            b[:2] *= s_plat
+        else:
+            a[:2] *= s_floor
+        a += rng.normal(0, 0.03, 3) * (rng.random() < 0.5)
+        c["anchor_m"], c["attachment_m"] = [float(x) for x in a], [float(x) for x in b]
+    doc["mass_kg"] = float(base["mass_kg"] * rng.uniform(0.6, 1.6))
+    doc["cg_m"] = [float(x) for x in rng.normal(0, 0.05, 3)]
+    k = doc["mass_kg"] / base["mass_kg"]
+    doc["inertia_kg_m2"] = [[float(v * k * rng.uniform(0.8, 1.2)) if i == j else 0.0 for j, v in enumerate(row)]
+                            for i, row in enumerate(base["inertia_kg_m2"])]
+    lim = doc["limits"]
+    lim["cable_speed_max_m_s"] = float(rng.uniform(0.8, 3.0))
+    lim["cable_accel_max_m_s2"] = float(rng.uniform(3.0, 15.0))
+    lim["cable_jerk_max_m_s3"] = float(rng.uniform(20.0, 120.0))
+    lim["tension_min_N"] = float(rng.uniform(5.0, 80.0))
+    lim["tension_max_N"] = float(rng.uniform(1500.0, 4000.0))
+    doc["home_pose"] = [0.0, 0.0, float(rng.uniform(1.3, 1.7)), 0.0, 0.0, 0.0]
     return doc

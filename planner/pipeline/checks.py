@@ -83,13 +83,15 @@ def _check_path_only(ctx: Context, path: PosePath, place: Place) -> None:
                         "lower planning.tension_margin_N")
     sf = rig.file.safety
     gap = interference_distances(sf, rig.anchors, rig.attachments, ps.R, ps.p, body_threshold=sf.clearance_m)
-    for name, d, what in (("cable_cable_clearance", gap["cable_cable"], "two cables come closer than the clearance"),
-                          ("cable_body_clearance", gap["cable_body"], "a cable passes closer to the cockpit than the clearance"),
-                          ("floor_clearance", gap["floor"][:, None], "the cockpit comes closer to the floor than the clearance"),
-                          ("ceiling_clearance", gap["ceiling"][:, None], "the cockpit comes closer to the ceiling than the clearance")):
+    pairs = gap["pairs"]
+    for name, d, what in (("cable_cable_clearance", gap["cable_cable"], lambda c: "cables {} and {} come closer than the clearance".format(
+                              *(i + 1 for i in pairs[c]))),
+                          ("cable_body_clearance", gap["cable_body"], lambda c: f"cable {c + 1} passes closer to the cockpit than the clearance"),
+                          ("floor_clearance", gap["floor"][:, None], lambda c: "the cockpit comes closer to the floor than the clearance"),
+                          ("ceiling_clearance", gap["ceiling"][:, None], lambda c: "the cockpit comes closer to the ceiling than the clearance")):
         if d.size and d.min() < sf.clearance_m:
-            k = int(np.unravel_index(int(np.argmin(d)), d.shape)[0])
-            raise _off_path(place, path, ps, s, k, name, float(d.min()), sf.clearance_m, "m", what,
+            k, c = (int(x) for x in np.unravel_index(int(np.argmin(d)), d.shape))
+            raise _off_path(place, path, ps, s, k, name, float(d.min()), sf.clearance_m, "m", what(c),
                             "move or re-orient the keyframes there (interference does not depend on the timing)")
 
 

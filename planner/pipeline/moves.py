@@ -18,10 +18,12 @@ from .context import Context, Place, Violation, report
 def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, place: Place):
     """A Ruckig PTP move that passes every check of a timed segment, and the TOPP-RA optimum of
     its path under the same constraints (what the ratio to optimal is measured against); or an
-    InfeasibleError naming why."""
+    InfeasibleError naming why. Its path is checked like every other (`_check_path_only`:
+    lengths, static feasibility, interference), then timed."""
     from ..trajectory.ptp import PtpInfeasible, plan_ptp
 
     def check(path):
+        _check_path_only(ctx, path, place)
         return timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
 
     try:
@@ -60,7 +62,13 @@ STOP_RESERVE = 0.97
 #: one when the check of the one before fails: the discrete plan can overshoot between grid
 #: points, and a stop may need more headroom (slower always helps: every term of a stop shrinks
 #: with speed). The first reuses TOPP-RA's optimum at the ride's own fraction as its warm start.
-RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), (0.7, 0.5), (0.5, 0.3))
+#: The last rungs are for stops near the static workspace's edge: a stop's tension condition
+#: (1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ needs κ (the velocity's inertial wrench, in proportion to the
+#: speed) small beside the static margin m_s, which the path checks keep above the ride's
+#: tension margin (measured: a random rig's 12-keyframe move, 13 N of static margin, passed its
+#: stops at 35 % and at no rung above).
+RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), (0.7, 0.5), (0.5, 0.3), (0.35, 0.2), (0.25, 0.12),
+                   (0.15, 0.06))
 
 
 def _plan_move(ctx: Context, path: PosePath, place: Place):

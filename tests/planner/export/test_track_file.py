@@ -90,12 +90,18 @@ def test_rosbags_reads_every_message(exported):
         assert counts["/tf_static"] == counts["/vss/scene"] == 1
 
 
-DISTROS = ("ROS2_HUMBLE", "ROS2_JAZZY")
+#: The ROS 2 distributions whose message layouts the files have (rosbags' type stores): Humble
+#: and every one since. (Foxy's and Galactic's, both past their end of life, lack two fields of
+#: visualization_msgs/Marker that Humble added: their type stores cannot decode the markers.)
+DISTROS = ("ROS2_HUMBLE", "ROS2_IRON", "ROS2_JAZZY", "ROS2_KILTED", "ROS2_LYRICAL")
+#: ... and those with type hashes (RIHS01, since Iron), which rosbag2 compares with a file's
+HASHED_DISTROS = DISTROS[1:]
 
 
-def test_schema_texts_are_the_humble_and_jazzy_definitions():
-    """Every type our schema texts define has the fields (names, types, order) of ROS 2 Humble's
-    and Jazzy's own definitions; the Jazzy type hashes (RIHS01) of our texts are Jazzy's."""
+def test_schema_texts_are_the_definitions_of_humble_and_later_distros():
+    """Every type our schema texts define has the fields (names, types, order) of the own
+    definitions of ROS 2 Humble, Iron, Jazzy, Kilted and Lyrical; the type hashes (RIHS01) of
+    our texts are those of every distro that has them."""
     from rosbags.typesys import Stores, get_typestore, get_types_from_msg
 
     from planner.export.ros_msgs import SCHEMAS
@@ -109,14 +115,14 @@ def test_schema_texts_are_the_humble_and_jazzy_definitions():
         store = get_typestore(getattr(Stores, distro))
         for typ, (_, fields) in ours.items():
             assert fields == store.fielddefs[typ][1], f"{typ} differs from {distro}"
-    jazzy = get_typestore(Stores.ROS2_JAZZY)
-    for name in SCHEMAS:
-        assert mine.hash_rihs01(name) == jazzy.hash_rihs01(name), name
+        if distro in HASHED_DISTROS:
+            for name in SCHEMAS:
+                assert mine.hash_rihs01(name) == store.hash_rihs01(name), f"{name} on {distro}"
 
 
 def _decode_with_distro_stores(path, stride: int) -> dict[str, int]:
     """Decode the messages of every topic (every `stride`-th, and each topic's last) with the
-    Humble and Jazzy type stores, not the file's definitions: what `ros2 topic echo` or RViz2
+    type stores of every DISTROS, not the file's definitions: what `ros2 topic echo` or RViz2
     on those distros do with the bytes `ros2 bag play` republishes."""
     from rosbags.highlevel import AnyReader
     from rosbags.typesys import Stores, get_typestore
@@ -137,7 +143,7 @@ def _decode_with_distro_stores(path, stride: int) -> dict[str, int]:
     return counts
 
 
-def test_every_topic_decodes_with_the_humble_and_jazzy_type_stores(exported):
+def test_every_topic_decodes_with_the_type_stores_of_humble_and_later_distros(exported):
     """Every message of two rides, every 97th of the others (each topic's first and last included)."""
     for name, (c, path) in exported.items():
         counts = _decode_with_distro_stores(path, 1 if name in ("paper_5_3_sine", "car_braking") else 97)

@@ -129,6 +129,41 @@ def test_a_path_that_leaves_the_static_workspace_is_named_not_mistimed(rig):
     assert "needs at least" not in str(e.value) and "no timing can help" in str(e.value)
 
 
+def _on_random_rig(seed: int, kind: str, j: int):
+    from planner.rigs.loading import rig_from_document
+    from tests.random_rides import random_rig
+
+    rig = rig_from_document(random_rig(seed))
+    return rig, ride_from_document(random_ride(rig, seed * 10 + j, kind, rate_hz=100.0))
+
+
+def test_a_ptp_move_between_cables_closer_than_the_clearance_is_named():
+    """Random rig 128 moved the anchors of cables 1 and 2 apart: its random PTP ride starts
+    where they are 19 mm apart (clearance 20 mm). A PTP path was checked only as timed, never
+    for interference, so the track reached the verifier, which refused it as a planner defect
+    (0.10.3). The path checks of every other segment now run on it too."""
+    rig, ride = _on_random_rig(128, "ptp", 1)
+    with pytest.raises(InfeasibleError) as e:
+        compile_ride(ride, rig=rig, threads=1)
+    rep = e.value.report
+    assert rep["kind"] == "path outside the feasible workspace" and rep["constraint"] == "cable_cable_clearance"
+    assert rep["keyframes"] == [0, 1] and rep["value"] < rep["limit"] == 0.02 and rep["timing_can_help"] is False
+    assert "PTP move into keyframes[1]" in str(e.value) and "cables 1 and 2 come closer than the clearance" in str(e.value)
+
+
+def test_a_move_whose_stops_need_a_third_of_the_limits_is_planned_there():
+    """Random rig 127's 12-keyframe move passes poses with 13 N of static tension margin: a stop
+    from there needs the velocity's inertial wrench small beside it, and every retry down to
+    50 % of the speed limit failed its stop check (a planner defect, 0.10.3). The retries now go
+    on down to 15 %; this one passes at 35 % and verifies."""
+    rig, ride = _on_random_rig(127, "authored", 3)
+    c = compile_ride(ride, rig=rig, threads=1)
+    assert c.bundle.verified
+    (seg,) = c.segments
+    assert seg.stats["limit_fraction"] == pytest.approx(0.99 * 0.35)
+    assert {k["name"]: k for k in c.verification["checks"]}["safe_stop"]["ok"]
+
+
 # ------------------------------------------------------------ planning checks ⇒ the verifier
 
 

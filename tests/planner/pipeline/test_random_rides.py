@@ -5,12 +5,14 @@ found ("the sampled track failed verification" is an internal defect)."""
 
 from __future__ import annotations
 
+import functools
+
 import pytest
 
 from planner.base.errors import InfeasibleError, InputError, VerificationError
 from planner.model.ride import ride_from_document
 from planner.pipeline import compile_ride
-from tests.random_rides import any_ride, authored_at_pace, random_ride
+from tests.random_rides import any_ride, authored_at_pace, random_ride, random_rig
 
 #: Rides per kind (four kinds: at least 60 in all).
 PER_KIND = 16
@@ -32,8 +34,17 @@ ANY_REASONS = AUTHORED_REASONS | {"requested time too short", "ptp infeasible", 
 ANY_SEEDS = (*range(2000, 2032), 2231, 2298, 7157)
 
 
-def _compile(doc):
-    return compile_ride(ride_from_document(doc), threads=1)
+#: Random rigs (`random_rig`) whose rides are compiled, each with a ride of every kind; and
+#: (seed, kind) pairs that planner 0.10.3 failed on: PTP moves between cables that came closer
+#: than the clearance (their paths were not checked for interference), and a move near the edge
+#: of the static workspace whose stops needed a slower timing than its retries went down to.
+RIG_SEEDS = (100, 102, 103, 104, 105)
+RIG_KINDS = ("spline", "ptp", "sine", "authored", "any")
+RIG_FAILED = ((127, "authored"), (128, "ptp"), (150, "ptp"), (170, "ptp"))
+
+
+def _compile(doc, rig=None):
+    return compile_ride(ride_from_document(doc), rig=rig, threads=1)
 
 
 @pytest.mark.slow
@@ -79,5 +90,34 @@ def test_a_ride_over_every_option_verifies_or_is_refused_naming_its_place(rig, s
         return
     except InputError as exc:  # e.g. times on some keyframes of a run and not on others
         assert exc.location.startswith("keyframes["), f"any {seed}: {exc}"
+        return
+    assert c.bundle.verified
+
+
+@functools.cache
+def _random_rig(seed: int):
+    from planner.rigs.loading import rig_from_document
+
+    return rig_from_document(random_rig(seed))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("seed", "kind"), [(s, k) for s in RIG_SEEDS for k in RIG_KINDS] + list(RIG_FAILED))
+def test_a_random_rig_plans_its_rides_or_names_why(seed, kind):
+    """Rigs nobody tuned (other sizes, anchors apart, masses, limits): their rides verify or are
+    refused for a reason that names its place, as on the paper rig."""
+    rig = _random_rig(seed)
+    j = RIG_KINDS.index(kind)
+    doc = any_ride(rig, seed * 10 + j, rate_hz=RATE_HZ) if kind == "any" else random_ride(rig, seed * 10 + j, kind, rate_hz=RATE_HZ)
+    try:
+        c = _compile(doc, rig)
+    except VerificationError as exc:
+        pytest.fail(f"rig {seed} {kind}: {exc}")
+    except InfeasibleError as exc:
+        assert exc.report["kind"] in ANY_REASONS and "internal planner defect" not in str(exc), f"rig {seed} {kind}: {exc}"
+        assert "segment" in exc.report or "keyframe" in exc.report
+        return
+    except InputError as exc:
+        assert exc.location.startswith("keyframes["), f"rig {seed} {kind}: {exc}"
         return
     assert c.bundle.verified
