@@ -138,6 +138,63 @@ class CompiledRide:
         }
 
 
+#: How often a compile plans its moves again from later retry rungs (`_moves_unresolved`).
+MAX_REPLANS = 4
+#: The first rung a planned move is planned again from (or the one after its own, if later):
+#: the rungs before it lower the fractions by 3-7 %, which left the dips of the three moves found
+#: (each verified from this one: 85 % of the speed and acceleration limits, 65 % of the jerk).
+REPLAN_RUNG = 3
+#: ... and a PTP move (its jerk PTP_REPLAN_JERK^rung of the limits'), up to PTP_MAX_RUNG.
+PTP_REPLAN_RUNG = 2
+PTP_MAX_RUNG = 4
+
+
+def _segment_at(ride: RideFile, segments, check: dict, which) -> Segment | None:
+    """The first segment for which `which(segment)` holds that the worst sample of a failed
+    check lies in (within a sample interval of its ends), or None."""
+    t, h = check.get("time_s"), 1.0 / ride.output_rate_hz
+    return next((g for g in segments if t is not None and which(g) and g.start - h <= t <= g.end + h), None)
+
+
+def _moves_unresolved(ride: RideFile, segments, bad: list[dict], slower: dict[str, int]) -> dict[str, int]:
+    """The moves to plan again from a later rung, by the fingerprints of what they are planned
+    from (`Context.slower`): when every failed check is one of the verifier's consistency checks
+    (`verify.CONSISTENCY_CHECKS`) and the samples it reads (two either side of its worst) reach
+    a move the planner timed: a planned move (next from a later rung of `moves.RETRY_FRACTIONS`)
+    or a PTP move (a lower jerk). Such a timing varies faster than the output rate resolves
+    (measured on random rigs at 50 Hz: a planned move's s̈ that dips and recovers within two
+    knots 0.021 s apart, 0.04 → −1.07 → 0.28, where a limit is at its bound; two rest-to-rest
+    PTP moves whose 12 ms jerk phases met; each sample's acceleration 0.05-0.2 m/s² from its
+    velocities' differences, 0.002-0.008 allowed). The samples are those the verifier checks,
+    so the replanning is exact, and a track that verified at once is never replanned. Else {}
+    (the defect is reported as such)."""
+    from ..base.cache import fingerprint
+    from ..verification.verify import CONSISTENCY_CHECKS
+    from .moves import RETRY_FRACTIONS
+
+    reach = 2.0 / ride.output_rate_hz
+    later: dict[str, int] = {}
+    for c in bad:
+        t = c.get("time_s")
+        if c["name"] not in CONSISTENCY_CHECKS or t is None:
+            return {}
+        found = False
+        for g in segments:
+            if g.end < t - reach or g.start > t + reach:
+                continue
+            if g.kind == "move" and not g.authored and g.stats and g.stats["rung"] + 1 < len(RETRY_FRACTIONS):
+                later[fingerprint(g.path)] = max(g.stats["rung"] + 1, REPLAN_RUNG)
+                found = True
+            elif g.kind == "ptp":
+                key = fingerprint(g.path.planned_from)
+                if slower.get(key, 0) < PTP_MAX_RUNG:
+                    later[key] = max(slower.get(key, 0) + 1, PTP_REPLAN_RUNG)
+                    found = True
+        if not found:
+            return {}
+    return later
+
+
 def _samples_unresolved(ride: RideFile, segments, bad: list[dict]):
     """An InfeasibleError when every failed check is one of the verifier's consistency checks of
     the track's derivatives against its samples (`verify.CONSISTENCY_CHECKS`) and fails
@@ -150,11 +207,9 @@ def _samples_unresolved(ride: RideFile, segments, bad: list[dict]):
     from ..verification.verify import CONSISTENCY_CHECKS
     from .context import report
 
-    h = 1.0 / ride.output_rate_hz
     where = []
     for c in bad:
-        t = c.get("time_s")
-        seg = next((g for g in segments if g.kind == "motion" and t is not None and g.start - h <= t <= g.end + h), None)
+        seg = _segment_at(ride, segments, c, lambda g: g.kind == "motion")
         if c["name"] not in CONSISTENCY_CHECKS or seg is None or not isinstance(ride.keyframes[seg.items[0]], SamplesMotion):
             return None
         where.append(seg)
@@ -166,6 +221,48 @@ def _samples_unresolved(ride: RideFile, segments, bad: list[dict]):
         report=report("samples unresolved at the output rate", segment=seg.index, keyframe=seg.items[0], constraint=c["name"],
                       value=c["worst"], limit=c["limit"], time_s=c["time_s"]),
     )
+
+
+def _plan_sample_verify(ride: RideFile, rig: Rig, limits: Limits, ctx: Context, planning: dict, clock: dict, t0: float, *, progress,
+                        threads: int, cache, processes: bool, budget, verify: bool, slower: tuple):
+    """One pass of `compile_ride`: the segments (planned moves in `slower` from their later rung),
+    the ride-spanning checks, the samples, and the verification. Returns (segments, bundle, the
+    failed checks: empty when verified or not verified at all)."""
+    import time
+
+    progress("segments", 0.0)
+    segments = build_segments(ride, rig, limits, progress=progress, threads=threads, cache=cache, processes=processes, slower=slower)
+    if slower:  # (the track says which moves it planned again, and from which rung)
+        from ..base.cache import fingerprint
+
+        rungs = dict(slower)
+        keys = {g.index: fingerprint(g.path if g.kind == "move" else g.path.planned_from) for g in segments if g.kind in ("move", "ptp")}
+        planning = planning | {"replanned_moves": [{"segment": i, "kind": segments[i].kind, "retry_rung": rungs[k]}
+                                                   for i, k in keys.items() if k in rungs]}
+    # what spans the whole ride, before sampling (with `processes`, for a long ride, side by side; the first one's error first)
+    ride_checks = (functools.partial(check_envelope_runs, ctx, segments, cache), functools.partial(check_dose, ctx, segments, cache))
+    samples = int((segments[-1].end if segments else 0.0) * ride.output_rate_hz) + 1
+    call_all(ride_checks, threads_for(samples, threads) if processes else 1, processes=processes)
+    clock["segments_and_timing"] = time.perf_counter() - t0
+    if budget is not None:
+        budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)
+    t1 = time.perf_counter()
+    progress("sampling", 0.0)
+    track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=ride.planning.tension_margin_N,
+                             t_ref=ctx.tension_reference, cache=cache)
+    progress("tensions", 1.0)
+    clock["sampling_and_tensions"] = time.perf_counter() - t1
+    bundle = TrackBundle(track=track, rig_doc=rig.to_json_dict(), limits=limits.to_dict(), ride_doc=ride.model_dump(mode="json"),
+                         ride_sha256=ride_sha256(ride), planning=planning, cable_names=rig.cable_names)
+    if not verify:  # (unverified bundles are never exported: the exporter refuses them)
+        return segments, bundle, []
+    from ..verification.verify import verify_bundle
+
+    t3 = time.perf_counter()
+    progress("verification", 0.0)
+    bundle = bundle.with_verification(verify_bundle(bundle, threads=threads, cache=cache, processes=processes))
+    clock["verification"] = time.perf_counter() - t3
+    return segments, bundle, [] if bundle.verified else [c for c in bundle.verification["checks"] if not c["ok"]]
 
 
 @blas_single_threaded()
@@ -225,42 +322,26 @@ def compile_ride(
     if not limits.tension_min_N <= t_ref <= limits.tension_max_N:
         raise InputError(f"{t_ref} N is outside the tension range [{limits.tension_min_N}, {limits.tension_max_N}] N",
                          location="planning.tension_reference_N")
-    progress("segments", 0.0)
     threads = resolve_threads(threads)
     processes = processes and cache is None
-    segments = build_segments(ride, rig, limits, progress=progress, threads=threads, cache=cache, processes=processes)
-    # what spans the whole ride, before sampling (with `processes`, for a long ride, side by side; the first one's error first)
-    ride_checks = (functools.partial(check_envelope_runs, ctx, segments, cache), functools.partial(check_dose, ctx, segments, cache))
-    samples = int((segments[-1].end if segments else 0.0) * ride.output_rate_hz) + 1
-    call_all(ride_checks, threads_for(samples, threads) if processes else 1, processes=processes)
-    clock["segments_and_timing"] = time.perf_counter() - t0
-    if budget is not None:
-        budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)
-    t1 = time.perf_counter()
-    progress("sampling", 0.0)
-    track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=opts.tension_margin_N, t_ref=t_ref,
-                             cache=cache)
-    progress("tensions", 1.0)
-    clock["sampling_and_tensions"] = time.perf_counter() - t1
-    bundle = TrackBundle(track=track, rig_doc=rig.to_json_dict(), limits=limits.to_dict(), ride_doc=ride.model_dump(mode="json"),
-                         ride_sha256=ride_sha256(ride), planning=planning, cable_names=rig.cable_names)
-    if verify:  # (unverified bundles are never exported: the exporter refuses them)
-        from ..verification.verify import verify_bundle
-
-        t3 = time.perf_counter()
-        progress("verification", 0.0)
-        bundle = bundle.with_verification(verify_bundle(bundle, threads=threads, cache=cache, processes=processes))
-        clock["verification"] = time.perf_counter() - t3
-        if not bundle.verified:
-            bad = [c for c in bundle.verification["checks"] if not c["ok"]]
-            unresolved = _samples_unresolved(ride, segments, bad)
-            if unresolved is not None:
-                raise unresolved
+    slower: dict[str, int] = {}
+    for replan in range(MAX_REPLANS + 1):
+        segments, bundle, bad = _plan_sample_verify(ride, rig, limits, ctx, planning, clock, t0, progress=progress, threads=threads,
+                                                    cache=cache, processes=processes, budget=budget, verify=verify,
+                                                    slower=tuple(sorted(slower.items())))
+        if not bad:
+            break
+        unresolved = _samples_unresolved(ride, segments, bad)
+        if unresolved is not None:
+            raise unresolved
+        later = _moves_unresolved(ride, segments, bad, slower)
+        if not later or replan == MAX_REPLANS:
             raise VerificationError(
                 "internal planner defect: the sampled track failed its independent verification although every segment "
                 "passed the planner's own checks (please report the ride): " + "; ".join(c["message"] for c in bad),
                 report=bundle.verification
             )
+        slower |= later
     progress("done", 1.0)
     clock["compile_total"] = time.perf_counter() - t0
     return CompiledRide(ride=ride, rig=rig, limits=limits, segments=tuple(segments), bundle=bundle, timings_s=clock)

@@ -17,11 +17,24 @@ from ..trajectory.rider import RiderLimits
 class Context:
     """What every step of a compile shares: the rig (with the ride's limits and safety settings
     applied), those limits and the ride's planning options. Steps of the look-ahead are keyed by
-    its identity: both passes share one."""
+    its identity: both passes share one. `slower`: (fingerprint, rung) pairs of the moves the
+    compile plans again because the output rate did not resolve their samples: a planned move
+    (by its path) from a later rung of `moves.RETRY_FRACTIONS`, a PTP move (by its
+    `trajectory.ptp.ptp_key`) with a lower jerk; the rung is an argument of the move's step, so
+    it is no part of `content_key`."""
 
     rig: Rig
     limits: Limits
     opts: Planning
+    slower: tuple[tuple[str, int], ...] = ()
+
+    def first_rung(self, planned_from) -> int:
+        """The rung a move is planned at (0 unless in `slower`): a path, or a PTP move's key."""
+        if not self.slower:
+            return 0
+        from ..base.cache import fingerprint
+
+        return dict(self.slower).get(fingerprint(planned_from), 0)
 
     @property
     def tension_reference(self) -> float:

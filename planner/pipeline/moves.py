@@ -15,11 +15,26 @@ from .checks import _check_path_only, is_envelope_run, timed_violations
 from .context import Context, Place, Violation, report
 
 
-def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, place: Place):
+#: The jerk of a PTP move planned again (`Context.slower`) is this power of its rung of what the
+#: limits allow: a lower jerk lengthens the jerk phases, which the output rate may not resolve
+#: (measured: two rest-to-rest moves of a random rig met with 12 ms jerk phases, and their
+#: samples at 50 Hz verified from a quarter of the jerk on, not at a half).
+PTP_REPLAN_JERK = 0.5
+
+
+def ptp_args(ctx: Context, p0, R0, p1, R1, requested: float | None) -> tuple:
+    """The arguments of the `_ptp` step between two poses: with the rung it is planned at."""
+    from ..trajectory.ptp import ptp_key
+
+    return (ctx, p0, R0, p1, R1, requested, ctx.first_rung(ptp_key(p0, R0, p1, R1, requested)))
+
+
+def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, rung: int, place: Place):
     """A Ruckig PTP move that passes every check of a timed segment, and the TOPP-RA optimum of
     its path under the same constraints (what the ratio to optimal is measured against); or an
     InfeasibleError naming why. Its path is checked like every other (`_check_path_only`:
-    lengths, static feasibility, interference), then timed."""
+    lengths, static feasibility, interference), then timed, its jerk within PTP_REPLAN_JERK^rung
+    of the limits' (`rung` 0 but where the compile plans it again)."""
     from ..trajectory.ptp import PtpInfeasible, plan_ptp
 
     def check(path):
@@ -27,7 +42,8 @@ def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, place: Place):
         return timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
 
     try:
-        path, _, _ = plan_ptp(ctx.rig, ctx.limits, check, p0, R0, p1, R1, limit_fraction=ctx.opts.limit_fraction, requested=requested)
+        path, _, _ = plan_ptp(ctx.rig, ctx.limits, check, p0, R0, p1, R1, limit_fraction=ctx.opts.limit_fraction, requested=requested,
+                              jerk_scale=PTP_REPLAN_JERK**rung)
     except PtpInfeasible as exc:
         raise InfeasibleError(
             f"{place.name()}: {exc}",
@@ -47,10 +63,12 @@ def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, place: Place):
 _NO_PLAN = (TimeScaling.identity(0.0), TimeScaling.identity(0.0), None)
 
 
-def _planned_move(ctx: Context, path: PosePath, place: Place):
-    """A planned move: the checks no timing can fix, then `_plan_move`."""
+def _planned_move(ctx: Context, path: PosePath, first: int, place: Place):
+    """A planned move: the checks no timing can fix, then `_plan_move` from the retry rung
+    `first` (0, or later where the compile found the samples of an earlier timing unresolved:
+    `Context.slower`)."""
     _check_path_only(ctx, path, place)
-    return _plan_move(ctx, path, place)
+    return _plan_move(ctx, path, place, first)
 
 
 #: The share of the speed and acceleration limits the jerk-limited timing of a planned move uses
@@ -71,18 +89,19 @@ RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), 
                    (0.15, 0.06))
 
 
-def _plan_move(ctx: Context, path: PosePath, place: Place):
+def _plan_move(ctx: Context, path: PosePath, place: Place, first: int = 0):
     """TOPP-RA's optimum, then the jerk-limited timing warm-started from it, checked against
-    every limit (retried at lower fractions of the limits when the check fails). A move whose
+    every limit (retried at lower fractions of the limits when the check fails, from
+    RETRY_FRACTIONS[first]). A move whose
     retries all keep the rider beyond an envelope level for longer than it allows (where its
     path's own G is at or beyond a sustained level, a tilt, slower only dwells there longer) is
     planned once more letting G there go up to just below the next level (`RiderLimits.hurry`)."""
     opts = ctx.opts
-    got, problems = _retried(ctx, path, place, ctx.rider)
+    got, problems = _retried(ctx, path, place, ctx.rider, first)
     hurried = ctx.rider.hurrying()
     if got is None and hurried is not None and any(is_envelope_run(v) for v in problems):
         try:
-            got, _ = _retried(ctx, path, place, hurried)
+            got, _ = _retried(ctx, path, place, hurried, first)
         except InfeasibleError:  # (not timed at all so: the first planning's violations say more)
             got = None
     if got is not None:
@@ -98,13 +117,14 @@ def _plan_move(ctx: Context, path: PosePath, place: Place):
     )
 
 
-def _retried(ctx: Context, path: PosePath, place: Place, rider):
-    """(timing, optimum, stats) of the first of RETRY_FRACTIONS whose jerk-limited timing passes
-    every check, planned with `rider`, or None; and the last attempt's violations."""
+def _retried(ctx: Context, path: PosePath, place: Place, rider, first: int = 0):
+    """(timing, optimum, stats) of the first of RETRY_FRACTIONS[first:] whose jerk-limited timing
+    passes every check, planned with `rider`, or None; and the last attempt's violations.
+    `stats["rung"]` is the index of the fractions it was planned at."""
     rig, limits, opts = ctx.rig, ctx.limits, ctx.opts
     problems: list[Violation] = []
     optimum = None  # TOPP-RA at the ride's own fraction: what the result is compared with
-    for attempt, (f_va, f_j) in enumerate(RETRY_FRACTIONS):
+    for attempt, (f_va, f_j) in enumerate(RETRY_FRACTIONS[first:], start=first):
         fraction = opts.limit_fraction * f_va
         try:
             if optimum is None:
@@ -124,5 +144,6 @@ def _retried(ctx: Context, path: PosePath, place: Place, rider):
         mids = 0.5 * (ts.t[1:] + ts.t[:-1])
         problems = timed_violations(ctx, path, ts, place, tension_times=np.concatenate([ts.t, mids]))
         if not problems:
-            return (ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, "hurried": rider.hurry}), []
+            return (ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, "hurried": rider.hurry,
+                                  "rung": attempt}), []
     return None, problems

@@ -20,7 +20,7 @@ from ..trajectory.scaling import SmoothTimeScaling, TimeScaling
 from .ahead import _WAIT, _Ahead, _in_place
 from .checks import _check_authored, _check_hold, _check_keyframe
 from .context import Context, Place, report
-from .moves import _NO_PLAN, _planned_move, _ptp
+from .moves import _NO_PLAN, _planned_move, _ptp, ptp_args
 from .progress import Progress, _noop
 
 
@@ -76,16 +76,16 @@ def _is_stop(items, i: int) -> bool:
 
 
 def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop, threads: int = 1,
-                   cache: ContentCache | None = None, processes: bool = False) -> list[Segment]:
+                   cache: ContentCache | None = None, processes: bool = False, slower: tuple[tuple[str, int], ...] = ()) -> list[Segment]:
     """The ride's segments with their timings (see the module docstring).
 
     With `threads` > 1 the costly steps (planned moves, checks of authored segments, PTP moves)
     run ahead in that many threads (`_Ahead`), or with `processes` in that many processes forked
     from this one (`planner.base.parallel.fork_pool`); the segments, and any error, are the same
     as with one. With a `cache`, a costly step whose exact inputs it has seen returns the result
-    it stored then (`_cached`): the same segments again."""
+    it stored then (`_cached`): the same segments again. `slower`: see `Context`."""
     if threads <= 1:
-        return _build_segments(ride, Context(rig, limits, ride.planning), progress, _cached(_in_place, cache), cache)
+        return _build_segments(ride, Context(rig, limits, ride.planning, slower), progress, _cached(_in_place, cache), cache)
     from concurrent.futures import ThreadPoolExecutor
 
     from ..base.parallel import fork_available, fork_pool, terminate_workers
@@ -95,7 +95,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         pool = fork_pool(threads)
     else:
         pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
-    ctx = Context(rig, limits, ride.planning)  # one for both passes: the steps are keyed by its identity
+    ctx = Context(rig, limits, ride.planning, slower)  # one for both passes: the steps are keyed by its identity
     try:
         ahead = _Ahead(pool)
         call = _cached(ahead, cache)
@@ -167,7 +167,7 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
 
     if ride.transitions.from_home:
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
-        path, opt = call(_ptp, (ctx, hp, hr, pos, rot, None), (Place(len(segs), (0,), t_now, "the transition from home"),))
+        path, opt = call(_ptp, ptp_args(ctx, hp, hr, pos, rot, None), (Place(len(segs), (0,), t_now, "the transition from home"),))
         add("ptp", [0], path, TimeScaling.identity(path.s_end), False, opt)
     if first.hold > 0:
         add("hold", [0], StationaryPath(pos, rot, first.hold), TimeScaling.identity(first.hold), True)
@@ -203,7 +203,7 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
             requested = None if it.t is None else it.t + delay - t_now
             if requested is not None and requested <= TIME_EPS_S:
                 raise _not_after_start(i, it.t, len(segs), t_now)
-            path, opt = call(_ptp, (ctx, p_from, r_from, pos_i, rot_i, requested),
+            path, opt = call(_ptp, ptp_args(ctx, p_from, r_from, pos_i, rot_i, requested),
                              (Place(len(segs), tuple(run), t_now, f"the PTP move into keyframes[{i}]"),))
             add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else opt)
             pos, rot = pos_i, rot_i
@@ -235,7 +235,7 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
         p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
         hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
         if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > POSE_EPS_M:
-            path, opt = call(_ptp, (ctx, p_from, r_from, hp, hr, None), (Place(len(segs), (n_items - 1,), t_now, "the transition to home"),))
+            path, opt = call(_ptp, ptp_args(ctx, p_from, r_from, hp, hr, None), (Place(len(segs), (n_items - 1,), t_now, "the transition to home"),))
             add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, opt)
     return segs
 
@@ -306,5 +306,5 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
             location=f"keyframes[{without[0]}].t",
         )
     path = SplinePath.shared(knots, P, R, ends="free")
-    ts, opt, stats = call(_planned_move, (ctx, path), (Place(seg_index, tuple(run), t_start),), guess=_NO_PLAN)
+    ts, opt, stats = call(_planned_move, (ctx, path, ctx.first_rung(path)), (Place(seg_index, tuple(run), t_start),), guess=_NO_PLAN)
     add("move", run, path, ts, False, opt.duration, stats=stats)

@@ -73,6 +73,12 @@ class PtpPath(PosePath):
         self.key = ("ptp", self.p0, self.R0, np.asarray(p1, float), np.asarray(R1, float), tuple(map(float, v)), tuple(map(float, a)),
                     tuple(map(float, j)), None if not min_duration else float(min_duration))
 
+    @property
+    def planned_from(self) -> tuple:
+        """`ptp_key` of the move: its poses and requested duration (not the limits it met)."""
+        _, p0, R0, p1, R1, _, _, _, min_duration = self.key
+        return ptp_key(p0, R0, p1, R1, min_duration)
+
     def __reduce__(self):
         _, p0, R0, p1, R1, v, a, j, min_duration = self.key
         return (_rebuilt_ptp, (p0, R0, p1, R1, v, a, j, min_duration))
@@ -95,6 +101,11 @@ class PtpPath(PosePath):
                           w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base, dddp=dddp, ddw=ddw)
 
 
+def ptp_key(p0, R0, p1, R1, requested: float | None) -> tuple:
+    """What a PTP move between two poses is planned from, as `PtpPath.planned_from` gives it."""
+    return ("ptp", *(np.asarray(x, dtype=float) for x in (p0, R0, p1, R1)), None if not requested else float(requested))
+
+
 def _rebuilt_ptp(p0, R0, p1, R1, v, a, j, min_duration) -> PtpPath:
     return PtpPath(p0, R0, p1, R1, v=v, a=a, j=j, min_duration=min_duration)
 
@@ -108,8 +119,10 @@ class PtpInfeasible(ValueError):
         self.minimum_s = minimum_s
 
 
-def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction: float, requested: float | None = None):
-    """The fastest verified PTP move (or the move lasting `requested` seconds).
+def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction: float, requested: float | None = None,
+             jerk_scale: float = 1.0):
+    """The fastest verified PTP move (or the move lasting `requested` seconds), its jerk within
+    `jerk_scale` of what the limits allow (less: longer jerk phases).
 
     `check(path) -> list of violations` (empty when the move meets the cable limits, jerk
     included, the lengths and the tension margin). Returns (path, scale, tries); raises `PtpInfeasible`.
@@ -117,7 +130,8 @@ def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction:
     f = limit_fraction
     v = (f * limits.cable_speed_max_m_s, f * limits.cable_speed_max_m_s / ANGULAR_LEVER_M)
     a = (f * limits.cable_accel_max_m_s2, f * limits.cable_accel_max_m_s2 / ANGULAR_LEVER_M)
-    j = (f * limits.cable_jerk_max_m_s3, f * limits.cable_jerk_max_m_s3 / ANGULAR_LEVER_M)
+    fj = f * jerk_scale
+    j = (fj * limits.cable_jerk_max_m_s3, fj * limits.cable_jerk_max_m_s3 / ANGULAR_LEVER_M)
     scale = 1.0
     last = None
     for tries in range(1, MAX_TRIES + 1):

@@ -381,3 +381,42 @@ def test_loosening_any_limit_never_lengthens_a_planned_ride(rig, key, factor, se
     looser = value / factor if key == "tension_min_N" else min(value * factor, getattr(rig.limits, key))
     loose = compile_ride(ride_from_document(doc | {"limits": {key: looser}}), threads=1)
     assert loose.duration <= tight.duration * (1 + LOOSENING_TOL) + 1.0 / tight.track.rate_hz
+
+
+UNRESOLVED = json.loads((ROOT / "tests" / "data" / "unresolved_moves.json").read_text())
+
+
+def _unresolved(name: str, **ride):
+    from planner.rigs.loading import rig_from_document
+
+    doc = UNRESOLVED[name]
+    return compile_ride(ride_from_document(doc["ride"] | ride), rig=rig_from_document(doc["rig"]), threads=1)
+
+
+def test_a_planned_move_the_output_rate_does_not_resolve_is_timed_again_from_a_later_rung():
+    """A random rig's move at 50 Hz (tests/data/unresolved_moves.json): its jerk-limited timing's
+    s̈ dips and recovers within two knots 0.021 s apart (0.04 → −1.07 → 0.28) where a limit is
+    at its bound. Each limit holds, but the samples' accelerations miss the differences of their
+    velocities (0.05 m/s² against 0.006 allowed), and 0.10.4 refused the ride as a planner
+    defect. The compile now plans such a move again from a later rung of the retry ladder (the
+    third, where 0.10.4's ladder would have gone through the first two) until its samples
+    verify, and the track's planning says so."""
+    c = _unresolved("planned")
+    assert c.bundle.verified
+    assert c.planning["replanned_moves"] == [{"segment": 0, "kind": "move", "retry_rung": 3}]
+    assert {k["name"]: k["ok"] for k in c.verification["checks"]}["acceleration_consistency"]
+    # the same ride at 200 Hz resolves the first timing: nothing is planned again
+    c200 = _unresolved("planned", output_rate_hz=200.0)
+    assert c200.bundle.verified and "replanned_moves" not in c200.planning and c200.segments[0].stats["rung"] == 0
+
+
+def test_ptp_moves_whose_jerk_phases_the_output_rate_does_not_resolve_get_a_lower_jerk():
+    """Another random rig's ride at 50 Hz: two rest-to-rest PTP moves meet at t = 10.2225 s with
+    jerk phases of 12 ms (its jerk limit is high beside its acceleration limit), and the sample at
+    10.22 s missed its velocities' differences by 0.2 m/s² (0.002 allowed). The PTP move is
+    planned again with a quarter of the jerk and verifies (at half the jerk it still missed)."""
+    c = _unresolved("ptp")
+    assert c.bundle.verified
+    assert c.planning["replanned_moves"] == [{"segment": 5, "kind": "ptp", "retry_rung": 2}]
+    jerk = c.segments[5].path.key[7][0]  # (its own retries may lower all its limits further)
+    assert c.segments[5].kind == "ptp" and jerk <= 0.25 * c.limits.cable_jerk_max_m_s3 * c.ride.planning.limit_fraction * (1 + 1e-12)
