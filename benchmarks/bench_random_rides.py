@@ -6,6 +6,11 @@ its own defect, a track that fails verification, or an error that is not the pla
 (a crash) is printed with its seed and counted apart: there should be none.
 
     python benchmarks/bench_random_rides.py [--per-kind 16] [--seed 1000] [--rate 100] [--kinds spline ptp sine authored any]
+                                            [--random-rigs]
+
+With `--random-rigs`, each seed's rides are on `tests.random_rides.random_rig(seed)` (the paper
+rig scaled, its anchors moved apart, other masses and limits) instead of the paper rig; a rig
+that fails its own checks at home is counted and skipped.
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1000, help="first seed (the test suite's rides are 1000 on)")
     ap.add_argument("--rate", type=float, default=100.0, help="output rate [Hz]")
     ap.add_argument("--kinds", nargs="+", default=None, help="the kinds of ride (default: all, any included)")
+    ap.add_argument("--random-rigs", action="store_true", help="each seed on its own random rig (tests.random_rides.random_rig)")
     args = ap.parse_args()
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
     import planner  # noqa: F401, I001  (first: its CPU dispatch pin, before numpy is imported)
@@ -32,21 +38,30 @@ def main() -> None:
     from planner.model.ride import ride_from_document
     from planner.pipeline import compile_ride
     from planner.rigs import load_rig
-    from tests.random_rides import KINDS, any_ride, authored_at_pace, random_ride
+    from planner.rigs.loading import rig_from_document
+    from tests.random_rides import KINDS, any_ride, authored_at_pace, random_ride, random_rig
 
-    rig = load_rig("williams2007")
+    paper = load_rig("williams2007")
     kinds = args.kinds or [*KINDS, "any"]
-    make = {"authored": lambda seed: authored_at_pace(rig, seed, rate_hz=args.rate), "any": lambda seed: any_ride(rig, seed, rate_hz=args.rate)}
+    make = {"authored": lambda rig, seed: authored_at_pace(rig, seed, rate_hz=args.rate), "any": lambda rig, seed: any_ride(rig, seed, rate_hz=args.rate)}
     outcome: dict[str, collections.Counter] = {k: collections.Counter() for k in kinds}
     ratios: list[float] = []
     seconds: list[float] = []
     faults: list[str] = []
+    rigs_refused = 0
     for kind in kinds:
         for seed in range(args.seed, args.seed + args.per_kind):
-            doc = make[kind](seed) if kind in make else random_ride(rig, seed, kind, rate_hz=args.rate)
+            rig = paper
+            if args.random_rigs:
+                try:
+                    rig = rig_from_document(random_rig(seed))
+                except VssError:
+                    rigs_refused += kind == kinds[0]
+                    continue
             t0 = time.perf_counter()
-            try:
-                c = compile_ride(ride_from_document(doc), threads=1)
+            try:  # (an authored ride's pace is taken from its path's planned timing, which may refuse the path)
+                doc = make[kind](rig, seed) if kind in make else random_ride(rig, seed, kind, rate_hz=args.rate)
+                c = compile_ride(ride_from_document(doc), rig=rig, threads=1)
             except VssError as exc:
                 outcome[kind][f"{type(exc).__name__}: {getattr(exc, 'report', {}).get('kind', '')}"] += 1
                 if isinstance(exc, VerificationError) or "internal planner defect" in str(exc):
@@ -62,7 +77,8 @@ def main() -> None:
             ratios += [s.duration / s.optimal_duration for s in c.segments if s.kind == "move" and not s.authored and s.optimal_duration]
     total = sum(sum(c.values()) for c in outcome.values())
     ok = sum(c["verified"] for c in outcome.values())
-    print(f"random rides: {ok} of {total} verified ({100 * ok / total:.0f} %), at {args.rate:g} Hz, one thread")
+    on = f"on random rigs ({rigs_refused} of {args.per_kind} refused at home)" if args.random_rigs else "on the paper rig"
+    print(f"random rides: {ok} of {total} verified ({100 * ok / total:.0f} %), at {args.rate:g} Hz, one thread, {on}")
     for kind, c in outcome.items():
         print(f"  {kind:9s} " + ", ".join(f"{k} {v}" for k, v in c.most_common()))
     print(f"planner faults (defects, failed verifications, crashes): {len(faults)}")

@@ -92,10 +92,10 @@ RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), 
 def _plan_move(ctx: Context, path: PosePath, place: Place, first: int = 0):
     """TOPP-RA's optimum, then the jerk-limited timing warm-started from it, checked against
     every limit (retried at lower fractions of the limits when the check fails, from
-    RETRY_FRACTIONS[first]). A move whose
-    retries all keep the rider beyond an envelope level for longer than it allows (where its
-    path's own G is at or beyond a sustained level, a tilt, slower only dwells there longer) is
-    planned once more letting G there go up to just below the next level (`RiderLimits.hurry`)."""
+    RETRY_FRACTIONS[first] on). A move whose retries all keep the rider beyond an envelope level
+    for longer than it allows (where its path's own G is at or beyond a sustained level, a tilt,
+    slower only dwells there longer) is planned once more letting G there go up to just below
+    the next level (`RiderLimits.hurry`)."""
     opts = ctx.opts
     got, problems = _retried(ctx, path, place, ctx.rider, first)
     hurried = ctx.rider.hurrying()
