@@ -38,8 +38,7 @@ def main() -> None:
     from planner.model.ride import ride_from_document
     from planner.pipeline import compile_ride
     from planner.rigs import load_rig
-    from planner.rigs.loading import rig_from_document
-    from tests.random_rides import KINDS, any_ride, authored_at_pace, random_ride, random_rig
+    from tests.random_rides import KINDS, any_ride, authored_at_pace, load_random_rig, random_ride
 
     paper = load_rig("williams2007")
     kinds = args.kinds or [*KINDS, "any"]
@@ -54,7 +53,7 @@ def main() -> None:
             rig = paper
             if args.random_rigs:
                 try:
-                    rig = rig_from_document(random_rig(seed))
+                    rig = load_random_rig(seed)
                 except VssError:
                     rigs_refused += kind == kinds[0]
                     continue

@@ -15,6 +15,8 @@ margin: positions x, y in ±0.4 m, z in 1.05–1.9 m, angles within ±12°. Kind
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 #: Keyframes hold the platform at rest with at least this tension margin [N].
@@ -203,3 +205,12 @@ def random_rig(seed: int) -> dict:
     lim["tension_max_N"] = float(rng.uniform(1500.0, 4000.0))
     doc["home_pose"] = [0.0, 0.0, float(rng.uniform(1.3, 1.7)), 0.0, 0.0, 0.0]
     return doc
+
+
+@functools.cache
+def load_random_rig(seed: int):
+    """`random_rig(seed)` as a loaded, checked `Rig` (raises the rig's InputError where it fails
+    its own checks at home)."""
+    from planner.rigs.loading import rig_from_document
+
+    return rig_from_document(random_rig(seed))

@@ -138,58 +138,49 @@ class CompiledRide:
         }
 
 
-#: How often a compile plans its moves again from later retry rungs (`_moves_unresolved`).
+#: How often a compile plans its moves again from later rungs (`_moves_unresolved`).
 MAX_REPLANS = 4
-#: The first rung a planned move is planned again from (or the one after its own, if later):
-#: the rungs before it lower the fractions by 3-7 %, which left the dips of the three moves found
-#: (each verified from this one: 85 % of the speed and acceleration limits, 65 % of the jerk).
-REPLAN_RUNG = 3
-#: ... and a PTP move (its jerk PTP_REPLAN_JERK^rung of the limits'), up to PTP_MAX_RUNG.
-PTP_REPLAN_RUNG = 2
-PTP_MAX_RUNG = 4
 
 
-def _segment_at(ride: RideFile, segments, check: dict, which) -> Segment | None:
-    """The first segment for which `which(segment)` holds that the worst sample of a failed
-    check lies in (within a sample interval of its ends), or None."""
-    t, h = check.get("time_s"), 1.0 / ride.output_rate_hz
-    return next((g for g in segments if t is not None and which(g) and g.start - h <= t <= g.end + h), None)
+def _near(segments, check: dict, reach: float) -> list[Segment]:
+    """The segments within `reach` [s] of the worst sample of a failed check (none without one)."""
+    t = check.get("time_s")
+    return [] if t is None else [g for g in segments if g.start - reach <= t <= g.end + reach]
+
+
+def _replan_key(g: Segment) -> str:
+    """What a move the planner timed is planned from, as `Context.slower` names it: a planned
+    move's path, a PTP move's poses (`trajectory.ptp.ptp_key`)."""
+    from ..base.cache import fingerprint
+
+    return fingerprint(g.path if g.kind == "move" else g.path.planned_from)
 
 
 def _moves_unresolved(ride: RideFile, segments, bad: list[dict], slower: dict[str, int]) -> dict[str, int]:
-    """The moves to plan again from a later rung, by the fingerprints of what they are planned
-    from (`Context.slower`): when every failed check is one of the verifier's consistency checks
-    (`verify.CONSISTENCY_CHECKS`) and the samples it reads (two either side of its worst) reach
-    a move the planner timed: a planned move (next from a later rung of `moves.RETRY_FRACTIONS`)
-    or a PTP move (a lower jerk). Such a timing varies faster than the output rate resolves
+    """The moves to plan again from a later rung (`moves.replan_rung`), by `_replan_key`: when
+    every failed check is one of the verifier's consistency checks (`verify.CONSISTENCY_CHECKS`)
+    and the samples it reads (two either side of its worst) reach a move the planner timed (a
+    planned move or a PTP move). Such a timing varies faster than the output rate resolves
     (measured on random rigs at 50 Hz: a planned move's s̈ that dips and recovers within two
     knots 0.021 s apart, 0.04 → −1.07 → 0.28, where a limit is at its bound; two rest-to-rest
     PTP moves whose 12 ms jerk phases met; each sample's acceleration 0.05-0.2 m/s² from its
     velocities' differences, 0.002-0.008 allowed). The samples are those the verifier checks,
     so the replanning is exact, and a track that verified at once is never replanned. Else {}
     (the defect is reported as such)."""
-    from ..base.cache import fingerprint
     from ..verification.verify import CONSISTENCY_CHECKS
-    from .moves import RETRY_FRACTIONS
+    from .moves import replan_rung
 
-    reach = 2.0 / ride.output_rate_hz
     later: dict[str, int] = {}
     for c in bad:
-        t = c.get("time_s")
-        if c["name"] not in CONSISTENCY_CHECKS or t is None:
+        if c["name"] not in CONSISTENCY_CHECKS:
             return {}
         found = False
-        for g in segments:
-            if g.end < t - reach or g.start > t + reach:
-                continue
-            if g.kind == "move" and not g.authored and g.stats and g.stats["rung"] + 1 < len(RETRY_FRACTIONS):
-                later[fingerprint(g.path)] = max(g.stats["rung"] + 1, REPLAN_RUNG)
-                found = True
-            elif g.kind == "ptp":
-                key = fingerprint(g.path.planned_from)
-                if slower.get(key, 0) < PTP_MAX_RUNG:
-                    later[key] = max(slower.get(key, 0) + 1, PTP_REPLAN_RUNG)
-                    found = True
+        for g in _near(segments, c, 2.0 / ride.output_rate_hz):
+            if (g.kind == "move" and not g.authored and g.stats) or g.kind == "ptp":
+                key = _replan_key(g)
+                rung = replan_rung(g.kind, g.stats["rung"] if g.kind == "move" else slower.get(key, 0))
+                if rung is not None:
+                    later[key], found = rung, True
         if not found:
             return {}
     return later
@@ -209,7 +200,7 @@ def _samples_unresolved(ride: RideFile, segments, bad: list[dict]):
 
     where = []
     for c in bad:
-        seg = _segment_at(ride, segments, c, lambda g: g.kind == "motion")
+        seg = next((g for g in _near(segments, c, 1.0 / ride.output_rate_hz) if g.kind == "motion"), None)
         if c["name"] not in CONSISTENCY_CHECKS or seg is None or not isinstance(ride.keyframes[seg.items[0]], SamplesMotion):
             return None
         where.append(seg)
@@ -233,10 +224,8 @@ def _plan_sample_verify(ride: RideFile, rig: Rig, limits: Limits, ctx: Context, 
     progress("segments", 0.0)
     segments = build_segments(ride, rig, limits, progress=progress, threads=threads, cache=cache, processes=processes, slower=slower)
     if slower:  # (the track says which moves it planned again, and from which rung)
-        from ..base.cache import fingerprint
-
         rungs = dict(slower)
-        keys = {g.index: fingerprint(g.path if g.kind == "move" else g.path.planned_from) for g in segments if g.kind in ("move", "ptp")}
+        keys = {g.index: _replan_key(g) for g in segments if g.kind in ("move", "ptp")}
         planning = planning | {"replanned_moves": [{"segment": i, "kind": segments[i].kind, "retry_rung": rungs[k]}
                                                    for i, k in keys.items() if k in rungs]}
     # what spans the whole ride, before sampling (with `processes`, for a long ride, side by side; the first one's error first)

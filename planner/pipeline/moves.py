@@ -20,6 +20,8 @@ from .context import Context, Place, Violation, report
 #: (measured: two rest-to-rest moves of a random rig met with 12 ms jerk phases, and their
 #: samples at 50 Hz verified from a quarter of the jerk on, not at a half).
 PTP_REPLAN_JERK = 0.5
+#: The first rung a PTP move is planned again from, and its last.
+PTP_REPLAN_RUNG, PTP_MAX_RUNG = 2, 4
 
 
 def ptp_args(ctx: Context, p0, R0, p1, R1, requested: float | None) -> tuple:
@@ -87,6 +89,19 @@ STOP_RESERVE = 0.97
 #: stops at 35 % and at no rung above).
 RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), (0.7, 0.5), (0.5, 0.3), (0.35, 0.2), (0.25, 0.12),
                    (0.15, 0.06))
+#: The first rung a planned move is planned again from when the output rate did not resolve its
+#: timing: the rungs before it lower the fractions by 3-7 %, which left the dips of the three
+#: moves found (each verified from this one: 85 % of the speed and acceleration limits, 65 % of
+#: the jerk).
+REPLAN_RUNG = 3
+
+
+def replan_rung(kind: str, rung: int) -> int | None:
+    """The rung a move of `kind` ("move": a planned one, "ptp"), timed at `rung`, is planned
+    again from when the output rate did not resolve its samples (`Context.slower`); None when it
+    has no later one."""
+    first, last = (REPLAN_RUNG, len(RETRY_FRACTIONS) - 1) if kind == "move" else (PTP_REPLAN_RUNG, PTP_MAX_RUNG)
+    return max(rung + 1, first) if rung < last else None
 
 
 def _plan_move(ctx: Context, path: PosePath, place: Place, first: int = 0):

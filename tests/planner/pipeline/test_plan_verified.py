@@ -130,10 +130,9 @@ def test_a_path_that_leaves_the_static_workspace_is_named_not_mistimed(rig):
 
 
 def _on_random_rig(seed: int, kind: str, j: int):
-    from planner.rigs.loading import rig_from_document
-    from tests.random_rides import random_rig
+    from tests.random_rides import load_random_rig
 
-    rig = rig_from_document(random_rig(seed))
+    rig = load_random_rig(seed)
     return rig, ride_from_document(random_ride(rig, seed * 10 + j, kind, rate_hz=100.0))
 
 

@@ -5,14 +5,12 @@ found ("the sampled track failed verification" is an internal defect)."""
 
 from __future__ import annotations
 
-import functools
-
 import pytest
 
 from planner.base.errors import InfeasibleError, InputError, VerificationError
 from planner.model.ride import ride_from_document
 from planner.pipeline import compile_ride
-from tests.random_rides import any_ride, authored_at_pace, random_ride, random_rig
+from tests.random_rides import any_ride, authored_at_pace, load_random_rig, random_ride
 
 #: Rides per kind (four kinds: at least 60 in all).
 PER_KIND = 16
@@ -94,19 +92,12 @@ def test_a_ride_over_every_option_verifies_or_is_refused_naming_its_place(rig, s
     assert c.bundle.verified
 
 
-@functools.cache
-def _random_rig(seed: int):
-    from planner.rigs.loading import rig_from_document
-
-    return rig_from_document(random_rig(seed))
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize(("seed", "kind"), [(s, k) for s in RIG_SEEDS for k in RIG_KINDS] + list(RIG_FAILED))
 def test_a_random_rig_plans_its_rides_or_names_why(seed, kind):
     """Rigs nobody tuned (other sizes, anchors apart, masses, limits): their rides verify or are
     refused for a reason that names its place, as on the paper rig."""
-    rig = _random_rig(seed)
+    rig = load_random_rig(seed)
     j = RIG_KINDS.index(kind)
     doc = any_ride(rig, seed * 10 + j, rate_hz=RATE_HZ) if kind == "any" else random_ride(rig, seed * 10 + j, kind, rate_hz=RATE_HZ)
     try:
