@@ -34,7 +34,7 @@ from ..rigs.loading import load_rig
 from .context import Context
 from .progress import Progress, _noop
 from .ride_checks import check_dose, check_envelope_runs
-from .sampling import sample_segments
+from .sampling import MIN_TRACK_SAMPLES, sample_segments, samples_of
 from .segments import Segment, build_segments
 
 
@@ -188,27 +188,35 @@ def _moves_unresolved(ride: RideFile, segments, bad: list[dict], slower: dict[st
 
 def _samples_unresolved(ride: RideFile, segments, bad: list[dict]):
     """An InfeasibleError when every failed check is one of the verifier's consistency checks of
-    the track's derivatives against its samples (`verify.CONSISTENCY_CHECKS`) and fails
-    inside an authored `motion: samples` item: the spline through the author's samples varies
-    faster than the output rate resolves (their quantisation, at small motions: the cue of a
-    parked vehicle written to 1e-7 m failed so). That is the motion as authored, not a planner
+    the track's derivatives against its samples (`verify.CONSISTENCY_CHECKS`) and fails inside
+    an authored segment (a canned motion or a run with keyframe times): its motion, as the author
+    timed it, varies faster than the output rate resolves. Found so: a `motion: samples` whose
+    samples' quantisation at small motions (the cue of a parked vehicle written to 1e-7 m); a
+    0.2 s sine at 60 rad/s sampled at 20 Hz. That is the motion as authored, not a planner
     defect; else None (the defect is reported as such)."""
     from ..base.errors import InfeasibleError
-    from ..model.ride import SamplesMotion
+    from ..model.ride import SamplesMotion, SineMotion
     from ..verification.verify import CONSISTENCY_CHECKS
     from .context import report
 
     where = []
     for c in bad:
-        seg = next((g for g in _near(segments, c, 1.0 / ride.output_rate_hz) if g.kind == "motion"), None)
-        if c["name"] not in CONSISTENCY_CHECKS or seg is None or not isinstance(ride.keyframes[seg.items[0]], SamplesMotion):
+        seg = next((g for g in _near(segments, c, 1.0 / ride.output_rate_hz) if g.authored and g.kind in ("motion", "move")), None)
+        if c["name"] not in CONSISTENCY_CHECKS or seg is None:
             return None
         where.append(seg)
     c, seg = bad[0], where[0]
+    item = ride.keyframes[seg.items[0]] if seg.kind == "motion" else None
+    if isinstance(item, SamplesMotion):
+        what, fix = "the spline through its samples varies", "write its poses to more decimals (1e-9 m and 1e-8 deg), smooth them, or raise output_rate_hz"
+    elif isinstance(item, SineMotion):
+        what, fix = "its sines vary", "lower its omega_rad_s, or raise output_rate_hz"
+    else:
+        what, fix = "the spline through its timed keyframes varies", "give its keyframes later times, or raise output_rate_hz"
+    name = f"segment {seg.index} (the motion, keyframes[{seg.items[0]}])" if item is not None else \
+        f"segment {seg.index} (keyframes {seg.items[0]}–{seg.items[-1]}, as authored)"
     return InfeasibleError(
-        f"segment {seg.index} (the motion, keyframes[{seg.items[0]}]): the spline through its samples varies faster than "
-        f"{ride.output_rate_hz:g} Hz resolves: {c['message']}. To fix: write its poses to more decimals (1e-9 m and 1e-8 deg), "
-        f"smooth them, or raise output_rate_hz",
+        f"{name}: {what} faster than {ride.output_rate_hz:g} Hz resolves: {c['message']}. To fix: {fix}",
         report=report("samples unresolved at the output rate", segment=seg.index, keyframe=seg.items[0], constraint=c["name"],
                       value=c["worst"], limit=c["limit"], time_s=c["time_s"]),
     )
@@ -230,7 +238,15 @@ def _plan_sample_verify(ride: RideFile, rig: Rig, limits: Limits, ctx: Context, 
                                                    for i, k in keys.items() if k in rungs]}
     # what spans the whole ride, before sampling (with `processes`, for a long ride, side by side; the first one's error first)
     ride_checks = (functools.partial(check_envelope_runs, ctx, segments, cache), functools.partial(check_dose, ctx, segments, cache))
-    samples = int((segments[-1].end if segments else 0.0) * ride.output_rate_hz) + 1
+    end = segments[-1].end if segments else 0.0
+    samples = samples_of(end, ride.output_rate_hz)
+    if samples < MIN_TRACK_SAMPLES:
+        raise InputError(
+            f"the ride lasts {end:.6g} s: at {ride.output_rate_hz:g} Hz that is {samples} samples, and a track needs at least "
+            f"{MIN_TRACK_SAMPLES} (a ride longer than {(MIN_TRACK_SAMPLES - 2) / ride.output_rate_hz:g} s); hold a keyframe longer or "
+            f"raise output_rate_hz",
+            location="output_rate_hz",
+        )
     call_all(ride_checks, threads_for(samples, threads) if processes else 1, processes=processes)
     clock["segments_and_timing"] = time.perf_counter() - t0
     if budget is not None:
@@ -320,11 +336,12 @@ def compile_ride(
                                                     slower=tuple(sorted(slower.items())))
         if not bad:
             break
-        unresolved = _samples_unresolved(ride, segments, bad)
-        if unresolved is not None:
-            raise unresolved
+        # the planner's own timings first (where a failure reaches both, the authored motion may not be the cause)
         later = _moves_unresolved(ride, segments, bad, slower)
         if not later or replan == MAX_REPLANS:
+            unresolved = _samples_unresolved(ride, segments, bad)
+            if unresolved is not None:
+                raise unresolved
             raise VerificationError(
                 "internal planner defect: the sampled track failed its independent verification although every segment "
                 "passed the planner's own checks (please report the ride): " + "; ".join(c["message"] for c in bad),

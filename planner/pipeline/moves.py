@@ -9,7 +9,7 @@ from ..base.errors import InfeasibleError
 from ..trajectory.canonical import TimingFailed
 from ..trajectory.jerk import jerk_limited
 from ..trajectory.path import PosePath
-from ..trajectory.scaling import TimeScaling
+from ..trajectory.scaling import TimeScaling, jerk_for_phases
 from ..trajectory.topp import time_optimal
 from .checks import _check_path_only, is_envelope_run, timed_violations
 from .context import Context, Place, Violation, report
@@ -20,8 +20,11 @@ from .context import Context, Place, Violation, report
 #: (measured: two rest-to-rest moves of a random rig met with 12 ms jerk phases, and their
 #: samples at 50 Hz verified from a quarter of the jerk on, not at a half).
 PTP_REPLAN_JERK = 0.5
-#: The first rung a PTP move is planned again from, and its last.
-PTP_REPLAN_RUNG, PTP_MAX_RUNG = 2, 4
+#: The first rung a PTP move is planned again from, its last, and the rungs each later pass
+#: steps: a quarter of the jerk again, and MIN_PHASE_S doubled (a tiny move, 0.1 mm and 1e-4° at
+#: 250 Hz, is jerk phases and little else: by the jerk alone its samples verified at 1/64, rung
+#: 6, not at 1/16; with phases of at least MIN_PHASE_S, at rung 2).
+PTP_REPLAN_RUNG, PTP_MAX_RUNG, PTP_REPLAN_STEP = 2, 8, 2
 
 
 def ptp_args(ctx: Context, p0, R0, p1, R1, requested: float | None) -> tuple:
@@ -45,7 +48,7 @@ def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, rung: int, place
 
     try:
         path, _, _ = plan_ptp(ctx.rig, ctx.limits, check, p0, R0, p1, R1, limit_fraction=ctx.opts.limit_fraction, requested=requested,
-                              jerk_scale=PTP_REPLAN_JERK**rung)
+                              jerk_scale=PTP_REPLAN_JERK**rung, min_phase_s=min_phase_s("ptp", rung))
     except PtpInfeasible as exc:
         raise InfeasibleError(
             f"{place.name()}: {exc}",
@@ -96,12 +99,32 @@ RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), 
 REPLAN_RUNG = 3
 
 
+#: The shortest jerk phase of a move planned again, at its first replanned rung [s], doubling with
+#: each later pass: what the output rate resolves does not scale with the move. A tiny move (10 µm
+#: to 0.3 mm) is jerk phases and little else, of (s / 2j)^(1/3) = 2-20 ms at full jerk, and its
+#: samples at 50-250 Hz missed their velocities' differences at every lower fraction of the jerk
+#: the ladder has (measured: 6 of 60 such rides; a phase of a few samples resolves).
+MIN_PHASE_S = 0.02
+
+
+def min_phase_s(kind: str, rung: int) -> float:
+    """The shortest jerk phase [s] of a move of `kind` timed at `rung`: none below the rung the
+    kind is first planned again from, then MIN_PHASE_S doubling per pass of `replan_rung`."""
+    first, _, step = _replan_ladder(kind)
+    return 0.0 if rung < first else MIN_PHASE_S * 2.0 ** ((rung - first) // step)
+
+
+def _replan_ladder(kind: str) -> tuple[int, int, int]:
+    """(first, last, step) of the rungs a move of `kind` is planned again at."""
+    return (REPLAN_RUNG, len(RETRY_FRACTIONS) - 1, 1) if kind == "move" else (PTP_REPLAN_RUNG, PTP_MAX_RUNG, PTP_REPLAN_STEP)
+
+
 def replan_rung(kind: str, rung: int) -> int | None:
     """The rung a move of `kind` ("move": a planned one, "ptp"), timed at `rung`, is planned
     again from when the output rate did not resolve its samples (`Context.slower`); None when it
     has no later one."""
-    first, last = (REPLAN_RUNG, len(RETRY_FRACTIONS) - 1) if kind == "move" else (PTP_REPLAN_RUNG, PTP_MAX_RUNG)
-    return max(rung + 1, first) if rung < last else None
+    first, last, step = _replan_ladder(kind)
+    return min(max(rung + step, first), last) if rung < last else None
 
 
 def _plan_move(ctx: Context, path: PosePath, place: Place, first: int = 0):
@@ -150,15 +173,73 @@ def _retried(ctx: Context, path: PosePath, place: Place, rider, first: int = 0):
             ts, stats = jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
                                      jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt, rider=rider,
                                      tension_reference=ctx.tension_reference)
-        except TimingFailed as exc:
-            raise InfeasibleError(
-                f"{place.name()} could not be timed: {exc}",
-                report=report("timing failed", segment=place.segment, keyframe=place.first, constraint="timing", value=None, limit=None,
-                              time_s=place.t_start),
-            ) from None
-        mids = 0.5 * (ts.t[1:] + ts.t[:-1])
-        problems = timed_violations(ctx, path, ts, place, tension_times=np.concatenate([ts.t, mids]))
-        if not problems:
-            return (ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, "hurried": rider.hurry,
-                                  "rung": attempt}), []
+        except TimingFailed as exc:  # (then a profile along the path, which any path that passed its checks has)
+            ts, stats, problems = _along_path(ctx, path, place, fraction, opts.jerk_fraction * f_j, min_phase_s("move", attempt))
+            if ts is None:
+                raise _untimed(place, exc, stats, problems) from None
+        else:
+            problems = _violations(ctx, path, ts, place)
+            if problems:
+                continue
+        return (ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, "hurried": rider.hurry,
+                              "rung": attempt}), []
     return None, problems
+
+
+def _untimed(place: Place, exc: TimingFailed, stats: dict, problems: list[Violation]) -> InfeasibleError:
+    """The error of a move neither the LPs (`exc`) nor a profile along its path (`_along_path`'s
+    last try: `stats`, `problems`) could time."""
+    if not problems:
+        return InfeasibleError(f"{place.name()} could not be timed: {exc}; {stats['why']}",
+                               report=report("timing failed", segment=place.segment, keyframe=place.first, constraint="timing",
+                                             value=None, limit=None, time_s=place.t_start))
+    p0 = problems[0]
+    return InfeasibleError(
+        f"{place.name()} could not be timed: {exc}; and a rest-to-rest profile along the path still breaks {p0.constraint}"
+        f"{f' cable {p0.cable}' if p0.cable else ''} ({p0.value:.3f} vs limit {p0.limit} at t = {p0.time_s:.3f} s) at "
+        f"{stats['limit_fraction']:.2%} of the limits",
+        report=report("timing failed", segment=place.segment, keyframe=place.first, violations=[v.to_dict() for v in problems], **p0.to_dict()),
+    )
+
+
+def _violations(ctx: Context, path: PosePath, ts, place: Place) -> list[Violation]:
+    """`timed_violations` of a planned move, its tensions also at the midpoints of the timing's pieces."""
+    return timed_violations(ctx, path, ts, place, tension_times=np.concatenate([ts.t, 0.5 * (ts.t[1:] + ts.t[:-1])]))
+
+
+#: Path positions where the cables' derivatives bound a profile along the path, and how often
+#: its limits are lowered (by PTP's factor) when its check fails.
+ALONG_POINTS, ALONG_TRIES = 400, 30
+
+
+def _along_path(ctx: Context, path: PosePath, place: Place, fraction: float, jerk_fraction: float, phase_s: float = 0.0):
+    """A rest-to-rest jerk-limited profile along the path (`SmoothTimeScaling.rest_to_rest`)
+    for a move whose jerk-limited LPs found no timing: its ṡ, s̈, s⃛ bounded so that the cables
+    keep `fraction` of the speed and acceleration limits and `jerk_fraction` of the jerk's
+    (`path_rate_limits_from_path`), checked like every planned move and slowed by PTP's
+    SCALE_STEP until it passes. Those LPs lose their way on short moves (measured: every move of
+    two keyframes under about 2 mm apart failed, its ṡ² of order 1e-5 beside their fixed
+    total-variation weight), where such a profile is close to the fastest. A path that passed its
+    checks has one (slower helps every term). Its jerk phases last at least `phase_s`
+    (`jerk_for_phases`). Returns (timing, stats, []) or (None, stats, the last try's violations)."""
+    from ..trajectory.constraints import path_rate_limits_from_path
+    from ..trajectory.ptp import SCALE_STEP
+    from ..trajectory.scaling import SmoothTimeScaling
+
+    lim = ctx.limits
+    problems: list[Violation] = []
+    scale = 1.0
+    for tries in range(1, ALONG_TRIES + 1):
+        f = fraction * scale
+        stats = {"solver": "ruckig along the path", "tries": tries, "limit_fraction": f}
+        try:
+            v, a, j = path_rate_limits_from_path(ctx.rig, path, f * lim.cable_speed_max_m_s, f * lim.cable_accel_max_m_s2,
+                                                 jerk_fraction * scale * lim.cable_jerk_max_m_s3, ALONG_POINTS)
+            ts = SmoothTimeScaling.rest_to_rest(path.s_end, v, a, jerk_for_phases(j, a, v, path.s_end, phase_s))
+        except (TimingFailed, ValueError) as exc:  # (no bounds, or no profile: nothing slower would have one either)
+            return None, stats | {"why": f"no profile along the path either ({exc})"}, []
+        problems = _violations(ctx, path, ts, place)
+        if not problems:
+            return ts, stats, []
+        scale *= SCALE_STEP
+    return None, stats, problems

@@ -23,6 +23,16 @@ from .segments import Segment
 TICK_SLACK = 1e-9
 PAST_END_S = 1e-12
 
+#: A track has at least this many samples (the verifier's derivatives need three).
+MIN_TRACK_SAMPLES = 3
+
+
+def samples_of(total_s: float, rate_hz: float) -> int:
+    """The samples of a ride of `total_s` seconds at `rate_hz`: from t = 0 to the tick at or
+    after its end."""
+    return int(np.ceil(total_s * rate_hz - TICK_SLACK)) + 1
+
+
 def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, threads: int = 1, limits: Limits | None = None,
                     margin: float = 0.0, t_ref: float | None = None, cache: ContentCache | None = None) -> Track:
     """Sample the ride at `rate_hz` from t = 0; the end is padded at rest to the next tick
@@ -33,7 +43,7 @@ def sample_segments(rig: Rig, segments: list[Segment], rate_hz: float, *, thread
     a segment sampled before on the same ticks (same path, timing, start and tick times) takes
     its rows from there (memory only: they are large and cheap beside a plan)."""
     total = segments[-1].end if segments else 0.0
-    K = int(np.ceil(total * rate_hz - TICK_SLACK)) + 1
+    K = samples_of(total, rate_hz)
     t = np.arange(K) / rate_hz
     starts = np.array([s.start for s in segments])
     idx = np.clip(np.searchsorted(starts, t, side="right") - 1, 0, len(segments) - 1)

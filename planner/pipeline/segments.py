@@ -15,7 +15,7 @@ from ..model.limits import Limits
 from ..model.ride import MOTIONS, Keyframe, RideFile, SamplesMotion, SineMotion
 from ..model.rig import Rig
 from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
-from ..trajectory.path import PosePath, SampledPath, SinePath, SplinePath, StationaryPath, chord_knots
+from ..trajectory.path import PosePath, SampledPath, SinePath, SplinePath, StationaryPath, chord_knots, pose_steps
 from ..trajectory.scaling import SmoothTimeScaling, TimeScaling
 from .ahead import _WAIT, _Ahead, _in_place
 from .checks import _check_authored, _check_hold, _check_keyframe
@@ -165,8 +165,8 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
         t_now = seg.end if until is None else until  # a wait ends exactly at its time
         delay += seg.duration - path.s_end if stretch != 1.0 else 0.0
 
-    if ride.transitions.from_home:
-        hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
+    hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
+    if ride.transitions.from_home and not _already_there(hp, hr, pos, rot):
         path, opt = call(_ptp, ptp_args(ctx, hp, hr, pos, rot, None), (Place(len(segs), (0,), t_now, "the transition from home"),))
         add("ptp", [0], path, TimeScaling.identity(path.s_end), False, opt)
     if first.hold > 0:
@@ -203,9 +203,13 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
             requested = None if it.t is None else it.t + delay - t_now
             if requested is not None and requested <= TIME_EPS_S:
                 raise _not_after_start(i, it.t, len(segs), t_now)
-            path, opt = call(_ptp, ptp_args(ctx, p_from, r_from, pos_i, rot_i, requested),
-                             (Place(len(segs), tuple(run), t_now, f"the PTP move into keyframes[{i}]"),))
-            add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else opt)
+            if _already_there(p_from, r_from, pos_i, rot_i):  # (as a stop at the pose it is at: no move, a wait for its time)
+                if requested is not None:
+                    add("hold", [i], StationaryPath(pos_i, rot_i, requested), TimeScaling.identity(requested), True, until=it.t + delay)
+            else:
+                path, opt = call(_ptp, ptp_args(ctx, p_from, r_from, pos_i, rot_i, requested),
+                                 (Place(len(segs), tuple(run), t_now, f"the PTP move into keyframes[{i}]"),))
+                add("ptp", run, path, TimeScaling.identity(path.s_end), requested is not None, None if requested is not None else opt)
             pos, rot = pos_i, rot_i
             if it.hold > 0:
                 add("hold", [i], StationaryPath(pos, rot, it.hold), TimeScaling.identity(it.hold), True)
@@ -233,11 +237,20 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
     if ride.transitions.to_home:
         end = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
         p_from, r_from = (end.p[0], end.R[0]) if end is not None else (pos, rot)
-        hp, hr = rig.home_pose[:3], rotations_from_euler_zyx(rig.home_pose[3:])
-        if chord_knots(np.array([p_from, hp]), np.array([r_from, hr]))[-1] > POSE_EPS_M:
+        if not _already_there(p_from, r_from, hp, hr):
             path, opt = call(_ptp, ptp_args(ctx, p_from, r_from, hp, hr, None), (Place(len(segs), (n_items - 1,), t_now, "the transition to home"),))
             add("ptp", [n_items - 1], path, TimeScaling.identity(path.s_end), False, opt)
+    if not segs:
+        raise InputError(
+            f"the ride never moves and never holds: every keyframe is at the pose of keyframes[0] ({n_items} keyframes, none with a "
+            f"hold); add a hold or a keyframe elsewhere", location="keyframes",
+        )
     return segs
+
+
+def _already_there(p0: np.ndarray, R0: np.ndarray, p1: np.ndarray, R1: np.ndarray) -> bool:
+    """Is the pose (p1, R1) the pose (p0, R0), within POSE_EPS_M (`pose_steps`)?"""
+    return bool(pose_steps(np.array([p0, p1]), np.array([R0, R1]))[0] <= POSE_EPS_M)
 
 
 def _euler_of(R: np.ndarray) -> np.ndarray:
@@ -278,7 +291,7 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
     P = np.array([p for p, _ in poses])
     R = np.array([r for _, r in poses])
     knots = chord_knots(P, R)
-    steps = np.diff(knots)
+    steps = pose_steps(P, R)
     if len(run) == 2 and steps[0] < POSE_EPS_M:
         return  # a stop at the pose the platform is already at (e.g. after a canned motion)
     for j, st in enumerate(steps):
@@ -307,4 +320,4 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
         )
     path = SplinePath.shared(knots, P, R, ends="free")
     ts, opt, stats = call(_planned_move, (ctx, path, ctx.first_rung(path)), (Place(seg_index, tuple(run), t_start),), guess=_NO_PLAN)
-    add("move", run, path, ts, False, opt.duration, stats=stats)
+    add("move", run, path, ts, False, None if opt is None else opt.duration, stats=stats)

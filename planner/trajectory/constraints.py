@@ -63,6 +63,40 @@ def cable_jerk_terms_from_path(rig: Rig, path: PosePath, s: np.ndarray, *, with_
     return (L, L1, L2, L3, ps) if with_sample else (L, L1, L2, L3)
 
 
+#: The path speeds and the shares of the acceleration left at each that
+#: `path_rate_limits_from_path` tries (from the highest speed the cables allow down to 1e-6 of it).
+RATE_LIMIT_SPEEDS = np.geomspace(1.0, 1e-6, 43)
+RATE_LIMIT_ACCEL_SHARES = (0.95, 0.7, 0.5, 0.3, 0.15, 0.05, 0.01)
+
+
+def path_rate_limits_from_path(rig: Rig, path: PosePath, speed: float, accel: float, jerk: float, n_points: int) -> tuple[float, float, float]:
+    """Bounds (v, a, j) on ṡ, |s̈|, |s⃛| that keep every cable's speed, acceleration and jerk
+    along `path` within `speed`, `accel`, `jerk` at n_points + 1 uniform path positions: with
+    the cables' worst m₁ = |L′|, m₂ = |L″|, m₃ = |L‴| there, m₁ v ≤ V, m₂ v² + m₁ a ≤ A and
+    m₃ v³ + 3 m₂ v a + m₁ j ≤ J (the chain rule, every term at its worst). Of the (v, a) of
+    RATE_LIMIT_SPEEDS × RATE_LIMIT_ACCEL_SHARES (j the rest of the jerk), the one whose
+    rest-to-rest profile over the path is the shortest (on a short, bent path the terms in v
+    take most of the jerk). No tensions: the caller checks the timing. Raises TimingFailed when
+    none leaves any jerk."""
+    from .canonical import TimingFailed
+    from .scaling import SmoothTimeScaling
+
+    _, L1, L2, L3 = cable_jerk_terms_from_path(rig, path, np.linspace(0.0, path.s_end, n_points + 1))
+    m1, m2, m3 = (max(float(np.abs(x).max()), DIVISOR_FLOOR) for x in (L1, L2, L3))
+    best, best_T = None, np.inf
+    for v in min(speed / m1, float(np.sqrt(accel / m2))) * RATE_LIMIT_SPEEDS:
+        for share in RATE_LIMIT_ACCEL_SHARES:
+            a = share * (accel - m2 * v**2) / m1
+            j = (jerk - m3 * v**3 - 3 * m2 * v * a) / m1
+            if a > 0 and j > 0:
+                T = SmoothTimeScaling.rest_to_rest(path.s_end, v, a, j).duration
+                if T < best_T:
+                    best, best_T = (float(v), float(a), float(j)), T
+    if best is None:
+        raise TimingFailed("no path speed leaves the cables any jerk")
+    return best
+
+
 def time_derivatives(f1: np.ndarray, f2: np.ndarray, sd: np.ndarray, sdd: np.ndarray,
                      f3: np.ndarray | None = None, sddd: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
     """The chain rule through s(t): from the s-derivatives f', f'' (and f''') of a quantity

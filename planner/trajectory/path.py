@@ -216,6 +216,19 @@ def chord_knots(positions: np.ndarray, rotations: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(dp + ROTATION_LENGTH_M_PER_RAD * ang)])
 
 
+def pose_steps(positions: np.ndarray, rotations: np.ndarray) -> np.ndarray:
+    """The steps |Δp| + ρ |Δθ| [m] between consecutive poses, as `chord_knots` sums them, but
+    with θ = atan2(sin θ, cos θ) of the relative rotation: exact near zero, where the arccos of
+    its trace puts up to ~2e-8 rad between two equal rotations (its rounding, 1e-8 m of chord).
+    What decides whether two poses are one (POSE_EPS_M); `chord_knots` keeps the arccos, whose
+    knots only parameterize a path."""
+    dp = np.linalg.norm(np.diff(positions, axis=0), axis=-1)
+    rel = np.einsum("nji,njk->nik", rotations[:-1], rotations[1:])
+    sin = 0.5 * np.linalg.norm(np.stack([rel[:, 2, 1] - rel[:, 1, 2], rel[:, 0, 2] - rel[:, 2, 0], rel[:, 1, 0] - rel[:, 0, 1]], axis=-1), axis=-1)
+    cos = 0.5 * (np.trace(rel, axis1=-2, axis2=-1) - 1)
+    return dp + ROTATION_LENGTH_M_PER_RAD * np.arctan2(sin, cos)
+
+
 def _envelope(tau: np.ndarray, duration: float, ramp: float) -> tuple[np.ndarray, ...]:
     """C³ envelope and its first three derivatives: 0 → 1 over [0, ramp], 1 → 0 over the last ramp.
 

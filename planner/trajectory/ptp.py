@@ -18,6 +18,7 @@ from ..base.units import DIVISOR_FLOOR, TIME_EPS_S
 from ..model.limits import Limits
 from ..model.rig import Rig
 from .path import PathSample, PosePath
+from .scaling import jerk_for_phases
 
 #: Lever arm that turns cable limits into angular limits for the first try [m/rad].
 ANGULAR_LEVER_M = 0.6
@@ -120,9 +121,10 @@ class PtpInfeasible(ValueError):
 
 
 def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction: float, requested: float | None = None,
-             jerk_scale: float = 1.0):
+             jerk_scale: float = 1.0, min_phase_s: float = 0.0):
     """The fastest verified PTP move (or the move lasting `requested` seconds), its jerk within
-    `jerk_scale` of what the limits allow (less: longer jerk phases).
+    `jerk_scale` of what the limits allow (less: longer jerk phases), and with `min_phase_s` low
+    enough that the jerk phases of its longest coordinate last at least that long.
 
     `check(path) -> list of violations` (empty when the move meets the cable limits, jerk
     included, the lengths and the tension margin). Returns (path, scale, tries); raises `PtpInfeasible`.
@@ -132,6 +134,12 @@ def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction:
     a = (f * limits.cable_accel_max_m_s2, f * limits.cable_accel_max_m_s2 / ANGULAR_LEVER_M)
     fj = f * jerk_scale
     j = (fj * limits.cable_jerk_max_m_s3, fj * limits.cable_jerk_max_m_s3 / ANGULAR_LEVER_M)
+    if min_phase_s > 0.0:  # (the longest position coordinate's distance, and the angle's)
+        from scipy.spatial.transform import Rotation
+
+        d = float(np.abs(np.asarray(p1, float) - np.asarray(p0, float)).max())
+        phi = float(Rotation.from_matrix(np.asarray(R0, float).T @ np.asarray(R1, float)).magnitude())
+        j = (jerk_for_phases(j[0], a[0], v[0], d, min_phase_s), jerk_for_phases(j[1], a[1], v[1], phi, min_phase_s))
     scale = 1.0
     last = None
     for tries in range(1, MAX_TRIES + 1):

@@ -72,6 +72,11 @@ class TimeScaling:
         return np.minimum(s, self.s[-1]), np.clip(sd, 0.0, None), u
 
 
+#: Ruckig phases shorter than this are none [s]: a quintic piece that short is all rounding (its
+#: coefficients divide differences of its ends by h³ … h⁵; measured: a 1.3e-7 s phase of constant
+#: acceleration evaluated to a jerk of 1934 m/s³ beside a profile's 1220). Its neighbour takes it.
+PHASE_EPS_S = 1e-6
+
 #: m!/(m−k)!: the factor of c_m τ^(m−k) in the k-th derivative of Σ c_m τ^m.
 _FALLING = np.array([[float(np.prod(np.arange(m - k + 1, m + 1))) if m >= k else 0.0 for k in range(6)] for m in range(6)])
 
@@ -150,6 +155,30 @@ class SmoothTimeScaling:
         dt = np.where((disc >= 0) & (denom > DIVISOR_FLOOR), 2 * ds / np.maximum(denom, DIVISOR_FLOOR), trap)
         return cls(s=np.asarray(s, float), sd=sd, sdd=np.asarray(u, float), t=np.concatenate([[0.0], np.cumsum(dt)]))
 
+    @classmethod
+    def rest_to_rest(cls, s_end: float, v: float, a: float, j: float) -> SmoothTimeScaling:
+        """The fastest rest-to-rest s(t) from 0 to `s_end` with |ṡ| ≤ v, |s̈| ≤ a, |s⃛| ≤ j
+        (Ruckig on one coordinate: no waypoints), with a knot at each end of its phases. Within
+        a phase the jerk is constant and s a cubic in t, which the quintic Hermite piece through
+        the phase's ends reproduces. Raises ValueError when Ruckig finds none."""
+        import ruckig
+
+        inp = ruckig.InputParameter(1)
+        inp.current_position, inp.target_position = [0.0], [float(s_end)]
+        inp.current_velocity = inp.current_acceleration = inp.target_velocity = inp.target_acceleration = [0.0]
+        inp.max_velocity, inp.max_acceleration, inp.max_jerk = [float(v)], [float(a)], [float(j)]
+        traj = ruckig.Trajectory(1)
+        res = ruckig.Ruckig(1).calculate(inp, traj)
+        if res not in (ruckig.Result.Working, ruckig.Result.Finished):
+            raise ValueError(f"Ruckig found no rest-to-rest profile over {s_end:g} (ṡ ≤ {v:g}, s̈ ≤ {a:g}, s⃛ ≤ {j:g}): {res}")
+        prof = traj.profiles[0][0]
+        dt = np.asarray(prof.t, dtype=float)
+        ends = np.concatenate([[0], 1 + np.flatnonzero(dt > PHASE_EPS_S)])  # the boundaries of the phases that last
+        t = np.concatenate([[0.0], np.cumsum(dt)])[ends]
+        s, sd, sdd = (np.asarray(x, dtype=float)[ends] for x in (prof.p, prof.v, prof.a))
+        s[-1], sd[[0, -1]], sdd[[0, -1]] = s_end, 0.0, 0.0  # (exactly at rest at the ends)
+        return cls(s=np.clip(s, 0.0, s_end), sd=np.clip(sd, 0.0, None), sdd=sdd, t=t)
+
     def at_time(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         t = np.clip(np.asarray(t, dtype=float), 0.0, self.duration)
         s, sd, sdd = self._eval(t, (0, 1, 2))
@@ -158,3 +187,13 @@ class SmoothTimeScaling:
     def jerk_at(self, t: np.ndarray) -> np.ndarray:
         """s⃛ at times t."""
         return self._eval(np.clip(np.asarray(t, dtype=float), 0.0, self.duration), (3,))[0]
+
+
+def jerk_for_phases(jerk: float, accel: float, speed: float, distance: float, phase_s: float) -> float:
+    """The jerk bound (≤ `jerk`) under which the jerk phases of a rest-to-rest profile over
+    `distance` with bounds `speed`, `accel` last at least `phase_s` (0, or no distance: `jerk`):
+    each lasts a/j where the acceleration bound is reached, √(v/j) where the speed bound is
+    reached first, (d / 2j)^(1/3) where neither is."""
+    if phase_s <= 0.0 or distance <= 0.0:
+        return jerk
+    return min(jerk, accel / phase_s, speed / phase_s**2, distance / (2 * phase_s**3))

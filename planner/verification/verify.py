@@ -60,6 +60,8 @@ TIME_TOL_S = 1e-9
 #: report is the same for any blocks: tested).
 RANGE_SAMPLES = 8192
 STOP_RANGE_SAMPLES = 8192
+#: A track needs this many samples: the derivative checks' differences span three.
+MIN_SAMPLES = 3
 #: Below this |vector part| a relative rotation is taken to first order [rad / 2].
 SMALL_ANGLE_RAD = 1e-12
 
@@ -385,7 +387,9 @@ def verify_track(track, rig_doc: dict, limits: dict, *, threads: int | None = No
     finite = K == 0 or all(thread_map(lambda b: memo("finite", functools.partial(_block_finite, tr, *b), b[0], b[1], TRACK_ARRAYS, b),
                                       blocks, n_threads))
     chk.add("finite", 0.0 if finite else 1.0, 0.0, "", what="all samples finite")
-    if not finite or K < 2:
+    if K < MIN_SAMPLES:  # (named only where it fails: every other report lists the checks it always did)
+        chk.add("samples", K, MIN_SAMPLES, "samples", kind="min", what="samples in the track (the derivative checks need three)")
+    if not finite or K < MIN_SAMPLES:
         return {"ok": False, "samples": K, "duration_s": float(t[-1]) if K else 0.0, "checks": [c.to_dict() for c in chk.items]}
     dt_err = np.abs(t - np.arange(K) * h)
     chk.add("time_base", dt_err.max(), TIME_TOL_S, "s", k=int(np.argmax(dt_err)), what=f"uniform samples at {rate:g} Hz from 0")

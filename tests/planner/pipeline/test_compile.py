@@ -420,3 +420,57 @@ def test_ptp_moves_whose_jerk_phases_the_output_rate_does_not_resolve_get_a_lowe
     assert c.planning["replanned_moves"] == [{"segment": 5, "kind": "ptp", "retry_rung": 2}]
     jerk = c.segments[5].path.key[7][0]  # (its own retries may lower all its limits further)
     assert c.segments[5].kind == "ptp" and jerk <= 0.25 * c.limits.cable_jerk_max_m_s3 * c.ride.planning.limit_fraction * (1 + 1e-12)
+
+
+def test_a_ride_shorter_than_two_sample_intervals_is_refused_naming_the_rate():
+    doc = {"format": "vss-ride/1", "name": "blink", "rig": "williams2007", "output_rate_hz": 100,
+           "keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0], "hold": 0.0099}]}
+    with pytest.raises(InputError) as ei:
+        compile_ride(ride_from_document(doc), threads=1)
+    assert ei.value.location == "output_rate_hz" and "2 samples" in str(ei.value) and "at least 3" in str(ei.value)
+    doc["keyframes"][0]["hold"] = 0.0101
+    c = compile_ride(ride_from_document(doc), threads=1)
+    assert c.bundle.verified and c.track.t.size == 3
+
+
+TINY_PTP = {"format": "vss-ride/1", "name": "random-any-20238", "rig": "williams2007", "output_rate_hz": 250.0,
+            "planning": {"limit_fraction": 1.0, "jerk_fraction": 1.0},
+            "keyframes": [{"pose": [-0.1549, 0.1412, 1.0823, 0.3549, 7.5133, -7.2218], "t": 0.0},
+                          {"pose": [-0.1514, -0.3088, 1.0672, -0.5995, 11.9673, -0.3478], "t": 5.526},
+                          {"pose": [-0.3984, -0.1431, 1.4475, 9.4738, 6.7983, 11.5717], "interpolation": "ptp", "t": 10.129},
+                          {"pose": [-0.3985, -0.1430, 1.447499, 9.4737, 6.798301, 11.571701], "interpolation": "ptp"},
+                          {"pose": [0.3011, 0.1711, 1.8893, 4.5414, 3.498, 11.0636], "hold": 1.468, "t": 15.199},
+                          {"pose": [0.2727, -0.3842, 1.5305, -9.3386, -5.9414, 8.3026], "t": 19.985}]}
+
+
+def test_a_tiny_ptp_move_is_planned_again_until_the_output_rate_resolves_it():
+    """A random ride's PTP move of 0.1 mm and 1e-4° (edge-case hunt, 0.10.5): jerk phases and
+    little else, 4 ms at full jerk, so its samples at 250 Hz missed their angular velocities'
+    differences by 0.007 rad/s² (0.002 allowed) even at 1/16 of the jerk, 0.10.5's last PTP
+    rung, and the ride was refused as a planner defect. A move planned again now also keeps its
+    jerk phases at least `moves.MIN_PHASE_S` long (doubling per pass): it verifies at once."""
+    from planner.pipeline.moves import MIN_PHASE_S
+
+    c = compile_ride(ride_from_document(TINY_PTP), threads=1)
+    assert c.bundle.verified
+    assert c.planning["replanned_moves"] == [{"segment": 2, "kind": "ptp", "retry_rung": 2}]
+    traj = c.segments[2].path.traj  # the coordinate that sets the duration has phases of at least MIN_PHASE_S
+    longest = max(range(4), key=lambda i: abs(traj.profiles[0][i].p[-1] - traj.profiles[0][i].p[0]) / (1.0 if i < 3 else 0.6))
+    phases = np.asarray(traj.profiles[0][longest].t)
+    assert phases[phases > 1e-9].min() >= MIN_PHASE_S * (1 - 1e-9)  # (Ruckig leaves phases of 1e-14 s between some)
+
+
+def test_an_authored_motion_the_output_rate_does_not_resolve_is_refused_naming_it():
+    """An edge-case hunt's ride on a random rig (tests/data/unresolved_moves.json "sine"): a
+    0.2 s sine at 60 rad/s, stretched to 0.45 s, sampled at 20 Hz. Its samples' angular
+    accelerations miss their velocities' differences, and 0.10.5 called that a planner defect; it
+    is the motion as authored, refused naming the motion and what to change (as a sampled
+    motion's quantisation is)."""
+    with pytest.raises(InfeasibleError) as ei:
+        _unresolved("sine")
+    r = ei.value.report
+    assert r["kind"] == "samples unresolved at the output rate" and r["segment"] == 3 and r["keyframe"] == 4
+    assert r["constraint"] in ("acceleration_consistency", "angular_acceleration_consistency") and r["value"] > r["limit"]
+    assert str(ei.value).startswith("segment 3 (the motion, keyframes[4]): its sines vary faster than 20 Hz resolves")
+    assert "lower its omega_rad_s, or raise output_rate_hz" in str(ei.value)
+    assert _unresolved("sine", output_rate_hz=200.0).bundle.verified  # (at 200 Hz the same motion verifies)

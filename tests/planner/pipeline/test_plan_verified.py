@@ -228,3 +228,37 @@ def test_a_held_pose_outside_the_rider_envelope_is_named_before_timing():
     doc["keyframes"][1]["pose"][5] = 25.0  # 0.42 g: the way in and out beyond 0.4 g is short
     doc["keyframes"][1]["hold"] = 0.5
     assert compile_ride(ride_from_document(doc)).bundle.verified
+
+
+@pytest.mark.parametrize("end, solver", [
+    ([1e-5, 0, 1.5, 0, 0, 0], "ruckig along the path"),
+    ([0.001, 0, 1.5, 0, 0, 0], "ruckig along the path"),
+    ([0, 0, 1.5015, 0, 0, 0], "ruckig along the path"),
+    ([0, 0, 1.5, 0, 0, 0.1], "ruckig along the path"),
+    ([0.05, 0, 1.5, 0, 0, 0], "highs"),
+])
+def test_a_short_planned_move_is_timed(end, solver):
+    """Every move of two keyframes under about 2 mm (or 0.2°) apart failed "could not be timed":
+    the jerk-limited LPs' ṡ² is of order 1e-5 there, beside the fixed weight of their total
+    variation, and their optimum was to stay at rest. Such a move is timed along its path by a
+    rest-to-rest jerk-limited profile; longer moves are timed by the LPs as before."""
+    doc = {"format": "vss-ride/1", "name": "short", "rig": "williams2007", "output_rate_hz": 100,
+           "keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": end}]}
+    c = compile_ride(ride_from_document(doc), threads=1)
+    assert c.bundle.verified
+    move = c.segments[0]
+    assert move.kind == "move" and move.stats["solver"] == solver and move.duration < 0.45
+    if solver != "highs":
+        assert move.optimal_duration is not None and move.duration > move.optimal_duration
+
+
+def test_a_short_run_through_several_keyframes_is_timed_along_its_spline():
+    doc = {"format": "vss-ride/1", "name": "short", "rig": "williams2007", "output_rate_hz": 250,
+           "keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.00015, 0, 1.5, 0, 0, 0.006]}, {"pose": [0.0003, 0.00015, 1.5, 0, 0, 0]}]}
+    c = compile_ride(ride_from_document(doc), threads=1)
+    move = c.segments[0]
+    assert c.bundle.verified and move.stats["solver"] == "ruckig along the path" and "replanned_moves" not in c.planning
+    # the spline through the middle keyframe (not a straight line), in about a tenth of a second: of the path speeds tried,
+    # the fastest profile (its bend's L‴ ~ 2e7 /m² takes most of the jerk at the highest one; 1.9 s there)
+    mid = move.path.evaluate(np.array([move.path.s_end / 2]))
+    assert np.linalg.norm(np.cross(mid.p[0] - [0, 0, 1.5], [0.0003, 0.00015, 0])) > 1e-9 and move.duration < 0.2

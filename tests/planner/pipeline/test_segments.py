@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from planner.base.errors import InfeasibleError
+from planner.base.errors import InfeasibleError, InputError
 from planner.model.ride import ride_from_document
 from planner.pipeline.compile import compile_ride
 from tests.conftest import ride_doc
@@ -58,3 +58,55 @@ def test_a_keyframe_time_before_its_segment_starts_names_the_keyframe_and_the_st
     assert str(ei.value).startswith("keyframes[2].t = 0.300 s is not after the segment start at ")
     assert r["kind"] == "requested time too short" and r["keyframe"] == 2 and r["segment"] == 1
     assert r["value"] == 0.3 and r["limit"] > 0.3 and r["time_s"] == r["limit"]
+
+
+HOME = [0, 0, 1.5, 0, 0, 0]  # williams2007's home pose
+
+
+@pytest.mark.parametrize("second", [{"pose": HOME}, {"pose": HOME, "interpolation": "ptp"}, {"pose": HOME, "stop": True}])
+def test_a_ride_that_never_moves_nor_holds_is_refused_by_name(second):
+    """Two keyframes at one pose (a spline or a PTP "move") were an empty track that crashed the
+    ride checks (spline) or Ruckig's checks (PTP: a move of no duration)."""
+    with pytest.raises(InputError) as ei:
+        compile_ride(ride_from_document(ride_doc(keyframes=[{"pose": HOME}, second])), threads=1)
+    assert ei.value.location == "keyframes" and "never moves and never holds" in str(ei.value)
+
+
+def test_a_ptp_keyframe_at_the_pose_the_platform_is_at_is_no_move_and_its_time_a_wait():
+    doc = ride_doc(keyframes=[{"pose": [0.1, 0, 1.5, 0, 0, 0], "t": 0}, {"pose": [0.1, 0, 1.5, 0, 0, 0], "interpolation": "ptp", "t": 1.0},
+                              {"pose": [0.1, 0, 1.5, 0, 0, 0], "interpolation": "ptp"}, {"pose": HOME, "interpolation": "ptp"}])
+    c = compile_ride(ride_from_document(doc), threads=1)
+    assert c.bundle.verified
+    assert [(s.kind, s.items) for s in c.segments] == [("hold", (1,)), ("ptp", (2, 3))]
+    assert c.segments[0].duration == pytest.approx(1.0) and c.segments[1].start == pytest.approx(1.0)
+
+
+def test_transitions_from_and_to_home_at_home_are_no_moves():
+    """A ride that starts (or ends) at the rig's home pose needs no transition: planning one was
+    a PTP move of no duration, which crashed its checks."""
+    doc = ride_doc(transitions={"from_home": True, "to_home": True},
+                   keyframes=[{"pose": HOME, "hold": 0.5}, {"pose": [0.1, 0, 1.5, 0, 0, 0]}, {"pose": HOME}])
+    c = compile_ride(ride_from_document(doc), threads=1)
+    assert c.bundle.verified and [s.kind for s in c.segments] == ["hold", "move"]
+
+
+def test_equal_rotations_are_one_pose_whatever_the_rounding():
+    """The arccos of the trace of RᵀR puts ~1e-8 rad between two equal rotations (its rounding):
+    three keyframes at one tilted pose passed for a move of 1e-8 m."""
+    tilted = [0.0246, 0.2307, 1.3359, -6.3684, 6.0154, -3.3415]  # (found so: a random ride's pose)
+    from planner.physics.transforms import (
+        poses_from_poses_deg,
+        rotations_from_euler_zyx,
+    )
+    from planner.trajectory.path import chord_knots, pose_steps
+
+    R = rotations_from_euler_zyx(poses_from_poses_deg(np.array([tilted, tilted]))[:, 3:])
+    P = np.array([tilted[:3], tilted[:3]])
+    assert pose_steps(P, R)[0] == 0.0 and chord_knots(P, R)[-1] > 0.0  # (the arccos: why pose_steps decides)
+    with pytest.raises(InputError) as ei:
+        compile_ride(ride_from_document(ride_doc(keyframes=[{"pose": tilted}, {"pose": tilted, "interpolation": "ptp", "stop": True},
+                                                            {"pose": tilted}])), threads=1)
+    assert "never moves" in str(ei.value)
+    with pytest.raises(InputError) as ei:
+        compile_ride(ride_from_document(ride_doc(keyframes=[{"pose": HOME}, {"pose": tilted}, {"pose": tilted}])), threads=1)
+    assert ei.value.location == "keyframes[2].pose" and "repeats the pose of keyframes[1]" in str(ei.value)

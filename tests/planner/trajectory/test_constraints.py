@@ -53,3 +53,25 @@ def test_ruckig_moves_difference_their_exact_acceleration(rig):
     dL2 = np.diff(L2, axis=0)
     est = 0.5 * (L3[1:] + L3[:-1]) * np.diff(s)[:, None]
     assert np.median(np.abs(dL2 - est)) < 1e-3 * np.abs(dL2).max()
+
+
+@pytest.mark.parametrize("name", ["spline_free", "spline_rest"])
+@pytest.mark.parametrize("speed, accel, jerk", [(0.5, 4.0, 50.0), (0.2, 0.5, 2.0), (1.0, 10.0, 500.0)])
+def test_path_rate_limits_keep_the_cables_within_their_limits(rig, name, speed, accel, jerk):
+    """ṡ, s̈, s⃛ within `path_rate_limits_from_path` keep every cable's speed, acceleration and
+    jerk within the limits (its bounds hold at its grid positions; a fine grid on a smooth path
+    leaves the rest within a hair)."""
+    from planner.trajectory.constraints import (
+        cable_rates_at_times,
+        path_rate_limits_from_path,
+    )
+    from planner.trajectory.scaling import SmoothTimeScaling
+
+    path = PATHS[name]()
+    v, a, j = path_rate_limits_from_path(rig, path, speed, accel, jerk, 2000)
+    assert v > 0 and a > 0 and j > 0
+    sc = SmoothTimeScaling.rest_to_rest(path.s_end, v, a, j)
+    _, vel, acc, jrk = cable_rates_at_times(rig, path, sc, np.linspace(0.0, sc.duration, 4001))
+    assert np.abs(vel).max() <= speed * (1 + 1e-3) and np.abs(acc).max() <= accel * (1 + 1e-3) and np.abs(jrk).max() <= jerk * (1 + 1e-3)
+    # and not far below: some limit is within a factor 2.5 of its bound (the fastest of the bounds tried)
+    assert max(np.abs(vel).max() / speed, np.abs(acc).max() / accel, np.abs(jrk).max() / jerk) >= 0.4

@@ -365,3 +365,16 @@ def test_a_last_block_of_a_few_samples_gives_the_whole_track_report(long_track, 
     cut = track.replace(**{k: np.asarray(getattr(track, k))[:K] for k in ("t", "p", "q", "v", "omega", "a", "alpha", "lengths", "speeds",
                                                                           "accels", "jerks", "tensions")})
     assert _report(cut, rig_doc, limits) == _one_block(monkeypatch, cut, rig_doc, limits)
+
+
+@pytest.mark.parametrize("K", [1, 2])
+def test_a_track_of_fewer_than_three_samples_fails_naming_its_samples(good, K):
+    """The derivative checks take differences over three samples: a shorter track (one read
+    from a file, say) is refused by name, not by a numpy error."""
+    track, rig_doc, limits = good
+    short = track.replace(**{f: np.asarray(getattr(track, f))[:K] for f in ("t", "p", "q", "v", "omega", "a", "alpha", "lengths", "speeds",
+                                                                          "accels", "jerks", "tensions")})
+    rep, bad = _failed(short, rig_doc, limits)
+    assert not rep["ok"] and bad == {"samples"} and rep["samples"] == K
+    check = next(c for c in rep["checks"] if c["name"] == "samples")
+    assert check["worst"] == K and check["limit"] == 3
