@@ -97,18 +97,20 @@ def _check_path_only(ctx: Context, path: PosePath, place: Place) -> None:
 
 def _check_hold(ctx: Context, i: int, R: np.ndarray, duration: float) -> None:
     """A held pose: the rider's static G there (gravity in the rider frame) must meet the
-    envelope for as long as the hold lasts; no timing can change that."""
+    envelope for as long as the hold lasts (a stop, `duration` 0: every level the envelope
+    allows for no time at all); no timing can change that."""
     G = R.T @ np.array([0.0, 0.0, ctx.rig.gravity]) / G0
     env = ctx.rig.file.safety.envelope
     for n, ax in enumerate("xyz"):
         for side in ("max", "min"):
             for allowed, g in getattr(env[ax], side):
                 beyond = G[n] > g if side == "max" else G[n] < g
-                if beyond and duration > allowed:
+                if beyond and (duration > allowed or allowed == 0):
+                    held = f"is held for {duration:g} s" if duration > 0 else "is a stop (the platform at rest there)"
                     raise InfeasibleError(
-                        f"keyframes[{i}] is held for {duration:g} s where the rider's static G{ax} is {G[n]:.3f} g, "
-                        f"{'above' if side == 'max' else 'below'} {g:g} g, which the envelope allows for at most {allowed:g} s; "
-                        f"no timing can help: tilt the pose less, or hold it shorter",
+                        f"keyframes[{i}] {held} where the rider's static G{ax} is {G[n]:.3f} g (the rig's gravity "
+                        f"{ctx.rig.gravity:g} m/s² in the rider's frame), {'above' if side == 'max' else 'below'} {g:g} g, which the "
+                        f"envelope allows for at most {allowed:g} s; no timing can help: tilt the pose less, or hold it shorter",
                         report=report("held pose outside the rider envelope", keyframe=i, constraint=f"rider G{ax}", value=float(G[n]),
                                       limit=float(g), allowed_s=float(allowed), requested_duration_s=float(duration), timing_can_help=False),
                     )

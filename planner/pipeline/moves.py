@@ -89,9 +89,11 @@ STOP_RESERVE = 0.97
 #: (1 − σ̇²) m_s + σ̇² m_n ≥ |σ̈| κ needs κ (the velocity's inertial wrench, in proportion to the
 #: speed) small beside the static margin m_s, which the path checks keep above the ride's
 #: tension margin (measured: a random rig's 12-keyframe move, 13 N of static margin, passed its
-#: stops at 35 % and at no rung above).
+#: stops at 35 % and at no rung above). The last three are for limits far below the stops' needs
+#: (measured: a rig with a cable acceleration limit of 0.001 m/s², whose 0.1 m move had no stop
+#: within the longest stop time at 15 % and has one at 8 %).
 RETRY_FRACTIONS = ((STOP_RESERVE, 1.0), (0.97, 0.9), (0.93, 0.8), (0.85, 0.65), (0.7, 0.5), (0.5, 0.3), (0.35, 0.2), (0.25, 0.12),
-                   (0.15, 0.06))
+                   (0.15, 0.06), (0.08, 0.03), (0.04, 0.015), (0.02, 0.006))
 #: The first rung a planned move is planned again from when the output rate did not resolve its
 #: timing: the rungs before it lower the fractions by 3-7 %, which left the dips of the three
 #: moves found (each verified from this one: 85 % of the speed and acceleration limits, 65 % of
@@ -145,6 +147,15 @@ def _plan_move(ctx: Context, path: PosePath, place: Place, first: int = 0):
     if got is not None:
         return got
     p0 = problems[0]
+    if all(is_envelope_run(v) for v in problems):  # (what the path's own G does, which slower only prolongs)
+        raise InfeasibleError(
+            f"{place.name()}: the rider feels {p0.constraint.removeprefix('rider ').removesuffix(' for [s]')} for {p0.value:.2f} s from "
+            f"t = {p0.time_s:.2f} s in every timing tried (down to {opts.limit_fraction * RETRY_FRACTIONS[-1][0]:.0%} of the limits), where "
+            f"the envelope allows {p0.limit:g} s: the path's own G there (its tilt, with the rig's gravity of "
+            f"{ctx.rig.gravity:g} m/s²) keeps it beyond that level, and slower only dwells there longer; tilt the keyframes there less",
+            report=report("rider envelope along the path", segment=place.segment, keyframe=place.first,
+                          violations=[v.to_dict() for v in problems], timing_can_help=False, **p0.to_dict()),
+        )
     cable = f" cable {p0.cable}" if p0.cable else ""
     raise InfeasibleError(
         f"{place.name()}: internal planner defect — the path passed every check no timing can fix, yet the jerk-limited "

@@ -153,6 +153,7 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
         memo(cache, "segments.keyframe", (ctx, p, R), lambda: _check_keyframe(ctx, i, p, R), disk=False)
 
     check_keyframe(0, pos, rot)
+    _check_hold(ctx, 0, rot, 0.0)  # (the ride starts at rest there)
 
     delay = 0.0  # how much later than authored the ride runs after stretched segments
 
@@ -195,6 +196,8 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
             continue
         pos_i, rot_i = _pose(it)
         check_keyframe(i, pos_i, rot_i)
+        if _is_stop(items, i):
+            _check_hold(ctx, i, rot_i, 0.0)  # (at rest there)
         run.append(i)
         if _is_stop(items, i) and it.interpolation == "ptp":
             start = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None

@@ -6,14 +6,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from planner.pipeline.context import Place, Violation
-from planner.pipeline.moves import MIN_PHASE_S, _untimed, min_phase_s, replan_rung
+from planner.pipeline.moves import MIN_PHASE_S, RETRY_FRACTIONS, _untimed, min_phase_s, replan_rung
 from planner.trajectory.canonical import TimingFailed
 from planner.trajectory.scaling import SmoothTimeScaling, jerk_for_phases
 
 
 def test_the_replan_ladders_step_and_end_where_they_say():
     assert [replan_rung("ptp", r) for r in (0, 1, 2, 4, 6, 7, 8)] == [2, 3, 4, 6, 8, 8, None]
-    assert [replan_rung("move", r) for r in (0, 3, 7, 8)] == [3, 4, 8, None]
+    last = len(RETRY_FRACTIONS) - 1
+    assert [replan_rung("move", r) for r in (0, 3, 7, last - 1, last)] == [3, 4, 8, last, None]
     assert [min_phase_s("ptp", r) for r in (0, 1, 2, 4, 6, 8)] == [0.0, 0.0, MIN_PHASE_S, 2 * MIN_PHASE_S, 4 * MIN_PHASE_S, 8 * MIN_PHASE_S]
     assert [min_phase_s("move", r) for r in (0, 2, 3, 4, 5)] == [0.0, 0.0, MIN_PHASE_S, 2 * MIN_PHASE_S, 4 * MIN_PHASE_S]
 

@@ -262,3 +262,52 @@ def test_a_short_run_through_several_keyframes_is_timed_along_its_spline():
     # the fastest profile (its bend's L‴ ~ 2e7 /m² takes most of the jerk at the highest one; 1.9 s there)
     mid = move.path.evaluate(np.array([move.path.s_end / 2]))
     assert np.linalg.norm(np.cross(mid.p[0] - [0, 0, 1.5], [0.0003, 0.00015, 0])) > 1e-9 and move.duration < 0.2
+
+
+def _rig_with(**changes):
+    """random_rig(100) with some of its document changed, and a ride of one 0.1 m move from home."""
+    from planner.rigs.loading import rig_from_document
+    from tests.random_rides import random_rig
+
+    doc = random_rig(100)
+    for key, value in changes.items():
+        if key in doc["limits"]:
+            doc["limits"][key] = value
+        else:
+            doc[key] = value
+    rig = rig_from_document(doc)
+    home = [float(x) for x in np.r_[rig.home_pose[:3], np.rad2deg(rig.home_pose[3:])]]
+    ride = {"format": "vss-ride/1", "name": "r", "rig": "x", "output_rate_hz": 100.0,
+            "keyframes": [{"pose": home}, {"pose": [home[0] + 0.1, home[1], home[2] + 0.05, 3, 0, 0]}]}
+    return rig, ride_from_document(ride)
+
+
+def test_a_stop_where_gravity_alone_breaks_the_envelope_is_named_before_timing():
+    """A rig of 30 m/s² gravity (a degenerate-rig hunt): at rest the rider feels 3.06 g, above
+    the 2 g the envelope never allows, and 0.10.5 timed every rung before calling it a planner
+    defect. Every stop is now checked like a hold of no duration."""
+    rig, ride = _rig_with(gravity_m_s2=30.0)
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride, rig=rig, threads=1)
+    r = ei.value.report
+    assert r["kind"] == "held pose outside the rider envelope" and r["keyframe"] == 0 and r["constraint"] == "rider Gz"
+    assert r["value"] == pytest.approx(30.0 / 9.80665, rel=1e-3) and str(ei.value).startswith("keyframes[0] is a stop")
+
+
+def test_a_move_whose_own_g_stays_beyond_a_level_is_named_not_called_a_defect():
+    """At 1.62 m/s² the rider feels 0.17 g all along, below the 0.2 g the envelope allows for
+    0.2 s: no timing can help, and the error says so (0.10.5: "internal planner defect")."""
+    rig, ride = _rig_with(gravity_m_s2=1.62)
+    with pytest.raises(InfeasibleError) as ei:
+        compile_ride(ride, rig=rig, threads=1)
+    r = ei.value.report
+    assert r["kind"] == "rider envelope along the path" and r["timing_can_help"] is False and r["segment"] == 0
+    assert "defect" not in str(ei.value) and "the rider feels Gz below 0.2 g for" in str(ei.value)
+
+
+def test_a_move_whose_stops_need_a_twentieth_of_the_limits_is_planned_there():
+    """A cable acceleration limit of 0.001 m/s²: a stop within the longest stop time needs the
+    move slower than the retries' 15 % (0.10.5: a planner defect); it verifies at 8 %."""
+    rig, ride = _rig_with(cable_accel_max_m_s2=0.001)
+    c = compile_ride(ride, rig=rig, threads=1)
+    assert c.bundle.verified and c.segments[0].stats["rung"] >= 9
