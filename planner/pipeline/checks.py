@@ -304,14 +304,21 @@ def _check_authored(ctx: Context, path: PosePath, place: Place, kind: str) -> fl
 #: Authored segments stretch by at most this factor, found to this relative tolerance.
 MAX_STRETCH = 8.0
 STRETCH_TOL = 0.005
+#: The largest share of a limit a stretch plans to, whatever `planning.limit_fraction` and
+#: `jerk_fraction` say: the closed form takes the peaks at the checked instants, and a peak
+#: between them can be higher (measured: a random rig's sine, stretched at limit_fraction 1.0, had
+#: a cable speed of 0.341001 m/s between its samples at 999.9 Hz, limit 0.341, and failed its
+#: verification and its safe stops).
+STRETCH_FRACTION_MAX = 0.999
 
 
 def _stretch(ctx: Context, path: PosePath, place: Place) -> float | None:
     """The smallest factor k ≤ MAX_STRETCH (to STRETCH_TOL) with which s = t / k meets every
     check and keeps the cable speed and acceleration within `planning.limit_fraction` of their
-    limits and the jerk within `planning.jerk_fraction` (the margin a planned move keeps: a
-    stretch is the planner's timing, and at the limits themselves the samples between the
-    checked instants can pass them: by 1.5e-6 m/s in a random ride's verification).
+    limits and the jerk within `planning.jerk_fraction`, each at most STRETCH_FRACTION_MAX (the
+    margin a planned move keeps: a stretch is the planner's timing, and at the limits themselves
+    the samples between the checked instants can pass them: by 1.5e-6 m/s in a random ride's
+    verification).
 
     Under s = t/k the cable speed, acceleration and jerk are exactly L'/k, L''/k², L'''/k³, so
     the kinematic limits give k in closed form; only the tension margin (the wrench is
@@ -322,7 +329,7 @@ def _stretch(ctx: Context, path: PosePath, place: Place) -> float | None:
         return not timed_violations(ctx, path, TimeScaling.stretched(path.s_end, k), place)
 
     _, L1, L2, L3 = cable_jerk_terms_from_path(ctx.rig, path, check_instants(path, TimeScaling.identity(path.s_end)))
-    f, fj = opts.limit_fraction, opts.jerk_fraction
+    f, fj = min(opts.limit_fraction, STRETCH_FRACTION_MAX), min(opts.jerk_fraction, STRETCH_FRACTION_MAX)
     k = max(1.0, float(np.abs(L1).max()) / (f * limits.cable_speed_max_m_s),
             float(np.sqrt(np.abs(L2).max() / (f * limits.cable_accel_max_m_s2))),
             float(np.cbrt(np.abs(L3).max() / (fj * limits.cable_jerk_max_m_s3))))

@@ -474,3 +474,19 @@ def test_an_authored_motion_the_output_rate_does_not_resolve_is_refused_naming_i
     assert str(ei.value).startswith("segment 3 (the motion, keyframes[4]): its sines vary faster than 20 Hz resolves")
     assert "lower its omega_rad_s, or raise output_rate_hz" in str(ei.value)
     assert _unresolved("sine", output_rate_hz=200.0).bundle.verified  # (at 200 Hz the same motion verifies)
+
+
+def test_a_stretch_at_limit_fraction_one_keeps_a_hair_below_the_limits():
+    """An edge-case hunt's ride on a random rig (tests/data/unresolved_moves.json "stretched"):
+    `limit_fraction: 1.0` and a sine stretched to meet a tightened cable speed limit of 0.341
+    m/s. The stretch's closed form took the peak at its checked instants, and between them the
+    speed reached 0.341001 m/s at 999.9 Hz: 0.10.7 called the verifier's refusal a planner
+    defect. A stretch now plans to at most `checks.STRETCH_FRACTION_MAX` of a limit."""
+    from planner.pipeline.checks import STRETCH_FRACTION_MAX
+
+    c = _unresolved("stretched")
+    assert c.bundle.verified and c.ride.planning.limit_fraction == 1.0
+    motion = c.segments[3]
+    assert motion.kind == "motion" and motion.stretch > 1.0
+    speed = {k["name"]: k for k in c.verification["checks"]}["cable_speed"]
+    assert speed["ok"] and speed["worst"] <= STRETCH_FRACTION_MAX * 0.341 * (1 + 1e-4)
