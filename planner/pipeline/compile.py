@@ -250,7 +250,7 @@ def _plan_sample_verify(ride: RideFile, rig: Rig, limits: Limits, ctx: Context, 
     call_all(ride_checks, threads_for(samples, threads) if processes else 1, processes=processes)
     clock["segments_and_timing"] = time.perf_counter() - t0
     if budget is not None:
-        budget.check(segments[-1].end if segments else 0.0, ride.output_rate_hz)
+        budget.check(end, ride.output_rate_hz)
     t1 = time.perf_counter()
     progress("sampling", 0.0)
     track = sample_segments(rig, segments, ride.output_rate_hz, threads=threads, limits=limits, margin=ride.planning.tension_margin_N,

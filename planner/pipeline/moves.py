@@ -192,7 +192,8 @@ def _retried(ctx: Context, path: PosePath, place: Place, rider, first: int = 0):
             problems = _violations(ctx, path, ts, place)
             if problems:
                 continue
-        return (ts, optimum, {**stats, "limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, "hurried": rider.hurry,
+        # (a profile along the path says the fractions it met, lowered from the rung's)
+        return (ts, optimum, {"limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, **stats, "hurried": rider.hurry,
                               "rung": attempt}), []
     return None, problems
 
@@ -242,7 +243,7 @@ def _along_path(ctx: Context, path: PosePath, place: Place, fraction: float, jer
     scale = 1.0
     for tries in range(1, ALONG_TRIES + 1):
         f = fraction * scale
-        stats = {"solver": "ruckig along the path", "tries": tries, "limit_fraction": f}
+        stats = {"solver": "ruckig along the path", "tries": tries, "limit_fraction": f, "jerk_fraction": jerk_fraction * scale}
         try:
             v, a, j = path_rate_limits_from_path(ctx.rig, path, f * lim.cable_speed_max_m_s, f * lim.cable_accel_max_m_s2,
                                                  jerk_fraction * scale * lim.cable_jerk_max_m_s3, ALONG_POINTS)

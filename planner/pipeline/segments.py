@@ -153,7 +153,8 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
         memo(cache, "segments.keyframe", (ctx, p, R), lambda: _check_keyframe(ctx, i, p, R), disk=False)
 
     check_keyframe(0, pos, rot)
-    _check_hold(ctx, 0, rot, 0.0)  # (the ride starts at rest there)
+    if not first.hold > 0:
+        _check_hold(ctx, 0, rot, 0.0)  # (the ride starts at rest there; a hold is checked as it is added)
 
     delay = 0.0  # how much later than authored the ride runs after stretched segments
 
@@ -196,8 +197,8 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
             continue
         pos_i, rot_i = _pose(it)
         check_keyframe(i, pos_i, rot_i)
-        if _is_stop(items, i):
-            _check_hold(ctx, i, rot_i, 0.0)  # (at rest there)
+        if _is_stop(items, i) and not it.hold > 0:
+            _check_hold(ctx, i, rot_i, 0.0)  # (at rest there; a hold is checked as it is added)
         run.append(i)
         if _is_stop(items, i) and it.interpolation == "ptp":
             start = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
@@ -252,8 +253,13 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
 
 
 def _already_there(p0: np.ndarray, R0: np.ndarray, p1: np.ndarray, R1: np.ndarray) -> bool:
-    """Is the pose (p1, R1) the pose (p0, R0), within POSE_EPS_M (`pose_steps`)?"""
-    return bool(pose_steps(np.array([p0, p1]), np.array([R0, R1]))[0] <= POSE_EPS_M)
+    """Is the pose (p1, R1) the pose (p0, R0) (`_one_pose`)?"""
+    return bool(_one_pose(pose_steps(np.array([p0, p1]), np.array([R0, R1])))[0])
+
+
+def _one_pose(steps: np.ndarray) -> np.ndarray:
+    """Which steps of `pose_steps` join one pose to itself: at most POSE_EPS_M of chord."""
+    return steps <= POSE_EPS_M
 
 
 def _euler_of(R: np.ndarray) -> np.ndarray:
@@ -294,11 +300,11 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
     P = np.array([p for p, _ in poses])
     R = np.array([r for _, r in poses])
     knots = chord_knots(P, R)
-    steps = pose_steps(P, R)
-    if len(run) == 2 and steps[0] < POSE_EPS_M:
+    same = _one_pose(pose_steps(P, R))
+    if len(run) == 2 and same[0]:
         return  # a stop at the pose the platform is already at (e.g. after a canned motion)
-    for j, st in enumerate(steps):
-        if st < POSE_EPS_M:
+    for j, repeat in enumerate(same):
+        if repeat:
             raise InputError(
                 f"keyframes[{run[j + 1]}] repeats the pose of keyframes[{run[j]}]; use hold to stay", location=f"keyframes[{run[j + 1]}].pose"
             )

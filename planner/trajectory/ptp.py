@@ -44,12 +44,9 @@ class PtpPath(PosePath):
 
     def __init__(self, p0, R0, p1, R1, *, v, a, j, min_duration: float | None = None):
         import ruckig
-        from scipy.spatial.transform import Rotation
 
         self.p0, self.R0 = np.asarray(p0, float), np.asarray(R0, float)
-        rv = Rotation.from_matrix(self.R0.T @ np.asarray(R1, float)).as_rotvec()
-        phi = float(np.linalg.norm(rv))
-        self.k = rv / phi if phi > ZERO_ROTATION_RAD else np.array([1.0, 0.0, 0.0])
+        self.k, phi = _axis_angle(self.R0, R1)
         self.k_base = self.R0 @ self.k
         inp = ruckig.InputParameter(4)
         inp.current_position = [*self.p0, 0.0]
@@ -102,6 +99,15 @@ class PtpPath(PosePath):
                           w=vel[..., 3:4] * self.k_base, dw=acc[..., 3:4] * self.k_base, dddp=dddp, ddw=ddw)
 
 
+def _axis_angle(R0, R1) -> tuple[np.ndarray, float]:
+    """The unit axis k (in R0's frame; x for no rotation) and angle φ [rad] with R1 = R0 exp(φ k̂)."""
+    from scipy.spatial.transform import Rotation
+
+    rv = Rotation.from_matrix(np.asarray(R0, float).T @ np.asarray(R1, float)).as_rotvec()
+    phi = float(np.linalg.norm(rv))
+    return (rv / phi if phi > ZERO_ROTATION_RAD else np.array([1.0, 0.0, 0.0])), phi
+
+
 def ptp_key(p0, R0, p1, R1, requested: float | None) -> tuple:
     """What a PTP move between two poses is planned from, as `PtpPath.planned_from` gives it."""
     return ("ptp", *(np.asarray(x, dtype=float) for x in (p0, R0, p1, R1)), None if not requested else float(requested))
@@ -135,10 +141,8 @@ def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction:
     fj = f * jerk_scale
     j = (fj * limits.cable_jerk_max_m_s3, fj * limits.cable_jerk_max_m_s3 / ANGULAR_LEVER_M)
     if min_phase_s > 0.0:  # (the longest position coordinate's distance, and the angle's)
-        from scipy.spatial.transform import Rotation
-
         d = float(np.abs(np.asarray(p1, float) - np.asarray(p0, float)).max())
-        phi = float(Rotation.from_matrix(np.asarray(R0, float).T @ np.asarray(R1, float)).magnitude())
+        phi = _axis_angle(R0, R1)[1]
         j = (jerk_for_phases(j[0], a[0], v[0], d, min_phase_s), jerk_for_phases(j[1], a[1], v[1], phi, min_phase_s))
     scale = 1.0
     last = None
