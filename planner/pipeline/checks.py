@@ -163,6 +163,28 @@ def check_instants(path: PosePath, timing) -> np.ndarray:
     return np.linspace(0.0, T, max(2, int(np.ceil(n))) + 1)
 
 
+def _rate_violations(limits, t: np.ndarray, vel: np.ndarray, acc: np.ndarray, jerk: np.ndarray, place: Place) -> list[Violation]:
+    """The cable speed, acceleration and jerk limits at the instants t (each its worst)."""
+    problems = []
+    for name, val, lim in (
+        ("cable_speed_max_m_s", np.abs(vel), limits.cable_speed_max_m_s),
+        ("cable_accel_max_m_s2", np.abs(acc), limits.cable_accel_max_m_s2),
+        ("cable_jerk_max_m_s3", np.abs(jerk), limits.cable_jerk_max_m_s3),
+    ):
+        k, c = np.unravel_index(np.argmax(val), val.shape)
+        if val[k, c] > lim:
+            problems.append(Violation(name, int(c) + 1, float(val[k, c]), lim, float(place.t_start + t[k])))
+    return problems
+
+
+def rate_violations(ctx: Context, path: PosePath, timing, place: Place) -> list[Violation]:
+    """The cable speed, acceleration and jerk of `timed_violations` alone (a screen: a fraction
+    of its cost, and every one of these is one of its violations)."""
+    t = check_instants(path, timing)
+    _, vel, acc, jerk = cable_rates_at_times(ctx.rig, path, timing, t)
+    return _rate_violations(ctx.limits, t, vel, acc, jerk, place)
+
+
 def timed_violations(ctx: Context, path: PosePath, timing, place: Place, *, tension_times: np.ndarray | None = None) -> list[Violation]:
     """Violations of a timed segment at its `check_instants`: exact cable speed, acceleration
     and jerk (the path's s-derivatives with the timing's); the tension margin with full
@@ -173,15 +195,7 @@ def timed_violations(ctx: Context, path: PosePath, timing, place: Place, *, tens
     t = check_instants(path, timing)
     L, vel, acc, jerk, ps_t, sd_t, sdd_t = cable_rates_at_times(rig, path, timing, t, with_sample=True)
     _length_range(limits, L, place, where=lambda k: {"time_s": float(place.t_start + t[k])})
-    problems = []
-    for name, val, lim in (
-        ("cable_speed_max_m_s", np.abs(vel), limits.cable_speed_max_m_s),
-        ("cable_accel_max_m_s2", np.abs(acc), limits.cable_accel_max_m_s2),
-        ("cable_jerk_max_m_s3", np.abs(jerk), limits.cable_jerk_max_m_s3),
-    ):
-        k, c = np.unravel_index(np.argmax(val), val.shape)
-        if val[k, c] > lim:
-            problems.append(Violation(name, int(c) + 1, float(val[k, c]), lim, float(place.t_start + t[k])))
+    problems = _rate_violations(limits, t, vel, acc, jerk, place)
     # tensions and stops from every other instant (a uniform time base for the stops' windows)
     every = slice(None, None, 2)
     ps2, sd2, sdd2 = ps_t.take(every), sd_t[every], sdd_t[every]

@@ -11,7 +11,7 @@ from ..trajectory.jerk import jerk_limited
 from ..trajectory.path import PosePath
 from ..trajectory.scaling import TimeScaling, jerk_for_phases
 from ..trajectory.topp import time_optimal
-from .checks import _check_path_only, is_envelope_run, timed_violations
+from .checks import _check_path_only, is_envelope_run, rate_violations, timed_violations
 from .context import Context, Place, Violation, report
 
 
@@ -25,6 +25,13 @@ PTP_REPLAN_JERK = 0.5
 #: 250 Hz, is jerk phases and little else: by the jerk alone its samples verified at 1/64, rung
 #: 6, not at 1/16; with phases of at least MIN_PHASE_S, at rung 2).
 PTP_REPLAN_RUNG, PTP_MAX_RUNG, PTP_REPLAN_STEP = 2, 8, 2
+#: The share of the cable speed, acceleration and jerk limits a PTP move of its own timing is
+#: checked against, as a planned move keeps STOP_RESERVE: its limits are raised to where its
+#: check passes (`trajectory.ptp._raised`), and at the check's very edge the samples between its
+#: instants broke them (measured: a random rig's move from home at 0.341001 m/s, limit 0.341, and
+#: 19 samples without a safe stop). A move of a requested duration is checked at the limits
+#: themselves, as before: it is not raised, and a tighter check could refuse its time.
+PTP_RESERVE = 0.97
 
 
 def ptp_args(ctx: Context, p0, R0, p1, R1, requested: float | None) -> tuple:
@@ -39,16 +46,28 @@ def _ptp(ctx: Context, p0, R0, p1, R1, requested: float | None, rung: int, place
     its path under the same constraints (what the ratio to optimal is measured against); or an
     InfeasibleError naming why. Its path is checked like every other (`_check_path_only`:
     lengths, static feasibility, interference), then timed, its jerk within PTP_REPLAN_JERK^rung
-    of the limits' (`rung` 0 but where the compile plans it again)."""
+    of the limits' (`rung` 0 but where the compile plans it again). A move of its own timing
+    (no `requested` duration) keeps PTP_RESERVE of the cable speed, acceleration and jerk limits
+    in its checks."""
+    import dataclasses
+
     from ..trajectory.ptp import PtpInfeasible, plan_ptp
+
+    lim = ctx.limits
+    held = ctx if requested else dataclasses.replace(ctx, limits=dataclasses.replace(
+        lim, cable_speed_max_m_s=PTP_RESERVE * lim.cable_speed_max_m_s, cable_accel_max_m_s2=PTP_RESERVE * lim.cable_accel_max_m_s2,
+        cable_jerk_max_m_s3=PTP_RESERVE * lim.cable_jerk_max_m_s3))
 
     def check(path):
         _check_path_only(ctx, path, place)
-        return timed_violations(ctx, path, TimeScaling.identity(path.s_end), place)
+        return timed_violations(held, path, TimeScaling.identity(path.s_end), place)
+
+    def screen(path):
+        return rate_violations(held, path, TimeScaling.identity(path.s_end), place)
 
     try:
         path, _, _ = plan_ptp(ctx.rig, ctx.limits, check, p0, R0, p1, R1, limit_fraction=ctx.opts.limit_fraction, requested=requested,
-                              jerk_scale=PTP_REPLAN_JERK**rung, min_phase_s=min_phase_s("ptp", rung))
+                              jerk_scale=PTP_REPLAN_JERK**rung, min_phase_s=min_phase_s("ptp", rung), screen=screen)
     except PtpInfeasible as exc:
         raise InfeasibleError(
             f"{place.name()}: {exc}",

@@ -414,12 +414,14 @@ def test_ptp_moves_whose_jerk_phases_the_output_rate_does_not_resolve_get_a_lowe
     """Another random rig's ride at 50 Hz: two rest-to-rest PTP moves meet at t = 10.2225 s with
     jerk phases of 12 ms (its jerk limit is high beside its acceleration limit), and the sample at
     10.22 s missed its velocities' differences by 0.2 m/s² (0.002 allowed). The PTP move is
-    planned again with a quarter of the jerk and verifies (at half the jerk it still missed)."""
+    planned again with a lower jerk and verifies: on 0.10.8 from a quarter of the jerk (at half it
+    still missed); from 0.11.0, whose PTP moves get their limits raised back as far as their checks
+    pass, at a sixteenth (rung 4, its jerk phases at least 40 ms)."""
     c = _unresolved("ptp")
     assert c.bundle.verified
-    assert c.planning["replanned_moves"] == [{"segment": 5, "kind": "ptp", "retry_rung": 2}]
+    assert c.planning["replanned_moves"] == [{"segment": 5, "kind": "ptp", "retry_rung": 4}]
     jerk = c.segments[5].path.key[7][0]  # (its own retries may lower all its limits further)
-    assert c.segments[5].kind == "ptp" and jerk <= 0.25 * c.limits.cable_jerk_max_m_s3 * c.ride.planning.limit_fraction * (1 + 1e-12)
+    assert c.segments[5].kind == "ptp" and jerk <= 0.0625 * c.limits.cable_jerk_max_m_s3 * c.ride.planning.limit_fraction * (1 + 1e-12)
 
 
 def test_a_ride_shorter_than_two_sample_intervals_is_refused_naming_the_rate():
@@ -462,16 +464,18 @@ def test_a_tiny_ptp_move_is_planned_again_until_the_output_rate_resolves_it():
 
 def test_an_authored_motion_the_output_rate_does_not_resolve_is_refused_naming_it():
     """An edge-case hunt's ride on a random rig (tests/data/unresolved_moves.json "sine"): a
-    0.2 s sine at 60 rad/s, stretched to 0.45 s, sampled at 20 Hz. Its samples' angular
-    accelerations miss their velocities' differences, and 0.10.5 called that a planner defect; it
-    is the motion as authored, refused naming the motion and what to change (as a sampled
-    motion's quantisation is)."""
+    0.2 s sine at 60 rad/s, stretched to 0.34 s, sampled at 20 Hz after a hold of 40 ms. Its
+    samples' accelerations miss their velocities' differences, and 0.10.5 called that a planner
+    defect; it is the motion as authored, refused naming the motion and what to change (as a
+    sampled motion's quantisation is). Whether 20 Hz resolves it depends on where the samples
+    fall on the sine (after a hold of 0.01–0.03 s it verifies): the hold fixes that phase (0.10.8's
+    ride reached the sine through three moves, and 0.11.0's faster PTP move among them moved it)."""
     with pytest.raises(InfeasibleError) as ei:
         _unresolved("sine")
     r = ei.value.report
-    assert r["kind"] == "samples unresolved at the output rate" and r["segment"] == 3 and r["keyframe"] == 4
+    assert r["kind"] == "samples unresolved at the output rate" and r["segment"] == 1 and r["keyframe"] == 1
     assert r["constraint"] in ("acceleration_consistency", "angular_acceleration_consistency") and r["value"] > r["limit"]
-    assert str(ei.value).startswith("segment 3 (the motion, keyframes[4]): its sines vary faster than 20 Hz resolves")
+    assert str(ei.value).startswith("segment 1 (the motion, keyframes[1]): its sines vary faster than 20 Hz resolves")
     assert "lower its omega_rad_s, or raise output_rate_hz" in str(ei.value)
     assert _unresolved("sine", output_rate_hz=200.0).bundle.verified  # (at 200 Hz the same motion verifies)
 

@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from planner.base.errors import InfeasibleError
 from planner.model.ride import ride_from_document
@@ -88,3 +90,74 @@ def test_ptp_on_the_first_keyframe_is_refused():
 
     with pytest.raises(InputError, match="interpolation"):
         ride_from_document(dict(DOC, keyframes=[dict(DOC["keyframes"][0], interpolation="ptp")]))
+
+
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(v=st.lists(st.floats(0.05, 3.0), min_size=4, max_size=4), a=st.lists(st.floats(0.05, 10.0), min_size=4, max_size=4),
+       j=st.lists(st.floats(0.1, 100.0), min_size=4, max_size=4), goal=st.lists(st.floats(-1.0, 1.0), min_size=4, max_size=4),
+       at_least=st.one_of(st.none(), st.floats(0.1, 10.0)), seed=st.integers(0, 2**32 - 1))
+def test_ruckig_states_are_ruckigs_own_at_every_time(v, a, j, goal, at_least, seed):
+    """The vectorised evaluation gives Ruckig's `at_time` bit for bit: at random times, the phase
+    switches and both ends, for time-synchronised moves (a coordinate that stays put among them)."""
+    import ruckig
+
+    from planner.trajectory.ptp import ruckig_states
+
+    inp = ruckig.InputParameter(4)
+    inp.current_position = [0.0, 0.3, -0.2, 0.1]
+    inp.target_position = [goal[0], 0.3, goal[2], goal[3]]
+    inp.max_velocity, inp.max_acceleration, inp.max_jerk = v, a, j
+    if at_least:
+        inp.minimum_duration = at_least
+    traj = ruckig.Trajectory(4)
+    assert ruckig.Ruckig(4).calculate(inp, traj) in (ruckig.Result.Working, ruckig.Result.Finished)
+    switches = np.concatenate([np.cumsum(p.t) for p in traj.profiles[0]])
+    t = np.clip(np.concatenate([np.random.default_rng(seed).uniform(0, traj.duration, 50), switches, [0.0, traj.duration]]),
+                0.0, traj.duration)
+    assert np.array_equal(ruckig_states(traj, t), np.array([traj.at_time(float(x)) for x in t]))
+
+
+def test_a_move_that_fails_on_one_kind_of_limit_gets_the_others_back():
+    """plan_ptp scales every pose-space limit alike until the move passes, then raises each kind
+    again as far as it passes: a check that only the acceleration fails ends with the speed and
+    jerk as the limits allow and the acceleration within RAISE_REL of where it starts to fail."""
+    from planner.rigs import load_rig
+    from planner.trajectory.ptp import RAISE_REL, plan_ptp
+
+    rig = load_rig("williams2007")
+    lim = rig.limits
+    a_ok = 0.37 * lim.cable_accel_max_m_s2  # (the check's own threshold on the pose-space acceleration)
+    checked = []
+
+    def check(path):
+        checked.append(path.key[6][0])
+        return ["acceleration"] if path.key[6][0] > a_ok else []
+
+    R = np.eye(3)
+    path, (sv, sa, sj), tries = plan_ptp(rig, lim, check, [0, 0, 1.5], R, [0.3, 0.1, 1.6], R, limit_fraction=1.0)
+    assert (sv, sj) == (1.0, 1.0)
+    assert a_ok / (1 + RAISE_REL) <= sa * lim.cable_accel_max_m_s2 <= a_ok
+    assert path.key[6][0] == sa * lim.cable_accel_max_m_s2 and tries == len(checked) < 30
+
+
+LOOSENABLE_PTP = ("cable_speed_max_m_s", "cable_accel_max_m_s2", "cable_jerk_max_m_s3")
+
+
+@pytest.mark.slow
+@settings(max_examples=30, deadline=None, derandomize=True)
+@given(key=st.sampled_from(LOOSENABLE_PTP), factor=st.floats(1.05, 1.6), seed=st.integers(0, 10**6))
+def test_loosening_a_limit_never_lengthens_a_ptp_move(rig, key, factor, seed):
+    """A PTP move between random feasible poses, with one cable limit tightened by `factor` and
+    then as the rig has it: the looser move lasts no longer, to RAISE_REL (0.10.8 scaled every
+    pose-space limit alike when one kind failed; a random ride's move lasted 1.02 s at a cable
+    acceleration limit of 7 m/s² and 0.93 s at 6)."""
+    from planner.trajectory.ptp import RAISE_REL
+    from tests.random_rides import feasible_pose
+
+    rng = np.random.default_rng(seed)
+    doc = {"format": "vss-ride/1", "name": "ptp-loosened", "rig": "williams2007", "output_rate_hz": 50.0,
+           "keyframes": [{"pose": feasible_pose(rig, rng)}, {"pose": feasible_pose(rig, rng), "interpolation": "ptp"}]}
+    tight = compile_ride(ride_from_document(doc | {"limits": {key: getattr(rig.limits, key) / factor}}), threads=1)
+    loose = compile_ride(ride_from_document(doc), threads=1)
+    (t_tight,), (t_loose,) = ([s.duration for s in c.segments if s.kind == "ptp"] for c in (tight, loose))
+    assert t_loose <= t_tight * (1 + RAISE_REL), (key, factor, seed)
