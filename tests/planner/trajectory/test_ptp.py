@@ -161,3 +161,17 @@ def test_loosening_a_limit_never_lengthens_a_ptp_move(rig, key, factor, seed):
     loose = compile_ride(ride_from_document(doc), threads=1)
     (t_tight,), (t_loose,) = ([s.duration for s in c.segments if s.kind == "ptp"] for c in (tight, loose))
     assert t_loose <= t_tight * (1 + RAISE_REL), (key, factor, seed)
+
+
+def test_a_looser_acceleration_limit_no_longer_lengthens_the_move_from_home():
+    """The edge-case hunt's ride (any_ride 13 on the paper rig, at 100 Hz): a transition from home
+    to a tilted pose. On 0.10.8 its PTP move took 0.93 s at a cable acceleration limit of 6 m/s²
+    and 1.02 s at 7 (its first try failed there, and all three pose-space limits were scaled
+    alike); now the looser limit's move is no longer, and both are shorter than either was."""
+    doc = {"format": "vss-ride/1", "name": "random-any-13", "rig": "williams2007", "output_rate_hz": 100.0,
+           "transitions": {"from_home": True, "to_home": False},
+           "keyframes": [{"pose": [0.3283, 0.3878, 1.2934, 7.5279, -10.0222, -1.4813]},
+                         {"pose": [-0.3064, 0.2512, 1.4732, -6.0413, 6.6405, 11.5015]}]}
+    six, seven = ([s.duration for s in compile_ride(ride_from_document(doc | {"limits": {"cable_accel_max_m_s2": a}}), threads=1).segments
+                   if s.kind == "ptp"][0] for a in (6.0, 7.0))
+    assert seven <= six < 0.93
