@@ -185,36 +185,87 @@ def _plan_move(ctx: Context, path: PosePath, place: Place, first: int = 0):
     )
 
 
+#: A planned move that passes only at a later rung is timed again between that rung's fractions
+#: and the failing rung's before it, bisected this many times; the fastest timing that passes
+#: wins (the rung's own among them). The rungs are coarse: the first later one lowers the jerk
+#: to 90 %, where a move that failed a stop at full jerk passed at 97.5 % (measured: the roller
+#: coaster's move 1.7596 s at 90 %, 1.7505 s at 97.5 %; a random ride's 0.975 s and 0.9384 s,
+#: where the same move with the acceleration limit a third lower had passed at full jerk in
+#: 0.9613 s: a looser limit gave the longer move). Both failed at 98.75 %: a third bisection
+#: cost each a timing (about 0.1 CPU-s) and found nothing.
+REFINE_STEPS = 2
+
+
 def _retried(ctx: Context, path: PosePath, place: Place, rider, first: int = 0):
     """(timing, optimum, stats) of the first of RETRY_FRACTIONS[first:] whose jerk-limited timing
-    passes every check, planned with `rider`, or None; and the last attempt's violations.
+    passes every check, planned with `rider`, or None; and the last attempt's violations. Past
+    `first`, the timing is refined toward the rung that failed before it (`_refined`).
     `stats["rung"]` is the index of the fractions it was planned at."""
-    rig, limits, opts = ctx.rig, ctx.limits, ctx.opts
+    opts = ctx.opts
     problems: list[Violation] = []
     optimum = None  # TOPP-RA at the ride's own fraction: what the result is compared with
-    for attempt, (f_va, f_j) in enumerate(RETRY_FRACTIONS[first:], start=first):
+    optima: dict[float, object] = {}  # TOPP-RA by fraction of the limits: the warm start at that fraction
+
+    def timed(f_va: float, f_j: float, rung: int):
+        """The jerk-limited timing at f_va of the speed and acceleration limits and f_j of the
+        jerk's (of the ride's own fractions); rung 0 warm-starts from `optimum`. Raises TimingFailed."""
         fraction = opts.limit_fraction * f_va
+        if rung == 0:
+            opt = optimum
+        elif (opt := optima.get(fraction)) is None:
+            opt = optima[fraction] = time_optimal(ctx.rig, path, ctx.limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
+                                                  n_points=opts.grid_points, rider=rider)
+        ts, stats = jerk_limited(ctx.rig, path, ctx.limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
+                                 jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt, rider=rider,
+                                 tension_reference=ctx.tension_reference)
+        return ts, {"limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, **stats}
+
+    for attempt, (f_va, f_j) in enumerate(RETRY_FRACTIONS[first:], start=first):
         try:
             if optimum is None:
-                optimum = time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction,
+                optimum = time_optimal(ctx.rig, path, ctx.limits, tension_margin=opts.tension_margin_N, limit_fraction=opts.limit_fraction,
                                        n_points=opts.grid_points, rider=rider)
-            opt = optimum if attempt == 0 else time_optimal(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
-                                                            n_points=opts.grid_points, rider=rider)
-            ts, stats = jerk_limited(rig, path, limits, tension_margin=opts.tension_margin_N, limit_fraction=fraction,
-                                     jerk_fraction=opts.jerk_fraction * f_j, n_points=opts.grid_points, optimal=opt, rider=rider,
-                                     tension_reference=ctx.tension_reference)
+            ts, stats = timed(f_va, f_j, attempt)
         except TimingFailed as exc:  # (then a profile along the path, which any path that passed its checks has)
+            fraction = opts.limit_fraction * f_va
             ts, stats, problems = _along_path(ctx, path, place, fraction, opts.jerk_fraction * f_j, min_phase_s("move", attempt))
             if ts is None:
                 raise _untimed(place, exc, stats, problems) from None
+            # (a profile along the path says the fractions it met, lowered from the rung's)
+            stats = {"limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j} | stats
         else:
             problems = _violations(ctx, path, ts, place)
             if problems:
                 continue
-        # (a profile along the path says the fractions it met, lowered from the rung's)
-        return (ts, optimum, {"limit_fraction": fraction, "jerk_fraction": opts.jerk_fraction * f_j, **stats, "hurried": rider.hurry,
-                              "rung": attempt}), []
+            if attempt > first:
+                ts, stats = _refined(ctx, path, place, timed, RETRY_FRACTIONS[attempt - 1], (f_va, f_j), attempt, ts, stats)
+        return (ts, optimum, {**stats, "hurried": rider.hurry, "rung": attempt}), []
     return None, problems
+
+
+def _refined(ctx: Context, path: PosePath, place: Place, timed, failed: tuple, passed: tuple, rung: int, ts, stats: dict):
+    """(timing, stats) of the fastest passing timing of a move whose fractions `passed` (of the
+    speed and acceleration, of the jerk) pass at `rung` and `failed` did not at the rung before:
+    `ts`, `stats`, or one of REFINE_STEPS bisected between the two (`timed`)."""
+    lo, hi = 0.0, 1.0  # from `failed` (0) to `passed` (1): lo fails, hi passes
+    best = (ts, stats)
+    tries = 0
+    for _ in range(REFINE_STEPS):
+        mid = 0.5 * (lo + hi)
+        f_va, f_j = (a + mid * (b - a) for a, b in zip(failed, passed, strict=True))
+        tries += 1
+        try:
+            trial, trial_stats = timed(f_va, f_j, rung)
+        except TimingFailed:
+            lo = mid
+            continue
+        if _violations(ctx, path, trial, place):
+            lo = mid
+            continue
+        hi = mid
+        if trial.duration < best[0].duration:
+            best = (trial, trial_stats)
+    return best[0], best[1] | {"refine_tries": tries}
 
 
 def _untimed(place: Place, exc: TimingFailed, stats: dict, problems: list[Violation]) -> InfeasibleError:
