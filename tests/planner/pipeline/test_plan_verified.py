@@ -154,12 +154,16 @@ def test_a_move_whose_stops_need_a_third_of_the_limits_is_planned_there():
     """Random rig 127's 12-keyframe move passes poses with 13 N of static tension margin: a stop
     from there needs the velocity's inertial wrench small beside it, and every retry down to
     50 % of the speed limit failed its stop check (a planner defect, 0.10.3). The retries now go
-    on down to 15 %; this one passes at 35 % and verifies."""
+    on down to 15 %; this one passes at 35 % and verifies, and from 0.12.0 (refined between that
+    rung and the one before) at a fraction between 35 % and 50 %."""
+    from planner.pipeline.moves import RETRY_FRACTIONS
+
     rig, ride = _on_random_rig(127, "authored", 3)
     c = compile_ride(ride, rig=rig, threads=1)
     assert c.bundle.verified
     (seg,) = c.segments
-    assert seg.stats["limit_fraction"] == pytest.approx(0.99 * 0.35)
+    assert RETRY_FRACTIONS[seg.stats["rung"]][0] == 0.35 and seg.stats["refine_tries"] > 0
+    assert 0.99 * 0.35 < seg.stats["limit_fraction"] < 0.99 * 0.5
     assert {k["name"]: k for k in c.verification["checks"]}["safe_stop"]["ok"]
 
 
