@@ -252,16 +252,30 @@ def is_envelope_run(v: Violation) -> bool:
     return v.constraint.startswith("rider G") and v.constraint.endswith(" g for [s]")
 
 
+#: How far short of an envelope level G is checked at a timed segment's instants, in instant
+#: spacings times G's largest rate (|dG/dt| at them, per axis). Between two instants G can pass
+#: the largest value they see by up to its rate times the spacing, and at a corner of a
+#: jerk-limited acceleration it does: a PTP move raised to its check's edge
+#: (`trajectory.ptp._raised`) saw 0.7996 g at its instants 1 ms apart, peaked at 0.8007 g between
+#: them, and a 500 Hz sample read 0.80003 g, beyond the envelope's instant level of 0.8 g (a
+#: random rig's ride, seed 40021). Checked so, G above a level at any instant makes both of its
+#: neighbouring instants count: a run of them lasts at least as long as the motion beyond it.
+RIDER_REACH = 1.0
+
+
 def _rider_violations(ctx: Context, t: np.ndarray, G: np.ndarray, dG: np.ndarray, place: Place) -> list[Violation]:
     """The rider envelope (per axis and side, each level for at most its time, measured one
-    instant long) and the onset limit at the instants t."""
+    instant long) and the onset limit at the instants t. Each level is checked short of itself
+    by RIDER_REACH (how far G moves in one instant's spacing at its fastest rate there), so the
+    output's samples, which fall between the instants, meet it too."""
     sf = ctx.rig.file.safety
     dt = float(t[1] - t[0])
+    reach = RIDER_REACH * dt * np.abs(dG).max(axis=0)  # (3,) [g]
     out = []
     for i, ax in enumerate("xyz"):
         for side in ("max", "min"):
             for allowed, g in getattr(sf.envelope[ax], side):
-                run, start = _longest_run(G[:, i] > g if side == "max" else G[:, i] < g)
+                run, start = _longest_run(G[:, i] > g - reach[i] if side == "max" else G[:, i] < g + reach[i])
                 if run and (run + 1) * dt > allowed:
                     out.append(Violation(ENVELOPE_RUN.format(axis=ax, side="above" if side == "max" else "below", g=g), None, run * dt,
                                          allowed, float(place.t_start + t[start])))

@@ -167,6 +167,54 @@ def test_a_move_whose_stops_need_a_third_of_the_limits_is_planned_there():
     assert {k["name"]: k for k in c.verification["checks"]}["safe_stop"]["ok"]
 
 
+@pytest.mark.parametrize("reach, found", [(1.0, True), (0.0, False)])
+def test_an_envelope_level_is_checked_short_of_itself_by_what_g_can_move_between_instants(rig, monkeypatch, reach, found):
+    """G with a corner (a jerk-limited acceleration's) peaking at 0.8007 g halfway between two
+    instants 1 ms apart, which see 0.7983 g: beyond the instant level of 0.8 g of the envelope
+    on y, which samples between the instants read. Checked short of the level by its reach
+    (RIDER_REACH × spacing × |dG/dt|: 4.8 g/s × 1 ms), the instants find it; at the level itself
+    (reach 0, as before) they did not."""
+    import planner.pipeline.checks as checks
+    from planner.pipeline.context import Context, Place
+    from planner.model.ride import Planning
+
+    monkeypatch.setattr(checks, "RIDER_REACH", reach)
+    t = np.linspace(0.0, 0.2, 201)
+    peak, slope = 0.1005, 4.8  # [s], [g/s]
+    G = np.zeros((t.size, 3))
+    G[:, 1] = 0.8007 - slope * np.abs(t - peak)
+    G[:, 2] = 1.0
+    dG = np.zeros_like(G)
+    dG[:, 1] = -slope * np.sign(t - peak)
+    assert G[:, 1].max() < 0.8 < 0.8007  # (the instants alone see no level broken)
+    got = checks._rider_violations(Context(rig, rig.limits, Planning()), t, G, dG, Place(0, (0, 1)))
+    assert any(v.constraint == "rider Gy above 0.8 g for [s]" for v in got) is found
+
+
+def test_a_ptp_move_raised_to_its_checks_edge_keeps_the_rider_envelope_between_its_instants():
+    """Random rig 40021's PTP ride at 500 Hz (a hunt of 0.12.0): its sixth move, its limits
+    raised until its check passed (`trajectory.ptp._raised`), saw at most 0.7996 g on y at its
+    instants, peaked at 0.8007 g between them, and a sample read 0.80003 g: beyond the envelope's
+    instant level of 0.8 g, so the verifier refused the track as a planner defect. Checked short
+    of each level by what G can move between instants, the move stays within it everywhere
+    (on a grid 200 times finer) and the track verifies."""
+    from planner.pipeline.checks import check_instants
+    from planner.trajectory.constraints import cable_rates_at_times
+    from planner.trajectory.rider import RiderLimits, rider_from_sample
+    from tests.random_rides import load_random_rig
+
+    rig = load_random_rig(40021)
+    c = compile_ride(ride_from_document(random_ride(rig, 40021, "ptp", rate_hz=500.0)), rig=rig, threads=1)
+    assert c.bundle.verified
+    seg = c.segments[5]
+    assert seg.kind == "ptp" and seg.items == (5, 6)
+    rider = RiderLimits.from_safety(rig.file.safety, rig.gravity)
+    t = np.linspace(0.0, seg.timing.duration, 200 * check_instants(seg.path, seg.timing).size)
+    _, _, _, _, ps, sd, sdd = cable_rates_at_times(rig, seg.path, seg.timing, t, with_sample=True)
+    G, _ = rider_from_sample(ps, sd, sdd, seg.timing.jerk_at(t), rider)
+    assert 0.79 < G[:, 1].max() <= 0.8
+
+
 # ------------------------------------------------------------ planning checks ⇒ the verifier
 
 
