@@ -15,4 +15,4 @@ from .base.dispatch import pin as _pin_cpu_dispatch
 
 _pin_cpu_dispatch()  # first, before numpy is imported: the same track bytes on every x86-64 machine
 
-__version__ = "0.12.1"
+__version__ = "0.12.2"

@@ -267,17 +267,22 @@ def _rider_violations(ctx: Context, t: np.ndarray, G: np.ndarray, dG: np.ndarray
     """The rider envelope (per axis and side, each level for at most its time, measured one
     instant long) and the onset limit at the instants t. Each level is checked short of itself
     by RIDER_REACH (how far G moves in one instant's spacing at its fastest rate there), so the
-    output's samples, which fall between the instants, meet it too."""
+    output's samples, which fall between the instants, meet it too. A run of instants beyond a
+    level lasts at least as long as the motion beyond it, less one spacing; the verifier counts
+    a sample for each period h of the output (`ctx.sample_period_s`), up to one period more than
+    the motion lasts, so a run of n instants lasts max(n + 1 spacings, n − 1 spacings + h)."""
     sf = ctx.rig.file.safety
     dt = float(t[1] - t[0])
+    h = ctx.sample_period_s
     reach = RIDER_REACH * dt * np.abs(dG).max(axis=0)  # (3,) [g]
     out = []
     for i, ax in enumerate("xyz"):
         for side in ("max", "min"):
             for allowed, g in getattr(sf.envelope[ax], side):
                 run, start = _longest_run(G[:, i] > g - reach[i] if side == "max" else G[:, i] < g + reach[i])
-                if run and (run + 1) * dt > allowed:
-                    out.append(Violation(ENVELOPE_RUN.format(axis=ax, side="above" if side == "max" else "below", g=g), None, run * dt,
+                lasts = max(run + 1, run - 1 + h / dt) * dt if run else 0.0
+                if lasts > allowed:
+                    out.append(Violation(ENVELOPE_RUN.format(axis=ax, side="above" if side == "max" else "below", g=g), None, lasts,
                                          allowed, float(place.t_start + t[start])))
     k, c = np.unravel_index(int(np.argmax(np.abs(dG))), dG.shape)
     if abs(dG[k, c]) > sf.onset_max_g_s:

@@ -21,12 +21,15 @@ class Context:
     compile plans again because the output rate did not resolve their samples: a planned move
     (by its path) from a later rung of `moves.RETRY_FRACTIONS`, a PTP move (by its
     `trajectory.ptp.ptp_key`) with a lower jerk; the rung is an argument of the move's step, so
-    it is no part of `content_key`."""
+    it is no part of `content_key`. `sample_period_s`: the output's sample spacing (1 / its
+    rate; 0 where there is none), which the verifier measures the rider envelope's durations in
+    (`checks._rider_violations`)."""
 
     rig: Rig
     limits: Limits
     opts: Planning
     slower: tuple[tuple[str, int], ...] = ()
+    sample_period_s: float = 0.0
 
     def first_rung(self, planned_from) -> int:
         """The rung a move is planned at (0 unless in `slower`): a path, or a PTP move's key."""
@@ -44,12 +47,12 @@ class Context:
 
     def content_key(self) -> str:
         """What the steps' results depend on (`planner.base.cache`): the rig (with the ride's
-        limits and safety), the limits and the options, by value (computed once)."""
+        limits and safety), the limits, the options and the sample period, by value (computed once)."""
         key = self.__dict__.get("_content_key")
         if key is None:
             from ..base.cache import fingerprint
 
-            key = self.__dict__["_content_key"] = fingerprint(self.rig, self.limits, self.opts)
+            key = self.__dict__["_content_key"] = fingerprint(self.rig, self.limits, self.opts, self.sample_period_s)
         return key
 
     @functools.cached_property

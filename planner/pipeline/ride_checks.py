@@ -123,8 +123,11 @@ ENVELOPE_RATE_HZ = 100.0
 
 def check_envelope_runs(ctx: Context, segments, cache=None) -> None:
     """Raise an InfeasibleError when the rider is beyond an envelope level for longer than it
-    allows across segment joins (each segment's own runs were checked with it), naming the
-    keyframes of the run: no timing helps there (it is the poses' own static G)."""
+    allows across segment joins, naming the keyframes of the run: no timing helps there (it is
+    the poses' own static G). A run within one timed segment is that segment's own, checked
+    with it at its finer instants (`checks._rider_violations`): at this check's coarser rate it
+    could only seem longer (measured: a random rig's PTP move 0.21 s beyond a 0.2 s level here,
+    where its own check, which the track verified with, found it within)."""
     t, which, G = rider_of_segments(ctx, segments, ENVELOPE_RATE_HZ, cache)
     dt = 1.0 / ENVELOPE_RATE_HZ
     env = ctx.rig.file.safety.envelope
@@ -136,8 +139,10 @@ def check_envelope_runs(ctx: Context, segments, cache=None) -> None:
                     continue
                 edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(np.int8), [0]])))
                 starts, ends = edges[::2], edges[1::2]
-                k = int(np.argmax(ends - starts))
-                run = (ends[k] - starts[k] + 1) * dt
+                own = np.array([which[a] == which[b - 1] and segments[which[a]].kind != "hold" for a, b in zip(starts, ends)])
+                lasts = np.where(own, 0, ends - starts + 1) * dt
+                k = int(np.argmax(lasts))
+                run = float(lasts[k])
                 if run > allowed:
                     segs = sorted({int(x) for x in which[starts[k] : ends[k]]})
                     kfs = sorted({i for j in segs for i in segments[j].items})

@@ -85,7 +85,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     as with one. With a `cache`, a costly step whose exact inputs it has seen returns the result
     it stored then (`_cached`): the same segments again. `slower`: see `Context`."""
     if threads <= 1:
-        return _build_segments(ride, Context(rig, limits, ride.planning, slower), progress, _cached(_in_place, cache), cache)
+        return _build_segments(ride, Context(rig, limits, ride.planning, slower, 1.0 / ride.output_rate_hz), progress, _cached(_in_place, cache), cache)
     from concurrent.futures import ThreadPoolExecutor
 
     from ..base.parallel import fork_available, fork_pool, terminate_workers
@@ -95,7 +95,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         pool = fork_pool(threads)
     else:
         pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
-    ctx = Context(rig, limits, ride.planning, slower)  # one for both passes: the steps are keyed by its identity
+    ctx = Context(rig, limits, ride.planning, slower, 1.0 / ride.output_rate_hz)  # one for both passes: the steps are keyed by its identity
     try:
         ahead = _Ahead(pool)
         call = _cached(ahead, cache)

@@ -215,6 +215,42 @@ def test_a_ptp_move_raised_to_its_checks_edge_keeps_the_rider_envelope_between_i
     assert 0.79 < G[:, 1].max() <= 0.8
 
 
+@pytest.mark.parametrize("period, found", [(0.0, False), (0.001, False), (0.02, True)])
+def test_a_run_beyond_a_level_lasts_as_the_output_samples_count_it(rig, period, found):
+    """Instants 1 ms apart see G above the 0.6 g level on y (allowed 0.2 s) for 190 of them: the
+    motion there lasts at most 0.189 s, which the instants measure as 0.191 s. At 1 kHz the
+    verifier counts at most 0.190 s; at 50 Hz (a sample each 20 ms) up to 0.209 s, one period
+    more than the motion: the check counts that too, and finds the run too long."""
+    from planner.model.ride import Planning
+    from planner.pipeline.checks import _rider_violations
+    from planner.pipeline.context import Context, Place
+
+    t = np.arange(400) * 0.001
+    G = np.zeros((t.size, 3))
+    G[:, 2] = 1.0
+    G[100:290, 1] = 0.65  # (flat: no reach, the run as it is)
+    ctx = Context(rig, rig.limits, Planning(), sample_period_s=period)
+    got = [v for v in _rider_violations(ctx, t, G, np.zeros_like(G), Place(0, (0, 1))) if v.constraint == "rider Gy above 0.6 g for [s]"]
+    assert bool(got) is found
+    if found:
+        assert got[0].value == pytest.approx(0.189 + 0.02) and got[0].limit == 0.2
+
+
+def test_a_run_within_one_ptp_move_is_its_own_checks_not_the_ride_checks():
+    """Random rig 50024's PTP ride at 250 Hz (a hunt of 0.12.1): its sixth move, raised to its
+    check's edge, is beyond the 0.6 g level on y for just under the 0.2 s allowed, by its own
+    check at 1 ms instants. The ride-wide check at 100 Hz measured that run as 0.21 s and refused
+    the ride as the poses' static G ('tilt them less'), which no pose there is near. A run within
+    one timed segment is now left to that segment's check; the track verifies."""
+    from tests.random_rides import load_random_rig
+
+    rig = load_random_rig(50024)
+    c = compile_ride(ride_from_document(random_ride(rig, 50024, "ptp", rate_hz=250.0)), rig=rig, threads=1)
+    assert c.bundle.verified
+    gy = {k["name"]: k for k in c.verification["checks"]}["rider_gy"]
+    assert gy["ok"] and 0.0 <= gy["margin"] < 0.02  # (at the edge of a level's time: 4 ms from it)
+
+
 # ------------------------------------------------------------ planning checks ⇒ the verifier
 
 
