@@ -84,8 +84,9 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
     from this one (`planner.base.parallel.fork_pool`); the segments, and any error, are the same
     as with one. With a `cache`, a costly step whose exact inputs it has seen returns the result
     it stored then (`_cached`): the same segments again. `slower`: see `Context`."""
+    period = 1.0 / ride.output_rate_hz
     if threads <= 1:
-        return _build_segments(ride, Context(rig, limits, ride.planning, slower, 1.0 / ride.output_rate_hz), progress, _cached(_in_place, cache), cache)
+        return _build_segments(ride, Context(rig, limits, ride.planning, slower, period), progress, _cached(_in_place, cache), cache)
     from concurrent.futures import ThreadPoolExecutor
 
     from ..base.parallel import fork_available, fork_pool, terminate_workers
@@ -95,7 +96,7 @@ def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progre
         pool = fork_pool(threads)
     else:
         pool = ThreadPoolExecutor(threads, thread_name_prefix="vss-plan")
-    ctx = Context(rig, limits, ride.planning, slower, 1.0 / ride.output_rate_hz)  # one for both passes: the steps are keyed by its identity
+    ctx = Context(rig, limits, ride.planning, slower, period)  # one for both passes: the steps are keyed by its identity
     try:
         ahead = _Ahead(pool)
         call = _cached(ahead, cache)
