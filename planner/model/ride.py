@@ -203,7 +203,43 @@ class RideFile(_Frozen):
                 last_t = it.t
         if len(self.keyframes) == 1 and self.keyframes[0].hold == 0:
             raise ValueError("keyframes: one keyframe without a hold is an empty ride")
+        for run in runs_of(self.keyframes):
+            timed = [self.keyframes[k].t is not None for k in run[1:]]
+            if not all(timed) and any(timed[:-1]):
+                with_t = [run[1 + j] for j, x in enumerate(timed) if x]
+                without = [run[1 + j] for j, x in enumerate(timed) if not x]
+                raise ValueError(
+                    f"keyframes[{without[0]}].t: keyframes {with_t} have a time and {without} do not, between the same stops; give t "
+                    f"to all or none of them (a time on the closing stop alone is an arrival time), or add stop: true"
+                )
         return self
+
+
+def is_stop(items: list, i: int) -> bool:
+    """Whether the platform comes to rest at keyframe i of a ride's `items`: the last one, a
+    hold, `stop: true`, a PTP move into it, or a PTP move or canned motion after it."""
+    it = items[i]
+    last = i == len(items) - 1
+    nxt = None if last else items[i + 1]
+    nxt_rest = isinstance(nxt, tuple(MOTIONS.values())) or (isinstance(nxt, Keyframe) and nxt.interpolation == "ptp")
+    return last or it.hold > 0 or it.stop or nxt_rest or it.interpolation == "ptp"
+
+
+def runs_of(items: list) -> list[list[int]]:
+    """The runs of a ride's spline moves, as `planner.pipeline.segments` plans or authors them:
+    the indices of the stop or canned motion each starts from and of its keyframes up to the
+    stop that ends it (a PTP move and a canned motion are not runs)."""
+    runs, run = [], [0]
+    for i in range(1, len(items)):
+        if not isinstance(items[i], Keyframe):
+            run = [i]
+            continue
+        run.append(i)
+        if is_stop(items, i):
+            if items[i].interpolation != "ptp":
+                runs.append(run)
+            run = [i]
+    return runs
 
 
 def ride_json_schema() -> dict[str, Any]:

@@ -12,7 +12,7 @@ from ..base.cache import ContentCache, memo
 from ..base.errors import InfeasibleError, InputError
 from ..base.units import POSE_EPS_M, TIME_EPS_S
 from ..model.limits import Limits
-from ..model.ride import MOTIONS, Keyframe, RideFile, SamplesMotion, SineMotion
+from ..model.ride import Keyframe, RideFile, SamplesMotion, SineMotion, is_stop
 from ..model.rig import Rig
 from ..physics.transforms import poses_from_poses_deg, rotations_from_euler_zyx
 from ..trajectory.path import PosePath, SampledPath, SinePath, SplinePath, StationaryPath, chord_knots, pose_steps
@@ -65,14 +65,6 @@ class Segment:
 def _pose(kf: Keyframe) -> tuple[np.ndarray, np.ndarray]:
     q = poses_from_poses_deg(np.array(kf.pose, dtype=float))
     return q[:3], rotations_from_euler_zyx(q[3:])
-
-
-def _is_stop(items, i: int) -> bool:
-    it = items[i]
-    last = i == len(items) - 1
-    nxt = None if last else items[i + 1]
-    nxt_rest = isinstance(nxt, tuple(MOTIONS.values())) or (isinstance(nxt, Keyframe) and nxt.interpolation == "ptp")
-    return last or it.hold > 0 or it.stop or nxt_rest or it.interpolation == "ptp"
 
 
 def build_segments(ride: RideFile, rig: Rig, limits: Limits, *, progress: Progress = _noop, threads: int = 1,
@@ -198,10 +190,10 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
             continue
         pos_i, rot_i = _pose(it)
         check_keyframe(i, pos_i, rot_i)
-        if _is_stop(items, i) and not it.hold > 0:
+        if is_stop(items, i) and not it.hold > 0:
             _check_hold(ctx, i, rot_i, 0.0)  # (at rest there; a hold is checked as it is added)
         run.append(i)
-        if _is_stop(items, i) and it.interpolation == "ptp":
+        if is_stop(items, i) and it.interpolation == "ptp":
             start = segs[-1].path.evaluate(np.array([segs[-1].path.s_end])) if segs else None
             p_from = start.p[0] if start is not None else _pose(items[0])[0]
             r_from = start.R[0] if start is not None else _pose(items[0])[1]
@@ -220,7 +212,7 @@ def _build_segments(ride: RideFile, ctx: Context, progress: Progress, call, cach
                 add("hold", [i], StationaryPath(pos, rot, it.hold), TimeScaling.identity(it.hold), True)
             run = [i]
             continue
-        if _is_stop(items, i):
+        if is_stop(items, i):
             _move(ride, ctx, run, segs, add, lambda: t_now, delay, call)
             pos, rot = pos_i, rot_i
             # arrival at a timed stop keyframe earlier than its time: wait
@@ -320,14 +312,7 @@ def _move(ride: RideFile, ctx: Context, run: list[int], segs, add, now, delay: f
         k = call(_check_authored, (ctx, path), (Place(seg_index, tuple(run), t_start), "move"), guess=1.0)
         add("move", run, path, _authored_timing(path, k), True, stretch=k)
         return
-    if any(timed[:-1]):
-        with_t = [run[1 + j] for j, x in enumerate(timed) if x]
-        without = [run[1 + j] for j, x in enumerate(timed) if not x]
-        raise InputError(
-            f"keyframes {with_t} have a time and {without} do not, between the same stops; give t to all or none "
-            f"of them (a time on the closing stop alone is an arrival time), or add stop: true",
-            location=f"keyframes[{without[0]}].t",
-        )
+    # (a run with some of its keyframes timed and others not is refused as the ride is read: model.ride.runs_of)
     path = SplinePath.shared(knots, P, R, ends="free")
     ts, opt, stats = call(_planned_move, (ctx, path, ctx.first_rung(path)), (Place(seg_index, tuple(run), t_start),), guess=_NO_PLAN)
     add("move", run, path, ts, False, None if opt is None else opt.duration, stats=stats)

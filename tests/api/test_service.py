@@ -140,6 +140,9 @@ def test_body_size_limit(server):
         (dict(SMALL_RIDE, output_rate_hz=5000), 422, "output_rate_hz"),
         (dict(SMALL_RIDE, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}] + [{"pose": [0.001 * i, 0, 1.5, 0, 0, 0]} for i in range(1, 120)]), 422, "service limit"),
         (dict(SMALL_RIDE, colour="red"), 422, "colour"),
+        # (a run with some keyframes timed: refused as it is read, not as a failed job)
+        (dict(SMALL_RIDE, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.1, 0, 1.5, 0, 0, 0], "t": 1.0},
+                                     {"pose": [0.1, 0.1, 1.5, 0, 0, 0]}]), 422, "keyframes[2].t: keyframes [1] have a time"),
     ],
 )
 def test_bad_rides_are_problems_not_500s(server, doc, status, words):

@@ -1,7 +1,7 @@
 import pytest
 
 from planner.base.errors import InputError
-from planner.model.ride import load_ride, ride_from_document, ride_json_schema, ride_sha256
+from planner.model.ride import load_ride, ride_from_document, ride_json_schema, ride_sha256, runs_of
 from tests.conftest import RIDES, ride_doc
 
 
@@ -43,6 +43,8 @@ def test_sample_rides_parse(path):
         ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.6, 0, 0, 0], "t": 3}, {"pose": [0, 0, 1.7, 0, 0, 0], "t": 2}]},
          "keyframes", "must not decrease"),
         ({"keyframes": []}, "keyframes", "at least 1"),
+        ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1.6, 0, 0, 0], "t": 1}, {"pose": [0, 0.1, 1.6, 0, 0, 0]},
+                        {"pose": [0, 0.1, 1.5, 0, 0, 0]}]}, "keyframes[2].t", "keyframes [1] have a time and [2, 3] do not"),
         # every number is finite and within a physical range (issue 16)
         ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [float("nan"), 0, 1.6, 0, 0, 0]}]}, "keyframes[1].pose[0]", "finite"),
         ({"keyframes": [{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0, 0, 1e308, 0, 0, 0]}]}, "keyframes[1].pose", "less than or equal"),
@@ -111,3 +113,41 @@ def test_samples_motion_is_one_item_with_its_duration():
     m = r.keyframes[1]
     assert len(r.keyframes) == 2 and m.motion == "samples" and m.duration == pytest.approx(60.0)
     assert ride_json_schema()["$defs"]["SamplesMotion"]["properties"]["motion"]["const"] == "samples"
+
+
+def _kf(t=None, **kw):
+    return {"pose": [0, 0, 1.5, 0, 0, 0], **({} if t is None else {"t": t}), **kw}
+
+
+def test_runs_are_the_spline_moves_between_stops():
+    """The runs the segments plan or author: from a stop (or a canned motion) to the next stop;
+    a PTP move and a motion are none."""
+    sine = {"motion": "sine", "duration": 2, "amplitude": [0, 0, 0.05, 0, 0, 0], "omega_rad_s": [0, 0, 3, 0, 0, 0]}
+    items = [_kf(), _kf(), _kf(hold=1), _kf(interpolation="ptp"), _kf(), sine, _kf(), _kf(stop=True), _kf()]
+    ride = ride_from_document(ride_doc(keyframes=[dict(k, pose=[0.01 * i, 0, 1.5, 0, 0, 0]) if "pose" in k else k
+                                                  for i, k in enumerate(items)]))
+    assert runs_of(ride.keyframes) == [[0, 1, 2], [3, 4], [5, 6, 7], [7, 8]]
+
+
+@pytest.mark.parametrize("times, ok", [
+    ((None, None, None), True),  # planned
+    ((1, 2, 3), True),  # authored
+    ((None, None, 3), True),  # an arrival time on the closing stop alone
+    ((1, None, 3), False),
+    ((1, None, None), False),
+    ((None, 2, None), False),
+])
+def test_a_run_is_timed_wholly_or_only_at_its_closing_stop(times, ok):
+    kfs = [_kf()] + [_kf(t, pose=[0.05 * (j + 1), 0, 1.5, 0, 0, 0]) for j, t in enumerate(times)]
+    if ok:
+        ride_from_document(ride_doc(keyframes=kfs))
+    else:
+        with pytest.raises(InputError, match="have a time and .* do not, between the same stops"):
+            ride_from_document(ride_doc(keyframes=kfs))
+
+
+def test_a_stop_makes_a_timed_keyframe_and_untimed_ones_two_runs():
+    kfs = [_kf()] + [_kf(t, pose=[0.05 * (j + 1), 0, 1.5, 0, 0, 0]) for j, t in enumerate((1, None, None))]
+    kfs[1]["stop"] = True
+    ride = ride_from_document(ride_doc(keyframes=kfs))
+    assert runs_of(ride.keyframes) == [[0, 1], [1, 2, 3]]
