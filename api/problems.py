@@ -50,15 +50,17 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(RequestValidationError)
     async def _validation(request: Request, exc: RequestValidationError):
-        from planner.base.errors import _loc
+        from planner.base.errors import pydantic_error_item
 
         raw = exc.errors()
         if raw and all(tuple(e.get("loc", ())) == ("header", "if-match") and e.get("type") == "missing" for e in raw):
             return problem_response(428, "Precondition required", "send If-Match with the ride's ETag (from GET): "
                                     "changing or deleting a ride without it could overwrite someone else's revision",
                                     request.url.path, errors=[{"loc": "If-Match", "msg": "required"}])
-        errors = [{"loc": _loc(tuple(e.get("loc", ()))[1:] if e.get("loc", ("",))[0] == "body" else tuple(e.get("loc", ()))),
-                   "msg": str(e.get("msg", "")).removeprefix("Value error, ")} for e in raw]
+        errors = []
+        for e in raw:  # (a request body's locations start with "body")
+            loc, msg, _ = pydantic_error_item(e, skip=int(tuple(e.get("loc", ()))[:1] == ("body",)))
+            errors.append({"loc": loc, "msg": msg})
         detail = f"{errors[0]['loc']}: {errors[0]['msg']}" if errors else "invalid request"
         return problem_response(422, "Invalid request", detail, request.url.path, errors=errors)
 

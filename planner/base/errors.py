@@ -94,6 +94,22 @@ def _loc(parts: tuple, *, tag_is_key: bool = False) -> str:
     return out
 
 
+def pydantic_error_item(err: dict, skip: int = 0) -> tuple[str, str, tuple]:
+    """(location, message, raw location) of one error of a pydantic `ValidationError.errors()`,
+    its first `skip` location parts left out (FastAPI's "body"): ``keyframes[3].pose``, the
+    message without pydantic's "Value error, ", and a model validator's message that names its
+    own field (``keyframes[3].t: ...``) at that field."""
+    raw = tuple(err.get("loc", ()))[skip:]
+    loc = _loc(raw, tag_is_key=err.get("type") == "union_tag_invalid")
+    msg = str(err.get("msg", "invalid")).removeprefix("Value error, ")
+    m = re.match(r"^([A-Za-z_][\w\[\]\.]*): (.*)$", msg, re.S)
+    if m and "[" in m.group(1):  # a model validator naming its own field: keyframes[3].t: ...
+        loc = f"{loc}.{m.group(1)}" if loc else m.group(1)
+        msg = m.group(2)
+        raw = raw + tuple(int(x) if x.isdigit() else x for x in re.findall(r"[A-Za-z_]\w*|\d+", m.group(1)))
+    return loc, msg, raw
+
+
 def format_pydantic_errors(exc: Any, prefix: str = "", *, model: Any = None, text: str | None = None,
                            source: str | None = None) -> InputError:
     """One `InputError` from a pydantic `ValidationError` listing every offending field
@@ -103,14 +119,7 @@ def format_pydantic_errors(exc: Any, prefix: str = "", *, model: Any = None, tex
     message starts with ``source:line:column``."""
     items = []
     for err in exc.errors():
-        raw = tuple(err.get("loc", ()))
-        loc = _loc(raw, tag_is_key=err.get("type") == "union_tag_invalid")
-        msg = str(err.get("msg", "invalid")).removeprefix("Value error, ")
-        m = re.match(r"^([A-Za-z_][\w\[\]\.]*): (.*)$", msg, re.S)
-        if m and "[" in m.group(1):  # a model validator naming its own field: keyframes[3].t: ...
-            loc = f"{loc}.{m.group(1)}" if loc else m.group(1)
-            msg = m.group(2)
-            raw = raw + tuple(int(x) if x.isdigit() else x for x in re.findall(r"[A-Za-z_]\w*|\d+", m.group(1)))
+        loc, msg, raw = pydantic_error_item(err)
         if err.get("type") == "extra_forbidden" and model is not None and raw:
             msg += _suggestion(model, raw)
         item: dict[str, Any] = {"loc": f"{prefix}.{loc}" if prefix and loc else (prefix or loc), "msg": msg}

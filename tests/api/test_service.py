@@ -152,6 +152,20 @@ def test_bad_rides_are_problems_not_500s(server, doc, status, words):
     assert r.headers["content-type"] == "application/problem+json" and words in json.dumps(body)
 
 
+@pytest.mark.parametrize("kf2, loc, words", [
+    ({"pose": [0.1, 0.1, 1.5, 0, 0, 0]}, "keyframes[2].t", "keyframes [1] have a time and [2] do not"),
+    ({"pose": [0.1, 0.1, 1.5, 0, 0, 0], "t": 0.5}, "keyframes[2].t", "times must not decrease"),
+])
+def test_a_rides_own_check_names_the_field_it_is_about(server, kf2, loc, words):
+    """A check of the whole ride (a model validator) names the keyframe field it found wrong, as
+    the CLI does (`vss compile` prints its line): `loc` and the detail start with it."""
+    doc = dict(SMALL_RIDE, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.1, 0, 1.5, 0, 0, 0], "t": 1.0}, kf2])
+    r = server.client().post("/v1/rides", json=doc)
+    assert r.status_code == 422, r.text
+    body = r.json()
+    assert body["errors"][0]["loc"] == loc and body["detail"].startswith(f"{loc}: ") and words in body["detail"]
+
+
 def test_infeasible_ride_fails_with_a_report(server):
     c = server.client()
     doc = dict(SMALL_RIDE, keyframes=[{"pose": [0, 0, 1.5, 0, 0, 0]}, {"pose": [0.4, 0.1, 1.7, 10, 5, 0], "t": 0.2}])
