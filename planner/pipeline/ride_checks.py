@@ -130,6 +130,7 @@ def check_envelope_runs(ctx: Context, segments, cache=None) -> None:
     where its own check, which the track verified with, found it within)."""
     t, which, G = rider_of_segments(ctx, segments, ENVELOPE_RATE_HZ, cache)
     dt = 1.0 / ENVELOPE_RATE_HZ
+    hold = np.array([s.kind == "hold" for s in segments], dtype=bool)
     env = ctx.rig.file.safety.envelope
     for n, ax in enumerate("xyz"):
         for side in ("max", "min"):
@@ -139,7 +140,7 @@ def check_envelope_runs(ctx: Context, segments, cache=None) -> None:
                     continue
                 edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(np.int8), [0]])))
                 starts, ends = edges[::2], edges[1::2]
-                own = np.array([which[a] == which[b - 1] and segments[which[a]].kind != "hold" for a, b in zip(starts, ends)])
+                own = (which[starts] == which[ends - 1]) & ~hold[which[starts]]  # (within one timed segment)
                 lasts = np.where(own, 0, ends - starts + 1) * dt
                 k = int(np.argmax(lasts))
                 run = float(lasts[k])

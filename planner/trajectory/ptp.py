@@ -179,6 +179,9 @@ def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction:
         return PtpPath(p0, R0, p1, R1, v=[x * sc[0] for x in v], a=[x * sc[1] for x in a], j=[x * sc[2] for x in j],
                        min_duration=requested)
 
+    def problems_of(p: PtpPath) -> list:  # (the screen first: where it finds any, the check is not run)
+        return list(screen(p) if screen else ()) or list(check(p))
+
     scale = 1.0
     last = None
     failed: set[tuple[float, float, float]] = set()
@@ -186,10 +189,10 @@ def plan_ptp(rig: Rig, limits: Limits, check, p0, R0, p1, R1, *, limit_fraction:
         path = move((scale,) * 3)
         if requested is not None and path.s_end > requested + TIME_EPS_S:
             raise PtpInfeasible(f"needs at least {path.s_end:.3f} s within the limits (asked {requested:.3f} s)", path.s_end)
-        problems = list(screen(path) if screen else ()) or list(check(path))
+        problems = problems_of(path)
         if not problems:
             if scale < 1.0 and requested is None:  # (a requested duration is met at any passing scale)
-                return _raised(move, lambda p: _passes(p, check, screen), path, scale, tries, failed)
+                return _raised(move, lambda p: _passes(p, problems_of), path, scale, tries, failed)
             return path, (scale,) * 3, tries
         last = problems[0]
         failed.add((scale,) * 3)
@@ -206,14 +209,14 @@ RAISE_REL = 0.004
 KIND_STEPS = 2
 
 
-def _passes(path: PtpPath, check, screen) -> bool:
-    """Whether a move raised after the first that passed passes `screen` and `check`: a check
-    that refuses its path outright (lengths, interference: an InfeasibleError) is a fail here,
-    since the move that passed stands."""
+def _passes(path: PtpPath, problems_of) -> bool:
+    """Whether a move raised after the first that passed has no `problems_of` (the screen's,
+    else the check's): a check that refuses its path outright (lengths, interference: an
+    InfeasibleError) is a fail here, since the move that passed stands."""
     from ..base.errors import InfeasibleError
 
     try:
-        return not (screen and list(screen(path))) and not list(check(path))
+        return not problems_of(path)
     except InfeasibleError:
         return False
 
